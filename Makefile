@@ -1,0 +1,49 @@
+# apfplan — the two commands of the README do all of their own set-up:
+#   make demo   pictures of traditional vs paper on the bundled scenes, written to out/
+#   make test   Rust core tests, a wasm32 build check, and the Python test suite
+# Both create .venv and build the Rust extension into it on first use.
+
+PYTHON ?= python3
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.apfplan-installed
+SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name '*.pyi' -o -name '*.yaml' -o -name 'Cargo.toml' 2>/dev/null) pyproject.toml Cargo.toml
+
+.PHONY: demo test test-rust test-python wasm-check bench install clean
+
+$(PY):
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+
+# Build the extension in release mode into the venv, with the test extras.
+$(STAMP): $(PY) $(SOURCES)
+	$(PY) -m pip install -q "maturin>=1.9,<2"
+	$(VENV)/bin/maturin develop --release -q -E test
+	@touch $(STAMP)
+
+install: $(STAMP)
+
+demo: $(STAMP)
+	$(VENV)/bin/apfplan demo -o out
+
+test: test-rust wasm-check test-python
+
+test-rust:
+	cargo test -p apfplan
+
+# The core must stay buildable for the browser; skipped (with a note) where the target
+# cannot be installed.
+wasm-check:
+	@if rustup target list --installed 2>/dev/null | grep -q wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown >/dev/null 2>&1; then \
+		cargo build -q -p apfplan --target wasm32-unknown-unknown && echo "wasm32-unknown-unknown: core builds"; \
+	else echo "wasm32-unknown-unknown: target not installable here, check skipped"; fi
+
+test-python: $(STAMP)
+	$(PY) -m pytest
+
+bench: $(STAMP)
+	cargo bench -p apfplan --bench planner
+	$(PY) benchmarks/bench_plan.py
+
+clean:
+	rm -rf $(VENV) target out

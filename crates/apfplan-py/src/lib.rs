@@ -1,0 +1,283 @@
+//! Thin PyO3 bindings: the private module `apfplan._core`. Everything else lives in the
+//! `apfplan` core crate (logic) and the `apfplan` Python package (facade, CLI, plots).
+
+use apfplan::field::evaluate_field;
+use apfplan::geometry::Shape;
+use apfplan::planner::{Escape, Motion, Placement, PlanResult, PlannerParams, Preset, Problem};
+use apfplan::scenario::{parse_preset, PlannerSpec};
+use apfplan::{Scenario, ScenarioError, Vec2};
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyReadonlyArray2};
+use pyo3::create_exception;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use serde_json::json;
+use std::time::Instant;
+
+create_exception!(_core, ScenarioErrorPy, PyValueError, "A bad scenario, planner name or override.");
+
+fn err(e: ScenarioError) -> PyErr {
+    ScenarioErrorPy::new_err(e.to_string())
+}
+
+/// A validated scenario (immutable).
+#[pyclass(name = "CoreScenario", module = "apfplan._core", frozen)]
+struct CoreScenario {
+    inner: Scenario,
+}
+
+fn pair(v: Vec2) -> (f64, f64) {
+    (v.x, v.y)
+}
+
+#[pymethods]
+impl CoreScenario {
+    /// Parse and validate YAML or JSON text.
+    #[staticmethod]
+    fn from_text(py: Python<'_>, text: &str) -> PyResult<Self> {
+        let inner = py.detach(|| Scenario::from_text(text)).map_err(err)?;
+        Ok(CoreScenario { inner })
+    }
+
+    /// A copy with `key.path=value` overrides applied.
+    fn with_settings(&self, settings: Vec<String>) -> PyResult<Self> {
+        Ok(CoreScenario { inner: self.inner.with_settings(&settings).map_err(err)? })
+    }
+
+    fn to_yaml(&self) -> String {
+        self.inner.to_yaml()
+    }
+
+    fn to_json(&self) -> String {
+        self.inner.to_json().to_string()
+    }
+
+    #[getter]
+    fn bounds(&self) -> ((f64, f64), (f64, f64)) {
+        (pair(self.inner.world.lo), pair(self.inner.world.hi))
+    }
+    #[getter]
+    fn start(&self) -> (f64, f64) {
+        pair(self.inner.start)
+    }
+    #[getter]
+    fn goal(&self) -> (f64, f64) {
+        pair(self.inner.goal)
+    }
+    #[getter]
+    fn radius(&self) -> f64 {
+        self.inner.radius
+    }
+    #[getter]
+    fn walls(&self) -> bool {
+        self.inner.world.walls
+    }
+
+    /// The obstacles' exact geometry: `("circle", (cx, cy), r)` or `("polygon", vertices)`.
+    fn geometry<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let out = PyList::empty(py);
+        for s in &self.inner.world.obstacles {
+            match s {
+                Shape::Circle(c) => out.append(("circle", pair(c.center), c.radius))?,
+                Shape::Polygon(p) => {
+                    let v: Vec<(f64, f64)> = p.vertices().iter().map(|&q| pair(q)).collect();
+                    out.append(("polygon", v))?
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// The resolved planner parameters as JSON.
+    #[pyo3(signature = (planner=None, overrides=None))]
+    fn planner_params(&self, planner: Option<&str>, overrides: Option<&str>) -> PyResult<String> {
+        let problem = problem(&self.inner, planner, overrides)?;
+        Ok(params_json(&problem.params).to_string())
+    }
+}
+
+fn overrides_spec(overrides: Option<&str>) -> PyResult<Option<PlannerSpec>> {
+    match overrides {
+        None => Ok(None),
+        Some(text) => {
+            let value: serde_json::Value =
+                serde_json::from_str(text).map_err(|e| ScenarioErrorPy::new_err(format!("planner overrides: {e}")))?;
+            Ok(Some(apfplan::scenario::from_json_value(value, "planner").map_err(err)?))
+        }
+    }
+}
+
+fn problem(sc: &Scenario, planner: Option<&str>, overrides: Option<&str>) -> PyResult<Problem> {
+    let preset = planner.map(parse_preset).transpose().map_err(err)?;
+    let spec = overrides_spec(overrides)?;
+    sc.problem(preset, spec.as_ref()).map_err(err)
+}
+
+fn params_json(p: &PlannerParams) -> serde_json::Value {
+    let f = &p.field;
+    let attractive = match f.attractive.kind {
+        apfplan::field::AttractiveKind::Quadratic => json!({"kind": "quadratic", "gain": f.attractive.gain}),
+        apfplan::field::AttractiveKind::Conic { switch_distance } => {
+            json!({"kind": "conic", "gain": f.attractive.gain, "switch_distance": switch_distance})
+        }
+    };
+    let repulsive = json!({
+        "kind": match f.repulsive.kind { apfplan::field::RepulsiveKind::Paper => "paper", apfplan::field::RepulsiveKind::Khatib => "khatib" },
+        "gain": f.repulsive.gain, "influence": f.repulsive.influence,
+    });
+    let goal_factor = match f.goal_factor {
+        apfplan::field::GoalFactor::None => json!({"kind": "none"}),
+        apfplan::field::GoalFactor::Exponential { scale } => json!({"kind": "exponential", "scale": scale}),
+        apfplan::field::GoalFactor::Power { scale, exponent } => json!({"kind": "power", "scale": scale, "exponent": exponent}),
+    };
+    let escape = match p.escape {
+        Escape::None => json!({"kind": "none"}),
+        Escape::VirtualTarget(v) => json!({
+            "kind": "virtual-target",
+            "placement": match v.placement { Placement::GoalOffset => "goal-offset", Placement::Lateral => "lateral" },
+            "offset": v.offset, "lateral": v.lateral, "gain": v.gain, "max_escapes": v.max_escapes,
+            "hold_steps": v.hold_steps, "release_distance": v.release_distance,
+        }),
+    };
+    let motion = match p.motion {
+        Motion::Step => json!({"kind": "step"}),
+        Motion::Gradient { alpha } => json!({"kind": "gradient", "alpha": alpha}),
+    };
+    json!({
+        "step": p.step, "max_steps": p.max_steps, "goal_tolerance": p.goal_tolerance, "motion": motion,
+        "attractive": attractive, "repulsive": repulsive, "goal_factor": goal_factor, "escape": escape,
+        "stall": {"force_threshold": p.stall.force_threshold, "window": p.stall.window, "fraction": p.stall.fraction},
+    })
+}
+
+fn result_dict<'py>(py: Python<'py>, r: &PlanResult, seconds: f64) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let mut flat = Vec::with_capacity(r.path.len() * 2);
+    for p in &r.path {
+        flat.push(p.x);
+        flat.push(p.y);
+    }
+    let path = Array2::from_shape_vec((r.path.len(), 2), flat).expect("n x 2");
+    d.set_item("status", r.status.as_str())?;
+    d.set_item("path", path.into_pyarray(py))?;
+    d.set_item("steps", r.steps)?;
+    d.set_item("path_length", r.path_length)?;
+    d.set_item("min_clearance", r.min_clearance)?;
+    d.set_item("final_goal_distance", r.final_goal_distance)?;
+    d.set_item("compute_time_s", seconds)?;
+    let escapes = PyList::empty(py);
+    for e in &r.escapes {
+        let ed = PyDict::new(py);
+        ed.set_item("step", e.step)?;
+        ed.set_item("stall_point", pair(e.stall_point))?;
+        ed.set_item("target", pair(e.target))?;
+        ed.set_item("released_step", e.released_step)?;
+        escapes.append(ed)?;
+    }
+    d.set_item("escapes", escapes)?;
+    match &r.collision {
+        None => d.set_item("collision", py.None())?,
+        Some(c) => {
+            let cd = PyDict::new(py);
+            match c.contact {
+                apfplan::world::Contact::Obstacle(i) => cd.set_item("obstacle", i)?,
+                apfplan::world::Contact::Workspace => cd.set_item("obstacle", "workspace")?,
+            }
+            cd.set_item("step", c.step)?;
+            cd.set_item("point", pair(c.point))?;
+            d.set_item("collision", cd)?;
+        }
+    }
+    Ok(d)
+}
+
+/// Plan one scenario with the GIL released; returns a dict of the result.
+#[pyfunction]
+#[pyo3(signature = (scenario, planner=None, overrides=None))]
+fn plan<'py>(py: Python<'py>, scenario: &CoreScenario, planner: Option<&str>, overrides: Option<&str>) -> PyResult<Bound<'py, PyDict>> {
+    let pb = problem(&scenario.inner, planner, overrides)?;
+    let (r, secs) = py.detach(|| {
+        let t = Instant::now();
+        let r = apfplan::plan(&pb);
+        (r, t.elapsed().as_secs_f64())
+    });
+    result_dict(py, &r, secs)
+}
+
+/// Plan many scenarios in parallel (rayon, GIL released); results in input order. Each
+/// result's `compute_time_s` is the batch's wall time divided by the number of plans.
+#[pyfunction]
+#[pyo3(signature = (scenarios, planner=None, overrides=None, jobs=0))]
+fn plan_many<'py>(
+    py: Python<'py>,
+    scenarios: Vec<PyRef<'py, CoreScenario>>,
+    planner: Option<&str>,
+    overrides: Option<&str>,
+    jobs: usize,
+) -> PyResult<Bound<'py, PyList>> {
+    let problems = scenarios.iter().map(|s| problem(&s.inner, planner, overrides)).collect::<PyResult<Vec<_>>>()?;
+    let (results, secs) = py.detach(|| {
+        let t = Instant::now();
+        let r = apfplan::batch::plan_many(&problems, jobs);
+        (r, t.elapsed().as_secs_f64())
+    });
+    let per = if results.is_empty() { 0.0 } else { secs / results.len() as f64 };
+    let out = PyList::empty(py);
+    for r in &results {
+        out.append(result_dict(py, r, per)?)?;
+    }
+    Ok(out)
+}
+
+/// Total potential (M) and force (M×2) of a planner's field at M points.
+#[pyfunction]
+#[pyo3(signature = (scenario, points, planner=None, overrides=None))]
+fn field<'py>(
+    py: Python<'py>,
+    scenario: &CoreScenario,
+    points: PyReadonlyArray2<'py, f64>,
+    planner: Option<&str>,
+    overrides: Option<&str>,
+) -> PyResult<(Bound<'py, numpy::PyArray1<f64>>, Bound<'py, numpy::PyArray2<f64>>)> {
+    let pb = problem(&scenario.inner, planner, overrides)?;
+    let pts = points.as_array();
+    if pts.ncols() != 2 {
+        return Err(PyValueError::new_err(format!("points must be an M x 2 array, got {} columns", pts.ncols())));
+    }
+    let pts: Vec<Vec2> = pts.rows().into_iter().map(|r| Vec2::new(r[0], r[1])).collect();
+    let (u, f) = py.detach(|| {
+        let mut u = Vec::with_capacity(pts.len());
+        let mut f = Vec::with_capacity(pts.len() * 2);
+        for &p in &pts {
+            let s = evaluate_field(&pb.params.field, &pb.world, pb.radius, pb.goal, p, None);
+            u.push(s.potential);
+            f.push(-s.gradient.x);
+            f.push(-s.gradient.y);
+        }
+        (u, f)
+    });
+    let n = u.len();
+    Ok((
+        numpy::ndarray::Array1::from_vec(u).into_pyarray(py),
+        Array2::from_shape_vec((n, 2), f).expect("m x 2").into_pyarray(py),
+    ))
+}
+
+/// `[(name, one-line summary)]` of the presets.
+#[pyfunction]
+fn presets() -> Vec<(&'static str, &'static str)> {
+    Preset::ALL.iter().map(|p| (p.name(), p.summary())).collect()
+}
+
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<CoreScenario>()?;
+    m.add_function(wrap_pyfunction!(plan, m)?)?;
+    m.add_function(wrap_pyfunction!(plan_many, m)?)?;
+    m.add_function(wrap_pyfunction!(field, m)?)?;
+    m.add_function(wrap_pyfunction!(presets, m)?)?;
+    m.add("ScenarioError", m.py().get_type::<ScenarioErrorPy>())?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

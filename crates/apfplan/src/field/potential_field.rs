@@ -1,0 +1,100 @@
+//! The total potential U = U_att + Σ_i f·U_rep,i (+ a virtual target's attraction) and its
+//! analytic gradient; the force is F = −∇U.
+
+use super::{AttractiveParams, GoalFactor, RepulsiveParams};
+use crate::geometry::Vec2;
+use crate::world::World;
+
+/// The parameters that define a field (everything but the world and the goal).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FieldParams {
+    pub attractive: AttractiveParams,
+    pub repulsive: RepulsiveParams,
+    pub goal_factor: GoalFactor,
+}
+
+/// An extra attractor: the paper's virtual target point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VirtualTarget {
+    pub point: Vec2,
+    /// Gain of its quadratic attraction.
+    pub gain: f64,
+}
+
+/// The field evaluated at one point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FieldSample {
+    /// Total potential (+∞ inside an obstacle).
+    pub potential: f64,
+    /// ∇U; the force is its negative.
+    pub gradient: Vec2,
+    /// Least clearance (distance minus robot radius) to any obstacle, walls included.
+    pub clearance: f64,
+    /// Index of the nearest obstacle (`None` for a wall or an empty world).
+    pub nearest: Option<usize>,
+}
+
+impl FieldSample {
+    #[inline]
+    pub fn force(&self) -> Vec2 {
+        -self.gradient
+    }
+}
+
+/// Evaluate the field of `params` in `world` for a robot of radius `radius` at `p`.
+#[inline]
+pub fn evaluate_field(
+    params: &FieldParams,
+    world: &World,
+    radius: f64,
+    goal: Vec2,
+    p: Vec2,
+    virtual_target: Option<&VirtualTarget>,
+) -> FieldSample {
+    let (mut u, mut grad) = params.attractive.evaluate(p, goal);
+    if let Some(vt) = virtual_target {
+        let d = p - vt.point;
+        u += 0.5 * vt.gain * d.norm_sq();
+        grad += d * vt.gain;
+    }
+    let (f, grad_f) = params.goal_factor.evaluate(p, goal);
+    let d0 = params.repulsive.influence;
+    let mut clearance = f64::INFINITY;
+    let mut nearest = None;
+    let add = |rho: f64, dir: Vec2, u: &mut f64, grad: &mut Vec2| {
+        if rho <= d0 {
+            let (ur, dur) = params.repulsive.evaluate(rho);
+            *u += f * ur;
+            if ur.is_finite() {
+                *grad += grad_f * ur + dir * (f * dur);
+            }
+        }
+    };
+    for (i, ob) in world.obstacles.iter().enumerate() {
+        // Skip the exact query when the cheap bound proves the obstacle is out of influence
+        // and farther than the nearest one found so far (the clearance stays exact).
+        let lb = ob.distance_lower_bound(p) - radius;
+        if lb > d0 && lb >= clearance {
+            continue;
+        }
+        let (d, q) = ob.distance(p);
+        let rho = d - radius;
+        if rho < clearance {
+            clearance = rho;
+            nearest = Some(i);
+        }
+        let dir = (p - q).normalized();
+        add(rho, if d < 0.0 { -dir } else { dir }, &mut u, &mut grad);
+    }
+    if world.walls {
+        for (d, dir) in world.wall_distances(p) {
+            let rho = d - radius;
+            if rho < clearance {
+                clearance = rho;
+                nearest = None;
+            }
+            add(rho, dir, &mut u, &mut grad);
+        }
+    }
+    FieldSample { potential: u, gradient: grad, clearance, nearest }
+}

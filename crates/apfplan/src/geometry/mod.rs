@@ -1,0 +1,20 @@
+//! Exact 2-D geometry: shapes and the distance queries between them, named by query and
+//! shape pair (`distance_point_polygon`, `distance_segment_shape`, ...).
+
+mod distance_point_circle;
+mod distance_point_polygon;
+mod distance_point_segment;
+mod distance_segment_shape;
+mod segments_intersect;
+mod shape;
+pub mod simple_polygon;
+mod vec2;
+
+pub use distance_point_circle::distance_point_circle;
+pub use distance_point_polygon::distance_point_polygon;
+pub use distance_point_segment::{distance_point_segment, distance_sq_point_segment, nearest_point_segment};
+pub use distance_segment_shape::distance_segment_shape;
+pub use segments_intersect::segments_intersect;
+pub use shape::{Circle, Polygon, Shape};
+pub use simple_polygon::{check_simple, PolygonDefect};
+pub use vec2::Vec2;

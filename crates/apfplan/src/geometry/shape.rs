@@ -1,0 +1,120 @@
+//! Obstacle shapes: discs and simple polygons (rectangles and triangles are polygons).
+
+use super::{distance_point_circle, distance_point_polygon, Vec2};
+
+/// A disc.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Circle {
+    pub center: Vec2,
+    pub radius: f64,
+}
+
+/// A simple polygon (no self-intersections), convex or not, in either winding.
+/// Construct it through [`Polygon::new`] after validating with
+/// [`super::simple_polygon::check_simple`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Polygon {
+    vertices: Vec<Vec2>,
+    /// Bounding circle, for the cheap lower bound of the distance.
+    bound_center: Vec2,
+    bound_radius: f64,
+}
+
+impl Polygon {
+    /// A polygon from at least three vertices (not checked for simplicity here).
+    pub fn new(vertices: Vec<Vec2>) -> Self {
+        assert!(vertices.len() >= 3, "a polygon needs at least 3 vertices");
+        let (mut lo, mut hi) = (vertices[0], vertices[0]);
+        for v in &vertices {
+            lo = Vec2::new(lo.x.min(v.x), lo.y.min(v.y));
+            hi = Vec2::new(hi.x.max(v.x), hi.y.max(v.y));
+        }
+        let c = (lo + hi) * 0.5;
+        let r = vertices.iter().map(|v| v.distance(c)).fold(0.0, f64::max);
+        Polygon { vertices, bound_center: c, bound_radius: r }
+    }
+
+    /// A rectangle of `size` (width, height) centred at `center`, rotated counter-clockwise
+    /// by `angle_deg` degrees.
+    pub fn rectangle(center: Vec2, size: [f64; 2], angle_deg: f64) -> Self {
+        let (hw, hh) = (size[0] * 0.5, size[1] * 0.5);
+        let a = angle_deg.to_radians();
+        let corners = [Vec2::new(-hw, -hh), Vec2::new(hw, -hh), Vec2::new(hw, hh), Vec2::new(-hw, hh)];
+        Polygon::new(corners.iter().map(|&c| center + c.rotated(a)).collect())
+    }
+
+    pub fn vertices(&self) -> &[Vec2] {
+        &self.vertices
+    }
+
+    /// Signed area (positive for counter-clockwise winding).
+    pub fn signed_area(&self) -> f64 {
+        let v = &self.vertices;
+        let mut s = 0.0;
+        for i in 0..v.len() {
+            s += v[i].cross(v[(i + 1) % v.len()]);
+        }
+        0.5 * s
+    }
+
+    /// The same polygon translated by `d` and rotated by `angle` radians about `pivot`.
+    pub fn transformed(&self, pivot: Vec2, angle: f64, d: Vec2) -> Polygon {
+        Polygon::new(self.vertices.iter().map(|&v| pivot + (v - pivot).rotated(angle) + d).collect())
+    }
+
+    /// Centroid of the vertices (the pivot for rotation).
+    pub fn vertex_centroid(&self) -> Vec2 {
+        let s = self.vertices.iter().fold(Vec2::ZERO, |a, &v| a + v);
+        s / self.vertices.len() as f64
+    }
+}
+
+/// The shape of an obstacle.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    Circle(Circle),
+    Polygon(Polygon),
+}
+
+impl Shape {
+    /// Signed distance from `p` to the shape (negative inside) and the nearest boundary point.
+    #[inline]
+    pub fn distance(&self, p: Vec2) -> (f64, Vec2) {
+        match self {
+            Shape::Circle(c) => distance_point_circle(p, c),
+            Shape::Polygon(poly) => distance_point_polygon(p, poly),
+        }
+    }
+
+    /// A lower bound of the distance from `p`, cheap to compute (exact for a disc).
+    #[inline]
+    pub fn distance_lower_bound(&self, p: Vec2) -> f64 {
+        match self {
+            Shape::Circle(c) => p.distance(c.center) - c.radius,
+            Shape::Polygon(poly) => p.distance(poly.bound_center) - poly.bound_radius,
+        }
+    }
+
+    /// Number of boundary edges (a disc counts as one).
+    pub fn edge_count(&self) -> usize {
+        match self {
+            Shape::Circle(_) => 1,
+            Shape::Polygon(p) => p.vertices.len(),
+        }
+    }
+
+    /// Axis-aligned bounding box as (min, max).
+    pub fn aabb(&self) -> (Vec2, Vec2) {
+        match self {
+            Shape::Circle(c) => (c.center - Vec2::new(c.radius, c.radius), c.center + Vec2::new(c.radius, c.radius)),
+            Shape::Polygon(p) => {
+                let (mut lo, mut hi) = (p.vertices[0], p.vertices[0]);
+                for v in &p.vertices {
+                    lo = Vec2::new(lo.x.min(v.x), lo.y.min(v.y));
+                    hi = Vec2::new(hi.x.max(v.x), hi.y.max(v.y));
+                }
+                (lo, hi)
+            }
+        }
+    }
+}

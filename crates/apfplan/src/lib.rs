@@ -1,0 +1,40 @@
+//! # apfplan — artificial potential field path planning for 2-D mobile robots
+//!
+//! A pure-Rust core (no I/O, no Python, builds for `wasm32-unknown-unknown`) implementing
+//! "Path Planning for Robot Based on Improved Artificial Potential Field": the traditional
+//! APF, the paper's goal-factor repulsion and its virtual target escape, beside the
+//! well-known variants. An input object in ([`planner::Problem`], usually built from a
+//! [`scenario::Scenario`]), an output object out ([`planner::PlanResult`]) with a
+//! [`planner::Status`] that never claims a goal that was not reached.
+//!
+//! ## Catalogue
+//!
+//! | concept | where | paper |
+//! |---|---|---|
+//! | point–segment, point–circle, point–polygon distance | [`geometry::distance_point_segment`], [`geometry::distance_point_circle`], [`geometry::distance_point_polygon`] | ρ(p, p_obs) |
+//! | segment–shape distance (swept collision) | [`geometry::distance_segment_shape`] | |
+//! | simple-polygon validation | [`geometry::check_simple`] | |
+//! | attractive potential (quadratic, conic) | [`field::AttractiveParams`] | eq. 1, 3 |
+//! | repulsive potential (paper, Khatib) | [`field::RepulsiveParams`] | eq. 2, 4 |
+//! | goal factor (exponential, power) | [`field::GoalFactor`] | eq. 6 (corrected), Ge & Cui |
+//! | total field and force | [`field::evaluate_field`] | eq. 5 |
+//! | presets | [`planner::Preset`] | §2, §3 |
+//! | stall detection | [`planner::StallDetector`] | local minimum, oscillation |
+//! | virtual target escape | [`planner::VirtualTargetEscape`] | §3.2 |
+//! | the planner | [`planner::plan`] | §4 |
+//! | scenario schema and validation | [`scenario`] | |
+//! | path metrics | [`metrics`] | |
+//! | batches of plans (feature `parallel`) | [`batch::plan_many`] | |
+
+pub mod batch;
+pub mod field;
+pub mod geometry;
+pub mod metrics;
+pub mod planner;
+pub mod scenario;
+pub mod world;
+
+pub use geometry::Vec2;
+pub use planner::{plan, PlanResult, PlannerParams, Preset, Problem, Status};
+pub use scenario::{Scenario, ScenarioError};
+pub use world::World;

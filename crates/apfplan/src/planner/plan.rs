@@ -1,0 +1,146 @@
+//! The APF planner: follow the force from the start until the goal is reached, a step
+//! collides, the robot stalls with no escape left, or the step budget runs out.
+
+use super::stall::StallDetector;
+use super::virtual_target::{EscapeEvent, VirtualTargetEscape};
+use super::{Escape, Motion, PlannerParams, Status};
+use crate::field::evaluate_field;
+use crate::geometry::Vec2;
+use crate::metrics::path_length;
+use crate::world::{Contact, World};
+
+/// The input of one plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    pub world: World,
+    pub start: Vec2,
+    pub goal: Vec2,
+    /// Robot radius r ≥ 0.
+    pub radius: f64,
+    pub params: PlannerParams,
+}
+
+/// Where and when a plan collided.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CollisionInfo {
+    pub contact: Contact,
+    /// Index of the step that collided (its end point is the last path point).
+    pub step: usize,
+    pub point: Vec2,
+}
+
+/// The output of one plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanResult {
+    pub status: Status,
+    /// Every position from the start on; on a collision the last one is the colliding point.
+    pub path: Vec<Vec2>,
+    /// Number of steps taken.
+    pub steps: usize,
+    pub path_length: f64,
+    /// Least clearance to any obstacle over the path points.
+    pub min_clearance: f64,
+    pub final_goal_distance: f64,
+    pub escapes: Vec<EscapeEvent>,
+    pub collision: Option<CollisionInfo>,
+}
+
+impl PlanResult {
+    pub fn reached(&self) -> bool {
+        self.status == Status::Reached
+    }
+}
+
+/// Plan a path for `problem`. Always terminates within `params.max_steps` steps.
+pub fn plan(problem: &Problem) -> PlanResult {
+    let Problem { world, start, goal, radius, params } = problem;
+    let (goal, radius) = (*goal, *radius);
+    let mut p = *start;
+    let mut path = Vec::with_capacity(params.max_steps.min(1 << 16) + 1);
+    path.push(p);
+    let mut min_clearance = f64::INFINITY;
+    let mut stall = StallDetector::new(params.stall, params.step);
+    let mut escape = match params.escape {
+        Escape::None => None,
+        Escape::VirtualTarget(vt) => Some(VirtualTargetEscape::new(vt, params.field.attractive.gain)),
+    };
+    let mut escapes: Vec<EscapeEvent> = Vec::new();
+    let mut collision = None;
+    let mut status = Status::MaxSteps;
+    let mut steps = 0;
+
+    loop {
+        let sample = evaluate_field(&params.field, world, radius, goal, p, escape.as_ref().and_then(|e| e.active()));
+        min_clearance = min_clearance.min(sample.clearance);
+        let to_goal = p.distance(goal);
+        if to_goal <= params.goal_tolerance {
+            status = Status::Reached;
+            break;
+        }
+        if steps >= params.max_steps {
+            break;
+        }
+        let force = sample.force();
+        let fnorm = force.norm();
+        let mut stalled = stall.force_vanishes(fnorm);
+        if !stalled {
+            let limit = params.step.min(to_goal);
+            let d = match params.motion {
+                Motion::Step => force * (limit / fnorm),
+                Motion::Gradient { alpha } => {
+                    let d = force * alpha;
+                    let n = d.norm();
+                    if n > limit { d * (limit / n) } else { d }
+                }
+            };
+            let next = p + d;
+            steps += 1;
+            if let Some(contact) = world.swept_contact(p, next, radius) {
+                path.push(next);
+                collision = Some(CollisionInfo { contact, step: steps, point: next });
+                status = Status::Collision;
+                break;
+            }
+            p = next;
+            path.push(p);
+            stalled = stall.push(p);
+            if let (Some(esc), Some(last)) = (escape.as_mut(), escapes.last_mut()) {
+                if last.released_step.is_none() && esc.maybe_release(p, last.stall_point, steps) {
+                    last.released_step = Some(steps);
+                }
+            }
+        }
+        if stalled {
+            match escape.as_mut() {
+                Some(esc) if escapes.len() < esc.max_escapes() => {
+                    let previous = escapes.last().map(|e| e.stall_point);
+                    if let Some(last) = escapes.last_mut() {
+                        last.released_step.get_or_insert(steps);
+                    }
+                    let target = esc.place(world, radius, goal, p, steps, previous);
+                    escapes.push(EscapeEvent { step: steps, stall_point: p, target, released_step: None });
+                    stall.reset();
+                    if fnorm <= params.stall.force_threshold {
+                        // The new attractor moves the robot on the next iteration.
+                        continue;
+                    }
+                }
+                _ => {
+                    status = Status::LocalMinimum;
+                    break;
+                }
+            }
+        }
+    }
+
+    PlanResult {
+        status,
+        path_length: path_length(&path),
+        final_goal_distance: path.last().map_or(f64::INFINITY, |q| q.distance(goal)),
+        path,
+        steps,
+        min_clearance,
+        escapes,
+        collision,
+    }
+}

@@ -1,0 +1,78 @@
+//! The paper's virtual target point (§3.2): on a stall, an extra attractor near the goal
+//! breaks the balance of forces; it is removed once the robot has left the stall region.
+
+use super::{Placement, VirtualTargetParams};
+use crate::field::VirtualTarget;
+use crate::geometry::Vec2;
+use crate::world::World;
+
+/// One escape: where the robot stalled and where the virtual target went.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EscapeEvent {
+    /// Step at which the stall was detected.
+    pub step: usize,
+    pub stall_point: Vec2,
+    pub target: Vec2,
+    /// Step at which the target was removed (`None` if the plan ended first).
+    pub released_step: Option<usize>,
+}
+
+/// Chooses where virtual targets go and when they are released.
+#[derive(Clone, Debug)]
+pub struct VirtualTargetEscape {
+    params: VirtualTargetParams,
+    attractive_gain: f64,
+    last_side: f64,
+    active: Option<(VirtualTarget, usize)>,
+}
+
+impl VirtualTargetEscape {
+    pub fn new(params: VirtualTargetParams, attractive_gain: f64) -> Self {
+        VirtualTargetEscape { params, attractive_gain, last_side: 0.0, active: None }
+    }
+
+    pub fn max_escapes(&self) -> usize {
+        self.params.max_escapes
+    }
+
+    pub fn active(&self) -> Option<&VirtualTarget> {
+        self.active.as_ref().map(|(t, _)| t)
+    }
+
+    /// Place a virtual target for a stall at `p` (step `step`); `previous` is the stall point
+    /// of the last escape, if any.
+    pub fn place(&mut self, world: &World, radius: f64, goal: Vec2, p: Vec2, step: usize, previous: Option<Vec2>) -> Vec2 {
+        let to_goal = goal - p;
+        let n = to_goal.perp().normalized();
+        let n = if n == Vec2::ZERO { Vec2::new(0.0, 1.0) } else { n };
+        // Side with more clearance, probed one release distance away on each side.
+        let probe = self.params.release_distance;
+        let (cl_pos, _) = world.clearance(p + n * probe, radius);
+        let (cl_neg, _) = world.clearance(p - n * probe, radius);
+        let mut side = if cl_pos >= cl_neg { 1.0 } else { -1.0 };
+        let repeated = previous.is_some_and(|q| q.distance(p) <= probe);
+        if self.params.placement == Placement::Lateral && repeated && self.last_side != 0.0 {
+            side = -self.last_side;
+        }
+        self.last_side = side;
+        let dist = match self.params.placement {
+            Placement::GoalOffset => self.params.offset,
+            Placement::Lateral => self.params.lateral * to_goal.norm(),
+        };
+        let point = goal + n * (side * dist);
+        self.active = Some((VirtualTarget { point, gain: self.params.gain * self.attractive_gain }, step));
+        point
+    }
+
+    /// Release the active target when the robot at `p` has left the stall region or held it
+    /// long enough; true when released.
+    pub fn maybe_release(&mut self, p: Vec2, stall_point: Vec2, step: usize) -> bool {
+        if let Some((_, placed)) = self.active {
+            if step - placed >= self.params.hold_steps || p.distance(stall_point) > self.params.release_distance {
+                self.active = None;
+                return true;
+            }
+        }
+        false
+    }
+}

@@ -1,0 +1,157 @@
+//! Scenarios: the file schema, parsing with field paths and lines, validation into a
+//! [`World`], planner resolution and `--set key.path=value` overrides.
+
+mod error;
+mod parse;
+mod resolve;
+pub mod schema;
+mod validate;
+
+pub use error::{did_you_mean, humanize_serde_message, ScenarioError};
+pub use parse::{from_json_value, from_yaml_str};
+pub use resolve::parse_preset;
+pub use schema::{ObstacleSpec, PlannerSpec, ScenarioSpec, ShapeKind};
+pub use validate::obstacle_shape;
+
+use crate::geometry::Vec2;
+use crate::planner::{PlannerParams, Preset, Problem};
+use crate::world::World;
+
+/// A validated scenario: its spec (kept for round trips) and the world built from it.
+#[derive(Clone, Debug)]
+pub struct Scenario {
+    pub spec: ScenarioSpec,
+    pub world: World,
+    pub start: Vec2,
+    pub goal: Vec2,
+    pub radius: f64,
+}
+
+impl Scenario {
+    /// Parse and validate YAML or JSON text.
+    pub fn from_text(text: &str) -> Result<Scenario, ScenarioError> {
+        Scenario::from_spec(from_yaml_str(text)?)
+    }
+
+    /// Validate a spec.
+    pub fn from_spec(spec: ScenarioSpec) -> Result<Scenario, ScenarioError> {
+        let world = validate::build_world(&spec)?;
+        // Check the planner section now so a bad file fails at load time.
+        if let Some(p) = &spec.planner {
+            p.resolve(world.diagonal())?;
+        }
+        let r = &spec.robot;
+        Ok(Scenario {
+            start: Vec2::from(r.start.value),
+            goal: Vec2::from(r.goal.value),
+            radius: r.radius.as_ref().map_or(0.0, |s| s.value),
+            world,
+            spec,
+        })
+    }
+
+    /// The scenario as YAML (points and vertex lists in flow style: `[x, y]`).
+    pub fn to_yaml(&self) -> String {
+        serde_saphyr::to_string(&FlowPoints(&self.to_json())).unwrap_or_default()
+    }
+
+    /// The scenario as a JSON value.
+    pub fn to_json(&self) -> serde_json::Value {
+        serde_json::to_value(&self.spec).unwrap_or_default()
+    }
+
+    /// Apply `key.path=value` overrides (`planner.repulsive.gain=1e5`, `robot.goal=[400,300]`);
+    /// values are read as YAML scalars or flow collections.
+    pub fn with_settings<S: AsRef<str>>(&self, settings: &[S]) -> Result<Scenario, ScenarioError> {
+        let mut root = self.to_json();
+        for s in settings {
+            let s = s.as_ref();
+            let (key, raw) = s
+                .split_once('=')
+                .ok_or_else(|| ScenarioError::new(s, "an override must look like key.path=value"))?;
+            let key = key.trim();
+            let value: serde_json::Value = from_yaml_str(raw.trim()).map_err(|e| ScenarioError::new(key, format!("bad value `{raw}`: {}", e.message)))?;
+            let mut node = &mut root;
+            let parts: Vec<&str> = key.split('.').collect();
+            for (i, part) in parts.iter().enumerate() {
+                let obj = match node {
+                    serde_json::Value::Object(m) => m,
+                    _ => return Err(ScenarioError::new(key, format!("`{}` is not a section", parts[..i].join(".")))),
+                };
+                if i + 1 == parts.len() {
+                    obj.insert(part.to_string(), value.clone());
+                    break;
+                }
+                node = obj.entry(part.to_string()).or_insert_with(|| serde_json::Value::Object(Default::default()));
+            }
+        }
+        Scenario::from_spec(from_json_value(root, "")?)
+    }
+
+    /// Resolve the planner: `preset` (if given) replaces the file's preset; the file's
+    /// `planner:` fields and then `overrides` (a partial `planner:` section) override it.
+    pub fn planner_params(&self, preset: Option<Preset>, overrides: Option<&PlannerSpec>) -> Result<PlannerParams, ScenarioError> {
+        let mut merged = serde_json::to_value(self.spec.planner.clone().unwrap_or_default()).unwrap_or_default();
+        if let Some(p) = preset {
+            merged["preset"] = serde_json::Value::String(p.name().to_string());
+        }
+        if let Some(o) = overrides {
+            deep_merge(&mut merged, serde_json::to_value(o).unwrap_or_default());
+        }
+        let spec: PlannerSpec = from_json_value(merged, "planner")?;
+        spec.resolve(self.world.diagonal())
+    }
+
+    /// The planning problem for a planner.
+    pub fn problem(&self, preset: Option<Preset>, overrides: Option<&PlannerSpec>) -> Result<Problem, ScenarioError> {
+        Ok(Problem {
+            world: self.world.clone(),
+            start: self.start,
+            goal: self.goal,
+            radius: self.radius,
+            params: self.planner_params(preset, overrides)?,
+        })
+    }
+}
+
+fn deep_merge(into: &mut serde_json::Value, from: serde_json::Value) {
+    match (into, from) {
+        (serde_json::Value::Object(a), serde_json::Value::Object(b)) => {
+            for (k, v) in b {
+                deep_merge(a.entry(k).or_insert(serde_json::Value::Null), v);
+            }
+        }
+        (slot, v) => *slot = v,
+    }
+}
+
+/// Serializes a JSON value with numeric lists (and lists of them) as YAML flow sequences.
+struct FlowPoints<'a>(&'a serde_json::Value);
+
+impl serde::Serialize for FlowPoints<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::{SerializeMap, SerializeSeq};
+        use serde_json::Value;
+        let numeric = |v: &Value| v.as_array().is_some_and(|a| a.iter().all(Value::is_number));
+        match self.0 {
+            Value::Array(a) if a.iter().all(|v| v.is_number() || numeric(v)) && !a.is_empty() => {
+                serde_saphyr::FlowSeq(a).serialize(s)
+            }
+            Value::Array(a) => {
+                let mut seq = s.serialize_seq(Some(a.len()))?;
+                for v in a {
+                    seq.serialize_element(&FlowPoints(v))?;
+                }
+                seq.end()
+            }
+            Value::Object(m) => {
+                let mut map = s.serialize_map(Some(m.len()))?;
+                for (k, v) in m {
+                    map.serialize_entry(k, &FlowPoints(v))?;
+                }
+                map.end()
+            }
+            v => v.serialize(s),
+        }
+    }
+}

@@ -1,0 +1,244 @@
+//! The scenario file format (YAML or JSON), version 1. Field names here are the file's keys;
+//! unknown keys are errors. Validation into a [`super::Scenario`] is in `validate.rs`.
+
+use serde::{Deserialize, Serialize};
+use serde_saphyr::Spanned;
+
+/// A whole scenario file.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioSpec {
+    #[serde(default = "one")]
+    pub version: u32,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    pub workspace: WorkspaceSpec,
+    pub robot: RobotSpec,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub planner: Option<PlannerSpec>,
+    #[serde(default)]
+    pub obstacles: Vec<Spanned<ObstacleSpec>>,
+}
+
+fn one() -> u32 {
+    1
+}
+
+/// `workspace:` — the rectangle the robot must stay in.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct WorkspaceSpec {
+    /// `[[x_min, y_min], [x_max, y_max]]`.
+    pub bounds: Spanned<[[f64; 2]; 2]>,
+    /// Whether the bounds repel like obstacles.
+    #[serde(default)]
+    pub walls: bool,
+}
+
+/// `robot:` — a disc robot, its start and goal.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotSpec {
+    pub start: Spanned<[f64; 2]>,
+    pub goal: Spanned<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radius: Option<Spanned<f64>>,
+}
+
+/// Obstacle shapes.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum ShapeKind {
+    Circle,
+    Rectangle,
+    Triangle,
+    Polygon,
+}
+
+impl ShapeKind {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ShapeKind::Circle => "circle",
+            ShapeKind::Rectangle => "rectangle",
+            ShapeKind::Triangle => "triangle",
+            ShapeKind::Polygon => "polygon",
+        }
+    }
+}
+
+/// One entry of `obstacles:`. Which fields apply depends on `shape`:
+/// circle `center`, `radius`; rectangle `center`, `size`, `angle` (degrees, default 0);
+/// triangle and polygon `vertices`.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObstacleSpec {
+    pub shape: ShapeKind,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub center: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radius: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub size: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vertices: Option<Vec<[f64; 2]>>,
+}
+
+/// `planner:` — a preset plus any overrides. Every field is optional.
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PlannerSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub step: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_steps: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal_tolerance: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub motion: Option<MotionSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attractive: Option<AttractiveSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub repulsive: Option<RepulsiveSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal_factor: Option<GoalFactorSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub escape: Option<EscapeSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stall: Option<StallSpec>,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum MotionKind {
+    Step,
+    Gradient,
+}
+
+/// `planner.motion:`
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct MotionSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kind: Option<MotionKind>,
+    /// α of the `gradient` mode.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alpha: Option<f64>,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum AttractiveKindSpec {
+    Quadratic,
+    Conic,
+}
+
+/// `planner.attractive:`
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct AttractiveSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kind: Option<AttractiveKindSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gain: Option<f64>,
+    /// d* of the conic kind.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub switch_distance: Option<f64>,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum RepulsiveKindSpec {
+    Paper,
+    Khatib,
+}
+
+/// `planner.repulsive:`
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct RepulsiveSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kind: Option<RepulsiveKindSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gain: Option<f64>,
+    /// d0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub influence: Option<f64>,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum GoalFactorKindSpec {
+    None,
+    Exponential,
+    Power,
+}
+
+/// `planner.goal_factor:`
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct GoalFactorSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kind: Option<GoalFactorKindSpec>,
+    /// σ.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale: Option<f64>,
+    /// n of the power kind.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub exponent: Option<f64>,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum EscapeKindSpec {
+    None,
+    VirtualTarget,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlacementSpec {
+    GoalOffset,
+    Lateral,
+}
+
+/// `planner.escape:`
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct EscapeSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kind: Option<EscapeKindSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub placement: Option<PlacementSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub offset: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lateral: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gain: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_escapes: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hold_steps: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub release_distance: Option<f64>,
+}
+
+/// `planner.stall:`
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct StallSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub force_threshold: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub window: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fraction: Option<f64>,
+}

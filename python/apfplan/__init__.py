@@ -1,0 +1,37 @@
+"""apfplan — artificial potential field path planning for 2-D mobile robots.
+
+Implements "Path Planning for Robot Based on Improved Artificial Potential Field" (the
+traditional APF, the goal-factor repulsion and the virtual target) beside the classic
+variants, with a Rust core::
+
+    import apfplan
+    sc = apfplan.load("paper-fig3")
+    for name in ("traditional", "paper"):
+        r = apfplan.plan(sc, name)
+        print(name, r.status, r.steps, round(r.path_length, 1))
+"""
+
+from ._core import __version__
+from .planning import STATUSES, Escape, PlanResult, force, plan, plan_many, planner_table, potential, presets
+from .scenario import Circle, Polygon, Rectangle, Scenario, ScenarioError, Triangle, bundled_names, load
+
+__all__ = [
+    "STATUSES",
+    "Circle",
+    "Escape",
+    "PlanResult",
+    "Polygon",
+    "Rectangle",
+    "Scenario",
+    "ScenarioError",
+    "Triangle",
+    "__version__",
+    "bundled_names",
+    "force",
+    "load",
+    "plan",
+    "plan_many",
+    "planner_table",
+    "potential",
+    "presets",
+]

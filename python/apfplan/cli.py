@@ -1,0 +1,259 @@
+"""The ``apfplan`` command line.
+
+Exit status: 0 when the goal is reached or the command succeeded, 1 when a plan ended
+without reaching the goal, 2 for bad input or usage (one line on stderr, no traceback).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import sys
+from pathlib import Path
+from typing import Any, Sequence
+
+EXIT_OK, EXIT_NOT_REACHED, EXIT_USAGE = 0, 1, 2
+
+
+class UsageError(Exception):
+    """Bad input: reported in one line with exit status 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # one line, exit 2
+        raise UsageError(f"{message} (see `{self.prog} --help`)")
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--size must look like 1000x800, got {text!r}") from None
+    if not (16 <= w <= 20000 and 16 <= h <= 20000):
+        raise argparse.ArgumentTypeError(f"--size must be between 16 and 20000 pixels a side, got {text!r}")
+    return w, h
+
+
+def _planners(text: str) -> list[str]:
+    names = [p.strip() for p in text.split(",") if p.strip()]
+    if not names:
+        raise argparse.ArgumentTypeError("expected a comma-separated list of planners")
+    return names
+
+
+def _build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="apfplan", description="Artificial potential field path planning for 2-D mobile robots.")
+    from . import __version__
+
+    p.add_argument("--version", action="version", version=f"apfplan {__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+
+    def scenario_args(q: argparse.ArgumentParser) -> None:
+        q.add_argument("scenario", metavar="FILE|NAME", help="a scenario file (YAML/JSON) or a bundled name (see `apfplan examples`)")
+        q.add_argument("--set", dest="settings", action="append", default=[], metavar="KEY.PATH=VALUE",
+                       help="override a scenario field, e.g. planner.repulsive.gain=1e5 (repeatable)")
+
+    q = sub.add_parser("plan", help="plan a scenario and report its status")
+    scenario_args(q)
+    q.add_argument("--planner", "-p", help="preset: traditional, improved, paper, khatib, ge-cui")
+    q.add_argument("--json", action="store_true", help="print one JSON object")
+    q.add_argument("-o", "--output", help="write the path to a .json or .csv file")
+
+    q = sub.add_parser("plot", help="draw a scenario with one or more plans")
+    scenario_args(q)
+    q.add_argument("--planner", "-p", action="append", default=[], help="preset to plan and draw (repeatable)")
+    q.add_argument("--compare", type=_planners, default=[], metavar="P1,P2", help="several presets on one picture")
+    q.add_argument("--field", action="store_true", help="potential contours and force arrows of the first planner")
+    q.add_argument("--size", type=_size, default=(1000, 800), metavar="WxH", help="image size in pixels (default 1000x800)")
+    q.add_argument("-o", "--output", required=True, help="out.png, out.svg or out.pdf")
+
+    q = sub.add_parser("validate", help="check a scenario file")
+    q.add_argument("scenario", metavar="FILE|NAME")
+
+    q = sub.add_parser("examples", help="list the bundled scenarios (or the planner presets)")
+    q.add_argument("--planners", action="store_true", help="list the planner presets instead")
+
+    q = sub.add_parser("demo", help="traditional vs paper on the bundled scenes: pictures and a table")
+    q.add_argument("-o", "--output", default="out", help="output directory (default out/)")
+    q.add_argument("--planners", type=_planners, default=["traditional", "paper"], metavar="P1,P2")
+    return p
+
+
+def _load(args: argparse.Namespace):
+    from .scenario import load
+
+    sc = load(args.scenario)
+    settings = getattr(args, "settings", [])
+    if settings:
+        from .scenario import ScenarioError
+
+        try:
+            sc = sc.with_settings(settings)
+        except ScenarioError as e:
+            raise ScenarioError(f"--set {e}") from None
+    return sc
+
+
+def _cmd_plan(args: argparse.Namespace) -> int:
+    from .planning import plan
+
+    sc = _load(args)
+    r = plan(sc, args.planner)
+    if args.output:
+        _write_path(args.output, r)
+    if args.json:
+        d = r.to_dict(include_path=False)
+        d["scenario"] = sc.name
+        print(json.dumps(d))
+    else:
+        from rich.console import Console
+
+        c = Console()
+        colour = "green" if r.reached else "red"
+        c.print(f"[bold]{sc.name}[/bold] with [bold]{r.planner}[/bold]: [{colour}]{r.status}[/{colour}]")
+        c.print(f"  steps {r.steps}, path length {r.path_length:.2f}, min clearance {r.min_clearance:.2f}, "
+                f"distance to goal {r.final_goal_distance:.2f}, escapes {len(r.escapes)}, {r.compute_time_s * 1e3:.3f} ms")
+        if r.collision:
+            c.print(f"  collided with obstacle {r.collision['obstacle']} at step {r.collision['step']}")
+    return EXIT_OK if r.reached else EXIT_NOT_REACHED
+
+
+def _write_path(path: str, r) -> None:
+    from ._io import write_text
+
+    suffix = Path(path).suffix.lower()
+    if suffix == ".json":
+        write_text(path, json.dumps(r.to_dict(), indent=1) + "\n")
+    elif suffix == ".csv":
+        buf = io.StringIO()
+        w = csv.writer(buf)
+        w.writerow(["step", "x", "y"])
+        for i, (x, y) in enumerate(r.path):
+            w.writerow([i, repr(float(x)), repr(float(y))])
+        write_text(path, buf.getvalue())
+    else:
+        raise UsageError(f"-o {path}: the path can be written as .json or .csv")
+
+
+def _check_image_suffix(path: str) -> None:
+    if Path(path).suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise UsageError(f"-o {path}: pictures can be written as .png, .svg or .pdf")
+
+
+def _cmd_plot(args: argparse.Namespace) -> int:
+    from .planning import plan
+    from .plotting import plot_plans, save
+
+    _check_image_suffix(args.output)
+    sc = _load(args)
+    names = list(dict.fromkeys(args.planner + args.compare)) or [None]
+    results = [plan(sc, n) for n in names]
+    fig = plot_plans(sc, results, show_field=args.field, size_px=args.size)
+    save(fig, args.output)
+    print(f"wrote {args.output}")
+    return EXIT_OK
+
+
+def _cmd_validate(args: argparse.Namespace) -> int:
+    sc = _load(args)
+    print(f"ok: {sc.name}: {len(sc.obstacles)} obstacles, start {sc.start.tolist()}, goal {sc.goal.tolist()}")
+    return EXIT_OK
+
+
+def _cmd_examples(args: argparse.Namespace) -> int:
+    from rich.console import Console
+    from rich.table import Table
+
+    if args.planners:
+        from .planning import planner_table
+
+        t = Table(title="planner presets (parameters resolved for the paper's 450 x 360 workspace)")
+        for col in ("preset", "what it is", "step", "d0", "eta", "goal factor", "escape"):
+            t.add_column(col)
+        for row in planner_table():
+            p = row["params"]
+            gf = p["goal_factor"]
+            gf_s = gf["kind"] + (f" sigma={gf['scale']:.4g}" if "scale" in gf else "")
+            t.add_row(row["name"], row["summary"], f"{p['step']:.4g}", f"{p['repulsive']['influence']:.4g}",
+                      f"{p['repulsive']['gain']:.4g}", gf_s, p["escape"]["kind"])
+        Console(width=200).print(t)
+        return EXIT_OK
+    from .scenario import bundled_names, load
+
+    t = Table(title="bundled scenarios (use them by name)")
+    t.add_column("name")
+    t.add_column("description")
+    for n in bundled_names():
+        t.add_row(n, load(n).description)
+    Console(width=160).print(t)
+    return EXIT_OK
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    from rich.console import Console
+    from rich.table import Table
+
+    from .planning import plan
+    from .plotting import plot_plans, save
+    from .scenario import bundled_names, load
+
+    out = Path(args.output)
+    out.mkdir(parents=True, exist_ok=True)
+    t = Table(title=f"{' vs '.join(args.planners)} on the bundled scenarios")
+    for col in ("scenario", "planner", "status", "steps", "path length", "min clearance", "escapes", "compute time"):
+        t.add_column(col, justify="right" if col not in ("scenario", "planner", "status") else "left")
+    for name in bundled_names():
+        sc = load(name)
+        results = [plan(sc, p) for p in args.planners]
+        for r in results:
+            colour = "green" if r.reached else "red"
+            t.add_row(name, r.planner, f"[{colour}]{r.status}[/{colour}]", str(r.steps), f"{r.path_length:.1f}",
+                      f"{r.min_clearance:.2f}", str(len(r.escapes)), f"{r.compute_time_s * 1e3:.3f} ms")
+        save(plot_plans(sc, results, size_px=(900, 740)), str(out / f"{name}.png"))
+    sc = load("paper-fig3")
+    save(plot_plans(sc, [plan(sc, "traditional"), plan(sc, "paper")], show_field=True, field_planner="paper",
+                    title="paper-fig3: traditional vs paper, with the paper's field"), str(out / "paper-fig3-field.png"))
+    Console(width=140).print(t)
+    print(f"pictures written to {out}/")
+    return EXIT_OK
+
+
+COMMANDS = {
+    "plan": _cmd_plan,
+    "plot": _cmd_plot,
+    "validate": _cmd_validate,
+    "examples": _cmd_examples,
+    "demo": _cmd_demo,
+}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``apfplan`` console script."""
+    try:
+        args = _build_parser().parse_args(argv)
+        return COMMANDS[args.command](args)
+    except UsageError as e:
+        return _fail(str(e))
+    except ValueError as e:  # ScenarioError is a ValueError
+        return _fail(str(e))
+    except OSError as e:
+        return _fail(f"{getattr(e, 'filename', '') or ''}: {e.strerror or e}".lstrip(": "))
+    except KeyboardInterrupt:
+        return _fail("interrupted")
+    except BaseException as e:  # a Rust panic surfaces as PanicException (a BaseException)
+        if isinstance(e, SystemExit):
+            raise
+        return _fail(f"internal error: {type(e).__name__}: {e} (please report this with the scenario file)")
+
+
+def _fail(message: str) -> int:
+    first = message.strip().splitlines()[0] if message.strip() else "error"
+    print(f"apfplan: error: {first}", file=sys.stderr)
+    return EXIT_USAGE
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

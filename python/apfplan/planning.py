@@ -1,0 +1,146 @@
+"""Planning: one call per plan into the Rust core (GIL released), results as values."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from typing import Any, Iterable, Mapping, Sequence
+
+import numpy as np
+
+from . import _core
+from .scenario import Scenario, _overrides_json
+
+#: Every status a plan can end with. ``reached`` is reported only when the robot is within
+#: the goal tolerance.
+STATUSES = ("reached", "collision", "local_minimum", "max_steps")
+
+
+def presets() -> list[tuple[str, str]]:
+    """``[(name, summary)]`` of the planner presets."""
+    return list(_core.presets())
+
+
+@dataclass(frozen=True)
+class Escape:
+    """One virtual-target escape: where the robot stalled and where the target went."""
+
+    step: int
+    stall_point: tuple[float, float]
+    target: tuple[float, float]
+    released_step: int | None
+
+
+@dataclass
+class PlanResult:
+    """The outcome of one plan."""
+
+    status: str
+    path: np.ndarray
+    steps: int
+    path_length: float
+    min_clearance: float
+    final_goal_distance: float
+    compute_time_s: float
+    escapes: list[Escape] = field(default_factory=list)
+    collision: dict[str, Any] | None = None
+    planner: str | None = None
+
+    @property
+    def reached(self) -> bool:
+        return self.status == "reached"
+
+    def to_dict(self, include_path: bool = True) -> dict[str, Any]:
+        """A JSON-ready summary."""
+        d: dict[str, Any] = {
+            "planner": self.planner,
+            "status": self.status,
+            "reached": self.reached,
+            "steps": self.steps,
+            "path_length": self.path_length,
+            "min_clearance": self.min_clearance,
+            "final_goal_distance": self.final_goal_distance,
+            "escapes": [e.__dict__ for e in self.escapes],
+            "collision": self.collision,
+            "compute_time_s": self.compute_time_s,
+        }
+        if include_path:
+            d["path"] = self.path.tolist()
+        return d
+
+    @classmethod
+    def _from_core(cls, d: Mapping[str, Any], planner: str | None) -> "PlanResult":
+        return cls(
+            status=d["status"],
+            path=d["path"],
+            steps=d["steps"],
+            path_length=d["path_length"],
+            min_clearance=d["min_clearance"],
+            final_goal_distance=d["final_goal_distance"],
+            compute_time_s=d["compute_time_s"],
+            escapes=[Escape(**e) for e in d["escapes"]],
+            collision=d["collision"],
+            planner=planner,
+        )
+
+    def __repr__(self) -> str:
+        return (
+            f"PlanResult(planner={self.planner!r}, status={self.status!r}, steps={self.steps}, "
+            f"path_length={self.path_length:.3f}, min_clearance={self.min_clearance:.3f}, escapes={len(self.escapes)})"
+        )
+
+
+def _planner_name(scenario: Scenario, planner: str | None) -> str:
+    return planner or scenario.planner.get("preset") or "paper"
+
+
+def plan(scenario: Scenario, planner: str | None = None, **overrides: Any) -> PlanResult:
+    """Plan ``scenario`` with a preset (default: the scenario's own, else ``paper``).
+
+    ``overrides`` are partial ``planner:`` sections, e.g. ``step=2.0`` or
+    ``repulsive={"gain": 5e4}``; they win over the scenario file.
+    """
+    d = _core.plan(scenario._core, planner, _overrides_json(overrides))
+    return PlanResult._from_core(d, _planner_name(scenario, planner))
+
+
+def plan_many(
+    scenarios: Sequence[Scenario], planner: str | None = None, jobs: int = 0, **overrides: Any
+) -> list[PlanResult]:
+    """Plan many scenarios in parallel in the core (``jobs=0``: all cores); input order kept.
+
+    ``compute_time_s`` of each result is the batch's wall time divided by its size.
+    """
+    ds = _core.plan_many([s._core for s in scenarios], planner, _overrides_json(overrides), int(jobs))
+    return [PlanResult._from_core(d, _planner_name(s, planner)) for d, s in zip(ds, scenarios)]
+
+
+def _points(points: Iterable[Sequence[float]] | np.ndarray) -> np.ndarray:
+    a = np.ascontiguousarray(np.asarray(points, dtype=np.float64))
+    if a.ndim == 1 and a.shape == (2,):
+        a = a[None, :]
+    if a.ndim != 2 or a.shape[1] != 2:
+        raise ValueError(f"points must be an M x 2 array, got shape {a.shape}")
+    return a
+
+
+def potential(scenario: Scenario, points: Any, planner: str | None = None, **overrides: Any) -> np.ndarray:
+    """Total potential of ``planner``'s field at M points (+inf inside obstacles)."""
+    u, _ = _core.field(scenario._core, _points(points), planner, _overrides_json(overrides))
+    return u
+
+
+def force(scenario: Scenario, points: Any, planner: str | None = None, **overrides: Any) -> np.ndarray:
+    """Total force −∇U of ``planner``'s field at M points, as an M×2 array."""
+    _, f = _core.field(scenario._core, _points(points), planner, _overrides_json(overrides))
+    return f
+
+
+def planner_table(scenario: Scenario | None = None) -> list[dict[str, Any]]:
+    """The presets with their resolved parameters for ``scenario`` (or the paper's workspace)."""
+    from .scenario import load
+
+    sc = scenario or load("paper-fig3")
+    return [
+        {"name": n, "summary": s, "params": json.loads(sc._core.planner_params(n, None))} for n, s in presets()
+    ]

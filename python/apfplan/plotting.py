@@ -1,0 +1,138 @@
+"""Pictures of scenarios, plans and fields. matplotlib is imported here only, lazily."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Sequence
+
+import numpy as np
+
+from .planning import PlanResult, force, potential
+from .scenario import Scenario
+
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+#: One colour per preset, stable across pictures.
+PLANNER_COLORS = {
+    "traditional": "#d62728",
+    "improved": "#ff7f0e",
+    "paper": "#1f77b4",
+    "khatib": "#9467bd",
+    "ge-cui": "#2ca02c",
+}
+_FALLBACK = ["#17becf", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22"]
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def planner_color(name: str | None, i: int = 0) -> str:
+    return PLANNER_COLORS.get(name or "", _FALLBACK[i % len(_FALLBACK)])
+
+
+def draw_scenario(ax: "Axes", scenario: Scenario) -> None:
+    """Workspace, filled obstacles, start and goal."""
+    from matplotlib.patches import Circle as CirclePatch
+    from matplotlib.patches import Polygon as PolygonPatch
+    from matplotlib.patches import Rectangle as RectPatch
+
+    (x0, y0), (x1, y1) = scenario.bounds
+    ax.add_patch(RectPatch((x0, y0), x1 - x0, y1 - y0, fill=False, lw=1.5 if scenario.walls else 0.8, ec="0.2"))
+    style = dict(fc="0.55", ec="0.15", lw=0.8, zorder=2)
+    for g in scenario.obstacle_geometry():
+        if g[0] == "circle":
+            ax.add_patch(CirclePatch(g[1], g[2], **style))
+        else:
+            ax.add_patch(PolygonPatch(np.asarray(g[1]), closed=True, **style))
+    s, t, r = scenario.start, scenario.goal, scenario.robot_radius
+    ax.plot(*s, marker="o", ms=8, color="0.1", zorder=5, ls="none", label="start")
+    ax.plot(*t, marker="*", ms=15, color="gold", mec="0.1", zorder=5, ls="none", label="goal")
+    if r > 0:
+        ax.add_patch(CirclePatch(s, r, fill=False, ec="0.1", lw=0.8, zorder=5))
+    pad = 0.02 * max(x1 - x0, y1 - y0)
+    ax.set_xlim(x0 - pad, x1 + pad)
+    ax.set_ylim(y0 - pad, y1 + pad)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+
+
+def draw_field(ax: "Axes", scenario: Scenario, planner: str | None = None, resolution: int = 160, arrows: int = 24, **overrides: Any) -> None:
+    """Potential contours (log-scaled, clipped) and normalized force arrows."""
+    (x0, y0), (x1, y1) = scenario.bounds
+    nx = resolution
+    ny = max(2, int(resolution * (y1 - y0) / (x1 - x0)))
+    xs, ys = np.linspace(x0, x1, nx), np.linspace(y0, y1, ny)
+    X, Y = np.meshgrid(xs, ys)
+    U = potential(scenario, np.column_stack([X.ravel(), Y.ravel()]), planner, **overrides).reshape(X.shape)
+    finite = np.isfinite(U)
+    if finite.any():
+        cap = np.percentile(U[finite], 95)
+        Z = np.log1p(np.clip(np.where(finite, U, cap), 0, cap))
+        ax.contourf(X, Y, Z, levels=24, cmap="viridis", alpha=0.45, zorder=0)
+        ax.contour(X, Y, Z, levels=24, colors="k", linewidths=0.25, alpha=0.35, zorder=1)
+    ax_, ay_ = np.linspace(x0, x1, arrows + 2)[1:-1], np.linspace(y0, y1, max(2, int(arrows * (y1 - y0) / (x1 - x0))) + 2)[1:-1]
+    AX, AY = np.meshgrid(ax_, ay_)
+    pts = np.column_stack([AX.ravel(), AY.ravel()])
+    F = force(scenario, pts, planner, **overrides)
+    n = np.linalg.norm(F, axis=1)
+    ok = (n > 0) & np.isfinite(n) & np.isfinite(potential(scenario, pts, planner, **overrides))
+    F[ok] /= n[ok, None]
+    ax.quiver(pts[ok, 0], pts[ok, 1], F[ok, 0], F[ok, 1], color="0.25", alpha=0.6, width=0.002, zorder=1)
+
+
+def draw_result(ax: "Axes", result: PlanResult, color: str, label: str | None = None, index: int = 0) -> None:
+    """The path, its end state and any virtual targets; later paths are drawn thinner and
+    dashed on top so that overlapping paths stay visible."""
+    p = result.path
+    text = label or result.planner or "plan"
+    ax.plot(p[:, 0], p[:, 1], "-" if index == 0 else "--", color=color, lw=max(1.4, 3.4 - 1.2 * index), zorder=4 + 0.1 * index,
+            label=f"{text}: {result.status} ({result.steps} steps)")
+    ax.plot(p[-1, 0], p[-1, 1], marker="X" if not result.reached else "o", ms=8, color=color, mec="k", zorder=6, ls="none")
+    for i, e in enumerate(result.escapes):
+        ax.plot(*e.target, marker="P", ms=9, color=color, mec="k", zorder=6, ls="none", label="virtual target" if i == 0 else None)
+        ax.plot(*e.stall_point, marker="s", ms=5, mfc="none", mec=color, zorder=6, ls="none")
+
+
+def figure(size_px: tuple[int, int] = (1000, 800), dpi: int = 100, ncols: int = 1) -> tuple["Figure", list["Axes"]]:
+    plt = _pyplot()
+    fig, axes = plt.subplots(1, ncols, figsize=(size_px[0] / dpi, size_px[1] / dpi), dpi=dpi, squeeze=False)
+    return fig, list(axes[0])
+
+
+def plot_plans(
+    scenario: Scenario,
+    results: Sequence[PlanResult],
+    field_planner: str | None = None,
+    show_field: bool = False,
+    size_px: tuple[int, int] = (1000, 800),
+    dpi: int = 100,
+    title: str | None = None,
+) -> "Figure":
+    """One picture: the scenario, every result's path, optionally one planner's field."""
+    fig, (ax,) = figure(size_px, dpi)
+    if show_field:
+        draw_field(ax, scenario, field_planner or (results[0].planner if results else None))
+    draw_scenario(ax, scenario)
+    for i, r in enumerate(results):
+        draw_result(ax, r, planner_color(r.planner, i), index=i)
+    ax.set_title(title or scenario.name)
+    ax.legend(loc="best", fontsize=8, framealpha=0.85)
+    fig.tight_layout()
+    return fig
+
+
+def save(fig: "Figure", path: str, dpi: int = 100) -> None:
+    """Write atomically; the format comes from the suffix (png, svg, pdf)."""
+    from ._io import atomic_path
+
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=dpi)
+    _pyplot().close(fig)

@@ -1,0 +1,259 @@
+"""Scenarios: load them from YAML/JSON files or bundled names, or build them in code.
+
+Parsing and validation happen in the Rust core; this module is a typed view of it.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any, Iterable, Mapping, Sequence, Union
+
+import numpy as np
+
+from . import _core
+
+ScenarioError = _core.ScenarioError
+
+_LINE = re.compile(r"^line (\d+): ")
+PointLike = Sequence[float]
+
+
+def _point(p: PointLike) -> list[float]:
+    a = [float(v) for v in p]
+    if len(a) != 2:
+        raise ScenarioError(f"expected a point [x, y], got {p!r}")
+    return a
+
+
+@dataclass(frozen=True)
+class Circle:
+    """A disc obstacle."""
+
+    center: PointLike
+    radius: float
+    name: str | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        return _named({"shape": "circle", "center": _point(self.center), "radius": float(self.radius)}, self.name)
+
+
+@dataclass(frozen=True)
+class Rectangle:
+    """A rectangle of ``size`` (width, height) centred at ``center``, rotated ``angle`` degrees
+    counter-clockwise."""
+
+    center: PointLike
+    size: PointLike
+    angle: float = 0.0
+    name: str | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        d = {"shape": "rectangle", "center": _point(self.center), "size": _point(self.size)}
+        if self.angle:
+            d["angle"] = float(self.angle)
+        return _named(d, self.name)
+
+
+@dataclass(frozen=True)
+class Polygon:
+    """A simple polygon (convex or not, either winding)."""
+
+    vertices: Sequence[PointLike]
+    name: str | None = None
+    shape: str = field(default="polygon", repr=False)
+
+    def to_dict(self) -> dict[str, Any]:
+        return _named({"shape": self.shape, "vertices": [_point(v) for v in self.vertices]}, self.name)
+
+
+def Triangle(vertices: Sequence[PointLike], name: str | None = None) -> Polygon:
+    """A triangle: a polygon with exactly three vertices."""
+    return Polygon(vertices, name=name, shape="triangle")
+
+
+Obstacle = Union[Circle, Rectangle, Polygon]
+
+
+def _named(d: dict[str, Any], name: str | None) -> dict[str, Any]:
+    if name is not None:
+        d["name"] = name
+    return d
+
+
+def _obstacle_from_dict(d: Mapping[str, Any]) -> Obstacle:
+    shape, name = d["shape"], d.get("name")
+    if shape == "circle":
+        return Circle(tuple(d["center"]), d["radius"], name)
+    if shape == "rectangle":
+        return Rectangle(tuple(d["center"]), tuple(d["size"]), d.get("angle", 0.0), name)
+    return Polygon([tuple(v) for v in d["vertices"]], name, shape)
+
+
+class Scenario:
+    """A validated planning scenario: workspace, robot, obstacles and planner settings.
+
+    Build one in code::
+
+        Scenario(bounds=[[0, 0], [100, 60]], start=[10, 30], goal=[90, 30],
+                 obstacles=[Circle([50, 30], 8)], robot_radius=1.0)
+
+    or load a file or bundled scenario with :func:`apfplan.load`.
+    """
+
+    def __init__(
+        self,
+        bounds: Sequence[PointLike],
+        start: PointLike,
+        goal: PointLike,
+        obstacles: Iterable[Obstacle | Mapping[str, Any]] = (),
+        robot_radius: float = 0.0,
+        planner: Mapping[str, Any] | None = None,
+        name: str | None = None,
+        walls: bool = False,
+        description: str | None = None,
+    ) -> None:
+        spec: dict[str, Any] = {
+            "version": 1,
+            "workspace": {"bounds": [_point(b) for b in bounds], "walls": bool(walls)},
+            "robot": {"start": _point(start), "goal": _point(goal), "radius": float(robot_radius)},
+            "obstacles": [o.to_dict() if hasattr(o, "to_dict") else dict(o) for o in obstacles],
+        }
+        if name is not None:
+            spec["name"] = name
+        if description is not None:
+            spec["description"] = description
+        if planner:
+            spec["planner"] = dict(planner)
+        self._init(_core.CoreScenario.from_text(json.dumps(spec)), None)
+
+    def _init(self, core: Any, source: str | None) -> None:
+        self._core = core
+        self.source = source
+        self._spec: dict[str, Any] = json.loads(core.to_json())
+
+    @classmethod
+    def _from_core(cls, core: Any, source: str | None = None) -> "Scenario":
+        self = cls.__new__(cls)
+        self._init(core, source)
+        return self
+
+    @classmethod
+    def from_text(cls, text: str, source: str | None = None) -> "Scenario":
+        """Parse YAML or JSON text; errors name ``source`` and the line."""
+        try:
+            core = _core.CoreScenario.from_text(text)
+        except ScenarioError as e:
+            raise ScenarioError(_locate(str(e), source)) from None
+        return cls._from_core(core, source)
+
+    # -- views ---------------------------------------------------------------------------
+    @property
+    def name(self) -> str:
+        return self._spec.get("name") or (Path(self.source).stem if self.source else "scenario")
+
+    @property
+    def description(self) -> str:
+        return self._spec.get("description", "")
+
+    @property
+    def bounds(self) -> np.ndarray:
+        """``[[x_min, y_min], [x_max, y_max]]``."""
+        return np.array(self._core.bounds, dtype=float)
+
+    @property
+    def start(self) -> np.ndarray:
+        return np.array(self._core.start, dtype=float)
+
+    @property
+    def goal(self) -> np.ndarray:
+        return np.array(self._core.goal, dtype=float)
+
+    @property
+    def robot_radius(self) -> float:
+        return float(self._core.radius)
+
+    @property
+    def walls(self) -> bool:
+        return bool(self._core.walls)
+
+    @property
+    def obstacles(self) -> list[Obstacle]:
+        return [_obstacle_from_dict(o) for o in self._spec.get("obstacles", [])]
+
+    @property
+    def planner(self) -> dict[str, Any]:
+        """The file's ``planner:`` section (a preset plus overrides), as written."""
+        return dict(self._spec.get("planner") or {})
+
+    def obstacle_geometry(self) -> list[tuple]:
+        """Exact geometry of each obstacle: ``("circle", (x, y), r)`` or ``("polygon", [(x, y), ...])``."""
+        return list(self._core.geometry())
+
+    def planner_params(self, planner: str | None = None, **overrides: Any) -> dict[str, Any]:
+        """The fully resolved parameters a plan with ``planner`` would use."""
+        return json.loads(self._core.planner_params(planner, _overrides_json(overrides)))
+
+    # -- conversions -----------------------------------------------------------------------
+    def to_yaml(self) -> str:
+        return self._core.to_yaml()
+
+    def to_dict(self) -> dict[str, Any]:
+        return json.loads(self._core.to_json())
+
+    def with_settings(self, settings: Iterable[str]) -> "Scenario":
+        """A copy with ``key.path=value`` overrides (``planner.repulsive.gain=1e5``)."""
+        settings = list(settings)
+        if not settings:
+            return self
+        return Scenario._from_core(self._core.with_settings(settings), self.source)
+
+    def __repr__(self) -> str:
+        return f"Scenario({self.name!r}, {len(self._spec.get('obstacles', []))} obstacles, start={self.start.tolist()}, goal={self.goal.tolist()})"
+
+
+def _locate(message: str, source: str | None) -> str:
+    """``line 12: x: msg`` → ``file.yaml:12: x: msg``."""
+    m = _LINE.match(message)
+    if source is None:
+        return message
+    if m:
+        return f"{source}:{m.group(1)}: {message[m.end():]}"
+    return f"{source}: {message}"
+
+
+def _overrides_json(overrides: Mapping[str, Any]) -> str | None:
+    return json.dumps(overrides) if overrides else None
+
+
+def bundled_names() -> list[str]:
+    """Names of the scenarios shipped with the package."""
+    root = resources.files("apfplan") / "scenarios"
+    return sorted(p.name[: -len(".yaml")] for p in root.iterdir() if p.name.endswith(".yaml"))
+
+
+def load(path_or_name: Union[str, Path]) -> Scenario:
+    """Load a scenario file (YAML or JSON) or a bundled scenario by name."""
+    p = Path(path_or_name)
+    if p.is_file():
+        try:
+            text = p.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as e:
+            raise ScenarioError(f"{p}: cannot read: {e}") from None
+        return Scenario.from_text(text, str(p))
+    name = str(path_or_name)
+    root = resources.files("apfplan") / "scenarios"
+    f = root / f"{name}.yaml"
+    if f.is_file():
+        return Scenario.from_text(f.read_text(encoding="utf-8"), name)
+    if p.suffix or "/" in name or "\\" in name:
+        raise ScenarioError(f"{p}: no such file")
+    names = bundled_names()
+    import difflib
+
+    close = difflib.get_close_matches(name, names, n=1)
+    hint = f" (did you mean `{close[0]}`?)" if close else f"; bundled scenarios: {', '.join(names)}"
+    raise ScenarioError(f"{name}: no such file or bundled scenario{hint}")
