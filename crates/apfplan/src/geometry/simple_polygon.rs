@@ -36,6 +36,19 @@ pub fn check_simple(v: &[Vec2]) -> Result<(), PolygonDefect> {
             return Err(PolygonDefect::RepeatedVertex(i));
         }
     }
+    // Crossing edges first: a bow-tie is reported as self-intersecting, even when its
+    // signed area happens to cancel.
+    for i in 0..n {
+        let (a, b) = (v[i], v[(i + 1) % n]);
+        for j in (i + 2)..n {
+            if i == 0 && j == n - 1 {
+                continue; // adjacent through the closing vertex
+            }
+            if segments_intersect(a, b, v[j], v[(j + 1) % n]) {
+                return Err(PolygonDefect::SelfIntersection { edge_a: i, edge_b: j });
+            }
+        }
+    }
     let mut area2 = 0.0;
     let mut scale: f64 = 0.0;
     for i in 0..n {
@@ -45,22 +58,12 @@ pub fn check_simple(v: &[Vec2]) -> Result<(), PolygonDefect> {
     if area2.abs() <= 1e-12 * scale * scale.max(1.0) {
         return Err(PolygonDefect::ZeroArea);
     }
+    // Adjacent edges may only meet at their shared vertex: they must not fold back.
     for i in 0..n {
-        let (a, b) = (v[i], v[(i + 1) % n]);
-        for j in (i + 1)..n {
-            // Adjacent edges share a vertex; they may only meet there.
-            let adjacent = j == i + 1 || (i == 0 && j == n - 1);
-            let (c, d) = (v[j], v[(j + 1) % n]);
-            if adjacent {
-                // Adjacent edges overlap only if they fold back onto each other.
-                let (shared, p, q) = if j == i + 1 { (b, a, d) } else { (a, b, c) };
-                let (u, w) = (p - shared, q - shared);
-                if u.cross(w) == 0.0 && u.dot(w) > 0.0 {
-                    return Err(PolygonDefect::SelfIntersection { edge_a: i, edge_b: j });
-                }
-            } else if segments_intersect(a, b, c, d) {
-                return Err(PolygonDefect::SelfIntersection { edge_a: i, edge_b: j });
-            }
+        let (prev, shared, next) = (v[(i + n - 1) % n], v[i], v[(i + 1) % n]);
+        let (u, w) = (prev - shared, next - shared);
+        if u.cross(w) == 0.0 && u.dot(w) > 0.0 {
+            return Err(PolygonDefect::SelfIntersection { edge_a: (i + n - 1) % n, edge_b: i });
         }
     }
     Ok(())
