@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
@@ -31,24 +31,66 @@ class Escape:
     released_step: int | None
 
 
-@dataclass
 class PlanResult:
-    """The outcome of one plan."""
+    """The outcome of one plan: a thin view of the core's result (nothing is copied until
+    asked for; ``path`` is converted once, on first access)."""
 
-    status: str
-    path: np.ndarray
-    steps: int
-    path_length: float
-    min_clearance: float
-    final_goal_distance: float
-    compute_time_s: float
-    escapes: list[Escape] = field(default_factory=list)
-    collision: dict[str, Any] | None = None
-    planner: str | None = None
+    __slots__ = ("_c", "planner", "_path")
+
+    def __init__(self, core: Any, planner: str | None = None) -> None:
+        self._c = core
+        self.planner = planner
+        self._path: np.ndarray | None = None
+
+    @property
+    def status(self) -> str:
+        """One of :data:`STATUSES`."""
+        return self._c.status
 
     @property
     def reached(self) -> bool:
-        return self.status == "reached"
+        return self._c.status == "reached"
+
+    @property
+    def path(self) -> np.ndarray:
+        """Every position from the start on, an N×2 float64 array (N = steps + 1)."""
+        if self._path is None:
+            self._path = self._c.path()
+            self._path.setflags(write=False)
+        return self._path
+
+    @property
+    def steps(self) -> int:
+        return self._c.steps
+
+    @property
+    def path_length(self) -> float:
+        return self._c.path_length
+
+    @property
+    def min_clearance(self) -> float:
+        """Least clearance (distance minus robot radius) over the path points."""
+        return self._c.min_clearance
+
+    @property
+    def final_goal_distance(self) -> float:
+        return self._c.final_goal_distance
+
+    @property
+    def compute_time_s(self) -> float:
+        """Seconds spent in the core's planner (measured in Rust around the plan)."""
+        return self._c.compute_time_s
+
+    @property
+    def escapes(self) -> list[Escape]:
+        """Each virtual target: where the robot stalled, where the target went, and when."""
+        return [Escape(s, sp, t, rel) for s, sp, t, rel in self._c.escapes()]
+
+    @property
+    def collision(self) -> dict[str, Any] | None:
+        """``{"obstacle": index or "workspace", "step": k, "point": (x, y)}`` or None."""
+        c = self._c.collision()
+        return None if c is None else {"obstacle": c[0], "step": c[1], "point": c[2]}
 
     def to_dict(self, include_path: bool = True) -> dict[str, Any]:
         """A JSON-ready summary."""
@@ -68,21 +110,6 @@ class PlanResult:
             d["path"] = self.path.tolist()
         return d
 
-    @classmethod
-    def _from_core(cls, d: Mapping[str, Any], planner: str | None) -> "PlanResult":
-        return cls(
-            status=d["status"],
-            path=d["path"],
-            steps=d["steps"],
-            path_length=d["path_length"],
-            min_clearance=d["min_clearance"],
-            final_goal_distance=d["final_goal_distance"],
-            compute_time_s=d["compute_time_s"],
-            escapes=[Escape(**e) for e in d["escapes"]],
-            collision=d["collision"],
-            planner=planner,
-        )
-
     def __repr__(self) -> str:
         return (
             f"PlanResult(planner={self.planner!r}, status={self.status!r}, steps={self.steps}, "
@@ -100,8 +127,8 @@ def plan(scenario: Scenario, planner: str | None = None, **overrides: Any) -> Pl
     ``overrides`` are partial ``planner:`` sections, e.g. ``step=2.0`` or
     ``repulsive={"gain": 5e4}``; they win over the scenario file.
     """
-    d = _core.plan(scenario._core, planner, _overrides_json(overrides))
-    return PlanResult._from_core(d, _planner_name(scenario, planner))
+    c = _core.plan(scenario._core, planner, _overrides_json(overrides) if overrides else None)
+    return PlanResult(c, planner or _planner_name(scenario, planner))
 
 
 def plan_many(
@@ -112,7 +139,7 @@ def plan_many(
     ``compute_time_s`` of each result is the batch's wall time divided by its size.
     """
     ds = _core.plan_many([s._core for s in scenarios], planner, _overrides_json(overrides), int(jobs))
-    return [PlanResult._from_core(d, _planner_name(s, planner)) for d, s in zip(ds, scenarios)]
+    return [PlanResult(d, _planner_name(s, planner)) for d, s in zip(ds, scenarios)]
 
 
 def _points(points: Iterable[Sequence[float]] | np.ndarray) -> np.ndarray:

@@ -3,7 +3,7 @@
 
 use apfplan::field::evaluate_field;
 use apfplan::geometry::Shape;
-use apfplan::planner::{Escape, Motion, Placement, PlanResult, PlannerParams, Preset, Problem};
+use apfplan::planner::{plan_in, Escape, Motion, Placement, PlanResult, PlannerParams, Preset, Problem};
 use apfplan::scenario::{parse_preset, PlannerSpec};
 use apfplan::{Scenario, ScenarioError, Vec2};
 use numpy::ndarray::Array2;
@@ -11,7 +11,7 @@ use numpy::{IntoPyArray, PyReadonlyArray2};
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::PyList;
 use serde_json::json;
 use std::time::Instant;
 
@@ -108,6 +108,12 @@ fn overrides_spec(overrides: Option<&str>) -> PyResult<Option<PlannerSpec>> {
     }
 }
 
+fn params(sc: &Scenario, planner: Option<&str>, overrides: Option<&str>) -> PyResult<PlannerParams> {
+    let preset = planner.map(parse_preset).transpose().map_err(err)?;
+    let spec = overrides_spec(overrides)?;
+    sc.planner_params(preset, spec.as_ref()).map_err(err)
+}
+
 fn problem(sc: &Scenario, planner: Option<&str>, overrides: Option<&str>) -> PyResult<Problem> {
     let preset = planner.map(parse_preset).transpose().map_err(err)?;
     let spec = overrides_spec(overrides)?;
@@ -151,58 +157,72 @@ fn params_json(p: &PlannerParams) -> serde_json::Value {
     })
 }
 
-fn result_dict<'py>(py: Python<'py>, r: &PlanResult, seconds: f64) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    let mut flat = Vec::with_capacity(r.path.len() * 2);
-    for p in &r.path {
-        flat.push(p.x);
-        flat.push(p.y);
+/// The result of one plan; the Python `PlanResult` wraps it without copying.
+#[pyclass(name = "CorePlan", module = "apfplan._core", frozen)]
+struct CorePlan {
+    r: PlanResult,
+    secs: f64,
+}
+
+#[pymethods]
+impl CorePlan {
+    #[getter]
+    fn status(&self) -> &'static str {
+        self.r.status.as_str()
     }
-    let path = Array2::from_shape_vec((r.path.len(), 2), flat).expect("n x 2");
-    d.set_item("status", r.status.as_str())?;
-    d.set_item("path", path.into_pyarray(py))?;
-    d.set_item("steps", r.steps)?;
-    d.set_item("path_length", r.path_length)?;
-    d.set_item("min_clearance", r.min_clearance)?;
-    d.set_item("final_goal_distance", r.final_goal_distance)?;
-    d.set_item("compute_time_s", seconds)?;
-    let escapes = PyList::empty(py);
-    for e in &r.escapes {
-        let ed = PyDict::new(py);
-        ed.set_item("step", e.step)?;
-        ed.set_item("stall_point", pair(e.stall_point))?;
-        ed.set_item("target", pair(e.target))?;
-        ed.set_item("released_step", e.released_step)?;
-        escapes.append(ed)?;
+    #[getter]
+    fn steps(&self) -> usize {
+        self.r.steps
     }
-    d.set_item("escapes", escapes)?;
-    match &r.collision {
-        None => d.set_item("collision", py.None())?,
-        Some(c) => {
-            let cd = PyDict::new(py);
-            match c.contact {
-                apfplan::world::Contact::Obstacle(i) => cd.set_item("obstacle", i)?,
-                apfplan::world::Contact::Workspace => cd.set_item("obstacle", "workspace")?,
-            }
-            cd.set_item("step", c.step)?;
-            cd.set_item("point", pair(c.point))?;
-            d.set_item("collision", cd)?;
-        }
+    #[getter]
+    fn path_length(&self) -> f64 {
+        self.r.path_length
     }
-    Ok(d)
+    #[getter]
+    fn min_clearance(&self) -> f64 {
+        self.r.min_clearance
+    }
+    #[getter]
+    fn final_goal_distance(&self) -> f64 {
+        self.r.final_goal_distance
+    }
+    #[getter]
+    fn compute_time_s(&self) -> f64 {
+        self.secs
+    }
+    /// The path as a new N×2 float64 array.
+    fn path<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray2<f64>> {
+        let flat: Vec<f64> = self.r.path.iter().flat_map(|p| [p.x, p.y]).collect();
+        Array2::from_shape_vec((self.r.path.len(), 2), flat).expect("n x 2").into_pyarray(py)
+    }
+    /// `[(step, stall_point, target, released_step)]`.
+    #[allow(clippy::type_complexity)]
+    fn escapes(&self) -> Vec<(usize, (f64, f64), (f64, f64), Option<usize>)> {
+        self.r.escapes.iter().map(|e| (e.step, pair(e.stall_point), pair(e.target), e.released_step)).collect()
+    }
+    /// `(obstacle index or "workspace", step, point)` or None.
+    fn collision<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
+        let Some(c) = &self.r.collision else { return Ok(None) };
+        let who: Bound<'py, PyAny> = match c.contact {
+            apfplan::world::Contact::Obstacle(i) => i.into_pyobject(py)?.into_any(),
+            apfplan::world::Contact::Workspace => "workspace".into_pyobject(py)?.into_any(),
+        };
+        Ok(Some((who, c.step, pair(c.point)).into_pyobject(py)?.into_any()))
+    }
 }
 
 /// Plan one scenario with the GIL released; returns a dict of the result.
 #[pyfunction]
 #[pyo3(signature = (scenario, planner=None, overrides=None))]
-fn plan<'py>(py: Python<'py>, scenario: &CoreScenario, planner: Option<&str>, overrides: Option<&str>) -> PyResult<Bound<'py, PyDict>> {
-    let pb = problem(&scenario.inner, planner, overrides)?;
+fn plan(py: Python<'_>, scenario: &CoreScenario, planner: Option<&str>, overrides: Option<&str>) -> PyResult<CorePlan> {
+    let params = params(&scenario.inner, planner, overrides)?;
+    let sc = &scenario.inner;
     let (r, secs) = py.detach(|| {
         let t = Instant::now();
-        let r = apfplan::plan(&pb);
+        let r = plan_in(&sc.world, sc.start, sc.goal, sc.radius, &params);
         (r, t.elapsed().as_secs_f64())
     });
-    result_dict(py, &r, secs)
+    Ok(CorePlan { r, secs })
 }
 
 /// Plan many scenarios in parallel (rayon, GIL released); results in input order. Each
@@ -215,7 +235,7 @@ fn plan_many<'py>(
     planner: Option<&str>,
     overrides: Option<&str>,
     jobs: usize,
-) -> PyResult<Bound<'py, PyList>> {
+) -> PyResult<Vec<CorePlan>> {
     let problems = scenarios.iter().map(|s| problem(&s.inner, planner, overrides)).collect::<PyResult<Vec<_>>>()?;
     let (results, secs) = py.detach(|| {
         let t = Instant::now();
@@ -223,11 +243,7 @@ fn plan_many<'py>(
         (r, t.elapsed().as_secs_f64())
     });
     let per = if results.is_empty() { 0.0 } else { secs / results.len() as f64 };
-    let out = PyList::empty(py);
-    for r in &results {
-        out.append(result_dict(py, r, per)?)?;
-    }
-    Ok(out)
+    Ok(results.into_iter().map(|r| CorePlan { r, secs: per }).collect())
 }
 
 /// Total potential (M) and force (M×2) of a planner's field at M points.
@@ -273,6 +289,7 @@ fn presets() -> Vec<(&'static str, &'static str)> {
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<CoreScenario>()?;
+    m.add_class::<CorePlan>()?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(plan_many, m)?)?;
     m.add_function(wrap_pyfunction!(field, m)?)?;

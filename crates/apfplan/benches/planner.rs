@@ -1,1 +1,73 @@
-fn main(){}
+//! Criterion benchmarks: one planner step against the number of obstacle edges, and whole
+//! plans on the paper's scenes. `cargo bench -p apfplan --bench planner`
+
+use apfplan::field::evaluate_field;
+use apfplan::geometry::{Circle, Polygon, Shape, Vec2};
+use apfplan::{plan, Preset, Scenario, World};
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use std::hint::black_box;
+
+/// A regular polygon with `n` edges of circumradius `r` around `c`.
+fn ngon(c: Vec2, r: f64, n: usize) -> Shape {
+    if n == 1 {
+        return Shape::Circle(Circle { center: c, radius: r });
+    }
+    Shape::Polygon(Polygon::new((0..n).map(|i| {
+        let a = i as f64 * std::f64::consts::TAU / n as f64;
+        c + Vec2::new(a.cos(), a.sin()) * r
+    }).collect()))
+}
+
+/// One step as the planner does it: the field at p (all distance queries) and the swept
+/// collision test of the move.
+fn step(world: &World, params: &apfplan::PlannerParams, p: Vec2, goal: Vec2) -> Vec2 {
+    let s = evaluate_field(&params.field, world, 0.0, goal, p, None);
+    let f = s.force();
+    let next = p + f * (params.step / f.norm());
+    black_box(world.swept_contact_with_clearance(p, next, 0.0, s.clearance));
+    next
+}
+
+fn bench_step(c: &mut Criterion) {
+    let mut g = c.benchmark_group("step_vs_edges");
+    let goal = Vec2::new(400.0, 300.0);
+    let p = Vec2::new(200.0, 150.0);
+    for &n in &[1usize, 3, 10, 100, 1000, 10_000] {
+        // One polygon within influence of the robot: every edge is visited every step.
+        let world = World { lo: Vec2::new(0.0, 0.0), hi: Vec2::new(450.0, 360.0), walls: false, obstacles: vec![ngon(Vec2::new(235.0, 150.0), 20.0, n)] };
+        let params = Preset::Paper.params(world.diagonal());
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_with_input(BenchmarkId::new("one_polygon", n), &n, |b, _| b.iter(|| step(&world, &params, black_box(p), goal)));
+    }
+    for &m in &[10usize, 100, 1000] {
+        // m triangles spread over the workspace: the broad phase skips most of them.
+        let obstacles = (0..m).map(|i| {
+            let x = 20.0 + (i % 40) as f64 * 10.5;
+            let y = 20.0 + (i / 40) as f64 * 12.0 % 320.0;
+            ngon(Vec2::new(x, y), 2.0, 3)
+        }).collect();
+        let world = World { lo: Vec2::new(0.0, 0.0), hi: Vec2::new(450.0, 360.0), walls: false, obstacles };
+        let params = Preset::Paper.params(world.diagonal());
+        g.throughput(Throughput::Elements(3 * m as u64));
+        g.bench_with_input(BenchmarkId::new("many_triangles", m), &m, |b, _| b.iter(|| step(&world, &params, black_box(Vec2::new(203.0, 157.0)), goal)));
+    }
+    g.finish();
+}
+
+fn bench_plan(c: &mut Criterion) {
+    let mut g = c.benchmark_group("plan");
+    for (name, text) in [
+        ("paper-fig2", include_str!("../../../python/apfplan/scenarios/paper-fig2.yaml")),
+        ("paper-fig3", include_str!("../../../python/apfplan/scenarios/paper-fig3.yaml")),
+    ] {
+        let sc = Scenario::from_text(text).unwrap();
+        for preset in [Preset::Traditional, Preset::Paper] {
+            let problem = sc.problem(Some(preset), None).unwrap();
+            g.bench_function(format!("{name}/{}", preset.name()), |b| b.iter(|| plan(black_box(&problem))));
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench_step, bench_plan);
+criterion_main!(benches);

@@ -62,13 +62,25 @@ impl World {
         best
     }
 
-    /// The first thing a disc of radius `r` sweeping from `a` to `b` touches, if any: an
-    /// exact segment–shape test, so a step cannot jump over a thin obstacle.
+    /// Something a disc of radius `r` sweeping from `a` to `b` touches, if any: an exact
+    /// segment–shape test, so a step cannot jump over a thin obstacle.
     pub fn swept_contact(&self, a: Vec2, b: Vec2, r: f64) -> Option<Contact> {
+        self.swept_contact_with_clearance(a, b, r, f64::NEG_INFINITY)
+    }
+
+    /// [`World::swept_contact`] when the clearance at `a` is already known (a lower bound
+    /// will do): a step shorter than that clearance cannot touch anything, so the exact
+    /// test is skipped.
+    #[inline]
+    pub fn swept_contact_with_clearance(&self, a: Vec2, b: Vec2, r: f64, clearance_at_a: f64) -> Option<Contact> {
         if !self.contains_disc(b, r) {
             return Some(Contact::Workspace);
         }
-        let reach = a.distance(b) + r;
+        let len = a.distance(b);
+        if clearance_at_a > len {
+            return None;
+        }
+        let reach = len + r;
         for (i, ob) in self.obstacles.iter().enumerate() {
             if ob.distance_lower_bound(a) > reach {
                 continue;

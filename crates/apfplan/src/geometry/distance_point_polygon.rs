@@ -1,6 +1,6 @@
 //! Signed distance from a point to a simple polygon (convex or not, either winding), with
-//! the nearest boundary point. One pass over the edges computes both the nearest point and
-//! the crossing-number inside test.
+//! the nearest boundary point. One pass over the precomputed edges finds the nearest edge
+//! and evaluates the crossing-number inside test, without a division in the loop.
 
 use super::{Polygon, Vec2};
 
@@ -8,38 +8,32 @@ use super::{Polygon, Vec2};
 /// nearest point of its boundary (an edge interior point or a vertex).
 #[inline]
 pub fn distance_point_polygon(p: Vec2, poly: &Polygon) -> (f64, Vec2) {
-    let v = poly.vertices();
-    let n = v.len();
+    let edges = poly.edges();
     let mut best_sq = f64::INFINITY;
-    let mut best_a = v[0];
-    let mut best_ab = Vec2::ZERO;
-    let mut best_t = 0.0;
+    let mut best = 0;
     let mut inside = false;
-    let mut a = v[n - 1];
-    for &b in v {
-        // Nearest point on edge a-b, kept as (a, b - a, t) to avoid work in the loop.
-        let ab = b - a;
-        let ap = p - a;
-        let len_sq = ab.norm_sq();
-        let t = if len_sq > 0.0 { (ap.dot(ab) / len_sq).clamp(0.0, 1.0) } else { 0.0 };
-        let d = ap - ab * t;
+    for (i, e) in edges.iter().enumerate() {
+        let ap = p - e.a;
+        let t = (ap.dot(e.ab) * e.inv_len_sq).clamp(0.0, 1.0);
+        let d = ap - e.ab * t;
         let d_sq = d.norm_sq();
         if d_sq < best_sq {
             best_sq = d_sq;
-            best_a = a;
-            best_ab = ab;
-            best_t = t;
+            best = i;
         }
-        // Crossing number: does a horizontal ray from p to +x cross edge a-b?
-        if (a.y > p.y) != (b.y > p.y) {
-            let x_cross = a.x + (p.y - a.y) / (b.y - a.y) * ab.x;
-            if p.x < x_cross {
+        // Crossing number: does the ray from p toward +x cross this edge? The edge straddles
+        // the ray's line; the crossing is right of p when (p - a) × ab has the sign of ab.y.
+        let by = e.a.y + e.ab.y;
+        if (e.a.y > p.y) != (by > p.y) {
+            let c = ap.cross(e.ab);
+            if (c > 0.0) == (e.ab.y < 0.0) && c != 0.0 {
                 inside = !inside;
             }
         }
-        a = b;
     }
+    let e = &edges[best];
+    let t = ((p - e.a).dot(e.ab) * e.inv_len_sq).clamp(0.0, 1.0);
+    let q = e.a + e.ab * t;
     let dist = best_sq.sqrt();
-    let q = best_a + best_ab * best_t;
     (if inside && dist > 0.0 { -dist } else { dist }, q)
 }

@@ -15,6 +15,8 @@ pub struct Circle {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Polygon {
     vertices: Vec<Vec2>,
+    /// Edge i runs from vertex i to vertex i+1 (cyclically), precomputed for the queries.
+    edges: Vec<Edge>,
     /// Bounding circle, for the cheap lower bound of the distance.
     bound_center: Vec2,
     bound_radius: f64,
@@ -31,7 +33,22 @@ impl Polygon {
         }
         let c = (lo + hi) * 0.5;
         let r = vertices.iter().map(|v| v.distance(c)).fold(0.0, f64::max);
-        Polygon { vertices, bound_center: c, bound_radius: r }
+        let n = vertices.len();
+        let edges = (0..n)
+            .map(|i| {
+                let (a, b) = (vertices[i], vertices[(i + 1) % n]);
+                let ab = b - a;
+                let len_sq = ab.norm_sq();
+                Edge { a, ab, inv_len_sq: if len_sq > 0.0 { 1.0 / len_sq } else { 0.0 } }
+            })
+            .collect();
+        Polygon { vertices, edges, bound_center: c, bound_radius: r }
+    }
+
+    /// The edges, with their start point, direction and 1/|ab|².
+    #[inline]
+    pub fn edges(&self) -> &[Edge] {
+        &self.edges
     }
 
     /// A rectangle of `size` (width, height) centred at `center`, rotated counter-clockwise
@@ -67,6 +84,15 @@ impl Polygon {
         let s = self.vertices.iter().fold(Vec2::ZERO, |a, &v| a + v);
         s / self.vertices.len() as f64
     }
+}
+
+/// One polygon edge from `a` to `a + ab`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Edge {
+    pub a: Vec2,
+    pub ab: Vec2,
+    /// 1/|ab|² (0 for a degenerate edge).
+    pub inv_len_sq: f64,
 }
 
 /// The shape of an obstacle.

@@ -29,9 +29,11 @@ impl Vec2 {
     pub fn norm_sq(self) -> f64 {
         self.dot(self)
     }
+    /// Euclidean length (`sqrt(x² + y²)`; `hypot` is several times slower and the extra
+    /// range is not needed for workspace coordinates).
     #[inline]
     pub fn norm(self) -> f64 {
-        self.x.hypot(self.y)
+        self.norm_sq().sqrt()
     }
     #[inline]
     pub fn distance(self, o: Vec2) -> f64 {

@@ -8,7 +8,7 @@ mod status;
 mod virtual_target;
 
 pub use params::{Escape, Motion, Placement, PlannerParams, Preset, StallParams, VirtualTargetParams};
-pub use plan::{plan, CollisionInfo, PlanResult, Problem};
+pub use plan::{plan, plan_in, CollisionInfo, PlanResult, Problem};
 pub use stall::StallDetector;
 pub use status::Status;
 pub use virtual_target::{EscapeEvent, VirtualTargetEscape};

@@ -54,8 +54,12 @@ impl PlanResult {
 /// Plan a path for `problem`. Always terminates within `params.max_steps` steps.
 pub fn plan(problem: &Problem) -> PlanResult {
     let Problem { world, start, goal, radius, params } = problem;
-    let (goal, radius) = (*goal, *radius);
-    let mut p = *start;
+    plan_in(world, *start, *goal, *radius, params)
+}
+
+/// [`plan`] with the parts of a [`Problem`] passed separately (no copy of the world).
+pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &PlannerParams) -> PlanResult {
+    let mut p = start;
     let mut path = Vec::with_capacity(params.max_steps.min(1 << 16) + 1);
     path.push(p);
     let mut min_clearance = f64::INFINITY;
@@ -95,7 +99,7 @@ pub fn plan(problem: &Problem) -> PlanResult {
             };
             let next = p + d;
             steps += 1;
-            if let Some(contact) = world.swept_contact(p, next, radius) {
+            if let Some(contact) = world.swept_contact_with_clearance(p, next, radius, sample.clearance) {
                 path.push(next);
                 collision = Some(CollisionInfo { contact, step: steps, point: next });
                 status = Status::Collision;

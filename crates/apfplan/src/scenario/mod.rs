@@ -91,14 +91,15 @@ impl Scenario {
     /// Resolve the planner: `preset` (if given) replaces the file's preset; the file's
     /// `planner:` fields and then `overrides` (a partial `planner:` section) override it.
     pub fn planner_params(&self, preset: Option<Preset>, overrides: Option<&PlannerSpec>) -> Result<PlannerParams, ScenarioError> {
-        let mut merged = serde_json::to_value(self.spec.planner.clone().unwrap_or_default()).unwrap_or_default();
+        let mut spec = self.spec.planner.clone().unwrap_or_default();
         if let Some(p) = preset {
-            merged["preset"] = serde_json::Value::String(p.name().to_string());
+            spec.preset = Some(p.name().to_string());
         }
         if let Some(o) = overrides {
+            let mut merged = serde_json::to_value(&spec).unwrap_or_default();
             deep_merge(&mut merged, serde_json::to_value(o).unwrap_or_default());
+            spec = from_json_value(merged, "planner")?;
         }
-        let spec: PlannerSpec = from_json_value(merged, "planner")?;
         spec.resolve(self.world.diagonal())
     }
 
