@@ -198,11 +198,24 @@ def check_result_invariants(sc: apfplan.Scenario, r: apfplan.PlanResult, planner
     else:
         assert len(r.escapes) <= params["escape"]["max_escapes"]
     last = -1
-    for e in r.escapes:
+    for i, e in enumerate(r.escapes):
         assert e.step > last
         last = e.step
         assert np.array_equal(r.path[e.step], np.asarray(e.stall_point))
         assert e.released_step is None or e.step <= e.released_step <= r.steps
+        if e.released_step is None:
+            assert i == len(r.escapes) - 1  # only the last target can still be active
+            continue
+        # a target is released at the first step that is `hold_steps` after its placement or
+        # farther than `release_distance` from the stall point, or when the next stall replaces it
+        esc = params["escape"]
+
+        def due(k: int) -> bool:
+            return k - e.step >= esc["hold_steps"] or np.linalg.norm(r.path[k] - e.stall_point) > esc["release_distance"]
+
+        replaced = i + 1 < len(r.escapes) and e.released_step == r.escapes[i + 1].step
+        assert replaced or due(e.released_step)
+        assert not any(due(k) for k in range(e.step + 1, e.released_step))
     if r.status == "collision":
         assert r.collision is not None
         assert r.collision["step"] == r.steps

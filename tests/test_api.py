@@ -7,7 +7,7 @@ import pickle
 
 import numpy as np
 import pytest
-from hypothesis import assume, given
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 import apfplan
@@ -331,6 +331,7 @@ def _planning_problems(draw):
                 walls=walls), planner, overrides
 
 
+@settings(max_examples=200)
 @given(problem=_planning_problems())
 def test_plan_invariants_property(problem, invariants):
     kw, planner, overrides = problem
@@ -583,6 +584,15 @@ def test_plan_many_equals_sequential_in_order(bundled, planner):
     for s, r in zip(scs, many):
         assert _same(r, apfplan.plan(s, planner))
         assert np.array_equal(r.path[0], s.start)  # order kept
+
+
+def test_plan_many_uses_each_scenarios_own_preset(bundled):
+    base = bundled["paper-fig3"]
+    trad = base.with_settings(["planner.preset=traditional"])
+    many = apfplan.plan_many([trad, base, trad], jobs=2)
+    assert [r.planner for r in many] == ["traditional", "paper", "traditional"]
+    assert [r.status for r in many] == ["local_minimum", "reached", "local_minimum"]
+    assert _same(many[0], apfplan.plan(base, "traditional")) and _same(many[1], apfplan.plan(base, "paper"))
 
 
 def test_plan_many_overrides_and_jobs(bundled):

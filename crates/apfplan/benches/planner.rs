@@ -24,7 +24,7 @@ fn step(world: &World, params: &apfplan::PlannerParams, p: Vec2, goal: Vec2) -> 
     let s = evaluate_field(&params.field, world, 0.0, goal, p, None);
     let f = s.force();
     let next = p + f * (params.step / f.norm());
-    black_box(world.swept_contact_with_clearance(p, next, 0.0, s.clearance));
+    black_box(world.swept_contact_during(p, next, 0.0, s.clearance, &[], 0.0, 1.0));
     next
 }
 
@@ -34,7 +34,7 @@ fn bench_step(c: &mut Criterion) {
     let p = Vec2::new(200.0, 150.0);
     for &n in &[1usize, 3, 10, 100, 1000, 10_000] {
         // One polygon within influence of the robot: every edge is visited every step.
-        let world = World { lo: Vec2::new(0.0, 0.0), hi: Vec2::new(450.0, 360.0), walls: false, obstacles: vec![ngon(Vec2::new(235.0, 150.0), 20.0, n)] };
+        let world = World::new(Vec2::new(0.0, 0.0), Vec2::new(450.0, 360.0), false, vec![ngon(Vec2::new(235.0, 150.0), 20.0, n)]);
         let params = Preset::Paper.params(world.diagonal());
         g.throughput(Throughput::Elements(n as u64));
         g.bench_with_input(BenchmarkId::new("one_polygon", n), &n, |b, _| b.iter(|| step(&world, &params, black_box(p), goal)));
@@ -46,10 +46,56 @@ fn bench_step(c: &mut Criterion) {
             let y = 20.0 + (i / 40) as f64 * 12.0 % 320.0;
             ngon(Vec2::new(x, y), 2.0, 3)
         }).collect();
-        let world = World { lo: Vec2::new(0.0, 0.0), hi: Vec2::new(450.0, 360.0), walls: false, obstacles };
+        let world = World::new(Vec2::new(0.0, 0.0), Vec2::new(450.0, 360.0), false, obstacles);
         let params = Preset::Paper.params(world.diagonal());
         g.throughput(Throughput::Elements(3 * m as u64));
         g.bench_with_input(BenchmarkId::new("many_triangles", m), &m, |b, _| b.iter(|| step(&world, &params, black_box(Vec2::new(203.0, 157.0)), goal)));
+    }
+    g.finish();
+}
+
+/// The same step with the obstacles static and with every obstacle moving (linear, bouncing
+/// and spinning): the cost of moving obstacles per step.
+fn bench_moving(c: &mut Criterion) {
+    use apfplan::field::evaluate_field_at;
+    use apfplan::world::{ObstacleMotion, Path, Pose};
+    let mut g = c.benchmark_group("step_moving");
+    // `clustered`: every hexagon within a few steps of the robot (each needs the exact swept
+    // test); `spread`: hexagons over the whole workspace, a few near the robot.
+    for (layout, m) in [("clustered", 10usize), ("clustered", 100), ("spread", 100), ("spread", 1000)] {
+        let obstacles: Vec<Shape> = (0..m).map(|i| {
+            let (x, y) = if layout == "clustered" {
+                (190.0 + (i % 10) as f64 * 4.0, 130.0 + (i / 10) as f64 * 4.0)
+            } else {
+                let k = (m as f64).sqrt().ceil() as usize;
+                (10.0 + (i % k) as f64 * 430.0 / k as f64, 10.0 + (i / k) as f64 * 340.0 / k as f64)
+            };
+            ngon(Vec2::new(x, y), 1.0, 6)
+        }).collect();
+        let still = World::new(Vec2::new(0.0, 0.0), Vec2::new(450.0, 360.0), false, obstacles.clone());
+        let motion = |spin: f64| -> Vec<Option<ObstacleMotion>> {
+            obstacles.iter().map(|s| Some(ObstacleMotion::new(
+                Path::Linear { velocity: Vec2::new(0.6, -0.4), bounce: true }, spin,
+                s.bound_center(), s.bound_radius(), Vec2::new(5.0, 5.0), Vec2::new(445.0, 355.0),
+            ))).collect()
+        };
+        let mut moving = still.clone();
+        moving.motions = motion(0.0);
+        let mut spinning = still.clone();
+        spinning.motions = motion(0.2);
+        let params = Preset::Paper.params(still.diagonal());
+        let (p, goal) = (Vec2::new(200.0, 120.0), Vec2::new(400.0, 300.0));
+        for (label, world) in [("static", &still), ("moving", &moving), ("moving_spinning", &spinning)] {
+            let mut poses: Vec<Pose> = Vec::new();
+            g.bench_function(format!("{layout}/{label}/{m}"), |b| b.iter(|| {
+                let t = 3.0;
+                world.poses_at(t, &mut poses);
+                let s = evaluate_field_at(&params.field, world, &poses, t, 0.0, goal, black_box(p), None);
+                let f = s.force();
+                let next = p + f * (params.step / f.norm());
+                black_box(world.swept_contact_during(p, next, 0.0, s.clearance, &poses, t, 1.0))
+            }));
+        }
     }
     g.finish();
 }
@@ -69,5 +115,5 @@ fn bench_plan(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_step, bench_plan);
+criterion_group!(benches, bench_step, bench_moving, bench_plan);
 criterion_main!(benches);

@@ -7,16 +7,12 @@ use apfplan::World;
 use proptest::prelude::*;
 
 fn world() -> World {
-    World {
-        lo: Vec2::new(0.0, 0.0),
-        hi: Vec2::new(100.0, 100.0),
-        walls: true,
-        obstacles: vec![
+    World::new(Vec2::new(0.0, 0.0), Vec2::new(100.0, 100.0), true, vec![
             Shape::Circle(Circle { center: Vec2::new(40.0, 50.0), radius: 8.0 }),
             Shape::Polygon(Polygon::rectangle(Vec2::new(70.0, 30.0), [12.0, 6.0], 30.0)),
             Shape::Polygon(Polygon::new(vec![Vec2::new(20.0, 75.0), Vec2::new(35.0, 80.0), Vec2::new(25.0, 90.0)])),
         ],
-    }
+    )
 }
 
 fn all_params() -> Vec<FieldParams> {
@@ -26,7 +22,7 @@ fn all_params() -> Vec<FieldParams> {
             for ak in [AttractiveKind::Quadratic, AttractiveKind::Conic { switch_distance: 25.0 }] {
                 out.push(FieldParams {
                     attractive: AttractiveParams { kind: ak, gain: 1.3 },
-                    repulsive: RepulsiveParams { kind: rk, gain: 900.0, influence: 12.0 },
+                    repulsive: RepulsiveParams { kind: rk, gain: 900.0, influence: 12.0, velocity_gain: 0.0 },
                     goal_factor: gf,
                 });
             }
@@ -64,11 +60,10 @@ proptest! {
 
 #[test]
 fn exponential_goal_factor_cancels_repulsion_at_the_goal() {
-    let w = World { lo: Vec2::new(0.0, 0.0), hi: Vec2::new(100.0, 100.0), walls: false,
-                    obstacles: vec![Shape::Circle(Circle { center: Vec2::new(80.0, 86.0), radius: 3.0 })] };
+    let w = World::new(Vec2::new(0.0, 0.0), Vec2::new(100.0, 100.0), false, vec![Shape::Circle(Circle { center: Vec2::new(80.0, 86.0), radius: 3.0 })]);
     let base = FieldParams {
         attractive: AttractiveParams { kind: AttractiveKind::Quadratic, gain: 1.0 },
-        repulsive: RepulsiveParams { kind: RepulsiveKind::Paper, gain: 500.0, influence: 10.0 },
+        repulsive: RepulsiveParams { kind: RepulsiveKind::Paper, gain: 500.0, influence: 10.0, velocity_gain: 0.0 },
         goal_factor: GoalFactor::None,
     };
     // Traditional: the goal is inside the influence region, the force there points away.
@@ -90,7 +85,7 @@ fn exponential_goal_factor_cancels_repulsion_at_the_goal() {
 
 #[test]
 fn repulsion_is_zero_beyond_influence_and_infinite_inside() {
-    let r = RepulsiveParams { kind: RepulsiveKind::Paper, gain: 2.0, influence: 4.0 };
+    let r = RepulsiveParams { kind: RepulsiveKind::Paper, gain: 2.0, influence: 4.0, velocity_gain: 0.0 };
     assert_eq!(r.evaluate(4.5), (0.0, 0.0));
     assert_eq!(r.evaluate(4.0).0, 0.0);
     assert_eq!(r.evaluate(-0.1).0, f64::INFINITY);

@@ -89,7 +89,7 @@ fn a_u_trap_is_reported_as_a_local_minimum() {
 }
 
 fn open_world(obstacles: Vec<Shape>) -> World {
-    World { lo: Vec2::new(0.0, 0.0), hi: Vec2::new(100.0, 100.0), walls: false, obstacles }
+    World::new(Vec2::new(0.0, 0.0), Vec2::new(100.0, 100.0), false, obstacles)
 }
 
 #[test]

@@ -7,5 +7,5 @@ mod repulsive;
 
 pub use attractive::{AttractiveKind, AttractiveParams};
 pub use goal_factor::GoalFactor;
-pub use potential_field::{evaluate_field, FieldParams, FieldSample, VirtualTarget};
+pub use potential_field::{evaluate_field, evaluate_field_at, FieldParams, FieldSample, VirtualTarget};
 pub use repulsive::{RepulsiveKind, RepulsiveParams};

@@ -3,7 +3,7 @@
 
 use super::{AttractiveParams, GoalFactor, RepulsiveParams};
 use crate::geometry::Vec2;
-use crate::world::World;
+use crate::world::{Pose, World};
 
 /// The parameters that define a field (everything but the world and the goal).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -41,11 +41,32 @@ impl FieldSample {
     }
 }
 
-/// Evaluate the field of `params` in `world` for a robot of radius `radius` at `p`.
+/// Evaluate the field of `params` in `world` (obstacles at rest) for a robot of radius
+/// `radius` at `p`.
 #[inline]
 pub fn evaluate_field(
     params: &FieldParams,
     world: &World,
+    radius: f64,
+    goal: Vec2,
+    p: Vec2,
+    virtual_target: Option<&VirtualTarget>,
+) -> FieldSample {
+    evaluate_field_at(params, world, &[], 0.0, radius, goal, p, virtual_target)
+}
+
+/// Evaluate the field with the obstacles in `poses` (empty: at rest) at time `time`.
+///
+/// With `repulsive.velocity_gain` κ > 0, each moving obstacle's repulsive term is scaled by
+/// 1 + κ·max(0, v·n̂) (v: velocity of its nearest point, n̂: unit vector from it to the
+/// robot); the result is then a force field, not the gradient of the reported potential.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn evaluate_field_at(
+    params: &FieldParams,
+    world: &World,
+    poses: &[Pose],
+    time: f64,
     radius: f64,
     goal: Vec2,
     p: Vec2,
@@ -59,32 +80,38 @@ pub fn evaluate_field(
     }
     let (f, grad_f) = params.goal_factor.evaluate(p, goal);
     let d0 = params.repulsive.influence;
+    let kappa = params.repulsive.velocity_gain;
     let mut clearance = f64::INFINITY;
     let mut nearest = None;
-    let add = |rho: f64, dir: Vec2, u: &mut f64, grad: &mut Vec2| {
+    let add = |rho: f64, dir: Vec2, scale: f64, u: &mut f64, grad: &mut Vec2| {
         if rho <= d0 {
             let (ur, dur) = params.repulsive.evaluate(rho);
-            *u += f * ur;
+            *u += f * ur * scale;
             if ur.is_finite() {
-                *grad += grad_f * ur + dir * (f * dur);
+                *grad += (grad_f * ur + dir * (f * dur)) * scale;
             }
         }
     };
-    for (i, ob) in world.obstacles.iter().enumerate() {
+    for i in 0..world.obstacles.len() {
         // Skip the exact query when the cheap bound proves the obstacle is out of influence
         // and farther than the nearest one found so far (the clearance stays exact).
-        let lb = ob.distance_lower_bound(p) - radius;
+        let lb = world.lower_bound_posed(i, p, poses) - radius;
         if lb > d0 && lb >= clearance {
             continue;
         }
-        let (d, q) = ob.distance(p);
+        let (d, q) = world.distance_posed(i, p, poses);
         let rho = d - radius;
         if rho < clearance {
             clearance = rho;
             nearest = Some(i);
         }
         let dir = (p - q).normalized();
-        add(rho, if d < 0.0 { -dir } else { dir }, &mut u, &mut grad);
+        let dir = if d < 0.0 { -dir } else { dir };
+        let scale = match world.motion(i) {
+            Some(m) if kappa > 0.0 && rho <= d0 => 1.0 + kappa * m.point_velocity(time, q).dot(dir).max(0.0),
+            _ => 1.0,
+        };
+        add(rho, dir, scale, &mut u, &mut grad);
     }
     if world.walls {
         for (d, dir) in world.wall_distances(p) {
@@ -93,7 +120,7 @@ pub fn evaluate_field(
                 clearance = rho;
                 nearest = None;
             }
-            add(rho, dir, &mut u, &mut grad);
+            add(rho, dir, 1.0, &mut u, &mut grad);
         }
     }
     FieldSample { potential: u, gradient: grad, clearance, nearest }

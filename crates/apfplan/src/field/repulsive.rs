@@ -18,6 +18,10 @@ pub struct RepulsiveParams {
     pub gain: f64,
     /// Influence distance d0 > 0 (the paper calls it "the radius").
     pub influence: f64,
+    /// κ ≥ 0 (time per length): the repulsion of a moving obstacle is scaled by
+    /// 1 + κ·max(0, v·n̂), v the velocity of its nearest point and n̂ the unit vector from it
+    /// to the robot. 0 disables it.
+    pub velocity_gain: f64,
 }
 
 impl RepulsiveParams {

@@ -74,11 +74,6 @@ impl Polygon {
         0.5 * s
     }
 
-    /// The same polygon translated by `d` and rotated by `angle` radians about `pivot`.
-    pub fn transformed(&self, pivot: Vec2, angle: f64, d: Vec2) -> Polygon {
-        Polygon::new(self.vertices.iter().map(|&v| pivot + (v - pivot).rotated(angle) + d).collect())
-    }
-
     /// Centroid of the vertices (the pivot for rotation).
     pub fn vertex_centroid(&self) -> Vec2 {
         let s = self.vertices.iter().fold(Vec2::ZERO, |a, &v| a + v);
@@ -118,6 +113,30 @@ impl Shape {
         match self {
             Shape::Circle(c) => p.distance(c.center) - c.radius,
             Shape::Polygon(poly) => p.distance(poly.bound_center) - poly.bound_radius,
+        }
+    }
+
+    /// Centre of the bounding circle.
+    pub fn bound_center(&self) -> Vec2 {
+        match self {
+            Shape::Circle(c) => c.center,
+            Shape::Polygon(p) => p.bound_center,
+        }
+    }
+
+    /// Radius of a circle about the shape's bounding centre that contains it.
+    pub fn bound_radius(&self) -> f64 {
+        match self {
+            Shape::Circle(c) => c.radius,
+            Shape::Polygon(p) => p.bound_radius,
+        }
+    }
+
+    /// The shape moved by `pose`.
+    pub fn posed(&self, pose: &crate::world::Pose) -> Shape {
+        match self {
+            Shape::Circle(c) => Shape::Circle(Circle { center: pose.to_world(c.center), radius: c.radius }),
+            Shape::Polygon(p) => Shape::Polygon(Polygon::new(p.vertices.iter().map(|&v| pose.to_world(v)).collect())),
         }
     }
 

@@ -148,7 +148,7 @@ impl Preset {
             motion: Motion::Step,
             field: FieldParams {
                 attractive: AttractiveParams { kind: AttractiveKind::Quadratic, gain: k },
-                repulsive: RepulsiveParams { kind: repulsive_kind, gain: eta, influence: d0 },
+                repulsive: RepulsiveParams { kind: repulsive_kind, gain: eta, influence: d0, velocity_gain: 0.0 },
                 goal_factor,
             },
             stall: StallParams { force_threshold: 1e-9 * k * l, window: 20, fraction: 0.1 },

@@ -4,7 +4,7 @@
 use super::stall::StallDetector;
 use super::virtual_target::{EscapeEvent, VirtualTargetEscape};
 use super::{Escape, Motion, PlannerParams, Status};
-use crate::field::evaluate_field;
+use crate::field::evaluate_field_at;
 use crate::geometry::Vec2;
 use crate::metrics::path_length;
 use crate::world::{Contact, World};
@@ -26,6 +26,8 @@ pub struct CollisionInfo {
     pub contact: Contact,
     /// Index of the step that collided (its end point is the last path point).
     pub step: usize,
+    /// World time of the contact (within the step, for a moving obstacle).
+    pub time: f64,
     pub point: Vec2,
 }
 
@@ -38,8 +40,11 @@ pub struct PlanResult {
     /// Number of steps taken.
     pub steps: usize,
     pub path_length: f64,
-    /// Least clearance to any obstacle over the path points.
+    /// Least clearance to any obstacle over the path points, each obstacle in its pose at
+    /// that point's time (moving obstacles included).
     pub min_clearance: f64,
+    /// World time between consecutive path points (point k is at k·time_step).
+    pub time_step: f64,
     pub final_goal_distance: f64,
     pub escapes: Vec<EscapeEvent>,
     pub collision: Option<CollisionInfo>,
@@ -72,9 +77,13 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
     let mut collision = None;
     let mut status = Status::MaxSteps;
     let mut steps = 0;
+    let dt = world.time_step;
+    let mut poses = Vec::new();
 
     loop {
-        let sample = evaluate_field(&params.field, world, radius, goal, p, escape.as_ref().and_then(|e| e.active()));
+        let t = steps as f64 * dt;
+        world.poses_at(t, &mut poses);
+        let sample = evaluate_field_at(&params.field, world, &poses, t, radius, goal, p, escape.as_ref().and_then(|e| e.active()));
         min_clearance = min_clearance.min(sample.clearance);
         let to_goal = p.distance(goal);
         if to_goal <= params.goal_tolerance {
@@ -99,9 +108,9 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
             };
             let next = p + d;
             steps += 1;
-            if let Some(contact) = world.swept_contact_with_clearance(p, next, radius, sample.clearance) {
+            if let Some((contact, time)) = world.swept_contact_during(p, next, radius, sample.clearance, &poses, t, dt) {
                 path.push(next);
-                collision = Some(CollisionInfo { contact, step: steps, point: next });
+                collision = Some(CollisionInfo { contact, step: steps, time, point: next });
                 status = Status::Collision;
                 break;
             }
@@ -124,10 +133,6 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
                     let target = esc.place(world, radius, goal, p, steps, previous);
                     escapes.push(EscapeEvent { step: steps, stall_point: p, target, released_step: None });
                     stall.reset();
-                    if fnorm <= params.stall.force_threshold {
-                        // The new attractor moves the robot on the next iteration.
-                        continue;
-                    }
                 }
                 _ => {
                     status = Status::LocalMinimum;
@@ -144,6 +149,7 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
         path,
         steps,
         min_clearance,
+        time_step: dt,
         escapes,
         collision,
     }

@@ -94,6 +94,13 @@ impl PlannerSpec {
             if let Some(d) = r.influence {
                 f.repulsive.influence = positive("planner.repulsive.influence", d)?;
             }
+            if let Some(k) = r.velocity_gain {
+                let k = finite("planner.repulsive.velocity_gain", k)?;
+                if k < 0.0 {
+                    return Err(ScenarioError::new("planner.repulsive.velocity_gain", format!("must be >= 0, got {k}")));
+                }
+                f.repulsive.velocity_gain = k;
+            }
         }
         let d0 = f.repulsive.influence;
         let mut exponent = match f.goal_factor {

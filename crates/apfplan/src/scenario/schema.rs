@@ -16,6 +16,9 @@ pub struct ScenarioSpec {
     pub description: Option<String>,
     pub workspace: WorkspaceSpec,
     pub robot: RobotSpec,
+    /// Seconds of world time per planner step (ties the robot's step to obstacle motion).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time_step: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub planner: Option<PlannerSpec>,
     #[serde(default)]
@@ -87,6 +90,54 @@ pub struct ObstacleSpec {
     pub angle: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vertices: Option<Vec<[f64; 2]>>,
+    /// Absent: the obstacle is static.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub motion: Option<MotionModelSpec>,
+}
+
+/// Motion models of `obstacles[i].motion:`.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum MotionModelKind {
+    /// `velocity: [vx, vy]`, `bounce: true|false` (bounce off the bounds, or stop there).
+    Linear,
+    /// `points: [[x, y], ...]`, `speed: v`, `mode: loop|pingpong`.
+    Waypoints,
+    /// `center: [x, y]`, `angular_speed: w` (degrees per second, counter-clockwise).
+    Orbit,
+    /// Rotation in place only (`angular_velocity`).
+    Spin,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum WaypointMode {
+    Loop,
+    Pingpong,
+}
+
+/// `obstacles[i].motion:` — any model may add `angular_velocity` (degrees per second) to spin
+/// the obstacle about its centre (the vertex centroid for polygons).
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct MotionModelSpec {
+    pub kind: MotionModelKind,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bounce: Option<bool>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub points: Option<Vec<[f64; 2]>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mode: Option<WaypointMode>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub center: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angular_speed: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angular_velocity: Option<f64>,
 }
 
 /// `planner:` — a preset plus any overrides. Every field is optional.
@@ -171,6 +222,9 @@ pub struct RepulsiveSpec {
     /// d0.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub influence: Option<f64>,
+    /// κ of the velocity-aware repulsion (0: off).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_gain: Option<f64>,
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]

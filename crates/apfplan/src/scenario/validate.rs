@@ -1,10 +1,10 @@
 //! Validation of a parsed scenario into the world model: every number finite, every shape
 //! well formed, start and goal free and inside the workspace.
 
-use super::schema::{ObstacleSpec, ScenarioSpec, ShapeKind};
+use super::schema::{MotionModelKind, MotionModelSpec, ObstacleSpec, ScenarioSpec, ShapeKind, WaypointMode};
 use super::ScenarioError;
 use crate::geometry::{check_simple, Circle, Polygon, Shape, Vec2};
-use crate::world::World;
+use crate::world::{ObstacleMotion, Path, World};
 
 pub(crate) fn finite(path: &str, v: f64) -> Result<f64, ScenarioError> {
     if v.is_finite() {
@@ -79,6 +79,92 @@ pub fn obstacle_shape(path: &str, o: &ObstacleSpec) -> Result<Shape, ScenarioErr
     })
 }
 
+/// The reference point of a shape: the centre of a disc, the vertex centroid of a polygon.
+pub fn reference_point(shape: &Shape) -> Vec2 {
+    match shape {
+        Shape::Circle(c) => c.center,
+        Shape::Polygon(p) => p.vertex_centroid(),
+    }
+}
+
+/// Validate one motion model and bind it to its obstacle.
+pub fn obstacle_motion(path: &str, m: &MotionModelSpec, shape: &Shape, world: &World) -> Result<ObstacleMotion, ScenarioError> {
+    let kind = match m.kind {
+        MotionModelKind::Linear => "linear",
+        MotionModelKind::Waypoints => "waypoints",
+        MotionModelKind::Orbit => "orbit",
+        MotionModelKind::Spin => "spin",
+    };
+    let present = [
+        ("velocity", m.velocity.is_some()),
+        ("bounce", m.bounce.is_some()),
+        ("points", m.points.is_some()),
+        ("speed", m.speed.is_some()),
+        ("mode", m.mode.is_some()),
+        ("center", m.center.is_some()),
+        ("angular_speed", m.angular_speed.is_some()),
+    ];
+    let allowed: &[&str] = match m.kind {
+        MotionModelKind::Linear => &["velocity", "bounce"],
+        MotionModelKind::Waypoints => &["points", "speed", "mode"],
+        MotionModelKind::Orbit => &["center", "angular_speed"],
+        MotionModelKind::Spin => &[],
+    };
+    for (field, is_set) in present {
+        if is_set && !allowed.contains(&field) {
+            return Err(ScenarioError::new(format!("{path}.{field}"), format!("does not apply to `{kind}` motion")));
+        }
+    }
+    let need = |field: &str| ScenarioError::new(format!("{path}.{field}"), format!("`{kind}` motion needs `{field}`"));
+    let angular_velocity = finite(&format!("{path}.angular_velocity"), m.angular_velocity.unwrap_or(0.0))?.to_radians();
+    if m.kind == MotionModelKind::Spin && m.angular_velocity.is_none() {
+        return Err(need("angular_velocity"));
+    }
+    let pivot = reference_point(shape);
+    // The range of the reference point that keeps the obstacle inside the bounds.
+    let (lo_b, hi_b) = shape.aabb();
+    let (ext_lo, ext_hi) = if angular_velocity != 0.0 {
+        let r = pivot.distance(shape.bound_center()) + shape.bound_radius();
+        (Vec2::new(r, r), Vec2::new(r, r))
+    } else {
+        (pivot - lo_b, hi_b - pivot)
+    };
+    let (lo, hi) = (world.lo + ext_lo, world.hi - ext_hi);
+    let path_model = match m.kind {
+        MotionModelKind::Linear => {
+            let v = m.velocity.ok_or_else(|| need("velocity"))?;
+            let velocity = point(&format!("{path}.velocity"), v)?;
+            if !(pivot.x >= lo.x && pivot.x <= hi.x && pivot.y >= lo.y && pivot.y <= hi.y) {
+                return Err(ScenarioError::new(path, "a linearly moving obstacle must start inside the workspace (it bounces or stops at the bounds)"));
+            }
+            Path::Linear { velocity, bounce: m.bounce.unwrap_or(true) }
+        }
+        MotionModelKind::Waypoints => {
+            let raw = m.points.as_ref().ok_or_else(|| need("points"))?;
+            if raw.len() < 2 {
+                return Err(ScenarioError::new(format!("{path}.points"), format!("waypoints need at least 2 points, got {}", raw.len())));
+            }
+            let mut pts = Vec::with_capacity(raw.len());
+            for (k, &q) in raw.iter().enumerate() {
+                pts.push(point(&format!("{path}.points[{k}]"), q)?);
+            }
+            if pts.windows(2).any(|w| w[0] == w[1]) {
+                return Err(ScenarioError::new(format!("{path}.points"), "consecutive waypoints must differ"));
+            }
+            let speed = positive(&format!("{path}.speed"), m.speed.ok_or_else(|| need("speed"))?)?;
+            Path::waypoints(pts, speed, m.mode.unwrap_or(WaypointMode::Loop) == WaypointMode::Pingpong)
+        }
+        MotionModelKind::Orbit => {
+            let center = point(&format!("{path}.center"), m.center.ok_or_else(|| need("center"))?)?;
+            let w = finite(&format!("{path}.angular_speed"), m.angular_speed.ok_or_else(|| need("angular_speed"))?)?;
+            Path::Orbit { center, angular_speed: w.to_radians() }
+        }
+        MotionModelKind::Spin => Path::Linear { velocity: Vec2::ZERO, bounce: false },
+    };
+    let extent = pivot.distance(shape.bound_center()) + shape.bound_radius();
+    Ok(ObstacleMotion::new(path_model, angular_velocity, pivot, extent, lo, hi))
+}
+
 /// Validate the whole scenario and build its world.
 pub fn build_world(spec: &ScenarioSpec) -> Result<World, ScenarioError> {
     if spec.version != 1 {
@@ -96,7 +182,21 @@ pub fn build_world(spec: &ScenarioSpec) -> Result<World, ScenarioError> {
         let shape = obstacle_shape(&format!("obstacles[{i}]"), &o.value).map_err(|e| e.at_line(o.referenced.line()))?;
         obstacles.push(shape);
     }
-    let world = World { lo, hi, walls: spec.workspace.walls, obstacles };
+    let mut world = World::new(lo, hi, spec.workspace.walls, obstacles);
+    if let Some(dt) = spec.time_step {
+        world.time_step = positive("time_step", dt)?;
+    }
+    if spec.obstacles.iter().any(|o| o.value.motion.is_some()) {
+        let mut motions = Vec::with_capacity(spec.obstacles.len());
+        for (i, o) in spec.obstacles.iter().enumerate() {
+            let m = match &o.value.motion {
+                None => None,
+                Some(m) => Some(obstacle_motion(&format!("obstacles[{i}].motion"), m, &world.obstacles[i], &world).map_err(|e| e.at_line(o.referenced.line()))?),
+            };
+            motions.push(m);
+        }
+        world.motions = motions;
+    }
     let r = &spec.robot;
     let radius = match &r.radius {
         Some(s) => {

@@ -1,0 +1,202 @@
+//! The world a robot plans in: rectangular workspace bounds, optional boundary walls, and the
+//! obstacles, some of which may move.
+
+mod motion;
+mod pose;
+
+pub use motion::{ObstacleMotion, Path};
+pub use pose::Pose;
+
+use crate::geometry::{distance_segment_shape, Shape, Vec2};
+
+/// Workspace bounds and obstacles.
+#[derive(Clone, Debug, PartialEq)]
+pub struct World {
+    /// Lower-left corner of the workspace.
+    pub lo: Vec2,
+    /// Upper-right corner of the workspace.
+    pub hi: Vec2,
+    /// Whether the bounds also repel like obstacles.
+    pub walls: bool,
+    /// The obstacles' shapes as written (their pose at t = 0).
+    pub obstacles: Vec<Shape>,
+    /// One entry per obstacle (`None`: static), or empty when every obstacle is static.
+    pub motions: Vec<Option<ObstacleMotion>>,
+    /// Seconds of world time per planner step (ties the robot's step to obstacle motion).
+    pub time_step: f64,
+}
+
+/// What a robot hit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Contact {
+    /// The obstacle with this index.
+    Obstacle(usize),
+    /// The workspace bounds.
+    Workspace,
+}
+
+impl World {
+    /// A world of static obstacles.
+    pub fn new(lo: Vec2, hi: Vec2, walls: bool, obstacles: Vec<Shape>) -> Self {
+        World { lo, hi, walls, obstacles, motions: Vec::new(), time_step: 1.0 }
+    }
+
+    /// Whether any obstacle moves.
+    pub fn is_dynamic(&self) -> bool {
+        self.motions.iter().any(Option::is_some)
+    }
+
+    /// The motion of obstacle `i`, if it moves.
+    #[inline]
+    pub fn motion(&self, i: usize) -> Option<&ObstacleMotion> {
+        self.motions.get(i).and_then(Option::as_ref)
+    }
+
+    /// Fill `out` with every obstacle's pose at time `t` (left empty for a static world, which
+    /// the queries read as "every pose is the identity").
+    pub fn poses_at(&self, t: f64, out: &mut Vec<Pose>) {
+        out.clear();
+        if self.is_dynamic() {
+            out.extend((0..self.obstacles.len()).map(|i| self.motion(i).map_or(Pose::IDENTITY, |m| m.pose(t))));
+        }
+    }
+
+    /// Every obstacle's shape at time `t`, materialized (for drawing; planning uses poses).
+    pub fn shapes_at(&self, t: f64) -> Vec<Shape> {
+        self.obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, s)| match self.motion(i) {
+                None => s.clone(),
+                Some(m) => s.posed(&m.pose(t)),
+            })
+            .collect()
+    }
+
+    /// Signed distance from `p` to obstacle `i` in pose `poses[i]` and the nearest point.
+    #[inline]
+    pub fn distance_posed(&self, i: usize, p: Vec2, poses: &[Pose]) -> (f64, Vec2) {
+        match poses.get(i) {
+            None => self.obstacles[i].distance(p),
+            Some(pose) => {
+                let (d, q) = self.obstacles[i].distance(pose.to_local(p));
+                (d, pose.to_world(q))
+            }
+        }
+    }
+
+    /// Cheap lower bound of [`World::distance_posed`].
+    #[inline]
+    pub fn lower_bound_posed(&self, i: usize, p: Vec2, poses: &[Pose]) -> f64 {
+        match poses.get(i) {
+            None => self.obstacles[i].distance_lower_bound(p),
+            Some(pose) => self.obstacles[i].distance_lower_bound(pose.to_local(p)),
+        }
+    }
+
+    /// Length of the workspace diagonal: the scale that defaults are derived from.
+    pub fn diagonal(&self) -> f64 {
+        self.lo.distance(self.hi)
+    }
+
+    /// Distance from `p` to each of the four bounds with the inward normal, for walls.
+    #[inline]
+    pub fn wall_distances(&self, p: Vec2) -> [(f64, Vec2); 4] {
+        [
+            (p.x - self.lo.x, Vec2::new(1.0, 0.0)),
+            (self.hi.x - p.x, Vec2::new(-1.0, 0.0)),
+            (p.y - self.lo.y, Vec2::new(0.0, 1.0)),
+            (self.hi.y - p.y, Vec2::new(0.0, -1.0)),
+        ]
+    }
+
+    /// Whether a disc of radius `r` at `p` lies inside the bounds (touching is outside).
+    #[inline]
+    pub fn contains_disc(&self, p: Vec2, r: f64) -> bool {
+        p.x - r > self.lo.x && p.x + r < self.hi.x && p.y - r > self.lo.y && p.y + r < self.hi.y
+    }
+
+    /// Least clearance (distance minus `r`) from `p` to any obstacle at rest (t = 0).
+    pub fn clearance(&self, p: Vec2, r: f64) -> (f64, Option<usize>) {
+        self.clearance_posed(p, r, &[])
+    }
+
+    /// Least clearance from `p` to any obstacle in the given poses, with the obstacle.
+    pub fn clearance_posed(&self, p: Vec2, r: f64, poses: &[Pose]) -> (f64, Option<usize>) {
+        let mut best = (f64::INFINITY, None);
+        for i in 0..self.obstacles.len() {
+            if self.lower_bound_posed(i, p, poses) - r >= best.0 {
+                continue;
+            }
+            let d = self.distance_posed(i, p, poses).0 - r;
+            if d < best.0 {
+                best = (d, Some(i));
+            }
+        }
+        best
+    }
+
+    /// Something a disc of radius `r` sweeping from `a` to `b` touches, if any: an exact
+    /// segment–shape test, so a step cannot jump over a thin obstacle. Obstacles at rest.
+    pub fn swept_contact(&self, a: Vec2, b: Vec2, r: f64) -> Option<Contact> {
+        let mut poses = Vec::new();
+        self.poses_at(0.0, &mut poses);
+        self.swept_contact_during(a, b, r, f64::NEG_INFINITY, &poses, 0.0, 0.0).map(|(c, _)| c)
+    }
+
+    /// Something a disc of radius `r` touches while it moves from `a` (at time `t0`) to `b`
+    /// (at `t0 + dt`) and the obstacles move too, with the time of contact. `poses` are the
+    /// obstacles' poses at `t0` (from [`World::poses_at`]).
+    ///
+    /// Static obstacles: the exact segment–shape test. Moving ones: a translation at constant
+    /// velocity through the step is tested exactly in the obstacle's own frame, where the
+    /// relative motion is a segment; bounces, waypoint corners, orbits and spins are cut into
+    /// sub-steps in which neither the robot nor the obstacle moves more than a quarter of the
+    /// robot's step length (at most 64), each tested the same way (chord approximation).
+    /// `clearance_at_a`, the clearance at `a` at `t0` (a lower bound will do), skips every
+    /// obstacle that cannot close that gap within the step.
+    #[allow(clippy::too_many_arguments)]
+    pub fn swept_contact_during(&self, a: Vec2, b: Vec2, r: f64, clearance_at_a: f64, poses: &[Pose], t0: f64, dt: f64) -> Option<(Contact, f64)> {
+        if !self.contains_disc(b, r) {
+            return Some((Contact::Workspace, t0 + dt));
+        }
+        let len = a.distance(b);
+        let reach = len + r;
+        for (i, ob) in self.obstacles.iter().enumerate() {
+            match self.motion(i) {
+                None => {
+                    if clearance_at_a > len || ob.distance_lower_bound(a) > reach {
+                        continue;
+                    }
+                    if distance_segment_shape(a, b, ob) <= r {
+                        return Some((Contact::Obstacle(i), t0 + dt));
+                    }
+                }
+                Some(m) => {
+                    // How far the obstacle's material can move in this step, at most.
+                    let shift = m.max_point_speed * dt.abs();
+                    let p0 = poses.get(i).copied().unwrap_or_else(|| m.pose(t0));
+                    if clearance_at_a > len + shift || ob.distance_lower_bound(p0.to_local(a)) > reach + shift {
+                        continue;
+                    }
+                    let (_, v0) = m.reference(t0);
+                    let (_, v1) = m.reference(t0 + dt);
+                    let straight = m.angular_velocity == 0.0 && !matches!(m.path, Path::Orbit { .. }) && v0 == v1;
+                    let quarter = 0.25 * len.max(r).max(1e-9);
+                    let k = if straight { 1 } else { ((shift.max(len) / quarter).ceil() as usize).clamp(1, 64) };
+                    let mut la = p0.to_local(a);
+                    for j in 1..=k {
+                        let f = j as f64 / k as f64;
+                        let tb = t0 + dt * f;
+                        let lb = m.pose(tb).to_local(a + (b - a) * f);
+                        if distance_segment_shape(la, lb, ob) <= r {
+                            return Some((Contact::Obstacle(i), tb));
+                        }
+                        la = lb;
+                    }
+                }
+            }
+        }
+        None
+    }
+}

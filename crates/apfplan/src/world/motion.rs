@@ -1,0 +1,139 @@
+//! Motion models of moving obstacles (paper §4.2): linear with bounce or stop at the
+//! workspace bounds, waypoints (loop or ping-pong), and orbit; any of them may also spin.
+//! A model maps time to a [`Pose`] of the obstacle's shape as written in the scenario (the
+//! pose at t = 0 is the identity), and gives the velocity of any point of the obstacle.
+
+use super::Pose;
+use crate::geometry::Vec2;
+
+/// How the obstacle's reference point moves.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Path {
+    /// Constant velocity; at the workspace bounds it bounces (reflects) or stops.
+    Linear { velocity: Vec2, bounce: bool },
+    /// Along a polyline at constant speed, starting at its first point; the obstacle is
+    /// translated by P(t) − P(0). `pingpong` goes back and forth, otherwise the polyline is
+    /// closed and looped.
+    Waypoints { points: Vec<Vec2>, speed: f64, pingpong: bool, cumulative: Vec<f64> },
+    /// The reference point circles `center` at `angular_speed` (rad/s, counter-clockwise).
+    Orbit { center: Vec2, angular_speed: f64 },
+}
+
+/// A motion model bound to one obstacle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ObstacleMotion {
+    pub path: Path,
+    /// Spin about the reference point (rad/s, counter-clockwise).
+    pub angular_velocity: f64,
+    /// Reference point: the centre of a circle or rectangle, the vertex centroid of a polygon.
+    pub pivot: Vec2,
+    /// For bouncing/stopping: the range the reference point may take, per axis.
+    pub lo: Vec2,
+    pub hi: Vec2,
+    /// Upper bound of the speed of any point of the obstacle (precomputed by
+    /// [`ObstacleMotion::new`]).
+    pub max_point_speed: f64,
+}
+
+/// Position along [a, b] of a point that started at `x0` and moves at `v`, reflecting at the
+/// ends (`bounce`) or stopping there; with the current velocity.
+fn reflect(x0: f64, v: f64, t: f64, a: f64, b: f64, bounce: bool) -> (f64, f64) {
+    let len = b - a;
+    if len <= 0.0 || v == 0.0 {
+        return (x0, 0.0);
+    }
+    if !bounce {
+        let x = x0 + v * t;
+        return if x < a { (a, 0.0) } else if x > b { (b, 0.0) } else { (x, v) };
+    }
+    let period = 2.0 * len;
+    let w = x0 - a + v * t;
+    // rem_euclid without the slow fmod.
+    let u = w - period * (w / period).floor();
+    if u <= len { (a + u, v) } else { (a + 2.0 * len - u, -v) }
+}
+
+impl Path {
+    /// Waypoints with their cumulative lengths precomputed (closed when not ping-pong).
+    pub fn waypoints(points: Vec<Vec2>, speed: f64, pingpong: bool) -> Path {
+        let mut cumulative = vec![0.0];
+        let n = points.len();
+        let segs = if pingpong { n - 1 } else { n };
+        for i in 0..segs {
+            let d = points[i].distance(points[(i + 1) % n]);
+            cumulative.push(cumulative[i] + d);
+        }
+        Path::Waypoints { points, speed, pingpong, cumulative }
+    }
+}
+
+impl ObstacleMotion {
+    /// Bind a path (and a spin) to an obstacle whose reference point is `pivot`, with
+    /// `extent` the largest distance from `pivot` to any point of the obstacle; `lo`/`hi` is
+    /// the range of the reference point for bouncing or stopping.
+    pub fn new(path: Path, angular_velocity: f64, pivot: Vec2, extent: f64, lo: Vec2, hi: Vec2) -> Self {
+        let mut m = ObstacleMotion { path, angular_velocity, pivot, lo, hi, max_point_speed: 0.0 };
+        m.max_point_speed = m.max_speed() + angular_velocity.abs() * extent;
+        m
+    }
+
+    /// Position and velocity of the reference point at time `t`.
+    pub fn reference(&self, t: f64) -> (Vec2, Vec2) {
+        match &self.path {
+            Path::Linear { velocity, bounce } => {
+                let (x, vx) = reflect(self.pivot.x, velocity.x, t, self.lo.x, self.hi.x, *bounce);
+                let (y, vy) = reflect(self.pivot.y, velocity.y, t, self.lo.y, self.hi.y, *bounce);
+                (Vec2::new(x, y), Vec2::new(vx, vy))
+            }
+            Path::Waypoints { points, speed, pingpong, cumulative } => {
+                let total = *cumulative.last().unwrap_or(&0.0);
+                if total <= 0.0 {
+                    return (self.pivot, Vec2::ZERO);
+                }
+                let travelled = speed * t;
+                let (s, sign) = if *pingpong {
+                    let u = travelled.rem_euclid(2.0 * total);
+                    if u <= total { (u, 1.0) } else { (2.0 * total - u, -1.0) }
+                } else {
+                    (travelled.rem_euclid(total), 1.0)
+                };
+                // The segment containing arc length s.
+                let i = cumulative.partition_point(|&c| c <= s).saturating_sub(1).min(cumulative.len() - 2);
+                let (a, b) = (points[i], points[(i + 1) % points.len()]);
+                let seg = cumulative[i + 1] - cumulative[i];
+                let dir = if seg > 0.0 { (b - a) / seg } else { Vec2::ZERO };
+                let here = a + dir * (s - cumulative[i]);
+                (self.pivot + (here - points[0]), dir * (speed * sign))
+            }
+            Path::Orbit { center, angular_speed } => {
+                let r = (self.pivot - *center).rotated(angular_speed * t);
+                (*center + r, r.perp() * *angular_speed)
+            }
+        }
+    }
+
+    /// An upper bound of the speed of the reference point (for the swept test's cheap
+    /// rejection).
+    pub fn max_speed(&self) -> f64 {
+        match &self.path {
+            Path::Linear { velocity, .. } => velocity.norm(),
+            Path::Waypoints { speed, .. } => *speed,
+            Path::Orbit { center, angular_speed } => angular_speed.abs() * self.pivot.distance(*center),
+        }
+    }
+
+    /// The pose of the obstacle's shape at time `t`.
+    pub fn pose(&self, t: f64) -> Pose {
+        let (p, _) = self.reference(t);
+        if self.angular_velocity == 0.0 {
+            return Pose { translation: p - self.pivot, pivot: self.pivot, cos: 1.0, sin: 0.0 };
+        }
+        Pose::new(p - self.pivot, self.pivot, self.angular_velocity * t)
+    }
+
+    /// Velocity at time `t` of the obstacle's material point that is at `q` (world frame).
+    pub fn point_velocity(&self, t: f64, q: Vec2) -> Vec2 {
+        let (p, v) = self.reference(t);
+        v + (q - p).perp() * self.angular_velocity
+    }
+}
