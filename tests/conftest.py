@@ -237,16 +237,15 @@ def check_result_invariants(sc: apfplan.Scenario, r: apfplan.PlanResult, planner
         rr = sc.robot_radius
         assert np.all((r.path[:, 0] - rr > x0) & (r.path[:, 0] + rr < x1))
         assert np.all((r.path[:, 1] - rr > y0) & (r.path[:, 1] + rr < y1))
-    # min_clearance is the least clearance over the sampled path points: every point, or every
-    # point but the last where the plan ended right after a step (a known bug, see
-    # test_min_clearance_includes_the_last_point in test_api.py)
+    # min_clearance is the least clearance over the path points; on a collision it also takes
+    # the swept contact into account, so it is <= 0 and at most the points' minimum
     c = clearance(sc, r.path)
     full = c.min()
-    but_last = c[:-1].min() if len(c) > 1 else full
-    assert r.min_clearance >= full - 1e-9
-    assert np.isclose(r.min_clearance, full, rtol=1e-9, atol=1e-9) or np.isclose(
-        r.min_clearance, but_last, rtol=1e-9, atol=1e-9
-    )
+    if r.status == "collision":
+        assert r.min_clearance <= 1e-9
+        assert r.min_clearance <= full + 1e-9
+    else:
+        assert np.isclose(r.min_clearance, full, rtol=1e-9, atol=1e-9)
 
 
 # --------------------------------------------------------------------------------------------

@@ -38,11 +38,6 @@ def test_scenario_error_is_a_value_error():
         apfplan.load("no-such-scenario-anywhere")
 
 
-@pytest.mark.xfail(
-    reason="BUG: ScenarioError is registered as `_core.ScenarioErrorPy` (create_exception!(_core, ...)), "
-    "a module that cannot be imported, so the exception cannot be pickled (e.g. out of a process pool)",
-    strict=True,
-)
 def test_scenario_error_pickles():
     with pytest.raises(ScenarioError) as info:
         apfplan.load("no-such-scenario-anywhere")
@@ -364,12 +359,6 @@ def _wall_stall_scene() -> Scenario:
     return Scenario(bounds=[[0, 0], [100, 60]], start=[5, 5], goal=[81, 2], walls=True)
 
 
-@pytest.mark.xfail(
-    reason="BUG: min_clearance ignores the last path point when a plan ends right after a step "
-    "(collision or oscillation stall): plan.rs samples the clearance only at the top of the loop, "
-    "so a collided path reports a positive min_clearance",
-    strict=True,
-)
 @pytest.mark.parametrize(
     "scene, overrides, status",
     [
@@ -411,23 +400,12 @@ def test_start_at_goal_is_reached_in_zero_steps():
     assert r.path_length == 0 and r.final_goal_distance == 0
 
 
-@pytest.mark.xfail(
-    reason="BUG: path_length of a zero-step plan is -0.0 (metrics::path_length sums an empty "
-    "iterator, and Rust's f64 Sum starts at -0.0); it prints as `-0.000` / `-0.0` in JSON",
-    strict=True,
-)
 def test_zero_length_path_has_positive_zero_length():
     sc = Scenario(bounds=[[0, 0], [10, 10]], start=[5, 5], goal=[5, 5])
     r = apfplan.plan(sc)
     assert math.copysign(1.0, r.path_length) == 1.0
 
 
-@pytest.mark.xfail(
-    reason="BUG: the stall test runs after a step before the goal test, so a plan whose last step "
-    "lands within the goal tolerance can end `local_minimum` (final_goal_distance <= goal_tolerance "
-    "but not reached)",
-    strict=True,
-)
 def test_within_tolerance_is_always_reached():
     sc = Scenario(bounds=[[0, 0], [100, 60]], start=[10, 30], goal=[18, 30])
     ov = dict(step=100.0, goal_tolerance=1.5, motion={"kind": "gradient", "alpha": 0.5},
@@ -529,12 +507,6 @@ def test_bad_overrides_raise(bundled):
         apfplan.plan_many([sc], "nope")
 
 
-@pytest.mark.xfail(
-    reason="BUG: a NaN/inf keyword override is serialized by json.dumps as NaN/Infinity, which the "
-    "core's serde_json rejects with `planner overrides: expected value at line 1 column 10` "
-    "instead of naming the field and saying it must be finite",
-    strict=True,
-)
 @pytest.mark.parametrize("value", [float("nan"), float("inf")])
 def test_non_finite_keyword_override_names_the_field(bundled, value):
     with pytest.raises(ScenarioError, match=r"planner.step: must be a finite number"):

@@ -140,11 +140,6 @@ def test_plan_set_override(capsys, bundled):
     assert json.loads(out2)["steps"] != d["steps"]
 
 
-@pytest.mark.xfail(
-    reason="BUG: with no obstacles min_clearance is inf and `plan --json` (and -o x.json) print "
-    "`Infinity`, which is not JSON (json.dumps without allow_nan=False)",
-    strict=True,
-)
 def test_plan_json_is_standard_json_without_obstacles(capsys, write, tmp_path):
     p = write("empty.yaml", """
         version: 1
@@ -499,11 +494,6 @@ def test_output_onto_a_directory_fails_cleanly(capsys, tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["taken.csv"]  # the temporary file is gone
 
 
-@pytest.mark.xfail(
-    reason="BUG: when the output cannot replace the target, the error names the hidden temporary file "
-    "(`.taken.XXXXXXXX.csv: Is a directory`), which no longer exists, instead of the -o path",
-    strict=True,
-)
 def test_output_error_names_the_target(capsys, tmp_path):
     target = tmp_path / "taken.csv"
     target.mkdir()
@@ -519,12 +509,6 @@ def test_output_below_a_file_fails_cleanly(capsys, tmp_path):
     assert blocker.read_text() == "x"
 
 
-@pytest.mark.xfail(
-    reason="BUG: error field paths leak serde-saphyr's Spanned wrapper: `obstacles[0].value.shape`, "
-    "`robot.goal.value[1]`, `workspace.bounds.value[1]` instead of `obstacles[0].shape`, `robot.goal[1]`, "
-    "`workspace.bounds[1]`",
-    strict=True,
-)
 @pytest.mark.parametrize(
     "text, path",
     [
@@ -557,11 +541,6 @@ def test_symmetric_bow_tie_is_reported_as_self_intersecting(capsys, write):
     assert "self-intersecting" in line, line
 
 
-@pytest.mark.xfail(
-    reason="BUG: a duplicate key is reported as `?: duplicate mapping key: robot, set DuplicateKeyPolicy "
-    "in Options if acceptable` (a `?` field path and advice about a Rust parser option)",
-    strict=True,
-)
 def test_duplicate_key_message(capsys, write):
     p = write("dup.yaml", """
         version: 1
@@ -628,12 +607,6 @@ def _limit_memory():  # pragma: no cover - runs in the child
     resource.setrlimit(resource.RLIMIT_AS, (8 << 30, 8 << 30))
 
 
-@pytest.mark.xfail(
-    reason="BUG: a huge planner.stall.window (accepted by validation) makes the core allocate "
-    "window×16 bytes up front (StallDetector::new: vec![Vec2::ZERO; w]); the allocation failure aborts "
-    "the whole process (SIGABRT, Rust backtrace) instead of exit 2 with one line",
-    strict=True,
-)
 def test_huge_stall_window_is_an_error_not_a_crash(console_script):
     r = _script(console_script, "plan", "gnron", "--set", "planner.stall.window=1000000000000",
                 preexec_fn=_limit_memory)
@@ -641,11 +614,6 @@ def test_huge_stall_window_is_an_error_not_a_crash(console_script):
     assert len(r.stderr.splitlines()) == 1 and r.stderr.startswith("apfplan: error: ")
 
 
-@pytest.mark.xfail(
-    reason="BUG: `apfplan plan` interpolates the scenario name into rich markup unescaped: a name "
-    "with `[/b]` fails with `internal error: MarkupError` (exit 2) and `[red]` is swallowed",
-    strict=True,
-)
 @pytest.mark.parametrize("name", ["lab [/b] room", "[red]warehouse"])
 def test_plan_prints_names_with_brackets_verbatim(capsys, write, name):
     p = write("brackets.yaml", f"""

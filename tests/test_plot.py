@@ -126,11 +126,6 @@ def test_demo_writes_pictures_and_table(capsys, tmp_path):
     assert "local_minimum" in so and "reached" in so
 
 
-@pytest.mark.xfail(
-    reason="BUG: the scenario name is used as a matplotlib title unescaped, so a name with two `$` "
-    "is parsed as mathtext and `apfplan plot` fails with the cryptic `apfplan: error: a^` (exit 2)",
-    strict=True,
-)
 def test_plot_name_with_dollar_signs(capsys, tmp_path, write):
     p = write("dollars.yaml", """
         version: 1

@@ -19,7 +19,10 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
     os.close(fd)
     tmp_path = Path(tmp)
     try:
-        yield tmp_path
+        try:
+            yield tmp_path
+        except OSError as e:  # name the user's file, not the temporary one
+            raise OSError(e.errno, e.strerror, str(target)) from None
         # mkstemp makes the file private (0600): give it the mode a plain open() would, or
         # keep the mode of the file being replaced.
         try:
@@ -29,7 +32,10 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
             os.umask(umask)
             mode = 0o666 & ~umask
         os.chmod(tmp_path, mode)
-        os.replace(tmp_path, target)
+        try:
+            os.replace(tmp_path, target)
+        except OSError as e:
+            raise OSError(e.errno, e.strerror, str(target)) from None
     finally:
         if tmp_path.exists():
             tmp_path.unlink()

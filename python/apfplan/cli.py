@@ -111,9 +111,11 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     else:
         from rich.console import Console
 
+        from rich.markup import escape
+
         c = Console()
         colour = "green" if r.reached else "red"
-        c.print(f"[bold]{sc.name}[/bold] with [bold]{r.planner}[/bold]: [{colour}]{r.status}[/{colour}]")
+        c.print(f"[bold]{escape(sc.name)}[/bold] with [bold]{escape(str(r.planner))}[/bold]: [{colour}]{r.status}[/{colour}]")
         c.print(f"  steps {r.steps}, path length {r.path_length:.2f}, min clearance {r.min_clearance:.2f}, "
                 f"distance to goal {r.final_goal_distance:.2f}, escapes {len(r.escapes)}, {r.compute_time_s * 1e3:.3f} ms")
         if r.collision:

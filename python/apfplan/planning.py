@@ -73,6 +73,21 @@ class PlanResult:
         return self._c.min_clearance
 
     @property
+    def min_separation(self) -> float:
+        """Least distance minus robot radius to any obstacle over the whole run, each
+        obstacle (moving ones included) in its pose at that time; ≤ 0 on a collision."""
+        return self._c.min_clearance
+
+    @property
+    def time_step(self) -> float:
+        return self._c.time_step
+
+    @property
+    def times(self) -> np.ndarray:
+        """World time of each path point: ``k * time_step``."""
+        return np.arange(len(self.path)) * self._c.time_step
+
+    @property
     def final_goal_distance(self) -> float:
         return self._c.final_goal_distance
 
@@ -88,19 +103,22 @@ class PlanResult:
 
     @property
     def collision(self) -> dict[str, Any] | None:
-        """``{"obstacle": index or "workspace", "step": k, "point": (x, y)}`` or None."""
+        """``{"obstacle": index or "workspace", "step": k, "time": t, "point": (x, y)}`` or None."""
         c = self._c.collision()
-        return None if c is None else {"obstacle": c[0], "step": c[1], "point": c[2]}
+        return None if c is None else {"obstacle": c[0], "step": c[1], "time": c[2], "point": c[3]}
 
     def to_dict(self, include_path: bool = True) -> dict[str, Any]:
-        """A JSON-ready summary."""
+        """A JSON-ready summary (strict JSON: a clearance with no obstacle at all is null)."""
+        clearance = self.min_clearance if np.isfinite(self.min_clearance) else None
         d: dict[str, Any] = {
             "planner": self.planner,
             "status": self.status,
             "reached": self.reached,
             "steps": self.steps,
             "path_length": self.path_length,
-            "min_clearance": self.min_clearance,
+            "min_clearance": clearance,
+            "min_separation": clearance,
+            "time_step": self.time_step,
             "final_goal_distance": self.final_goal_distance,
             "escapes": [e.__dict__ for e in self.escapes],
             "collision": self.collision,
@@ -108,6 +126,7 @@ class PlanResult:
         }
         if include_path:
             d["path"] = self.path.tolist()
+            d["times"] = self.times.tolist()
         return d
 
     def __repr__(self) -> str:

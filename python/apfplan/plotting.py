@@ -33,6 +33,11 @@ def _pyplot():
     return plt
 
 
+def plain_text(text: str) -> str:
+    """Text shown as written: matplotlib would read `$...$` as mathtext."""
+    return text.replace("$", r"\$")
+
+
 def planner_color(name: str | None, i: int = 0) -> str:
     return PLANNER_COLORS.get(name or "", _FALLBACK[i % len(_FALLBACK)])
 
@@ -94,7 +99,7 @@ def draw_result(ax: "Axes", result: PlanResult, color: str, label: str | None = 
     p = result.path
     text = label or result.planner or "plan"
     ax.plot(p[:, 0], p[:, 1], "-" if index == 0 else "--", color=color, lw=max(1.4, 3.4 - 1.2 * index), zorder=4 + 0.1 * index,
-            label=f"{text}: {result.status} ({result.steps} steps)")
+            label=plain_text(f"{text}: {result.status} ({result.steps} steps)"))
     ax.plot(p[-1, 0], p[-1, 1], marker="X" if not result.reached else "o", ms=8, color=color, mec="k", zorder=6, ls="none")
     for i, e in enumerate(result.escapes):
         ax.plot(*e.target, marker="P", ms=9, color=color, mec="k", zorder=6, ls="none", label="virtual target" if i == 0 else None)
@@ -123,7 +128,7 @@ def plot_plans(
     draw_scenario(ax, scenario)
     for i, r in enumerate(results):
         draw_result(ax, r, planner_color(r.planner, i), index=i)
-    ax.set_title(title or scenario.name)
+    ax.set_title(plain_text(title or scenario.name))
     ax.legend(loc="best", fontsize=8, framealpha=0.85)
     fig.tight_layout()
     return fig

@@ -6,6 +6,7 @@ Parsing and validation happen in the Rust core; this module is a typed view of i
 from __future__ import annotations
 
 import json
+import math
 import re
 from dataclasses import dataclass, field
 from importlib import resources
@@ -189,9 +190,24 @@ class Scenario:
         """The file's ``planner:`` section (a preset plus overrides), as written."""
         return dict(self._spec.get("planner") or {})
 
+    @property
+    def time_step(self) -> float:
+        """Seconds of world time per planner step (ties the robot's step to obstacle motion)."""
+        return float(self._core.time_step)
+
+    @property
+    def moving(self) -> list[int]:
+        """Indices of the obstacles that move."""
+        return list(self._core.moving())
+
     def obstacle_geometry(self) -> list[tuple]:
-        """Exact geometry of each obstacle: ``("circle", (x, y), r)`` or ``("polygon", [(x, y), ...])``."""
-        return list(self._core.geometry())
+        """Exact geometry of each obstacle at rest: ``("circle", (x, y), r)`` or ``("polygon", [(x, y), ...])``."""
+        return list(self._core.geometry(0.0))
+
+    def obstacles_at(self, t: float) -> list[tuple]:
+        """Every obstacle's exact geometry at time ``t`` (seconds), moving ones in their pose
+        then — the one place motion is computed, shared by planning, plots and animations."""
+        return list(self._core.geometry(float(t)))
 
     def planner_params(self, planner: str | None = None, **overrides: Any) -> dict[str, Any]:
         """The fully resolved parameters a plan with ``planner`` would use."""
@@ -225,8 +241,34 @@ def _locate(message: str, source: str | None) -> str:
     return f"{source}: {message}"
 
 
+def _non_finite(value: Any, path: str) -> str | None:
+    """The path of the first NaN or infinite number in ``value``, if any."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return path
+    if isinstance(value, Mapping):
+        for k, v in value.items():
+            found = _non_finite(v, f"{path}.{k}")
+            if found:
+                return found
+    if isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            found = _non_finite(v, f"{path}[{i}]")
+            if found:
+                return found
+    return None
+
+
 def _overrides_json(overrides: Mapping[str, Any]) -> str | None:
-    return json.dumps(overrides) if overrides else None
+    """Planner overrides as JSON for the core; NaN and infinities are named errors."""
+    if not overrides:
+        return None
+    bad = _non_finite(dict(overrides), "planner")
+    if bad:
+        raise ScenarioError(f"{bad}: must be a finite number")
+    try:
+        return json.dumps(overrides, allow_nan=False)
+    except TypeError as e:
+        raise ScenarioError(f"planner overrides: {e}") from None
 
 
 def bundled_names() -> list[str]:
@@ -244,6 +286,8 @@ def load(path_or_name: Union[str, Path]) -> Scenario:
         except (OSError, UnicodeDecodeError) as e:
             raise ScenarioError(f"{p}: cannot read: {e}") from None
         return Scenario.from_text(text, str(p))
+    if p.is_dir():
+        raise ScenarioError(f"{p}: is a directory, not a scenario file")
     name = str(path_or_name)
     root = resources.files("apfplan") / "scenarios"
     f = root / f"{name}.yaml"

@@ -5,7 +5,7 @@ use apfplan::field::evaluate_field;
 use apfplan::geometry::Shape;
 use apfplan::planner::{plan_in, Escape, Motion, Placement, PlanResult, PlannerParams, Preset, Problem};
 use apfplan::scenario::{parse_preset, PlannerSpec};
-use apfplan::{Scenario, ScenarioError, Vec2};
+use apfplan::{Scenario, ScenarioError as CoreError, Vec2};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyReadonlyArray2};
 use pyo3::create_exception;
@@ -15,10 +15,10 @@ use pyo3::types::PyList;
 use serde_json::json;
 use std::time::Instant;
 
-create_exception!(_core, ScenarioErrorPy, PyValueError, "A bad scenario, planner name or override.");
+create_exception!(apfplan._core, ScenarioError, PyValueError, "A bad scenario, planner name or override.");
 
-fn err(e: ScenarioError) -> PyErr {
-    ScenarioErrorPy::new_err(e.to_string())
+fn err(e: CoreError) -> PyErr {
+    ScenarioError::new_err(e.to_string())
 }
 
 /// A validated scenario (immutable).
@@ -74,10 +74,22 @@ impl CoreScenario {
         self.inner.world.walls
     }
 
-    /// The obstacles' exact geometry: `("circle", (cx, cy), r)` or `("polygon", vertices)`.
-    fn geometry<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+    #[getter]
+    fn time_step(&self) -> f64 {
+        self.inner.world.time_step
+    }
+
+    /// Indices of the obstacles that move.
+    fn moving(&self) -> Vec<usize> {
+        (0..self.inner.world.obstacles.len()).filter(|&i| self.inner.world.motion(i).is_some()).collect()
+    }
+
+    /// The obstacles' exact geometry at time `t` (default 0): `("circle", (cx, cy), r)` or
+    /// `("polygon", vertices)`.
+    #[pyo3(signature = (t=0.0))]
+    fn geometry<'py>(&self, py: Python<'py>, t: f64) -> PyResult<Bound<'py, PyList>> {
         let out = PyList::empty(py);
-        for s in &self.inner.world.obstacles {
+        for s in &self.inner.world.shapes_at(t) {
             match s {
                 Shape::Circle(c) => out.append(("circle", pair(c.center), c.radius))?,
                 Shape::Polygon(p) => {
@@ -102,7 +114,7 @@ fn overrides_spec(overrides: Option<&str>) -> PyResult<Option<PlannerSpec>> {
         None => Ok(None),
         Some(text) => {
             let value: serde_json::Value =
-                serde_json::from_str(text).map_err(|e| ScenarioErrorPy::new_err(format!("planner overrides: {e}")))?;
+                serde_json::from_str(text).map_err(|e| ScenarioError::new_err(format!("planner overrides: {e}")))?;
             Ok(Some(apfplan::scenario::from_json_value(value, "planner").map_err(err)?))
         }
     }
@@ -130,7 +142,7 @@ fn params_json(p: &PlannerParams) -> serde_json::Value {
     };
     let repulsive = json!({
         "kind": match f.repulsive.kind { apfplan::field::RepulsiveKind::Paper => "paper", apfplan::field::RepulsiveKind::Khatib => "khatib" },
-        "gain": f.repulsive.gain, "influence": f.repulsive.influence,
+        "gain": f.repulsive.gain, "influence": f.repulsive.influence, "velocity_gain": f.repulsive.velocity_gain,
     });
     let goal_factor = match f.goal_factor {
         apfplan::field::GoalFactor::None => json!({"kind": "none"}),
@@ -190,6 +202,10 @@ impl CorePlan {
     fn compute_time_s(&self) -> f64 {
         self.secs
     }
+    #[getter]
+    fn time_step(&self) -> f64 {
+        self.r.time_step
+    }
     /// The path as a new N×2 float64 array.
     fn path<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray2<f64>> {
         let flat: Vec<f64> = self.r.path.iter().flat_map(|p| [p.x, p.y]).collect();
@@ -200,14 +216,14 @@ impl CorePlan {
     fn escapes(&self) -> Vec<(usize, (f64, f64), (f64, f64), Option<usize>)> {
         self.r.escapes.iter().map(|e| (e.step, pair(e.stall_point), pair(e.target), e.released_step)).collect()
     }
-    /// `(obstacle index or "workspace", step, point)` or None.
+    /// `(obstacle index or "workspace", step, time, point)` or None.
     fn collision<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
         let Some(c) = &self.r.collision else { return Ok(None) };
         let who: Bound<'py, PyAny> = match c.contact {
             apfplan::world::Contact::Obstacle(i) => i.into_pyobject(py)?.into_any(),
             apfplan::world::Contact::Workspace => "workspace".into_pyobject(py)?.into_any(),
         };
-        Ok(Some((who, c.step, pair(c.point)).into_pyobject(py)?.into_any()))
+        Ok(Some((who, c.step, c.time, pair(c.point)).into_pyobject(py)?.into_any()))
     }
 }
 
@@ -294,7 +310,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plan_many, m)?)?;
     m.add_function(wrap_pyfunction!(field, m)?)?;
     m.add_function(wrap_pyfunction!(presets, m)?)?;
-    m.add("ScenarioError", m.py().get_type::<ScenarioErrorPy>())?;
+    m.add("ScenarioError", m.py().get_type::<ScenarioError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -5,7 +5,7 @@ use crate::world::World;
 
 /// Sum of segment lengths.
 pub fn path_length(path: &[Vec2]) -> f64 {
-    path.windows(2).map(|w| w[0].distance(w[1])).sum()
+    path.windows(2).fold(0.0, |acc, w| acc + w[0].distance(w[1]))
 }
 
 /// Least and mean clearance (distance minus `radius`) of the path points.

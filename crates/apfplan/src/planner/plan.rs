@@ -80,6 +80,9 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
     let dt = world.time_step;
     let mut poses = Vec::new();
 
+    // A stall seen after a step is handled at the top of the next iteration, after that
+    // point's clearance and goal test, so a stall inside the goal tolerance is `reached`.
+    let mut stalled = false;
     loop {
         let t = steps as f64 * dt;
         world.poses_at(t, &mut poses);
@@ -90,40 +93,10 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
             status = Status::Reached;
             break;
         }
-        if steps >= params.max_steps {
-            break;
-        }
         let force = sample.force();
         let fnorm = force.norm();
-        let mut stalled = stall.force_vanishes(fnorm);
-        if !stalled {
-            let limit = params.step.min(to_goal);
-            let d = match params.motion {
-                Motion::Step => force * (limit / fnorm),
-                Motion::Gradient { alpha } => {
-                    let d = force * alpha;
-                    let n = d.norm();
-                    if n > limit { d * (limit / n) } else { d }
-                }
-            };
-            let next = p + d;
-            steps += 1;
-            if let Some((contact, time)) = world.swept_contact_during(p, next, radius, sample.clearance, &poses, t, dt) {
-                path.push(next);
-                collision = Some(CollisionInfo { contact, step: steps, time, point: next });
-                status = Status::Collision;
-                break;
-            }
-            p = next;
-            path.push(p);
-            stalled = stall.push(p);
-            if let (Some(esc), Some(last)) = (escape.as_mut(), escapes.last_mut()) {
-                if last.released_step.is_none() && esc.maybe_release(p, last.stall_point, steps) {
-                    last.released_step = Some(steps);
-                }
-            }
-        }
-        if stalled {
+        if stalled || stall.force_vanishes(fnorm) {
+            stalled = false;
             match escape.as_mut() {
                 Some(esc) if escapes.len() < esc.max_escapes() => {
                     let previous = escapes.last().map(|e| e.stall_point);
@@ -133,11 +106,42 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
                     let target = esc.place(world, radius, goal, p, steps, previous);
                     escapes.push(EscapeEvent { step: steps, stall_point: p, target, released_step: None });
                     stall.reset();
+                    // Evaluate the field again with the new attractor before stepping.
+                    continue;
                 }
                 _ => {
                     status = Status::LocalMinimum;
                     break;
                 }
+            }
+        }
+        if steps >= params.max_steps {
+            break;
+        }
+        let limit = params.step.min(to_goal);
+        let d = match params.motion {
+            Motion::Step => force * (limit / fnorm),
+            Motion::Gradient { alpha } => {
+                let d = force * alpha;
+                let n = d.norm();
+                if n > limit { d * (limit / n) } else { d }
+            }
+        };
+        let next = p + d;
+        steps += 1;
+        if let Some(hit) = world.swept_contact_during(p, next, radius, sample.clearance, &poses, t, dt) {
+            path.push(next);
+            min_clearance = min_clearance.min(hit.clearance);
+            collision = Some(CollisionInfo { contact: hit.contact, step: steps, time: hit.time, point: next });
+            status = Status::Collision;
+            break;
+        }
+        p = next;
+        path.push(p);
+        stalled = stall.push(p);
+        if let (Some(esc), Some(last)) = (escape.as_mut(), escapes.last_mut()) {
+            if last.released_step.is_none() && esc.maybe_release(p, last.stall_point, steps) {
+                last.released_step = Some(steps);
             }
         }
     }

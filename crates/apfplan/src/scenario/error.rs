@@ -65,6 +65,10 @@ pub fn did_you_mean<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str
 /// Rewrite serde's "unknown field `x`, expected one of `a`, `b`" (and the same for
 /// variants) into a shorter message with a suggestion.
 pub fn humanize_serde_message(msg: &str) -> String {
+    if let Some(rest) = msg.strip_prefix("duplicate mapping key: ") {
+        let key = rest.split(',').next().unwrap_or(rest).trim();
+        return format!("duplicate key `{key}`");
+    }
     for (head, noun) in [("unknown field `", "key"), ("unknown variant `", "value")] {
         if let Some(rest) = msg.strip_prefix(head) {
             if let Some((word, tail)) = rest.split_once('`') {

@@ -30,7 +30,20 @@ pub struct Scenario {
 impl Scenario {
     /// Parse and validate YAML or JSON text.
     pub fn from_text(text: &str) -> Result<Scenario, ScenarioError> {
-        Scenario::from_spec(from_yaml_str(text)?)
+        Scenario::from_spec(from_yaml_str(text)?).map_err(|e| {
+            // Planner errors are found after the merge with the preset; point at the section.
+            if e.line.is_none() && e.path.starts_with("planner") {
+                #[derive(serde::Deserialize)]
+                struct Sections {
+                    #[serde(default)]
+                    planner: Option<serde_saphyr::Spanned<serde::de::IgnoredAny>>,
+                }
+                if let Ok(Sections { planner: Some(p) }) = from_yaml_str::<Sections>(text) {
+                    return e.at_line(p.referenced.line());
+                }
+            }
+            e
+        })
     }
 
     /// Validate a spec.

@@ -19,15 +19,15 @@ pub fn from_yaml_str<T: DeserializeOwned>(text: &str) -> Result<T, ScenarioError
         let raw = e.to_string();
         // serde-saphyr appends " at line L column C"; the line is reported separately.
         let msg = raw.split(" at line ").next().unwrap_or(&raw).trim().to_string();
-        let path = if path == "." { String::new() } else { path.clone() };
-        ScenarioError::new(path, humanize_serde_message(&msg)).at_line(line)
+        ScenarioError::new(clean_path(&path), humanize_serde_message(&msg)).at_line(line)
     })
 }
 
 /// Deserialize a JSON value into `T`, reporting the field path of an error.
 pub fn from_json_value<T: DeserializeOwned>(value: serde_json::Value, context: &str) -> Result<T, ScenarioError> {
     serde_path_to_error::deserialize(value).map_err(|e| {
-        let p = e.path().to_string();
+        let p = clean_path(&e.path().to_string());
+        let p = if p.is_empty() { ".".to_string() } else { p };
         let path = match (context.is_empty(), p.as_str()) {
             (true, ".") => String::new(),
             (true, _) => p.clone(),
@@ -36,4 +36,11 @@ pub fn from_json_value<T: DeserializeOwned>(value: serde_json::Value, context: &
         };
         ScenarioError::new(path, humanize_serde_message(&e.into_inner().to_string()))
     })
+}
+
+/// The user's view of a serde path: no `.value` of the span wrappers, nothing for the root
+/// or an unknown position.
+fn clean_path(path: &str) -> String {
+    let p = path.replace(".value", "");
+    if p == "." || p == "?" { String::new() } else { p }
 }

@@ -6,9 +6,17 @@ use super::{did_you_mean, ScenarioError};
 use crate::field::{AttractiveKind, GoalFactor, RepulsiveKind};
 use crate::planner::{Escape, Motion, Placement, PlannerParams, Preset, VirtualTargetParams};
 
-fn count(path: &str, v: u64) -> Result<usize, ScenarioError> {
+/// Largest `max_steps`: a path of this many points takes 160 MB.
+pub const MAX_STEPS_LIMIT: u64 = 10_000_000;
+/// Largest stall window (it is kept in memory).
+pub const STALL_WINDOW_LIMIT: u64 = 100_000;
+
+fn count(path: &str, v: u64, limit: u64) -> Result<usize, ScenarioError> {
     if v == 0 {
         return Err(ScenarioError::new(path, "must be >= 1"));
+    }
+    if v > limit {
+        return Err(ScenarioError::new(path, format!("must be <= {limit}, got {v}")));
     }
     usize::try_from(v).map_err(|_| ScenarioError::new(path, "is too large"))
 }
@@ -40,7 +48,7 @@ impl PlannerSpec {
             p.goal_tolerance = p.step;
         }
         if let Some(v) = self.max_steps {
-            p.max_steps = count("planner.max_steps", v)?;
+            p.max_steps = count("planner.max_steps", v, MAX_STEPS_LIMIT)?;
         }
         if let Some(v) = self.goal_tolerance {
             p.goal_tolerance = positive("planner.goal_tolerance", v)?;
@@ -139,7 +147,7 @@ impl PlannerSpec {
                 p.stall.force_threshold = v;
             }
             if let Some(v) = s.window {
-                p.stall.window = count("planner.stall.window", v)?;
+                p.stall.window = count("planner.stall.window", v, STALL_WINDOW_LIMIT)?;
             }
             if let Some(v) = s.fraction {
                 p.stall.fraction = positive("planner.stall.fraction", v)?;
@@ -171,10 +179,13 @@ impl PlannerSpec {
                 vt.gain = positive("planner.escape.gain", v)?;
             }
             if let Some(v) = e.max_escapes {
-                vt.max_escapes = usize::try_from(v).map_err(|_| ScenarioError::new("planner.escape.max_escapes", "is too large"))?;
+                if v > MAX_STEPS_LIMIT {
+                    return Err(ScenarioError::new("planner.escape.max_escapes", format!("must be <= {MAX_STEPS_LIMIT}, got {v}")));
+                }
+                vt.max_escapes = v as usize;
             }
             if let Some(v) = e.hold_steps {
-                vt.hold_steps = count("planner.escape.hold_steps", v)?;
+                vt.hold_steps = count("planner.escape.hold_steps", v, MAX_STEPS_LIMIT)?;
             }
             if let Some(v) = e.release_distance {
                 vt.release_distance = positive("planner.escape.release_distance", v)?;

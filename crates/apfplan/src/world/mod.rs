@@ -26,6 +26,16 @@ pub struct World {
     pub time_step: f64,
 }
 
+/// A contact found by the swept test.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hit {
+    pub contact: Contact,
+    /// World time of the contact.
+    pub time: f64,
+    /// The least clearance (distance minus robot radius, ≤ 0) along the tested piece.
+    pub clearance: f64,
+}
+
 /// What a robot hit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Contact {
@@ -141,7 +151,7 @@ impl World {
     pub fn swept_contact(&self, a: Vec2, b: Vec2, r: f64) -> Option<Contact> {
         let mut poses = Vec::new();
         self.poses_at(0.0, &mut poses);
-        self.swept_contact_during(a, b, r, f64::NEG_INFINITY, &poses, 0.0, 0.0).map(|(c, _)| c)
+        self.swept_contact_during(a, b, r, f64::NEG_INFINITY, &poses, 0.0, 0.0).map(|h| h.contact)
     }
 
     /// Something a disc of radius `r` touches while it moves from `a` (at time `t0`) to `b`
@@ -156,9 +166,10 @@ impl World {
     /// `clearance_at_a`, the clearance at `a` at `t0` (a lower bound will do), skips every
     /// obstacle that cannot close that gap within the step.
     #[allow(clippy::too_many_arguments)]
-    pub fn swept_contact_during(&self, a: Vec2, b: Vec2, r: f64, clearance_at_a: f64, poses: &[Pose], t0: f64, dt: f64) -> Option<(Contact, f64)> {
+    pub fn swept_contact_during(&self, a: Vec2, b: Vec2, r: f64, clearance_at_a: f64, poses: &[Pose], t0: f64, dt: f64) -> Option<Hit> {
         if !self.contains_disc(b, r) {
-            return Some((Contact::Workspace, t0 + dt));
+            let margin = [b.x - self.lo.x, self.hi.x - b.x, b.y - self.lo.y, self.hi.y - b.y].into_iter().fold(f64::INFINITY, f64::min);
+            return Some(Hit { contact: Contact::Workspace, time: t0 + dt, clearance: margin - r });
         }
         let len = a.distance(b);
         let reach = len + r;
@@ -168,8 +179,9 @@ impl World {
                     if clearance_at_a > len || ob.distance_lower_bound(a) > reach {
                         continue;
                     }
-                    if distance_segment_shape(a, b, ob) <= r {
-                        return Some((Contact::Obstacle(i), t0 + dt));
+                    let d = distance_segment_shape(a, b, ob);
+                    if d <= r {
+                        return Some(Hit { contact: Contact::Obstacle(i), time: t0 + dt, clearance: d - r });
                     }
                 }
                 Some(m) => {
@@ -189,8 +201,9 @@ impl World {
                         let f = j as f64 / k as f64;
                         let tb = t0 + dt * f;
                         let lb = m.pose(tb).to_local(a + (b - a) * f);
-                        if distance_segment_shape(la, lb, ob) <= r {
-                            return Some((Contact::Obstacle(i), tb));
+                        let d = distance_segment_shape(la, lb, ob);
+                        if d <= r {
+                            return Some(Hit { contact: Contact::Obstacle(i), time: tb, clearance: d - r });
                         }
                         la = lb;
                     }
