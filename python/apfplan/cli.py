@@ -36,6 +36,36 @@ def _size(text: str) -> tuple[int, int]:
     return w, h
 
 
+def _times(text: str) -> list[float]:
+    try:
+        ts = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--at takes times in seconds like 0,10,20, got {text!r}") from None
+    if not ts or any(not (t >= 0 and t < float("inf")) for t in ts):
+        raise argparse.ArgumentTypeError(f"--at takes finite times >= 0, got {text!r}")
+    return ts
+
+
+def _positive_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if not 1 <= v <= 240:
+        raise argparse.ArgumentTypeError(f"expected 1 to 240, got {v}")
+    return v
+
+
+def _positive_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (0 < v <= 600):
+        raise argparse.ArgumentTypeError(f"expected a number of seconds in (0, 600], got {text!r}")
+    return v
+
+
 def _planners(text: str) -> list[str]:
     names = [p.strip() for p in text.split(",") if p.strip()]
     if not names:
@@ -67,8 +97,20 @@ def _build_parser() -> argparse.ArgumentParser:
     q.add_argument("--planner", "-p", action="append", default=[], help="preset to plan and draw (repeatable)")
     q.add_argument("--compare", type=_planners, default=[], metavar="P1,P2", help="several presets on one picture")
     q.add_argument("--field", action="store_true", help="potential contours and force arrows of the first planner")
-    q.add_argument("--size", type=_size, default=(1000, 800), metavar="WxH", help="image size in pixels (default 1000x800)")
+    q.add_argument("--size", type=_size, default=None, metavar="WxH", help="image size in pixels (default 1000x800; 1500x520 with --at)")
+    q.add_argument("--at", type=_times, default=None, metavar="T1,T2,...", help="snapshots at these times (seconds), side by side")
     q.add_argument("-o", "--output", required=True, help="out.png, out.svg or out.pdf")
+
+    q = sub.add_parser("animate", help="an animation of one or more plans (moving obstacles, virtual targets, clock)")
+    scenario_args(q)
+    q.add_argument("--planner", "-p", action="append", default=[], help="preset to plan and animate (repeatable)")
+    q.add_argument("--compare", type=_planners, default=[], metavar="P1,P2", help="several presets in one animation")
+    q.add_argument("--field", action="store_true", help="the first planner's potential under the scene, frame by frame")
+    q.add_argument("--fps", type=_positive_int, default=20, help="frames per second (default 20)")
+    q.add_argument("--duration", type=_positive_float, default=10.0, metavar="SECONDS",
+                   help="longest animation; longer runs are subsampled (default 10)")
+    q.add_argument("--size", type=_size, default=(800, 640), metavar="WxH", help="frame size in pixels (default 800x640)")
+    q.add_argument("-o", "--output", required=True, help="out.gif or out.mp4")
 
     q = sub.add_parser("validate", help="check a scenario file")
     q.add_argument("scenario", metavar="FILE|NAME")
@@ -119,7 +161,8 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         c.print(f"  steps {r.steps}, path length {r.path_length:.2f}, min clearance {r.min_clearance:.2f}, "
                 f"distance to goal {r.final_goal_distance:.2f}, escapes {len(r.escapes)}, {r.compute_time_s * 1e3:.3f} ms")
         if r.collision:
-            c.print(f"  collided with obstacle {r.collision['obstacle']} at step {r.collision['step']}")
+            c.print(f"  collided with obstacle {r.collision['obstacle']} at step {r.collision['step']} "
+                    f"(t = {r.collision['time']:.3f} s)")
     return EXIT_OK if r.reached else EXIT_NOT_REACHED
 
 
@@ -153,9 +196,41 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     sc = _load(args)
     names = list(dict.fromkeys(args.planner + args.compare)) or [None]
     results = [plan(sc, n) for n in names]
-    fig = plot_plans(sc, results, show_field=args.field, size_px=args.size)
+    if args.at is not None:
+        from .plotting import plot_snapshots
+
+        fig = plot_snapshots(sc, results, args.at, size_px=args.size or (1500, 520))
+    else:
+        fig = plot_plans(sc, results, show_field=args.field, size_px=args.size or (1000, 800))
     save(fig, args.output)
     print(f"wrote {args.output}")
+    return EXIT_OK
+
+
+def _cmd_animate(args: argparse.Namespace) -> int:
+    from .animation import WriterUnavailable, animate
+    from .planning import plan
+
+    if Path(args.output).suffix.lower() not in (".gif", ".mp4"):
+        raise UsageError(f"-o {args.output}: animations can be written as .gif or .mp4")
+    sc = _load(args)
+    names = list(dict.fromkeys(args.planner + args.compare)) or [None]
+    results = [plan(sc, n) for n in names]
+    from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+    try:
+        with Progress(TextColumn("rendering {task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total} frames"),
+                      TimeRemainingColumn(), transient=True) as bar:
+            task = bar.add_task(Path(args.output).name, total=None)
+
+            def progress(i: int, n: int) -> None:
+                bar.update(task, completed=i + 1, total=n)
+
+            n = animate(sc, results, args.output, fps=args.fps, max_seconds=args.duration, show_field=args.field,
+                        size_px=args.size, progress=progress)
+    except WriterUnavailable as e:
+        raise UsageError(str(e)) from None
+    print(f"wrote {args.output} ({n} frames at {args.fps} fps)")
     return EXIT_OK
 
 
@@ -218,14 +293,27 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     sc = load("paper-fig3")
     save(plot_plans(sc, [plan(sc, "traditional"), plan(sc, "paper")], show_field=True, field_planner="paper",
                     title="paper-fig3: traditional vs paper, with the paper's field"), str(out / "paper-fig3-field.png"))
+    # The paper's Fig. 4: moving obstacles, as a triptych and an animation.
+    from .animation import WriterUnavailable, animate
+    from .plotting import plot_snapshots
+
+    fig4 = load("paper-fig4")
+    fig4_results = [plan(fig4, p) for p in args.planners]
+    end = max(r.steps for r in fig4_results) * fig4.time_step
+    save(plot_snapshots(fig4, fig4_results, [0.0, round(end * 0.45, 1), round(end, 1)]), str(out / "paper-fig4-triptych.png"))
+    try:
+        animate(fig4, fig4_results, str(out / "paper-fig4.gif"))
+    except WriterUnavailable as e:
+        print(f"paper-fig4 animation skipped: {e}")
     Console(width=140).print(t)
-    print(f"pictures written to {out}/")
+    print(f"pictures written to {out}/ (paper-fig4.gif is the animation of the moving-obstacle scene)")
     return EXIT_OK
 
 
 COMMANDS = {
     "plan": _cmd_plan,
     "plot": _cmd_plot,
+    "animate": _cmd_animate,
     "validate": _cmd_validate,
     "examples": _cmd_examples,
     "demo": _cmd_demo,

@@ -170,15 +170,16 @@ def _points(points: Iterable[Sequence[float]] | np.ndarray) -> np.ndarray:
     return a
 
 
-def potential(scenario: Scenario, points: Any, planner: str | None = None, **overrides: Any) -> np.ndarray:
-    """Total potential of ``planner``'s field at M points (+inf inside obstacles)."""
-    u, _ = _core.field(scenario._core, _points(points), planner, _overrides_json(overrides))
+def potential(scenario: Scenario, points: Any, planner: str | None = None, t: float = 0.0, **overrides: Any) -> np.ndarray:
+    """Total potential of ``planner``'s field at M points (+inf inside obstacles), with the
+    obstacles in their poses at time ``t``."""
+    u, _ = _core.field(scenario._core, _points(points), planner, _overrides_json(overrides), float(t))
     return u
 
 
-def force(scenario: Scenario, points: Any, planner: str | None = None, **overrides: Any) -> np.ndarray:
-    """Total force −∇U of ``planner``'s field at M points, as an M×2 array."""
-    _, f = _core.field(scenario._core, _points(points), planner, _overrides_json(overrides))
+def force(scenario: Scenario, points: Any, planner: str | None = None, t: float = 0.0, **overrides: Any) -> np.ndarray:
+    """Total force −∇U of ``planner``'s field at M points, as an M×2 array (obstacles at time ``t``)."""
+    _, f = _core.field(scenario._core, _points(points), planner, _overrides_json(overrides), float(t))
     return f
 
 

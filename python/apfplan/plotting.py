@@ -42,23 +42,56 @@ def planner_color(name: str | None, i: int = 0) -> str:
     return PLANNER_COLORS.get(name or "", _FALLBACK[i % len(_FALLBACK)])
 
 
-def draw_scenario(ax: "Axes", scenario: Scenario) -> None:
-    """Workspace, filled obstacles, start and goal."""
+MOVING_FACE = "#4a7fd6"
+
+
+def obstacle_patches(scenario: Scenario, t: float = 0.0) -> list:
+    """One matplotlib patch per obstacle in its pose at time ``t`` (moving ones in blue)."""
     from matplotlib.patches import Circle as CirclePatch
     from matplotlib.patches import Polygon as PolygonPatch
+
+    moving = set(scenario.moving)
+    out = []
+    for i, g in enumerate(scenario.obstacles_at(t)):
+        style = dict(fc=MOVING_FACE if i in moving else "0.55", ec="0.15", lw=0.8, zorder=3 if i in moving else 2)
+        if g[0] == "circle":
+            out.append(CirclePatch(g[1], g[2], **style))
+        else:
+            out.append(PolygonPatch(np.asarray(g[1]), closed=True, **style))
+    return out
+
+
+def update_patches(patches: list, scenario: Scenario, t: float) -> None:
+    """Move ``patches`` (from :func:`obstacle_patches`) to the obstacles' poses at ``t``."""
+    for patch, g in zip(patches, scenario.obstacles_at(t)):
+        if g[0] == "circle":
+            patch.set_center(g[1])
+        else:
+            patch.set_xy(np.asarray(g[1]))
+
+
+def reference_track(scenario: Scenario, index: int, times: np.ndarray) -> np.ndarray:
+    """Positions over ``times`` of obstacle ``index``'s centre (vertex centroid for polygons)."""
+    pts = []
+    for t in times:
+        g = scenario.obstacles_at(float(t))[index]
+        pts.append(g[1] if g[0] == "circle" else np.mean(np.asarray(g[1]), axis=0))
+    return np.asarray(pts, dtype=float).reshape(-1, 2)
+
+
+def draw_scenario(ax: "Axes", scenario: Scenario, t: float = 0.0) -> list:
+    """Workspace, filled obstacles (at time ``t``), start and goal; returns the obstacle patches."""
+    from matplotlib.patches import Circle as CirclePatch
     from matplotlib.patches import Rectangle as RectPatch
 
     (x0, y0), (x1, y1) = scenario.bounds
     ax.add_patch(RectPatch((x0, y0), x1 - x0, y1 - y0, fill=False, lw=1.5 if scenario.walls else 0.8, ec="0.2"))
-    style = dict(fc="0.55", ec="0.15", lw=0.8, zorder=2)
-    for g in scenario.obstacle_geometry():
-        if g[0] == "circle":
-            ax.add_patch(CirclePatch(g[1], g[2], **style))
-        else:
-            ax.add_patch(PolygonPatch(np.asarray(g[1]), closed=True, **style))
-    s, t, r = scenario.start, scenario.goal, scenario.robot_radius
+    patches = obstacle_patches(scenario, t)
+    for patch in patches:
+        ax.add_patch(patch)
+    s, g, r = scenario.start, scenario.goal, scenario.robot_radius
     ax.plot(*s, marker="o", ms=8, color="0.1", zorder=5, ls="none", label="start")
-    ax.plot(*t, marker="*", ms=15, color="gold", mec="0.1", zorder=5, ls="none", label="goal")
+    ax.plot(*g, marker="*", ms=15, color="gold", mec="0.1", zorder=5, ls="none", label="goal")
     if r > 0:
         ax.add_patch(CirclePatch(s, r, fill=False, ec="0.1", lw=0.8, zorder=5))
     pad = 0.02 * max(x1 - x0, y1 - y0)
@@ -67,16 +100,17 @@ def draw_scenario(ax: "Axes", scenario: Scenario) -> None:
     ax.set_aspect("equal")
     ax.set_xlabel("x")
     ax.set_ylabel("y")
+    return patches
 
 
-def draw_field(ax: "Axes", scenario: Scenario, planner: str | None = None, resolution: int = 160, arrows: int = 24, **overrides: Any) -> None:
+def draw_field(ax: "Axes", scenario: Scenario, planner: str | None = None, resolution: int = 160, arrows: int = 24, t: float = 0.0, **overrides: Any) -> None:
     """Potential contours (log-scaled, clipped) and normalized force arrows."""
     (x0, y0), (x1, y1) = scenario.bounds
     nx = resolution
     ny = max(2, int(resolution * (y1 - y0) / (x1 - x0)))
     xs, ys = np.linspace(x0, x1, nx), np.linspace(y0, y1, ny)
     X, Y = np.meshgrid(xs, ys)
-    U = potential(scenario, np.column_stack([X.ravel(), Y.ravel()]), planner, **overrides).reshape(X.shape)
+    U = potential(scenario, np.column_stack([X.ravel(), Y.ravel()]), planner, t, **overrides).reshape(X.shape)
     finite = np.isfinite(U)
     if finite.any():
         cap = np.percentile(U[finite], 95)
@@ -86,9 +120,9 @@ def draw_field(ax: "Axes", scenario: Scenario, planner: str | None = None, resol
     ax_, ay_ = np.linspace(x0, x1, arrows + 2)[1:-1], np.linspace(y0, y1, max(2, int(arrows * (y1 - y0) / (x1 - x0))) + 2)[1:-1]
     AX, AY = np.meshgrid(ax_, ay_)
     pts = np.column_stack([AX.ravel(), AY.ravel()])
-    F = force(scenario, pts, planner, **overrides)
+    F = force(scenario, pts, planner, t, **overrides)
     n = np.linalg.norm(F, axis=1)
-    ok = (n > 0) & np.isfinite(n) & np.isfinite(potential(scenario, pts, planner, **overrides))
+    ok = (n > 0) & np.isfinite(n) & np.isfinite(potential(scenario, pts, planner, t, **overrides))
     F[ok] /= n[ok, None]
     ax.quiver(pts[ok, 0], pts[ok, 1], F[ok, 0], F[ok, 1], color="0.25", alpha=0.6, width=0.002, zorder=1)
 
@@ -141,3 +175,34 @@ def save(fig: "Figure", path: str, dpi: int = 100) -> None:
     with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=dpi)
     _pyplot().close(fig)
+
+
+def plot_snapshots(
+    scenario: Scenario,
+    results: Sequence[PlanResult],
+    times: Sequence[float],
+    size_px: tuple[int, int] = (1500, 520),
+    dpi: int = 100,
+) -> "Figure":
+    """Side-by-side snapshots at the given times, like the paper's Fig. 4 (a), (b), (c):
+    obstacles in their poses then, the moving obstacles' tracks so far, and each robot's path
+    up to that time."""
+    fig, axes = figure(size_px, dpi, ncols=len(times))
+    moving = scenario.moving
+    for ax, t, letter in zip(axes, times, "abcdefghijklmnopqrstuvwxyz"):
+        draw_scenario(ax, scenario, t)
+        track_times = np.linspace(0.0, t, max(2, int(t / scenario.time_step) + 1))
+        for i in moving:
+            tr = reference_track(scenario, i, track_times)
+            ax.plot(tr[:, 0], tr[:, 1], ":", color=MOVING_FACE, lw=1.2, zorder=2)
+        for j, r in enumerate(results):
+            k = min(len(r.path) - 1, int(round(t / r.time_step)))
+            col = planner_color(r.planner, j)
+            ax.plot(r.path[: k + 1, 0], r.path[: k + 1, 1], "-" if j == 0 else "--", color=col, lw=max(1.4, 3.0 - 1.0 * j), zorder=4 + 0.1 * j,
+                    label=plain_text(f"{r.planner}: {r.status}") if ax is axes[0] else None)
+            ax.plot(*r.path[k], marker="o", ms=7, color=col, mec="k", zorder=6, ls="none")
+        ax.set_title(plain_text(f"({letter}) t = {t:g} s"))
+    axes[0].legend(loc="upper left", fontsize=8, framealpha=0.85)
+    fig.suptitle(plain_text(scenario.name))
+    fig.tight_layout()
+    return fig

@@ -1,7 +1,7 @@
 //! Thin PyO3 bindings: the private module `apfplan._core`. Everything else lives in the
 //! `apfplan` core crate (logic) and the `apfplan` Python package (facade, CLI, plots).
 
-use apfplan::field::evaluate_field;
+use apfplan::field::evaluate_field_at;
 use apfplan::geometry::Shape;
 use apfplan::planner::{plan_in, Escape, Motion, Placement, PlanResult, PlannerParams, Preset, Problem};
 use apfplan::scenario::{parse_preset, PlannerSpec};
@@ -262,15 +262,17 @@ fn plan_many<'py>(
     Ok(results.into_iter().map(|r| CorePlan { r, secs: per }).collect())
 }
 
-/// Total potential (M) and force (M×2) of a planner's field at M points.
+/// Total potential (M) and force (M×2) of a planner's field at M points, with the obstacles
+/// in their poses at time `t`.
 #[pyfunction]
-#[pyo3(signature = (scenario, points, planner=None, overrides=None))]
+#[pyo3(signature = (scenario, points, planner=None, overrides=None, t=0.0))]
 fn field<'py>(
     py: Python<'py>,
     scenario: &CoreScenario,
     points: PyReadonlyArray2<'py, f64>,
     planner: Option<&str>,
     overrides: Option<&str>,
+    t: f64,
 ) -> PyResult<(Bound<'py, numpy::PyArray1<f64>>, Bound<'py, numpy::PyArray2<f64>>)> {
     let pb = problem(&scenario.inner, planner, overrides)?;
     let pts = points.as_array();
@@ -281,8 +283,10 @@ fn field<'py>(
     let (u, f) = py.detach(|| {
         let mut u = Vec::with_capacity(pts.len());
         let mut f = Vec::with_capacity(pts.len() * 2);
+        let mut poses = Vec::new();
+        pb.world.poses_at(t, &mut poses);
         for &p in &pts {
-            let s = evaluate_field(&pb.params.field, &pb.world, pb.radius, pb.goal, p, None);
+            let s = evaluate_field_at(&pb.params.field, &pb.world, &poses, t, pb.radius, pb.goal, p, None);
             u.push(s.potential);
             f.push(-s.gradient.x);
             f.push(-s.gradient.y);

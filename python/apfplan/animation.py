@@ -1,0 +1,187 @@
+"""Animations of plans among moving obstacles: GIF (Pillow) or MP4 (the ffmpeg that the
+imageio-ffmpeg package bundles). matplotlib, Pillow and imageio-ffmpeg are imported lazily."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from .planning import PlanResult
+from .plotting import (
+    MOVING_FACE,
+    draw_scenario,
+    figure,
+    plain_text,
+    planner_color,
+    reference_track,
+    update_patches,
+)
+from .scenario import Scenario
+
+
+class WriterUnavailable(RuntimeError):
+    """Neither Pillow (GIF) nor imageio-ffmpeg (MP4) can write the requested file."""
+
+
+def frame_times(results: Sequence[PlanResult], fps: int, max_seconds: float) -> np.ndarray:
+    """World times of the frames: the whole run, in real time when it is shorter than
+    ``max_seconds``, otherwise subsampled so the animation lasts ``max_seconds``; one frame
+    more to show the end."""
+    end = max((len(r.path) - 1) * r.time_step for r in results) if results else 0.0
+    duration = min(end, max_seconds) if end > 0 else 0.0
+    n = max(2, int(math.ceil(duration * fps)) + 1)
+    return np.linspace(0.0, end, n)
+
+
+class _GifSink:
+    """Frames to an animated GIF with Pillow (one adaptive palette per frame)."""
+
+    def __init__(self, path: Path, fps: int) -> None:
+        try:
+            from PIL import Image
+        except ImportError:
+            raise WriterUnavailable("writing a GIF needs Pillow: pip install pillow") from None
+        self._image, self._path, self._fps, self._frames = Image, path, fps, []
+
+    def add(self, rgb: np.ndarray) -> None:
+        self._frames.append(self._image.fromarray(rgb).quantize(colors=255, method=self._image.Quantize.FASTOCTREE))
+
+    def close(self) -> None:
+        first, *rest = self._frames
+        first.save(self._path, format="GIF", save_all=True, append_images=rest, duration=round(1000 / self._fps), loop=0)
+
+
+class _Mp4Sink:
+    """Frames to an H.264 MP4 through the ffmpeg binary that imageio-ffmpeg bundles."""
+
+    def __init__(self, path: Path, fps: int, size: tuple[int, int]) -> None:
+        try:
+            import imageio_ffmpeg
+        except ImportError:
+            raise WriterUnavailable("writing an MP4 needs imageio-ffmpeg: pip install imageio-ffmpeg (or write a .gif)") from None
+        self._gen = imageio_ffmpeg.write_frames(str(path), size, fps=fps, codec="libx264", pix_fmt_out="yuv420p",
+                                                macro_block_size=1, output_params=["-f", "mp4"])
+        self._gen.send(None)
+
+    def add(self, rgb: np.ndarray) -> None:
+        self._gen.send(np.ascontiguousarray(rgb).tobytes())
+
+    def close(self) -> None:
+        self._gen.close()
+
+
+def _sink(path: str, tmp: Path, fps: int, size: tuple[int, int]):
+    suffix = Path(path).suffix.lower()
+    if suffix == ".gif":
+        return _GifSink(tmp, fps)
+    if suffix == ".mp4":
+        return _Mp4Sink(tmp, fps, size)
+    raise WriterUnavailable(f"{path}: animations can be written as .gif or .mp4")
+
+
+def animate(
+    scenario: Scenario,
+    results: Sequence[PlanResult],
+    output: str,
+    fps: int = 20,
+    max_seconds: float = 10.0,
+    show_field: bool = False,
+    field_planner: str | None = None,
+    size_px: tuple[int, int] = (800, 640),
+    dpi: int = 100,
+    progress: Callable[[int, int], Any] | None = None,
+) -> int:
+    """Render ``results`` on ``scenario`` to ``output`` (.gif or .mp4), atomically. Returns the
+    number of frames. ``progress(i, n)`` is called after each frame.
+
+    The static scene (axes, static obstacles, start, goal, legend) is drawn once; each frame
+    restores it and draws only what moves (blitting), so a frame costs a few milliseconds."""
+    from ._io import atomic_path
+    from .planning import potential
+
+    if Path(output).suffix.lower() not in (".gif", ".mp4"):
+        raise WriterUnavailable(f"{output}: animations can be written as .gif or .mp4")
+    # yuv420p needs even sizes.
+    size_px = (size_px[0] - size_px[0] % 2, size_px[1] - size_px[1] % 2)
+    times = frame_times(results, fps, max_seconds)
+    fig, (ax,) = figure(size_px, dpi)
+    patches = draw_scenario(ax, scenario, 0.0)
+    moving = scenario.moving
+    dynamic: list = []
+    image = None
+    grid = None
+    if show_field:
+        (x0, y0), (x1, y1) = scenario.bounds
+        nx = 120
+        ny = max(2, int(nx * (y1 - y0) / (x1 - x0)))
+        X, Y = np.meshgrid(np.linspace(x0, x1, nx), np.linspace(y0, y1, ny))
+        grid = (np.column_stack([X.ravel(), Y.ravel()]), X.shape)
+        image = ax.imshow(np.zeros(X.shape), origin="lower", extent=(x0, x1, y0, y1), cmap="viridis", alpha=0.45,
+                          zorder=0, aspect="auto", animated=True)
+        dynamic.append(image)
+        dynamic.extend(p for i, p in enumerate(patches) if i not in moving)  # redrawn over the field
+    dynamic.extend(patches[i] for i in moving)
+    tracks = {i: reference_track(scenario, i, times) for i in moving}
+    track_lines = {i: ax.plot([], [], ":", color=MOVING_FACE, lw=1.2, zorder=2)[0] for i in moving}
+    dynamic.extend(track_lines.values())
+    robots = []
+    for j, r in enumerate(results):
+        col = planner_color(r.planner, j)
+        line = ax.plot([], [], "-" if j == 0 else "--", color=col, lw=max(1.4, 3.0 - 1.0 * j), zorder=4,
+                       label=plain_text(f"{r.planner}: {r.status}"))[0]
+        dot = ax.plot([], [], marker="o", ms=8, color=col, mec="k", zorder=6, ls="none")[0]
+        vt = ax.plot([], [], marker="P", ms=10, color=col, mec="k", zorder=6, ls="none")[0]
+        robots.append((r, line, dot, vt))
+        dynamic.extend((line, dot, vt))
+    clock = ax.text(0.01, 0.99, "", transform=ax.transAxes, va="top", ha="left", fontsize=10, zorder=10,
+                    family="monospace", bbox=dict(fc="white", ec="0.7", alpha=0.85))
+    dynamic.append(clock)
+    ax.legend(loc="lower right", fontsize=8, framealpha=0.85)
+    ax.set_title(plain_text(scenario.name))
+    fig.tight_layout()
+    for a in dynamic:
+        a.set_animated(True)
+    canvas = fig.canvas
+    canvas.draw()
+    background = canvas.copy_from_bbox(fig.bbox)
+    width, height = canvas.get_width_height()
+    planner_for_field = field_planner or (results[0].planner if results else None)
+
+    with atomic_path(output) as tmp:
+        sink = _sink(output, tmp, fps, (width, height))
+        for frame, t in enumerate(times):
+            t = float(t)
+            canvas.restore_region(background)
+            update_patches(patches, scenario, t)
+            if image is not None and grid is not None:
+                U = potential(scenario, grid[0], planner_for_field, t).reshape(grid[1])
+                finite = np.isfinite(U)
+                cap = np.percentile(U[finite], 95) if finite.any() else 1.0
+                Z = np.log1p(np.clip(np.where(finite, U, cap), 0, cap))
+                image.set_data(Z)
+                image.set_clim(Z.min(), Z.max())
+            for i in moving:
+                track_lines[i].set_data(tracks[i][: frame + 1, 0], tracks[i][: frame + 1, 1])
+            lines = []
+            for r, line, dot, vt in robots:
+                k = min(len(r.path) - 1, int(round(t / r.time_step)))
+                line.set_data(r.path[: k + 1, 0], r.path[: k + 1, 1])
+                dot.set_data([r.path[k, 0]], [r.path[k, 1]])
+                active = [e.target for e in r.escapes if e.step <= k and (e.released_step is None or e.released_step > k)]
+                vt.set_data([a[0] for a in active], [a[1] for a in active])
+                lines.append(f"{r.planner}: {r.status if k == len(r.path) - 1 else 'running'}")
+            clock.set_text(plain_text(f"t = {t:6.2f} s\n" + "\n".join(lines)))
+            for a in dynamic:
+                ax.draw_artist(a)
+            canvas.blit(fig.bbox)
+            sink.add(np.asarray(canvas.buffer_rgba())[..., :3])
+            if progress is not None:
+                progress(frame, len(times))
+        sink.close()
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+    return len(times)
