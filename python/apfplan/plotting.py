@@ -202,7 +202,7 @@ def plot_snapshots(
                     label=plain_text(f"{r.planner}: {r.status}") if ax is axes[0] else None)
             ax.plot(*r.path[k], marker="o", ms=7, color=col, mec="k", zorder=6, ls="none")
         ax.set_title(plain_text(f"({letter}) t = {t:g} s"))
-    axes[0].legend(loc="upper left", fontsize=8, framealpha=0.85)
+    axes[0].legend(loc="lower right", fontsize=8, framealpha=0.85)
     fig.suptitle(plain_text(scenario.name))
     fig.tight_layout()
     return fig

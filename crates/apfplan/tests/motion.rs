@@ -650,7 +650,6 @@ fn sampled_contact(w: &World, i: usize, a: Vec2, b: Vec2, r: f64, t0: f64, dt: f
 }
 
 #[test]
-#[ignore = "BUG: swept_contact_during treats a bouncing obstacle as moving straight when its velocity is the same at both ends of the step (an even number of bounces), and misses the contact"]
 fn a_fast_obstacle_bouncing_twice_in_one_step_is_a_collision() {
     // 200 per second in a reference range of 99 (x ∈ [0.5, 99.5]): from x = 1 it goes to
     // 99.5, back to 0.5 and on to 3 within the first second, passing the robot twice; the
@@ -673,7 +672,6 @@ fn a_fast_obstacle_bouncing_twice_in_one_step_is_a_collision() {
 }
 
 #[test]
-#[ignore = "BUG: swept_contact_during treats a waypoint obstacle as moving straight when its velocity is the same at both ends of the step, though it turned corners in between, and misses the contact"]
 fn a_waypoint_obstacle_turning_two_corners_in_one_step_is_a_collision() {
     // A staircase (20, 20) → (40, 20) → (40, 30) → (60, 30) at 15 per second: from t = 1 to
     // t = 2 the circle goes (35, 20) → (40, 20) → (40, 30), heading +x at both ends, and
@@ -696,7 +694,6 @@ fn a_waypoint_obstacle_turning_two_corners_in_one_step_is_a_collision() {
 }
 
 #[test]
-#[ignore = "BUG: swept_contact_during treats a waypoint obstacle that completes a whole loop in one step as still, and misses the contact"]
 fn a_waypoint_obstacle_looping_once_per_step_is_a_collision() {
     // A circle going around a 40×40 square (perimeter 160) at 160 per second: at t = 0 and
     // t = 1 it is at the same place with the same velocity, and it passes the still robot

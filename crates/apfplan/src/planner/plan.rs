@@ -26,7 +26,8 @@ pub struct CollisionInfo {
     pub contact: Contact,
     /// Index of the step that collided (its end point is the last path point).
     pub step: usize,
-    /// World time of the contact (within the step, for a moving obstacle).
+    /// World time at which the contact was found: the end of the step, or of the sub-step of
+    /// the swept test for an obstacle whose motion bends within the step.
     pub time: f64,
     pub point: Vec2,
 }

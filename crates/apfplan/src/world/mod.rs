@@ -191,9 +191,9 @@ impl World {
                     if clearance_at_a > len + shift || ob.distance_lower_bound(p0.to_local(a)) > reach + shift {
                         continue;
                     }
-                    let (_, v0) = m.reference(t0);
-                    let (_, v1) = m.reference(t0 + dt);
-                    let straight = m.angular_velocity == 0.0 && !matches!(m.path, Path::Orbit { .. }) && v0 == v1;
+                    // One exact piece when the obstacle translates at constant velocity through
+                    // the whole step (no bounce, corner or wrap in between).
+                    let straight = m.angular_velocity == 0.0 && !matches!(m.path, Path::Orbit { .. }) && m.piece(t0) == m.piece(t0 + dt);
                     let quarter = 0.25 * len.max(r).max(1e-9);
                     let k = if straight { 1 } else { ((shift.max(len) / quarter).ceil() as usize).clamp(1, 64) };
                     let mut la = p0.to_local(a);

@@ -112,6 +112,49 @@ impl ObstacleMotion {
         }
     }
 
+    /// Which piece of constant velocity the motion is in at time `t`: two times with the
+    /// same piece are joined by a straight motion at constant velocity (no bounce, waypoint
+    /// corner or wrap in between). Orbits and spins are never straight; see the swept test.
+    pub fn piece(&self, t: f64) -> (i64, i64) {
+        fn axis(x0: f64, v: f64, t: f64, a: f64, b: f64, bounce: bool) -> i64 {
+            let len = b - a;
+            if len <= 0.0 || v == 0.0 {
+                return 0;
+            }
+            let w = x0 - a + v * t;
+            if bounce {
+                (w / len).floor() as i64
+            } else if w < 0.0 {
+                -1
+            } else if w > len {
+                1
+            } else {
+                0
+            }
+        }
+        match &self.path {
+            Path::Linear { velocity, bounce } => (
+                axis(self.pivot.x, velocity.x, t, self.lo.x, self.hi.x, *bounce),
+                axis(self.pivot.y, velocity.y, t, self.lo.y, self.hi.y, *bounce),
+            ),
+            Path::Waypoints { speed, pingpong, cumulative, .. } => {
+                let total = *cumulative.last().unwrap_or(&0.0);
+                if total <= 0.0 {
+                    return (0, 0);
+                }
+                let travelled = speed * t;
+                let lap = (travelled / total).floor();
+                let mut s = travelled - lap * total;
+                if *pingpong && (lap as i64).rem_euclid(2) == 1 {
+                    s = total - s;
+                }
+                let seg = cumulative.partition_point(|&c| c <= s) as i64;
+                (lap as i64, seg)
+            }
+            Path::Orbit { .. } => (0, 0),
+        }
+    }
+
     /// An upper bound of the speed of the reference point (for the swept test's cheap
     /// rejection).
     pub fn max_speed(&self) -> f64 {
