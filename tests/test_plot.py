@@ -117,7 +117,8 @@ def test_demo_writes_pictures_and_table(capsys, tmp_path):
     rc, so, se = run(capsys, "demo", "-o", out)
     assert rc == 0 and se == ""
     names = sorted(p.name for p in out.iterdir())
-    assert names == sorted([f"{n}.png" for n in apfplan.bundled_names()] + ["paper-fig3-field.png"])
+    assert names == sorted([f"{n}.png" for n in apfplan.bundled_names()]
+                           + ["paper-fig3-field.png", "paper-fig4-triptych.png", "paper-fig4.gif"])
     for p in out.iterdir():
         with Image.open(p) as img:
             assert img.format == "PNG"

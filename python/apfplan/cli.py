@@ -216,11 +216,14 @@ def _cmd_animate(args: argparse.Namespace) -> int:
     sc = _load(args)
     names = list(dict.fromkeys(args.planner + args.compare)) or [None]
     results = [plan(sc, n) for n in names]
+    from rich.console import Console
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 
+    # The progress bar goes to stderr, and only to a terminal: stdout stays the one result line.
+    err = Console(stderr=True)
     try:
         with Progress(TextColumn("rendering {task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total} frames"),
-                      TimeRemainingColumn(), transient=True) as bar:
+                      TimeRemainingColumn(), transient=True, console=err, disable=not err.is_terminal) as bar:
             task = bar.add_task(Path(args.output).name, total=None)
 
             def progress(i: int, n: int) -> None:

@@ -23,15 +23,20 @@
 //! | virtual target escape | [`planner::VirtualTargetEscape`] | §3.2 |
 //! | the planner | [`planner::plan`] | §4 |
 //! | scenario schema and validation | [`scenario`] | |
+//! | triangulation (ear clipping) | [`geometry::triangulate`] | |
+//! | optimal length for a disc robot (visibility graph, lower and upper bound) | [`shortest_path::shortest_path`] | |
+//! | benchmark scenario families (seeded) | [`generate::generate`] | |
 //! | path metrics | [`metrics`] | |
 //! | batches of plans (feature `parallel`) | [`batch::plan_many`] | |
 
 pub mod batch;
 pub mod field;
+pub mod generate;
 pub mod geometry;
 pub mod metrics;
 pub mod planner;
 pub mod scenario;
+pub mod shortest_path;
 pub mod world;
 
 pub use geometry::Vec2;

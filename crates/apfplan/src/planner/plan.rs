@@ -26,8 +26,8 @@ pub struct CollisionInfo {
     pub contact: Contact,
     /// Index of the step that collided (its end point is the last path point).
     pub step: usize,
-    /// World time at which the contact was found: the end of the step, or of the sub-step of
-    /// the swept test for an obstacle whose motion bends within the step.
+    /// World time of the first contact within the step (exact for static obstacles and for
+    /// obstacles translating at constant velocity; within a sub-step's chord otherwise).
     pub time: f64,
     pub point: Vec2,
 }

@@ -18,11 +18,32 @@ pub struct ScenarioSpec {
     pub robot: RobotSpec,
     /// Seconds of world time per planner step (ties the robot's step to obstacle motion).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub time_step: Option<f64>,
+    pub time_step: Option<Spanned<f64>>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub planner: Option<PlannerSpec>,
     #[serde(default)]
     pub obstacles: Vec<Spanned<ObstacleSpec>>,
+    /// Set by the benchmark generators: where the scenario came from and its optimum.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub benchmark: Option<BenchmarkSpec>,
+}
+
+/// `benchmark:` — provenance and optimum of a generated scenario.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct BenchmarkSpec {
+    pub family: String,
+    pub seed: u64,
+    pub index: u64,
+    /// Shortest collision-free path length for the robot radius, a lower bound (chords).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub optimal_length: Option<f64>,
+    /// The same with tangents: an upper bound; the true optimum lies in between.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub optimal_upper: Option<f64>,
+    /// The family's random parameters for this scenario.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub params: Option<serde_json::Map<String, serde_json::Value>>,
 }
 
 fn one() -> u32 {

@@ -183,8 +183,8 @@ pub fn build_world(spec: &ScenarioSpec) -> Result<World, ScenarioError> {
         obstacles.push(shape);
     }
     let mut world = World::new(lo, hi, spec.workspace.walls, obstacles);
-    if let Some(dt) = spec.time_step {
-        world.time_step = positive("time_step", dt)?;
+    if let Some(dt) = &spec.time_step {
+        world.time_step = positive("time_step", dt.value).map_err(|e| e.at_line(dt.referenced.line()))?;
     }
     if spec.obstacles.iter().any(|o| o.value.motion.is_some()) {
         let mut motions = Vec::with_capacity(spec.obstacles.len());

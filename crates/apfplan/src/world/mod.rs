@@ -26,6 +26,25 @@ pub struct World {
     pub time_step: f64,
 }
 
+/// The earliest fraction τ of the segment `a`–`b` at which a disc of radius `r` moving along
+/// it touches `shape` (bisection on the prefix test, which is monotone in τ); the segment
+/// must touch it somewhere.
+fn first_contact(a: Vec2, b: Vec2, shape: &Shape, r: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0, 1.0);
+    if distance_segment_shape(a, a, shape) <= r {
+        return 0.0;
+    }
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if distance_segment_shape(a, a + (b - a) * mid, shape) <= r {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
+}
+
 /// A contact found by the swept test.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Hit {
@@ -181,7 +200,8 @@ impl World {
                     }
                     let d = distance_segment_shape(a, b, ob);
                     if d <= r {
-                        return Some(Hit { contact: Contact::Obstacle(i), time: t0 + dt, clearance: d - r });
+                        let tau = first_contact(a, b, ob, r);
+                        return Some(Hit { contact: Contact::Obstacle(i), time: t0 + dt * tau, clearance: d - r });
                     }
                 }
                 Some(m) => {
@@ -203,7 +223,9 @@ impl World {
                         let lb = m.pose(tb).to_local(a + (b - a) * f);
                         let d = distance_segment_shape(la, lb, ob);
                         if d <= r {
-                            return Some(Hit { contact: Contact::Obstacle(i), time: tb, clearance: d - r });
+                            let tau = first_contact(la, lb, ob, r);
+                            let time = t0 + dt * ((j - 1) as f64 + tau) / k as f64;
+                            return Some(Hit { contact: Contact::Obstacle(i), time, clearance: d - r });
                         }
                         la = lb;
                     }
