@@ -121,7 +121,9 @@ def test_demo_writes_pictures_and_table(capsys, tmp_path):
                            + ["paper-fig3-field.png", "paper-fig4-triptych.png", "paper-fig4.gif"])
     for p in out.iterdir():
         with Image.open(p) as img:
-            assert img.format == "PNG"
+            assert img.format == ("GIF" if p.suffix == ".gif" else "PNG")
+            if p.suffix == ".gif":
+                assert img.n_frames > 10
     for n in apfplan.bundled_names():
         assert n in so
     assert "local_minimum" in so and "reached" in so
