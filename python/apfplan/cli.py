@@ -118,6 +118,24 @@ def _build_parser() -> argparse.ArgumentParser:
     q = sub.add_parser("examples", help="list the bundled scenarios (or the planner presets)")
     q.add_argument("--planners", action="store_true", help="list the planner presets instead")
 
+    q = sub.add_parser("generate", help="write a generated benchmark family as scenario files")
+    q.add_argument("family", help="random, gnron, u-trap, narrow-gap or lattice")
+    q.add_argument("--count", type=int, default=20)
+    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("-o", "--output", required=True, help="directory for the YAML files")
+
+    q = sub.add_parser("bench", help="planners x scenario sets -> results.csv and a summary (`bench report RESULTS -o DIR` for plots)")
+    q.add_argument("sets", nargs="+", metavar="SET", help="scenario file, directory, bundled name, `bundled`, or a family")
+    q.add_argument("--planner", "-p", type=_planners, default=["apf"], metavar="P1,P2",
+                   help="presets and baselines (astar, astar-smooth, rrtconnect, rrtstar); `apf` = all presets, `all` = everything")
+    q.add_argument("--count", type=int, default=200, help="scenarios per generated family (default 200)")
+    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--jobs", "-j", type=int, default=0, help="threads for the APF plans (0: all cores)")
+    q.add_argument("-o", "--output", help="results.csv or results.parquet (rows are written as runs finish)")
+    q.add_argument("-O", "--report-dir", dest="report_dir", help="with `bench report`: directory for plots and summary.md")
+    q.add_argument("--resume", action="store_true", help="continue an interrupted sweep in --output")
+    q.add_argument("--dask", metavar="ADDRESS", help="run on a Dask cluster (scheduler address, or local:N)")
+
     q = sub.add_parser("demo", help="traditional vs paper on the bundled scenes: pictures and a table")
     q.add_argument("-o", "--output", default="out", help="output directory (default out/)")
     q.add_argument("--planners", type=_planners, default=["traditional", "paper"], metavar="P1,P2")
@@ -313,6 +331,56 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_generate(args: argparse.Namespace) -> int:
+    from ._io import write_text
+    from .bench import generate
+
+    scs = generate(args.family, args.count, args.seed)
+    out = Path(args.output)
+    out.mkdir(parents=True, exist_ok=True)
+    for sc in scs:
+        write_text(out / f"{sc.name}.yaml", sc.to_yaml())
+    print(f"wrote {len(scs)} {args.family} scenarios to {out}/")
+    return EXIT_OK
+
+
+def _cmd_bench(args: argparse.Namespace) -> int:
+    from . import bench
+
+    if args.sets[0] == "report":
+        if len(args.sets) != 2:
+            raise UsageError("usage: apfplan bench report RESULTS -o DIR")
+        outdir = args.output or args.report_dir
+        if not outdir:
+            raise UsageError("bench report needs -o DIR")
+        md = bench.report(args.sets[1], outdir)
+        print(f"wrote {md} and the plots beside it")
+        return EXIT_OK
+    if args.count <= 0:
+        raise UsageError(f"--count must be >= 1, got {args.count}")
+    if args.jobs < 0:
+        raise UsageError(f"--jobs must be >= 0, got {args.jobs}")
+    if args.output and Path(args.output).suffix.lower() not in (".csv", ".parquet"):
+        raise UsageError(f"-o {args.output}: results are written as .csv or .parquet")
+    planners = bench.check_planners(args.planner)
+    items = bench.resolve_sets(args.sets, args.count, args.seed)
+    if not bench.ompl_available() and any(p in bench.OMPL_PLANNERS for p in planners):
+        print("note: OMPL is not installed (pip install 'apfplan[baselines]'): rrtconnect and rrtstar are skipped", file=sys.stderr)
+    from rich.console import Console
+    from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+    err = Console(stderr=True)
+    with Progress(TextColumn("sweep"), BarColumn(), TextColumn("{task.completed}/{task.total} runs"), TimeRemainingColumn(),
+                  transient=True, console=err, disable=not err.is_terminal) as bar:
+        task = bar.add_task("sweep", total=None)
+        rows = bench.sweep(items, planners, args.output, jobs=args.jobs, resume=args.resume, dask=args.dask,
+                           progress=lambda i, n: bar.update(task, completed=i, total=n))
+    bench.print_summary(bench.summarize(rows))
+    if args.output:
+        print(f"{len(rows)} rows in {args.output}")
+    return EXIT_OK
+
+
 COMMANDS = {
     "plan": _cmd_plan,
     "plot": _cmd_plot,
@@ -320,6 +388,8 @@ COMMANDS = {
     "validate": _cmd_validate,
     "examples": _cmd_examples,
     "demo": _cmd_demo,
+    "generate": _cmd_generate,
+    "bench": _cmd_bench,
 }
 
 

@@ -155,7 +155,7 @@ def plan_many(
 ) -> list[PlanResult]:
     """Plan many scenarios in parallel in the core (``jobs=0``: all cores); input order kept.
 
-    ``compute_time_s`` of each result is the batch's wall time divided by its size.
+    Each result carries its own ``compute_time_s`` (measured around that plan in the core).
     """
     ds = _core.plan_many([s._core for s in scenarios], planner, _overrides_json(overrides), int(jobs))
     return [PlanResult(d, _planner_name(s, planner)) for d, s in zip(ds, scenarios)]

@@ -241,8 +241,8 @@ fn plan(py: Python<'_>, scenario: &CoreScenario, planner: Option<&str>, override
     Ok(CorePlan { r, secs })
 }
 
-/// Plan many scenarios in parallel (rayon, GIL released); results in input order. Each
-/// result's `compute_time_s` is the batch's wall time divided by the number of plans.
+/// Plan many scenarios in parallel (rayon, GIL released) on `jobs` threads (0: all cores);
+/// results in input order, each with its own compute time.
 #[pyfunction]
 #[pyo3(signature = (scenarios, planner=None, overrides=None, jobs=0))]
 fn plan_many<'py>(
@@ -252,14 +252,26 @@ fn plan_many<'py>(
     overrides: Option<&str>,
     jobs: usize,
 ) -> PyResult<Vec<CorePlan>> {
-    let problems = scenarios.iter().map(|s| problem(&s.inner, planner, overrides)).collect::<PyResult<Vec<_>>>()?;
-    let (results, secs) = py.detach(|| {
+    use rayon::prelude::*;
+    let items = scenarios
+        .iter()
+        .map(|s| Ok((&s.inner, params(&s.inner, planner, overrides)?)))
+        .collect::<PyResult<Vec<_>>>()?;
+    let run = |(sc, p): &(&Scenario, PlannerParams)| {
         let t = Instant::now();
-        let r = apfplan::batch::plan_many(&problems, jobs);
-        (r, t.elapsed().as_secs_f64())
+        let r = plan_in(&sc.world, sc.start, sc.goal, sc.radius, p);
+        CorePlan { r, secs: t.elapsed().as_secs_f64() }
+    };
+    let out = py.detach(|| {
+        if jobs == 1 {
+            return Ok(items.iter().map(run).collect());
+        }
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(jobs)
+            .build()
+            .map(|pool| pool.install(|| items.par_iter().map(run).collect::<Vec<_>>()))
     });
-    let per = if results.is_empty() { 0.0 } else { secs / results.len() as f64 };
-    Ok(results.into_iter().map(|r| CorePlan { r, secs: per }).collect())
+    out.map_err(|e| PyValueError::new_err(format!("cannot start {jobs} threads: {e}")))
 }
 
 /// Total potential (M) and force (M×2) of a planner's field at M points, with the obstacles
@@ -300,6 +312,92 @@ fn field<'py>(
     ))
 }
 
+fn points_of(a: &PyReadonlyArray2<'_, f64>) -> PyResult<Vec<Vec2>> {
+    let v = a.as_array();
+    if v.ncols() != 2 {
+        return Err(PyValueError::new_err(format!("expected an N x 2 array, got {} columns", v.ncols())));
+    }
+    Ok(v.rows().into_iter().map(|r| Vec2::new(r[0], r[1])).collect())
+}
+
+fn array_of<'py>(py: Python<'py>, pts: &[Vec2]) -> Bound<'py, numpy::PyArray2<f64>> {
+    let flat: Vec<f64> = pts.iter().flat_map(|p| [p.x, p.y]).collect();
+    Array2::from_shape_vec((pts.len(), 2), flat).expect("n x 2").into_pyarray(py)
+}
+
+/// Names of the generated scenario families.
+#[pyfunction]
+fn families() -> Vec<&'static str> {
+    apfplan::generate::Family::ALL.iter().map(|f| f.name()).collect()
+}
+
+/// `count` scenarios of `family` with `seed` (generated in parallel, in order).
+#[pyfunction]
+fn generate(py: Python<'_>, family: &str, seed: u64, count: u64) -> PyResult<Vec<CoreScenario>> {
+    let fam = apfplan::generate::Family::from_name(family).ok_or_else(|| {
+        let names = families();
+        let hint = apfplan::scenario::did_you_mean(family, names.iter().copied())
+            .map_or_else(|| format!("; families: {}", names.join(", ")), |s| format!(" (did you mean `{s}`?)"));
+        ScenarioError::new_err(format!("unknown family `{family}`{hint}"))
+    })?;
+    let out = py.detach(|| apfplan::generate::generate_many(fam, seed, count)).map_err(err)?;
+    Ok(out.into_iter().map(|inner| CoreScenario { inner }).collect())
+}
+
+/// The optimal path for the robot radius: `(length, points)` or None; `upper` selects the
+/// tangent (upper) bound instead of the chord (lower) bound.
+#[pyfunction]
+#[pyo3(signature = (scenario, upper=false))]
+fn shortest_path<'py>(py: Python<'py>, scenario: &CoreScenario, upper: bool) -> Option<(f64, Bound<'py, numpy::PyArray2<f64>>)> {
+    use apfplan::shortest_path::{shortest_path, Bound as B};
+    let sc = &scenario.inner;
+    let r = py.detach(|| shortest_path(&sc.world, sc.start, sc.goal, sc.radius, if upper { B::Upper } else { B::Lower }))?;
+    Some((r.length, array_of(py, &r.points)))
+}
+
+/// Grid A* (8-connected, octile), optionally shortcut-smoothed: `(path or None, seconds)`.
+#[pyfunction]
+#[pyo3(signature = (scenario, smooth=false, cell=0.0))]
+fn grid_astar<'py>(py: Python<'py>, scenario: &CoreScenario, smooth: bool, cell: f64) -> (Option<Bound<'py, numpy::PyArray2<f64>>>, f64) {
+    use apfplan::baselines::{grid_astar, shortcut, GridAstarParams};
+    let sc = &scenario.inner;
+    let (path, secs) = py.detach(|| {
+        let t = Instant::now();
+        let p = grid_astar(&sc.world, sc.start, sc.goal, sc.radius, GridAstarParams { cell })
+            .map(|p| if smooth { shortcut(&sc.world, &p, sc.radius) } else { p });
+        (p, t.elapsed().as_secs_f64())
+    });
+    (path.map(|p| array_of(py, &p)), secs)
+}
+
+/// Metrics of a path (obstacles at rest): length, min/mean clearance, heading change per
+/// length, max curvature, and whether every segment is collision-free (exact swept test).
+#[pyfunction]
+fn path_metrics<'py>(py: Python<'py>, scenario: &CoreScenario, path: PyReadonlyArray2<'py, f64>) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    let pts = points_of(&path)?;
+    let sc = &scenario.inner;
+    let m = apfplan::metrics::path_metrics(&pts, &sc.world, sc.radius);
+    let collision_free = pts.windows(2).all(|w| sc.world.swept_contact(w[0], w[1], sc.radius).is_none())
+        && pts.iter().all(|&p| sc.world.contains_disc(p, sc.radius));
+    let d = pyo3::types::PyDict::new(py);
+    d.set_item("path_length", m.length)?;
+    d.set_item("min_clearance", m.min_clearance)?;
+    d.set_item("mean_clearance", m.mean_clearance)?;
+    d.set_item("heading_change_per_length", m.heading_change_per_length)?;
+    d.set_item("max_curvature", m.max_curvature)?;
+    d.set_item("collision_free", collision_free)?;
+    Ok(d)
+}
+
+/// Whether the robot disc at (x, y) is free (inside the workspace, clear of every obstacle
+/// at rest): the validity check the sampling baselines use.
+#[pyfunction]
+fn is_free(scenario: &CoreScenario, x: f64, y: f64) -> bool {
+    let sc = &scenario.inner;
+    let p = Vec2::new(x, y);
+    sc.world.contains_disc(p, sc.radius) && sc.world.clearance(p, sc.radius).0 > 0.0
+}
+
 /// `[(name, one-line summary)]` of the presets.
 #[pyfunction]
 fn presets() -> Vec<(&'static str, &'static str)> {
@@ -314,6 +412,12 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plan_many, m)?)?;
     m.add_function(wrap_pyfunction!(field, m)?)?;
     m.add_function(wrap_pyfunction!(presets, m)?)?;
+    m.add_function(wrap_pyfunction!(families, m)?)?;
+    m.add_function(wrap_pyfunction!(generate, m)?)?;
+    m.add_function(wrap_pyfunction!(shortest_path, m)?)?;
+    m.add_function(wrap_pyfunction!(grid_astar, m)?)?;
+    m.add_function(wrap_pyfunction!(path_metrics, m)?)?;
+    m.add_function(wrap_pyfunction!(is_free, m)?)?;
     m.add("ScenarioError", m.py().get_type::<ScenarioError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

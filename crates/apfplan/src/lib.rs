@@ -26,9 +26,11 @@
 //! | triangulation (ear clipping) | [`geometry::triangulate`] | |
 //! | optimal length for a disc robot (visibility graph, lower and upper bound) | [`shortest_path::shortest_path`] | |
 //! | benchmark scenario families (seeded) | [`generate::generate`] | |
+//! | baselines: grid A* (octile), shortcut smoothing | [`baselines::grid_astar`], [`baselines::shortcut`] | |
 //! | path metrics | [`metrics`] | |
 //! | batches of plans (feature `parallel`) | [`batch::plan_many`] | |
 
+pub mod baselines;
 pub mod batch;
 pub mod field;
 pub mod generate;

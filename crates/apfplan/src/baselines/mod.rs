@@ -1,0 +1,8 @@
+//! Classic global planners that the benchmark runs beside APF, under the same validity
+//! checks (the core's exact distance queries).
+
+mod grid_astar;
+mod shortcut;
+
+pub use grid_astar::{grid_astar, GridAstarParams};
+pub use shortcut::shortcut;
