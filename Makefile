@@ -41,9 +41,15 @@ wasm-check:
 test-python: $(STAMP)
 	$(PY) -m pytest
 
+# The benchmark: criterion (core), the Python call, the sweep timings, and the planner
+# comparison on the generated families (200 scenarios each) with the baselines, which
+# regenerates docs/benchmarks.md and its plots.
 bench: $(STAMP)
+	$(PY) -m pip install -q "ompl>=2" pyarrow
 	cargo bench -p apfplan --bench planner
 	$(PY) benchmarks/bench_plan.py
+	$(PY) benchmarks/bench_sweep.py
+	$(PY) benchmarks/make_benchmarks_md.py --count 200
 
 clean:
 	rm -rf $(VENV) target out

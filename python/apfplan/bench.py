@@ -197,7 +197,7 @@ def run_grid(item: Item, planner: str) -> dict[str, Any]:
     return _row(item, planner, "reached" if ok else "collision", path, secs, steps=len(path) - 1)
 
 
-def run_ompl(item: Item, planner: str, time_limit: float = 0.25) -> dict[str, Any]:
+def run_ompl(item: Item, planner: str, time_limit: float = 0.1) -> dict[str, Any]:
     from ompl import base as ob
     from ompl import geometric as og
     from ompl import util as ou

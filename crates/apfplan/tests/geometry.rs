@@ -103,7 +103,7 @@ fn swept_segment_detects_a_thin_obstacle_between_end_points() {
 
 /// A random star-shaped (hence simple) polygon around the origin.
 fn star_polygon() -> impl Strategy<Value = Polygon> {
-    (3usize..12, prop::collection::vec(0.3f64..3.0, 12), 0.0f64..6.283).prop_map(|(n, radii, phase)| {
+    (3usize..12, prop::collection::vec(0.3f64..3.0, 12), 0.0f64..std::f64::consts::TAU).prop_map(|(n, radii, phase)| {
         let v = (0..n)
             .map(|i| {
                 let a = phase + i as f64 * std::f64::consts::TAU / n as f64;

@@ -113,8 +113,8 @@ fn random(r: &mut ChaCha8Rng) -> Draw {
 }
 
 fn gnron(r: &mut ChaCha8Rng) -> Draw {
-    let (w, h) = (100.0, 60.0);
-    let d0 = (w * w + h * h as f64).sqrt() / 15.0;
+    let (w, h) = (100.0f64, 60.0f64);
+    let d0 = (w * w + h * h).sqrt() / 15.0;
     let start = pt(r.random_range(5.0..15.0), r.random_range(10.0..50.0));
     let goal = pt(r.random_range(70.0..88.0), r.random_range(12.0..48.0));
     let gap = r.random_range(0.2..0.8) * d0;
@@ -183,6 +183,7 @@ fn narrow_gap(r: &mut ChaCha8Rng) -> Draw {
     (base(w, h, start, goal, radius, obstacles), json!({"gap": round(gap), "gap_diameters": round(diameters), "thickness": round(thick)}))
 }
 
+#[allow(clippy::needless_range_loop)] // neighbour lookups index the grid
 fn lattice(r: &mut ChaCha8Rng) -> Draw {
     let (cols, rows) = (24usize, 16usize);
     let fill = r.random_range(0.15..0.30);

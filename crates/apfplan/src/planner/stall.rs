@@ -26,10 +26,11 @@ impl StallDetector {
         self.next = 0;
     }
 
-    /// Whether a force of this magnitude is a stall by itself.
+    /// Whether a force of this magnitude is a stall by itself (a NaN force counts: the
+    /// robot cannot follow it).
     #[inline]
     pub fn force_vanishes(&self, force_norm: f64) -> bool {
-        !(force_norm > self.params.force_threshold)
+        force_norm.is_nan() || force_norm <= self.params.force_threshold
     }
 
     /// Record the position after a step; true when the robot oscillates.

@@ -51,6 +51,7 @@ fn arc(out: &mut Vec<Vec2>, v: Vec2, r: f64, a0: f64, sweep: f64, bound: Bound) 
 }
 
 /// A convex counter-clockwise polygon inflated by `r` (arcs at the corners).
+#[allow(clippy::needless_range_loop)] // corners need their neighbours by index
 fn inflate_convex(p: &[Vec2], r: f64, bound: Bound) -> Vec<Vec2> {
     if r <= 0.0 {
         return p.to_vec();
