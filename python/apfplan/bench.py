@@ -87,6 +87,8 @@ def generate(family: str, count: int, seed: int) -> list[Scenario]:
     """``count`` scenarios of ``family`` from ``seed`` (deterministic, solvable, with optimum)."""
     if count <= 0:
         raise ScenarioError(f"--count must be >= 1, got {count}")
+    if seed < 0 or seed >= 2**64:
+        raise ScenarioError(f"--seed must be a whole number from 0 to 2^64 - 1, got {seed}")
     return [Scenario._from_core(c) for c in _core.generate(family, int(seed), int(count))]
 
 
@@ -155,7 +157,9 @@ def wilson(successes: int, n: int, z: float = 1.959964) -> tuple[float, float]:
     d = 1 + z * z / n
     centre = (p + z * z / (2 * n)) / d
     half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return (max(0.0, centre - half), min(1.0, centre + half))
+    lo = 0.0 if successes == 0 else min(p, max(0.0, centre - half))
+    hi = 1.0 if successes == n else max(p, min(1.0, centre + half))
+    return (lo, hi)
 
 
 # -- running -------------------------------------------------------------------------------
@@ -175,7 +179,10 @@ def _row(item: Item, planner: str, status: str, path: np.ndarray | None, secs: f
                    mean_clearance=_num(m["mean_clearance"]), heading_change_per_length=m["heading_change_per_length"],
                    max_curvature=m["max_curvature"])
         if status == "reached" and opt:
-            row["length_ratio"] = m["path_length"] / opt
+            # An APF run stops within the goal tolerance: the optimum runs to the goal itself,
+            # so the ratio counts the last leg too.
+            leg = float(np.linalg.norm(path[-1] - item.scenario.goal))
+            row["length_ratio"] = (m["path_length"] + leg) / opt
     return row
 
 
@@ -274,10 +281,11 @@ def sweep(
     planners = [p for p in planners if p not in skipped]
     done: dict[tuple[str, str], dict[str, Any]] = {}
     out = Path(output) if output else None
-    if out is not None and out.exists():
+    partial = out.with_name(out.name + ".partial.csv") if out is not None and out.suffix.lower() == ".parquet" else None
+    if out is not None and (out.exists() or (partial is not None and partial.exists())):
         if not resume:
-            raise ScenarioError(f"{out}: exists; use --resume to continue it or choose another file")
-        done = {(r["scenario"], r["planner"]): r for r in read_rows(out)}
+            raise ScenarioError(f"{out}: exists (or an interrupted sweep left {partial or out}); use --resume to continue it or choose another file")
+        done = {(r["scenario"], r["planner"]): r for r in read_rows(out if out.exists() or partial is None else partial)}
     todo = [(p, [it for it in items if (it.id, p) not in done]) for p in planners]
     total = sum(len(v) for _, v in todo)
     rows = list(done.values())

@@ -46,6 +46,16 @@ def _times(text: str) -> list[float]:
     return ts
 
 
+def _seed(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--seed takes a whole number, got {text!r}") from None
+    if not 0 <= v < 2**64:
+        raise argparse.ArgumentTypeError(f"--seed must be from 0 to 2^64 - 1, got {v}")
+    return v
+
+
 def _positive_int(text: str) -> int:
     try:
         v = int(text)
@@ -121,7 +131,7 @@ def _build_parser() -> argparse.ArgumentParser:
     q = sub.add_parser("generate", help="write a generated benchmark family as scenario files")
     q.add_argument("family", help="random, gnron, u-trap, narrow-gap or lattice")
     q.add_argument("--count", type=int, default=20)
-    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--seed", type=_seed, default=0)
     q.add_argument("-o", "--output", required=True, help="directory for the YAML files")
 
     q = sub.add_parser("bench", help="planners x scenario sets -> results.csv and a summary (`bench report RESULTS -o DIR` for plots)")
@@ -129,7 +139,7 @@ def _build_parser() -> argparse.ArgumentParser:
     q.add_argument("--planner", "-p", type=_planners, default=["apf"], metavar="P1,P2",
                    help="presets and baselines (astar, astar-smooth, rrtconnect, rrtstar); `apf` = all presets, `all` = everything")
     q.add_argument("--count", type=int, default=200, help="scenarios per generated family (default 200)")
-    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--seed", type=_seed, default=0)
     q.add_argument("--jobs", "-j", type=int, default=0, help="threads for the APF plans (0: all cores)")
     q.add_argument("-o", "--output", help="results.csv or results.parquet (rows are written as runs finish)")
     q.add_argument("-O", "--report-dir", dest="report_dir", help="with `bench report`: directory for plots and summary.md")

@@ -295,10 +295,9 @@ fn field<'py>(
     let (u, f) = py.detach(|| {
         let mut u = Vec::with_capacity(pts.len());
         let mut f = Vec::with_capacity(pts.len() * 2);
-        let mut poses = Vec::new();
-        pb.world.poses_at(t, &mut poses);
+        let mut poses = apfplan::world::PoseCache::at(&pb.world, t);
         for &p in &pts {
-            let s = evaluate_field_at(&pb.params.field, &pb.world, &poses, t, pb.radius, pb.goal, p, None);
+            let s = evaluate_field_at(&pb.params.field, &pb.world, &mut poses, t, pb.radius, pb.goal, p, None);
             u.push(s.potential);
             f.push(-s.gradient.x);
             f.push(-s.gradient.y);

@@ -24,7 +24,7 @@ fn step(world: &World, params: &apfplan::PlannerParams, p: Vec2, goal: Vec2) -> 
     let s = evaluate_field(&params.field, world, 0.0, goal, p, None);
     let f = s.force();
     let next = p + f * (params.step / f.norm());
-    black_box(world.swept_contact_during(p, next, 0.0, s.clearance, &[], 0.0, 1.0));
+    black_box(world.swept_contact_during(p, next, 0.0, s.clearance, &mut apfplan::world::PoseCache::default(), 0.0, 1.0));
     next
 }
 
@@ -57,8 +57,9 @@ fn bench_step(c: &mut Criterion) {
 /// The same step with the obstacles static and with every obstacle moving (linear, bouncing
 /// and spinning): the cost of moving obstacles per step.
 fn bench_moving(c: &mut Criterion) {
+    const T: f64 = 3.0;
     use apfplan::field::evaluate_field_at;
-    use apfplan::world::{ObstacleMotion, Path, Pose};
+    use apfplan::world::{ObstacleMotion, Path, PoseCache};
     let mut g = c.benchmark_group("step_moving");
     // `clustered`: every hexagon within a few steps of the robot (each needs the exact swept
     // test); `spread`: hexagons over the whole workspace, a few near the robot.
@@ -72,29 +73,32 @@ fn bench_moving(c: &mut Criterion) {
             };
             ngon(Vec2::new(x, y), 1.0, 6)
         }).collect();
-        let still = World::new(Vec2::new(0.0, 0.0), Vec2::new(450.0, 360.0), false, obstacles.clone());
         let motion = |spin: f64| -> Vec<Option<ObstacleMotion>> {
             obstacles.iter().map(|s| Some(ObstacleMotion::new(
                 Path::Linear { velocity: Vec2::new(0.6, -0.4), bounce: true }, spin,
                 s.bound_center(), s.bound_radius(), Vec2::new(5.0, 5.0), Vec2::new(445.0, 355.0),
             ))).collect()
         };
-        let mut moving = still.clone();
+        let mut moving = World::new(Vec2::new(0.0, 0.0), Vec2::new(450.0, 360.0), false, obstacles.clone());
         moving.motions = motion(0.0);
-        let mut spinning = still.clone();
+        let mut spinning = moving.clone();
         spinning.motions = motion(0.2);
+        // The static reference: the same obstacles frozen where they are at t = T.
+        let still = World::new(Vec2::new(0.0, 0.0), Vec2::new(450.0, 360.0), false, moving.shapes_at(T));
         let params = Preset::Paper.params(still.diagonal());
         let (p, goal) = (Vec2::new(200.0, 120.0), Vec2::new(400.0, 300.0));
         for (label, world) in [("static", &still), ("moving", &moving), ("moving_spinning", &spinning)] {
-            let mut poses: Vec<Pose> = Vec::new();
+            // As in a plan: the cache persists and the world time moves one step (0.05 s)
+            // between calls (alternating T, T + 0.05 so the scene stays the same).
+            let mut poses = PoseCache::at(world, T);
+            let mut k = 0u64;
             g.bench_function(format!("{layout}/{label}/{m}"), |b| b.iter(|| {
-                let t = 3.0;
-                world.poses_at(t, &mut poses);
-                let s = evaluate_field_at(&params.field, world, &poses, t, 0.0, goal, black_box(p), None);
+                k += 1;
+                let t = if k % 2 == 0 { T } else { T + 0.05 };
+                let s = evaluate_field_at(&params.field, world, &mut poses, t, 0.0, goal, black_box(p), None);
                 let f = s.force();
                 let next = p + f * (params.step / f.norm());
-                black_box(world.swept_contact_during(p, next, 0.0, s.clearance, &poses, t, 1.0))
-            }));
+                black_box(world.swept_contact_during(p, next, 0.0, s.clearance, &mut poses, t, 0.05))            }));
         }
     }
     g.finish();

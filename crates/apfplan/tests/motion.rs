@@ -7,7 +7,7 @@ use apfplan::field::{evaluate_field_at, FieldParams};
 use apfplan::geometry::{Shape, Vec2};
 use apfplan::planner::{plan, PlanResult, Preset, Status};
 use apfplan::scenario::PlannerSpec;
-use apfplan::world::{Contact, Pose, World};
+use apfplan::world::{Contact, Pose, World, PoseCache};
 use apfplan::Scenario;
 use proptest::prelude::*;
 
@@ -605,7 +605,7 @@ fn swept_contact_during_catches_an_obstacle_jumping_over_a_still_robot() {
     // At both ends of the second the robot is clear.
     assert!(w.shapes_at(0.0)[0].distance(a).0 > 25.0);
     assert!(w.shapes_at(1.0)[0].distance(a).0 > 25.0);
-    let hit = w.swept_contact_during(a, a, 1.0, w.clearance_posed(a, 1.0, &ps).0, &ps, 0.0, 1.0).expect("a hit");
+    let hit = w.swept_contact_during(a, a, 1.0, w.clearance_posed(a, 1.0, &ps).0, &mut PoseCache::at(w, 0.0), 0.0, 1.0).expect("a hit");
     assert_eq!(hit.contact, Contact::Obstacle(0));
     assert!(hit.time >= 0.0 && hit.time <= 1.0, "{}", hit.time);
     assert!(hit.clearance <= 0.0);
@@ -613,14 +613,14 @@ fn swept_contact_during_catches_an_obstacle_jumping_over_a_still_robot() {
     // to x = 59 only: no contact.
     let ps1 = poses(w, 1.0);
     assert_near(w.motion(0).unwrap().reference(2.0).0.x, 59.0, 1e-9);
-    assert!(w.swept_contact_during(a, a, 1.0, f64::NEG_INFINITY, &ps1, 1.0, 1.0).is_none());
+    assert!(w.swept_contact_during(a, a, 1.0, f64::NEG_INFINITY, &mut PoseCache::at(w, 1.0), 1.0, 1.0).is_none());
     // A robot far above the wall is not hit.
     let top = v(50.0, 90.0);
-    assert!(w.swept_contact_during(top, top, 1.0, f64::NEG_INFINITY, &ps, 0.0, 1.0).is_none());
+    assert!(w.swept_contact_during(top, top, 1.0, f64::NEG_INFINITY, &mut PoseCache::at(w, 0.0), 0.0, 1.0).is_none());
     // Slow (10 per second): the wall only gets to x = 30 within the second.
     let slow = fast_wall(20.0, 10.0, true, 1.0);
     let ps = poses(&slow.world, 0.0);
-    assert!(slow.world.swept_contact_during(a, a, 1.0, f64::NEG_INFINITY, &ps, 0.0, 1.0).is_none());
+    assert!(slow.world.swept_contact_during(a, a, 1.0, f64::NEG_INFINITY, &mut PoseCache::at(&slow.world, 0.0), 0.0, 1.0).is_none());
 }
 
 #[test]
@@ -634,7 +634,7 @@ fn swept_contact_during_catches_a_spinning_bar() {
     assert!(w.shapes_at(1.0)[0].distance(a).0 > 10.0);
     assert!(w.shapes_at(0.5)[0].distance(a).0 < 0.0);
     let ps = poses(w, 0.0);
-    let hit = w.swept_contact_during(a, a, 0.5, f64::NEG_INFINITY, &ps, 0.0, 1.0).expect("a hit");
+    let hit = w.swept_contact_during(a, a, 0.5, f64::NEG_INFINITY, &mut PoseCache::at(w, 0.0), 0.0, 1.0).expect("a hit");
     assert_eq!(hit.contact, Contact::Obstacle(0));
     assert!(hit.time > 0.0 && hit.time <= 1.0);
 }
@@ -663,7 +663,7 @@ fn a_fast_obstacle_bouncing_twice_in_one_step_is_a_collision() {
     let touched = sampled_contact(w, 0, a, b, sc.radius, 0.0, 1.0, 10_000);
     assert!(touched.is_some(), "the wall passes through the robot during the step");
     let ps = poses(w, 0.0);
-    let hit = w.swept_contact_during(a, b, sc.radius, f64::NEG_INFINITY, &ps, 0.0, 1.0);
+    let hit = w.swept_contact_during(a, b, sc.radius, f64::NEG_INFINITY, &mut PoseCache::at(w, 0.0), 0.0, 1.0);
     assert_eq!(hit.map(|h| h.contact), Some(Contact::Obstacle(0)), "contact at t ≈ {touched:?} missed");
     // And so the plan walks through it: today the collision is only reported at step 5.
     let r = run(&sc, Preset::Paper, None);
@@ -689,7 +689,7 @@ fn a_waypoint_obstacle_turning_two_corners_in_one_step_is_a_collision() {
     let touched = sampled_contact(w, 0, a, a, r, 1.0, 1.0, 10_000);
     assert!(touched.is_some(), "the circle passes the robot during the step");
     let ps = poses(w, 1.0);
-    let hit = w.swept_contact_during(a, a, r, f64::NEG_INFINITY, &ps, 1.0, 1.0);
+    let hit = w.swept_contact_during(a, a, r, f64::NEG_INFINITY, &mut PoseCache::at(w, 1.0), 1.0, 1.0);
     assert_eq!(hit.map(|h| h.contact), Some(Contact::Obstacle(0)), "contact at t ≈ {touched:?} missed");
 }
 
@@ -707,7 +707,7 @@ fn a_waypoint_obstacle_looping_once_per_step_is_a_collision() {
     assert!(w.shapes_at(0.0)[0].distance(a).0 > 10.0);
     assert!(sampled_contact(w, 0, a, a, r, 0.0, 1.0, 10_000).is_some());
     let ps = poses(w, 0.0);
-    let hit = w.swept_contact_during(a, a, r, f64::NEG_INFINITY, &ps, 0.0, 1.0);
+    let hit = w.swept_contact_during(a, a, r, f64::NEG_INFINITY, &mut PoseCache::at(w, 0.0), 0.0, 1.0);
     assert_eq!(hit.map(|h| h.contact), Some(Contact::Obstacle(0)));
 }
 
@@ -852,7 +852,7 @@ fn field_from(vx: f64, kappa: f64) -> (apfplan::field::FieldSample, FieldParams)
     let ps = poses(&sc.world, 1.0);
     let p = v(40.0, 50.0);
     assert_close(sc.world.shapes_at(1.0)[0].distance(p).1, v(43.0, 50.0), 1e-9);
-    (evaluate_field_at(&field, &sc.world, &ps, 1.0, 1.0, p, p, None), field)
+    (evaluate_field_at(&field, &sc.world, &mut PoseCache::at(&sc.world, 1.0), 1.0, 1.0, p, p, None), field)
 }
 
 #[test]
@@ -882,9 +882,9 @@ fn velocity_gain_leaves_a_receding_or_tangential_obstacle_alone() {
     let sc = crossing("", "  - {shape: circle, center: [48, 50], radius: 5}\n");
     let mut field = sc.planner_params(Some(Preset::Traditional), None).unwrap().field;
     let p = v(40.0, 50.0);
-    let a = evaluate_field_at(&field, &sc.world, &[], 1.0, 1.0, p, p, None);
+    let a = evaluate_field_at(&field, &sc.world, &mut PoseCache::at(&sc.world, 1.0), 1.0, 1.0, p, p, None);
     field.repulsive.velocity_gain = 3.0;
-    let b = evaluate_field_at(&field, &sc.world, &[], 1.0, 1.0, p, p, None);
+    let b = evaluate_field_at(&field, &sc.world, &mut PoseCache::at(&sc.world, 1.0), 1.0, 1.0, p, p, None);
     assert_eq!(a, b);
 }
 
@@ -898,9 +898,9 @@ fn velocity_gain_uses_the_normal_component_only() {
     assert_close(world.shapes_at(1.0)[0].distance(v(40.0, 50.0)).1, v(43.0, 50.0), 1e-9);
     let mut field = sc.planner_params(Some(Preset::Traditional), None).unwrap().field;
     let p = v(40.0, 50.0);
-    let plain = evaluate_field_at(&field, world, &ps, 1.0, 1.0, p, p, None);
+    let plain = evaluate_field_at(&field, world, &mut PoseCache::at(&world, 1.0), 1.0, 1.0, p, p, None);
     field.repulsive.velocity_gain = 0.25;
-    let aware = evaluate_field_at(&field, world, &ps, 1.0, 1.0, p, p, None);
+    let aware = evaluate_field_at(&field, world, &mut PoseCache::at(&world, 1.0), 1.0, 1.0, p, p, None);
     assert_close(aware.force(), plain.force() * 1.5, 1e-9 * plain.force().norm());
 }
 

@@ -24,10 +24,11 @@ fn one_square_between_start_and_goal_with_a_point_robot() {
     // 2·|(20,50)-(40,60)| + 20.
     let w = world(vec![Shape::Polygon(Polygon::rectangle(Vec2::new(50.0, 50.0), [20.0, 20.0], 0.0))]);
     let expected = 2.0 * 20f64.hypot(10.0) + 20.0;
-    for b in [Bound::Lower, Bound::Upper] {
-        let p = shortest_path(&w, Vec2::new(20.0, 50.0), Vec2::new(80.0, 50.0), 0.0, b).unwrap();
-        assert!((p.length - expected).abs() < 1e-9, "{b:?}: {} vs {expected}", p.length);
-    }
+    let lower = shortest_path(&w, Vec2::new(20.0, 50.0), Vec2::new(80.0, 50.0), 0.0, Bound::Lower).unwrap();
+    assert!((lower.length - expected).abs() < 1e-9, "{} vs {expected}", lower.length);
+    // The upper bound keeps a margin of 1e-7·L from the obstacles.
+    let upper = shortest_path(&w, Vec2::new(20.0, 50.0), Vec2::new(80.0, 50.0), 0.0, Bound::Upper).unwrap();
+    assert!(upper.length >= expected && upper.length - expected < 1e-4, "{} vs {expected}", upper.length);
 }
 
 #[test]

@@ -3,7 +3,7 @@
 
 use super::{AttractiveParams, GoalFactor, RepulsiveParams};
 use crate::geometry::Vec2;
-use crate::world::{Pose, World};
+use crate::world::{PoseCache, World};
 
 /// The parameters that define a field (everything but the world and the goal).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -52,10 +52,11 @@ pub fn evaluate_field(
     p: Vec2,
     virtual_target: Option<&VirtualTarget>,
 ) -> FieldSample {
-    evaluate_field_at(params, world, &[], 0.0, radius, goal, p, virtual_target)
+    evaluate_field_at(params, world, &mut PoseCache::at(world, 0.0), 0.0, radius, goal, p, virtual_target)
 }
 
-/// Evaluate the field with the obstacles in `poses` (empty: at rest) at time `time`.
+/// Evaluate the field with the obstacles in their poses at time `time` (`poses` caches them:
+/// a moving obstacle's pose is evaluated only when its stale pose cannot rule it out).
 ///
 /// With `repulsive.velocity_gain` κ > 0, each moving obstacle's repulsive term is scaled by
 /// 1 + κ·max(0, v·n̂) (v: velocity of its nearest point, n̂: unit vector from it to the
@@ -65,7 +66,7 @@ pub fn evaluate_field(
 pub fn evaluate_field_at(
     params: &FieldParams,
     world: &World,
-    poses: &[Pose],
+    poses: &mut PoseCache,
     time: f64,
     radius: f64,
     goal: Vec2,
@@ -95,11 +96,21 @@ pub fn evaluate_field_at(
     for i in 0..world.obstacles.len() {
         // Skip the exact query when the cheap bound proves the obstacle is out of influence
         // and farther than the nearest one found so far (the clearance stays exact).
-        let lb = world.lower_bound_posed(i, p, poses) - radius;
+        let lb = match poses.stale(world, i, time) {
+            None => world.obstacles[i].distance_lower_bound(p),
+            Some((pose, slack)) => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
+        } - radius;
         if lb > d0 && lb >= clearance {
             continue;
         }
-        let (d, q) = world.distance_posed(i, p, poses);
+        let (d, q) = match world.motion(i) {
+            None => world.obstacles[i].distance(p),
+            Some(_) => {
+                let pose = poses.exact(world, i, time);
+                let (d, q) = world.obstacles[i].distance(pose.to_local(p));
+                (d, pose.to_world(q))
+            }
+        };
         let rho = d - radius;
         if rho < clearance {
             clearance = rho;

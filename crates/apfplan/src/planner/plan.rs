@@ -7,7 +7,7 @@ use super::{Escape, Motion, PlannerParams, Status};
 use crate::field::evaluate_field_at;
 use crate::geometry::Vec2;
 use crate::metrics::path_length;
-use crate::world::{Contact, World};
+use crate::world::{Contact, PoseCache, World};
 
 /// The input of one plan.
 #[derive(Clone, Debug, PartialEq)]
@@ -79,15 +79,14 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
     let mut status = Status::MaxSteps;
     let mut steps = 0;
     let dt = world.time_step;
-    let mut poses = Vec::new();
+    let mut poses = PoseCache::at(world, 0.0);
 
     // A stall seen after a step is handled at the top of the next iteration, after that
     // point's clearance and goal test, so a stall inside the goal tolerance is `reached`.
     let mut stalled = false;
     loop {
         let t = steps as f64 * dt;
-        world.poses_at(t, &mut poses);
-        let sample = evaluate_field_at(&params.field, world, &poses, t, radius, goal, p, escape.as_ref().and_then(|e| e.active()));
+        let sample = evaluate_field_at(&params.field, world, &mut poses, t, radius, goal, p, escape.as_ref().and_then(|e| e.active()));
         min_clearance = min_clearance.min(sample.clearance);
         let to_goal = p.distance(goal);
         if to_goal <= params.goal_tolerance {
@@ -104,7 +103,7 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
                     if let Some(last) = escapes.last_mut() {
                         last.released_step.get_or_insert(steps);
                     }
-                    let target = esc.place(world, radius, goal, p, steps, previous);
+                    let target = esc.place(world, poses.all_exact(world, t), radius, goal, p, steps, previous);
                     escapes.push(EscapeEvent { step: steps, stall_point: p, target, released_step: None });
                     stall.reset();
                     // Evaluate the field again with the new attractor before stepping.
@@ -130,7 +129,7 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
         };
         let next = p + d;
         steps += 1;
-        if let Some(hit) = world.swept_contact_during(p, next, radius, sample.clearance, &poses, t, dt) {
+        if let Some(hit) = world.swept_contact_during(p, next, radius, sample.clearance, &mut poses, t, dt) {
             path.push(next);
             min_clearance = min_clearance.min(hit.clearance);
             collision = Some(CollisionInfo { contact: hit.contact, step: steps, time: hit.time, point: next });

@@ -4,7 +4,7 @@
 use super::{Placement, VirtualTargetParams};
 use crate::field::VirtualTarget;
 use crate::geometry::Vec2;
-use crate::world::World;
+use crate::world::{Pose, World};
 
 /// One escape: where the robot stalled and where the virtual target went.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -41,14 +41,16 @@ impl VirtualTargetEscape {
 
     /// Place a virtual target for a stall at `p` (step `step`); `previous` is the stall point
     /// of the last escape, if any.
-    pub fn place(&mut self, world: &World, radius: f64, goal: Vec2, p: Vec2, step: usize, previous: Option<Vec2>) -> Vec2 {
+    /// `poses`: the obstacles' poses now (empty when all are static).
+    #[allow(clippy::too_many_arguments)]
+    pub fn place(&mut self, world: &World, poses: &[Pose], radius: f64, goal: Vec2, p: Vec2, step: usize, previous: Option<Vec2>) -> Vec2 {
         let to_goal = goal - p;
         let n = to_goal.perp().normalized();
         let n = if n == Vec2::ZERO { Vec2::new(0.0, 1.0) } else { n };
         // Side with more clearance, probed one release distance away on each side.
         let probe = self.params.release_distance;
-        let (cl_pos, _) = world.clearance(p + n * probe, radius);
-        let (cl_neg, _) = world.clearance(p - n * probe, radius);
+        let (cl_pos, _) = world.clearance_posed(p + n * probe, radius, poses);
+        let (cl_neg, _) = world.clearance_posed(p - n * probe, radius, poses);
         let mut side = if cl_pos >= cl_neg { 1.0 } else { -1.0 };
         let repeated = previous.is_some_and(|q| q.distance(p) <= probe);
         if self.params.placement == Placement::Lateral && repeated && self.last_side != 0.0 {

@@ -4,8 +4,8 @@
 //! Inflated shapes have circular arcs (discs, and the rounded corners of inflated polygons).
 //! They are replaced by polygons in two ways: [`Bound::Lower`] uses chords (the polygon is
 //! inside the true inflated shape, so its shortest path is a lower bound of the true optimum)
-//! and [`Bound::Upper`] uses tangents (the polygon contains the true shape, so a path found is
-//! truly collision-free and its length an upper bound). With `arc_segments` chords per half
+//! and [`Bound::Upper`] uses tangents plus a margin of 1e-7·L (the polygon contains the true
+//! shape, so a path found is strictly collision-free and its length an upper bound). With `arc_segments` chords per half
 //! turn the two differ by a few tenths of a per cent; both are reported.
 
 mod visibility_graph;

@@ -1,4 +1,6 @@
 //! Visibility graph over convex inflated obstacle parts, searched lazily with Dijkstra.
+//! The upper bound's parts carry an extra margin of 1e-7·L (L the workspace diagonal), so its
+//! path is strictly clear; a gap narrower than the robot by less than that counts as closed.
 
 use crate::geometry::{point_inside_convex, segment_crosses_convex, triangulate, Shape, Vec2};
 use crate::world::World;
@@ -92,8 +94,10 @@ fn is_convex(v: &[Vec2]) -> bool {
     (0..n).all(|i| (v[(i + 1) % n] - v[i]).cross(v[(i + 2) % n] - v[(i + 1) % n]) >= 0.0)
 }
 
-/// The obstacles inflated by `radius`, as convex counter-clockwise parts.
+/// The obstacles inflated by `radius`, as convex counter-clockwise parts. The upper bound
+/// adds a margin of 1e-7·L so its path clears every obstacle instead of touching it.
 fn parts(world: &World, radius: f64, bound: Bound) -> Vec<Vec<Vec2>> {
+    let radius = if bound == Bound::Upper { radius + 1e-7 * world.diagonal().max(1.0) } else { radius };
     let mut out = Vec::new();
     for shape in &world.obstacles {
         match shape {
@@ -144,7 +148,8 @@ pub fn shortest_path(world: &World, start: Vec2, goal: Vec2, radius: f64, bound:
     let parts = parts(world, radius, bound);
     let scale = world.diagonal().max(1.0);
     let eps = 1e-9 * scale;
-    let (lo, hi) = (world.lo + Vec2::new(radius, radius), world.hi - Vec2::new(radius, radius));
+    let margin = if bound == Bound::Upper { radius + 1e-7 * scale } else { radius };
+    let (lo, hi) = (world.lo + Vec2::new(margin, margin), world.hi - Vec2::new(margin, margin));
     let in_box = |p: Vec2| p.x >= lo.x - eps && p.x <= hi.x + eps && p.y >= lo.y - eps && p.y <= hi.y + eps;
     let boxes: Vec<(Vec2, Vec2)> = parts
         .iter()

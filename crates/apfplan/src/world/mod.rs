@@ -3,9 +3,11 @@
 
 mod motion;
 mod pose;
+mod pose_cache;
 
 pub use motion::{ObstacleMotion, Path};
 pub use pose::Pose;
+pub use pose_cache::PoseCache;
 
 use crate::geometry::{distance_segment_shape, Shape, Vec2};
 
@@ -168,14 +170,13 @@ impl World {
     /// Something a disc of radius `r` sweeping from `a` to `b` touches, if any: an exact
     /// segment–shape test, so a step cannot jump over a thin obstacle. Obstacles at rest.
     pub fn swept_contact(&self, a: Vec2, b: Vec2, r: f64) -> Option<Contact> {
-        let mut poses = Vec::new();
-        self.poses_at(0.0, &mut poses);
-        self.swept_contact_during(a, b, r, f64::NEG_INFINITY, &poses, 0.0, 0.0).map(|h| h.contact)
+        let mut poses = PoseCache::at(self, 0.0);
+        self.swept_contact_during(a, b, r, f64::NEG_INFINITY, &mut poses, 0.0, 0.0).map(|h| h.contact)
     }
 
     /// Something a disc of radius `r` touches while it moves from `a` (at time `t0`) to `b`
-    /// (at `t0 + dt`) and the obstacles move too, with the time of contact. `poses` are the
-    /// obstacles' poses at `t0` (from [`World::poses_at`]).
+    /// (at `t0 + dt`) and the obstacles move too, with the time of contact. `poses` caches the
+    /// obstacles' poses (evaluated at `t0` where needed).
     ///
     /// Static obstacles: the exact segment–shape test. Moving ones: a translation at constant
     /// velocity through the step is tested exactly in the obstacle's own frame, where the
@@ -185,7 +186,7 @@ impl World {
     /// `clearance_at_a`, the clearance at `a` at `t0` (a lower bound will do), skips every
     /// obstacle that cannot close that gap within the step.
     #[allow(clippy::too_many_arguments)]
-    pub fn swept_contact_during(&self, a: Vec2, b: Vec2, r: f64, clearance_at_a: f64, poses: &[Pose], t0: f64, dt: f64) -> Option<Hit> {
+    pub fn swept_contact_during(&self, a: Vec2, b: Vec2, r: f64, clearance_at_a: f64, poses: &mut PoseCache, t0: f64, dt: f64) -> Option<Hit> {
         if !self.contains_disc(b, r) {
             let margin = [b.x - self.lo.x, self.hi.x - b.x, b.y - self.lo.y, self.hi.y - b.y].into_iter().fold(f64::INFINITY, f64::min);
             return Some(Hit { contact: Contact::Workspace, time: t0 + dt, clearance: margin - r });
@@ -207,8 +208,11 @@ impl World {
                 Some(m) => {
                     // How far the obstacle's material can move in this step, at most.
                     let shift = m.max_point_speed * dt.abs();
-                    let p0 = poses.get(i).copied().unwrap_or_else(|| m.pose(t0));
-                    if clearance_at_a > len + shift || ob.distance_lower_bound(p0.to_local(a)) > reach + shift {
+                    if clearance_at_a > len + shift {
+                        continue;
+                    }
+                    let p0 = poses.exact(self, i, t0);
+                    if ob.distance_lower_bound(p0.to_local(a)) > reach + shift {
                         continue;
                     }
                     // One exact piece when the obstacle translates at constant velocity through
