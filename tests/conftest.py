@@ -322,3 +322,26 @@ def console_script() -> Path:
     p = Path(sys.executable).with_name("apfplan")
     assert p.exists(), f"console script not installed at {p}"
     return p
+
+
+# -- CLI helpers shared by the test modules (``from conftest import run, assert_usage_error``) --
+
+def run(capsys, *args) -> tuple[int, str, str]:
+    """Run the CLI in-process; (exit status, stdout, stderr)."""
+    from apfplan.cli import main
+
+    rc = main([str(a) for a in args])
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+def assert_usage_error(rc: int, out: str, err: str) -> str:
+    """Exit 2, nothing on stdout, exactly one line on stderr, no traceback; returns the line."""
+    assert rc == 2, (rc, out, err)
+    assert out == ""
+    lines = err.splitlines()
+    assert len(lines) == 1, err
+    assert err.endswith("\n")
+    assert lines[0].startswith("apfplan: error: ")
+    assert "Traceback" not in err
+    return lines[0]

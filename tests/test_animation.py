@@ -20,24 +20,13 @@ import apfplan
 from apfplan import animation
 from apfplan.animation import animate, frame_times
 from apfplan.cli import main
+from conftest import assert_usage_error as usage_error, run
 
 HAVE_FFMPEG = importlib.util.find_spec("imageio_ffmpeg") is not None
 
 
-def run(capsys, *args) -> tuple[int, str, str]:
-    rc = main([str(a) for a in args])
-    out, err = capsys.readouterr()
-    return rc, out, err
 
 
-def usage_error(rc: int, out: str, err: str) -> str:
-    assert rc == 2, (rc, out, err)
-    assert out == ""
-    lines = err.splitlines()
-    assert len(lines) == 1, err
-    assert lines[0].startswith("apfplan: error: ")
-    assert "Traceback" not in err
-    return lines[0]
 
 
 def expected_frames(results, fps: int, duration: float) -> int:

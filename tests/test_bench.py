@@ -20,6 +20,7 @@ import pytest
 import apfplan
 from apfplan import Circle, Rectangle, Scenario, ScenarioError, _core, bench
 from apfplan.cli import main
+from conftest import assert_usage_error, run
 
 FAMILIES = tuple(_core.families())
 DOCUMENTED_FAMILIES = {"random", "gnron", "u-trap", "narrow-gap", "lattice"}
@@ -56,20 +57,8 @@ def _interrupt_after_first_chunk(calls: list):
     return progress
 
 
-def run(capsys, *args) -> tuple[int, str, str]:
-    rc = main([str(a) for a in args])
-    out, err = capsys.readouterr()
-    return rc, out, err
 
 
-def assert_usage_error(rc: int, out: str, err: str) -> str:
-    assert rc == 2, (rc, out, err)
-    assert out == ""
-    lines = err.splitlines()
-    assert len(lines) == 1, err
-    assert lines[0].startswith("apfplan: error: ")
-    assert "Traceback" not in err
-    return lines[0]
 
 
 @pytest.fixture(scope="module")

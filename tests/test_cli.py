@@ -19,26 +19,13 @@ import apfplan
 from apfplan.cli import main
 
 from conftest import BUNDLED, GOOD_YAML, PRESETS
+from conftest import assert_usage_error, run
 
 REQUIRED_KEYS = {"status", "reached", "steps", "path_length", "min_clearance", "escapes", "compute_time_s"}
 
 
-def run(capsys, *args: str) -> tuple[int, str, str]:
-    rc = main([str(a) for a in args])
-    out, err = capsys.readouterr()
-    return rc, out, err
 
 
-def assert_usage_error(rc: int, out: str, err: str) -> str:
-    """Exit 2, nothing on stdout, exactly one line on stderr, no traceback; returns the line."""
-    assert rc == 2, (rc, out, err)
-    assert out == ""
-    lines = err.splitlines()
-    assert len(lines) == 1, err
-    assert err.endswith("\n")
-    assert lines[0].startswith("apfplan: error: ")
-    assert "Traceback" not in err
-    return lines[0]
 
 
 def _strict_json(text: str):

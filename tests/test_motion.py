@@ -499,15 +499,9 @@ robot: {start: [10, 30], goal: [90, 30], radius: 1}
 
 
 def _validate(capsys, path: Path) -> str:
-    rc = main(["validate", str(path)])
-    out, err = capsys.readouterr()
-    assert rc == 2, (rc, out, err)
-    assert out == ""
-    lines = err.splitlines()
-    assert len(lines) == 1, err
-    assert lines[0].startswith("apfplan: error: ")
-    assert "Traceback" not in err
-    return lines[0]
+    from conftest import assert_usage_error, run
+
+    return assert_usage_error(*run(capsys, "validate", path))
 
 
 # (body after HEAD, field path, lines the error may name (the obstacle's or its motion's), message part)

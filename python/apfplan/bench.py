@@ -221,10 +221,15 @@ def run_ompl(item: Item, planner: str, time_limit: float = 0.1) -> dict[str, Any
     bounds.setHigh(1, y1)
     space.setBounds(bounds)
     diag = math.hypot(x1 - x0, y1 - y0)
-    # Motions are checked every half robot radius (or L/400), then the whole path exactly.
-    space.setLongestValidSegmentFraction(max(min(sc.robot_radius * 0.5, diag / 400), diag / 4000) / space.getMaximumExtent())
+    # A state is valid when its clearance exceeds `margin`, and motions are checked at a
+    # resolution of 2·margin, so a motion whose samples pass is free everywhere (conservative).
+    # margin is L/800, or less where the start or goal is closer to an obstacle than that.
+    # The final path is then checked exactly all the same.
+    ends = _core.path_metrics(core, np.array([sc.start, sc.goal], dtype=np.float64))["min_clearance"]
+    margin = max(min(diag / 800, 0.49 * ends), diag / 1e6)
+    space.setLongestValidSegmentFraction(2 * margin / space.getMaximumExtent())
     ss = og.SimpleSetup(space)
-    ss.setStateValidityChecker(lambda s: _core.is_free(core, s[0], s[1]))
+    ss.setStateValidityChecker(lambda s: _core.is_free(core, s[0], s[1], margin))
     start, goal = space.allocState(), space.allocState()
     start[0], start[1] = float(sc.start[0]), float(sc.start[1])
     goal[0], goal[1] = float(sc.goal[0]), float(sc.goal[1])

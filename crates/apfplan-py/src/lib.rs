@@ -388,13 +388,16 @@ fn path_metrics<'py>(py: Python<'py>, scenario: &CoreScenario, path: PyReadonlyA
     Ok(d)
 }
 
-/// Whether the robot disc at (x, y) is free (inside the workspace, clear of every obstacle
-/// at rest): the validity check the sampling baselines use.
+/// Whether the robot disc at (x, y) is free by more than `margin` (inside the workspace,
+/// clear of every obstacle at rest): the validity check the sampling baselines use. With
+/// `margin` half the motion-checking resolution, every point of a motion whose samples pass
+/// is truly free.
 #[pyfunction]
-fn is_free(scenario: &CoreScenario, x: f64, y: f64) -> bool {
+#[pyo3(signature = (scenario, x, y, margin=0.0))]
+fn is_free(scenario: &CoreScenario, x: f64, y: f64, margin: f64) -> bool {
     let sc = &scenario.inner;
     let p = Vec2::new(x, y);
-    sc.world.contains_disc(p, sc.radius) && sc.world.clearance(p, sc.radius).0 > 0.0
+    sc.world.contains_disc(p, sc.radius + margin) && sc.world.clearance(p, sc.radius).0 > margin
 }
 
 /// `[(name, one-line summary)]` of the presets.

@@ -34,12 +34,18 @@ impl Pose {
     /// A point of the shape's frame, in the world.
     #[inline]
     pub fn to_world(&self, q: Vec2) -> Vec2 {
+        if self.sin == 0.0 && self.cos == 1.0 {
+            return q + self.translation; // a pure translation
+        }
         self.pivot + self.rotate(q - self.pivot) + self.translation
     }
 
     /// A world point, in the shape's frame.
     #[inline]
     pub fn to_local(&self, p: Vec2) -> Vec2 {
+        if self.sin == 0.0 && self.cos == 1.0 {
+            return p - self.translation;
+        }
         self.pivot + self.unrotate(p - self.translation - self.pivot)
     }
 
