@@ -96,13 +96,15 @@ placement (`escape: {{placement: lateral}}`) puts it λ·ρ_g to the side. Same 
   the workspace by repulsion near its edge (the generated scenes have no walls). They are
   incomplete: in a concave `u-trap` they all stall, and in cluttered `lattice` fields about half
   of the runs stall short of the goal.
-- Collisions of the OMPL planners are paths that passed OMPL's sampled motion checks but fail the
-  exact swept test; states must clear obstacles by half the checking resolution, so these are
-  rare grazes.
+- The OMPL planners check motions at a resolution tied to a clearance margin (states must clear
+  obstacles by half the resolution), so a path that passes OMPL's checks also passes the exact
+  swept test; a `collision` row for them would be a path that does not.
 - The goal factor (`improved`, `paper`, `ge-cui`) is what solves `gnron`: the traditional field stops
   short of a goal inside an obstacle's influence distance.
 - The paper's virtual target (`paper` vs `improved`) helps where forces balance in front of gaps;
-  it cannot leave a U-shaped trap (see docs/theory.md §8).
+  it cannot leave a U-shaped trap (see docs/theory.md §8). The generalized lateral placement
+  reaches more goals than the paper-literal one on every family but `u-trap`, where neither
+  escapes (table above).
 - Baselines are complete on these sets (given time), at a much higher cost per plan.
 """
     write_text("docs/benchmarks.md", text)
