@@ -612,3 +612,18 @@ def test_plan_prints_names_with_brackets_verbatim(capsys, write, name):
     rc, out, err = run(capsys, "plan", p)
     assert rc == 0, err
     assert f"{name} with paper: reached" in out
+
+
+@pytest.mark.parametrize("planner", ["traditional", "paper"])
+def test_repro_file_reruns_the_exact_plan(capsys, tmp_path, planner):
+    repro = tmp_path / "repro.yaml"
+    rc, out, _ = run(capsys, "plan", "paper-fig3", "--planner", planner, "--json", "--repro", repro)
+    first = json.loads(out)
+    text = repro.read_text()
+    assert text.startswith("# reproduction:") and "max_steps" in text and "influence" in text
+    # the file names every parameter, so it reruns without the preset's defaults
+    rc2, out2, _ = run(capsys, "plan", repro, "--json")
+    second = json.loads(out2)
+    assert rc2 == rc
+    for k in ("status", "steps", "path_length", "min_clearance", "escapes"):
+        assert first[k] == second[k], k

@@ -101,6 +101,8 @@ def _build_parser() -> argparse.ArgumentParser:
     q.add_argument("--planner", "-p", help="preset: traditional, improved, paper, khatib, ge-cui")
     q.add_argument("--json", action="store_true", help="print one JSON object")
     q.add_argument("-o", "--output", help="write the path to a .json or .csv file")
+    q.add_argument("--repro", metavar="FILE.yaml",
+                   help="write the scenario with every planner parameter resolved, to rerun this exact plan")
 
     q = sub.add_parser("plot", help="draw a scenario with one or more plans")
     scenario_args(q)
@@ -174,6 +176,10 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     r = plan(sc, args.planner)
     if args.output:
         _write_path(args.output, r)
+    if args.repro:
+        from ._io import write_text
+
+        write_text(args.repro, f"# reproduction: apfplan plan {args.repro}  (status was {r.status})\n" + sc.reproduction(args.planner))
     if args.json:
         d = r.to_dict(include_path=False)
         d["scenario"] = sc.name
@@ -183,7 +189,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 
         from rich.markup import escape
 
-        c = Console()
+        c = Console(soft_wrap=True)
         colour = "green" if r.reached else "red"
         c.print(f"[bold]{escape(sc.name)}[/bold] with [bold]{escape(str(r.planner))}[/bold]: [{colour}]{r.status}[/{colour}]")
         c.print(f"  steps {r.steps}, path length {r.path_length:.2f}, min clearance {r.min_clearance:.2f}, "

@@ -213,6 +213,16 @@ class Scenario:
         """The fully resolved parameters a plan with ``planner`` would use."""
         return json.loads(self._core.planner_params(planner, _overrides_json(overrides)))
 
+    def reproduction(self, planner: str | None = None, **overrides: Any) -> str:
+        """The scenario as YAML with the planner section fully resolved (every parameter
+        written out), so a plan can be rerun exactly with ``apfplan plan FILE`` — e.g. to
+        report a failing input."""
+        d = self.to_dict()
+        params = self.planner_params(planner, **overrides)
+        params["preset"] = planner or self.planner.get("preset") or "paper"
+        d["planner"] = params
+        return Scenario.from_text(json.dumps(d), self.source).to_yaml()
+
     # -- conversions -----------------------------------------------------------------------
     def to_yaml(self) -> str:
         return self._core.to_yaml()
