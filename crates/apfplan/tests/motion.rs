@@ -611,7 +611,6 @@ fn swept_contact_during_catches_an_obstacle_jumping_over_a_still_robot() {
     assert!(hit.clearance <= 0.0);
     // Next second, t ∈ [1, 2]: the wall goes on to the bound (99.5), bounces and comes back
     // to x = 59 only: no contact.
-    let ps1 = poses(w, 1.0);
     assert_near(w.motion(0).unwrap().reference(2.0).0.x, 59.0, 1e-9);
     assert!(w.swept_contact_during(a, a, 1.0, f64::NEG_INFINITY, &mut PoseCache::at(w, 1.0), 1.0, 1.0).is_none());
     // A robot far above the wall is not hit.
@@ -619,7 +618,6 @@ fn swept_contact_during_catches_an_obstacle_jumping_over_a_still_robot() {
     assert!(w.swept_contact_during(top, top, 1.0, f64::NEG_INFINITY, &mut PoseCache::at(w, 0.0), 0.0, 1.0).is_none());
     // Slow (10 per second): the wall only gets to x = 30 within the second.
     let slow = fast_wall(20.0, 10.0, true, 1.0);
-    let ps = poses(&slow.world, 0.0);
     assert!(slow.world.swept_contact_during(a, a, 1.0, f64::NEG_INFINITY, &mut PoseCache::at(&slow.world, 0.0), 0.0, 1.0).is_none());
 }
 
@@ -633,7 +631,6 @@ fn swept_contact_during_catches_a_spinning_bar() {
     assert!(w.shapes_at(0.0)[0].distance(a).0 > 10.0);
     assert!(w.shapes_at(1.0)[0].distance(a).0 > 10.0);
     assert!(w.shapes_at(0.5)[0].distance(a).0 < 0.0);
-    let ps = poses(w, 0.0);
     let hit = w.swept_contact_during(a, a, 0.5, f64::NEG_INFINITY, &mut PoseCache::at(w, 0.0), 0.0, 1.0).expect("a hit");
     assert_eq!(hit.contact, Contact::Obstacle(0));
     assert!(hit.time > 0.0 && hit.time <= 1.0);
@@ -662,7 +659,6 @@ fn a_fast_obstacle_bouncing_twice_in_one_step_is_a_collision() {
     let (a, b) = (sc.start, sc.start + v(step, 0.0));
     let touched = sampled_contact(w, 0, a, b, sc.radius, 0.0, 1.0, 10_000);
     assert!(touched.is_some(), "the wall passes through the robot during the step");
-    let ps = poses(w, 0.0);
     let hit = w.swept_contact_during(a, b, sc.radius, f64::NEG_INFINITY, &mut PoseCache::at(w, 0.0), 0.0, 1.0);
     assert_eq!(hit.map(|h| h.contact), Some(Contact::Obstacle(0)), "contact at t ≈ {touched:?} missed");
     // And so the plan walks through it: today the collision is only reported at step 5.
@@ -688,7 +684,6 @@ fn a_waypoint_obstacle_turning_two_corners_in_one_step_is_a_collision() {
     assert!(w.shapes_at(1.0)[0].distance(a).0 > r && w.shapes_at(2.0)[0].distance(a).0 > r);
     let touched = sampled_contact(w, 0, a, a, r, 1.0, 1.0, 10_000);
     assert!(touched.is_some(), "the circle passes the robot during the step");
-    let ps = poses(w, 1.0);
     let hit = w.swept_contact_during(a, a, r, f64::NEG_INFINITY, &mut PoseCache::at(w, 1.0), 1.0, 1.0);
     assert_eq!(hit.map(|h| h.contact), Some(Contact::Obstacle(0)), "contact at t ≈ {touched:?} missed");
 }
@@ -706,7 +701,6 @@ fn a_waypoint_obstacle_looping_once_per_step_is_a_collision() {
     assert_eq!(w.motion(0).unwrap().reference(0.0), w.motion(0).unwrap().reference(1.0));
     assert!(w.shapes_at(0.0)[0].distance(a).0 > 10.0);
     assert!(sampled_contact(w, 0, a, a, r, 0.0, 1.0, 10_000).is_some());
-    let ps = poses(w, 0.0);
     let hit = w.swept_contact_during(a, a, r, f64::NEG_INFINITY, &mut PoseCache::at(w, 0.0), 0.0, 1.0);
     assert_eq!(hit.map(|h| h.contact), Some(Contact::Obstacle(0)));
 }
@@ -849,7 +843,6 @@ fn field_from(vx: f64, kappa: f64) -> (apfplan::field::FieldSample, FieldParams)
     let sc = crossing("", &format!("  - {{shape: circle, center: [{x0}, 50], radius: 5, motion: {{kind: linear, velocity: [{vx}, 0]}}}}\n"));
     let mut field = sc.planner_params(Some(Preset::Traditional), None).unwrap().field;
     field.repulsive.velocity_gain = kappa;
-    let ps = poses(&sc.world, 1.0);
     let p = v(40.0, 50.0);
     assert_close(sc.world.shapes_at(1.0)[0].distance(p).1, v(43.0, 50.0), 1e-9);
     (evaluate_field_at(&field, &sc.world, &mut PoseCache::at(&sc.world, 1.0), 1.0, 1.0, p, p, None), field)
@@ -893,7 +886,6 @@ fn velocity_gain_uses_the_normal_component_only() {
     // Moving diagonally toward the robot at (-2, 2): only the normal component 2 counts.
     let sc = corner_scene("  - {shape: circle, center: [50, 48], radius: 5, motion: {kind: linear, velocity: [-2, 2]}}\n");
     let world = &sc.world;
-    let ps = poses(world, 1.0);
     // At t = 1 the centre is at (48, 50); the robot at (40, 50).
     assert_close(world.shapes_at(1.0)[0].distance(v(40.0, 50.0)).1, v(43.0, 50.0), 1e-9);
     let mut field = sc.planner_params(Some(Preset::Traditional), None).unwrap().field;
