@@ -42,6 +42,25 @@ def main() -> None:
             wall, core = bench(scene, planner, args.repeat)
             steps = apfplan.plan(apfplan.load(scene), planner).steps
             print(f"| {scene} | {planner} | {steps} | {wall * 1e6:.1f} µs | {core * 1e6:.1f} µs | {wall / core:.2f} |")
+    moving_vs_frozen(args.repeat)
+
+
+def moving_vs_frozen(repeat: int) -> None:
+    """paper-fig4 with its obstacles moving vs the same obstacles frozen: core time per step."""
+    import json
+
+    sc = apfplan.load("paper-fig4")
+    d = sc.to_dict()
+    for o in d["obstacles"]:
+        o.pop("motion", None)
+    frozen = apfplan.Scenario.from_text(json.dumps(d))
+    per_step = []
+    for s in (sc, frozen):
+        steps = apfplan.plan(s, "paper").steps
+        t = statistics.median(apfplan.plan(s, "paper").compute_time_s for _ in range(repeat))
+        per_step.append(t / steps)
+    print(f"\npaper-fig4 (paper): {per_step[0] * 1e9:.0f} ns per step moving, {per_step[1] * 1e9:.0f} ns frozen: "
+          f"{per_step[0] / per_step[1]:.2f}x")
 
 
 if __name__ == "__main__":
