@@ -89,11 +89,12 @@ def test_plan_writes_csv(capsys, tmp_path, bundled):
     r = apfplan.plan(bundled["paper-fig3"], "paper")
     with target.open(newline="") as fh:
         rows = list(csv.reader(fh))
-    assert rows[0] == ["step", "x", "y"]
+    assert rows[0] == ["step", "t", "x", "y"]
     body = rows[1:]
     assert len(body) == len(r.path) == r.steps + 1
     assert [int(b[0]) for b in body] == list(range(len(r.path)))
-    got = np.array([[float(b[1]), float(b[2])] for b in body])
+    assert np.array_equal(np.array([float(b[1]) for b in body]), r.times)
+    got = np.array([[float(b[2]), float(b[3])] for b in body])
     assert np.array_equal(got, r.path)  # repr() round-trips floats exactly
 
 
@@ -115,7 +116,7 @@ def test_plan_overwrites_existing_output(capsys, tmp_path):
     target.write_text("old\n")
     rc, _, _ = run(capsys, "plan", "gnron", "-p", "paper", "-o", target)
     assert rc == 0
-    assert target.read_text().startswith("step,x,y\n")
+    assert target.read_text().startswith("step,t,x,y\n")
 
 
 def test_plan_set_override(capsys, bundled):

@@ -209,9 +209,9 @@ def _write_path(path: str, r) -> None:
     elif suffix == ".csv":
         buf = io.StringIO()
         w = csv.writer(buf)
-        w.writerow(["step", "x", "y"])
-        for i, (x, y) in enumerate(r.path):
-            w.writerow([i, repr(float(x)), repr(float(y))])
+        w.writerow(["step", "t", "x", "y"])
+        for i, ((x, y), t) in enumerate(zip(r.path, r.times)):
+            w.writerow([i, repr(float(t)), repr(float(x)), repr(float(y))])
         write_text(path, buf.getvalue())
     else:
         raise UsageError(f"-o {path}: the path can be written as .json or .csv")
