@@ -444,7 +444,8 @@ def test_step_override_changes_the_step(bundled):
     default = sc.planner_params("traditional")["step"]
     assert default < 5.0
     p = sc.planner_params("traditional", step=5.0)
-    assert p["step"] == 5.0 and p["goal_tolerance"] == 5.0
+    # a larger step keeps the default tolerance: the last step is clipped onto the goal
+    assert p["step"] == 5.0 and p["goal_tolerance"] == sc.planner_params("traditional")["goal_tolerance"]
     r = apfplan.plan(sc, "traditional", step=5.0)
     seg = np.linalg.norm(np.diff(r.path, axis=0), axis=1)
     assert seg.max() <= 5.0 * (1 + 1e-12)

@@ -411,9 +411,14 @@ COMMANDS = {
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``apfplan`` console script."""
+    import warnings
+
     try:
         args = _build_parser().parse_args(argv)
-        return COMMANDS[args.command](args)
+        with warnings.catch_warnings():
+            # Layout advice from matplotlib (e.g. for tiny --size) is not the user's problem.
+            warnings.filterwarnings("ignore", category=UserWarning, module=r"matplotlib(\..*)?|apfplan\.plotting")
+            return COMMANDS[args.command](args)
     except UsageError as e:
         return _fail(str(e))
     except ValueError as e:  # ScenarioError is a ValueError

@@ -85,7 +85,9 @@ fn presets_are_defaults_and_overrides_win() {
     let sc = Scenario::from_text(&format!("{GOOD}planner: {{preset: traditional, step: 0.5, repulsive: {{gain: 77}}}}\n")).unwrap();
     let p = sc.planner_params(None, None).unwrap();
     assert_eq!(p.step, 0.5);
-    assert_eq!(p.goal_tolerance, 0.5);
+    // The tolerance follows the step down, never up: min(0.5, L/300).
+    let default_tol = Preset::Traditional.params(sc.world.diagonal()).goal_tolerance;
+    assert_eq!(p.goal_tolerance, 0.5f64.min(default_tol));
     assert_eq!(p.field.repulsive.gain, 77.0);
     assert_eq!(p.field.goal_factor, apfplan::field::GoalFactor::None);
     // Choosing another preset keeps the file's numbers.
@@ -103,6 +105,15 @@ fn presets_are_defaults_and_overrides_win() {
     assert!(e.contains("planner.repulsive") && e.contains("did you mean `gain`"), "{e}");
     let e = Scenario::from_text(&format!("{GOOD}planner: {{preset: papr}}\n")).unwrap_err().to_string();
     assert!(e.contains("did you mean `paper`"), "{e}");
+}
+
+#[test]
+fn coordinates_beyond_the_limit_are_rejected() {
+    let e = err(&GOOD.replace("[[0, 0], [100, 60]]", "[[0, 0], [1e154, 1e154]]"));
+    assert!(e.contains("workspace.bounds[1][0]") || e.contains("workspace.bounds[1]"), "{e}");
+    assert!(e.contains("within"), "{e}");
+    let e = err(&GOOD.replace("radius: 5}", "radius: 1e13}"));
+    assert!(e.contains("obstacles[0].radius: must be within"), "{e}");
 }
 
 #[test]

@@ -89,7 +89,7 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
         let sample = evaluate_field_at(&params.field, world, &mut poses, t, radius, goal, p, escape.as_ref().and_then(|e| e.active()));
         min_clearance = min_clearance.min(sample.clearance);
         let to_goal = p.distance(goal);
-        if to_goal <= params.goal_tolerance {
+        if to_goal.is_finite() && to_goal <= params.goal_tolerance {
             status = Status::Reached;
             break;
         }

@@ -44,8 +44,10 @@ impl PlannerSpec {
         let mut p = preset.params(diagonal);
         if let Some(v) = self.step {
             p.step = positive("planner.step", v)?;
-            // Lengths tied to the step follow it unless set.
-            p.goal_tolerance = p.step;
+            // The tolerance follows a smaller step; a larger step keeps the default tolerance
+            // (the last step is clipped onto the goal anyway), so a long step cannot "reach"
+            // a goal far away.
+            p.goal_tolerance = p.goal_tolerance.min(p.step);
         }
         if let Some(v) = self.max_steps {
             p.max_steps = count("planner.max_steps", v, MAX_STEPS_LIMIT)?;

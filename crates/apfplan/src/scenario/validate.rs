@@ -6,6 +6,21 @@ use super::ScenarioError;
 use crate::geometry::{check_simple, Circle, Polygon, Shape, Vec2};
 use crate::world::{ObstacleMotion, Path, World};
 
+/// Largest coordinate or length accepted in a scene: far beyond any robot's world, and far
+/// enough from f64's range that squared distances cannot overflow.
+pub const COORDINATE_LIMIT: f64 = 1e12;
+
+fn coordinate(path: &str, v: f64) -> Result<f64, ScenarioError> {
+    if finite(path, v)?.abs() > COORDINATE_LIMIT {
+        return Err(ScenarioError::new(path, format!("must be within ±{COORDINATE_LIMIT:e}, got {v:e}")));
+    }
+    Ok(v)
+}
+
+fn length(path: &str, v: f64) -> Result<f64, ScenarioError> {
+    coordinate(path, positive(path, v)?)
+}
+
 pub(crate) fn finite(path: &str, v: f64) -> Result<f64, ScenarioError> {
     if v.is_finite() {
         Ok(v)
@@ -23,8 +38,8 @@ pub(crate) fn positive(path: &str, v: f64) -> Result<f64, ScenarioError> {
 }
 
 fn point(path: &str, p: [f64; 2]) -> Result<Vec2, ScenarioError> {
-    finite(&format!("{path}[0]"), p[0])?;
-    finite(&format!("{path}[1]"), p[1])?;
+    coordinate(&format!("{path}[0]"), p[0])?;
+    coordinate(&format!("{path}[1]"), p[1])?;
     Ok(Vec2::from(p))
 }
 
@@ -52,14 +67,14 @@ pub fn obstacle_shape(path: &str, o: &ObstacleSpec) -> Result<Shape, ScenarioErr
     Ok(match o.shape {
         ShapeKind::Circle => {
             let center = point(&format!("{path}.center"), o.center.ok_or_else(|| need("center"))?)?;
-            let radius = positive(&format!("{path}.radius"), o.radius.ok_or_else(|| need("radius"))?)?;
+            let radius = length(&format!("{path}.radius"), o.radius.ok_or_else(|| need("radius"))?)?;
             Shape::Circle(Circle { center, radius })
         }
         ShapeKind::Rectangle => {
             let center = point(&format!("{path}.center"), o.center.ok_or_else(|| need("center"))?)?;
             let size = o.size.ok_or_else(|| need("size"))?;
-            positive(&format!("{path}.size[0]"), size[0])?;
-            positive(&format!("{path}.size[1]"), size[1])?;
+            length(&format!("{path}.size[0]"), size[0])?;
+            length(&format!("{path}.size[1]"), size[1])?;
             let angle = finite(&format!("{path}.angle"), o.angle.unwrap_or(0.0))?;
             Shape::Polygon(Polygon::rectangle(center, size, angle))
         }
@@ -200,7 +215,7 @@ pub fn build_world(spec: &ScenarioSpec) -> Result<World, ScenarioError> {
     let r = &spec.robot;
     let radius = match &r.radius {
         Some(s) => {
-            let v = finite("robot.radius", s.value).map_err(|e| e.at_line(s.referenced.line()))?;
+            let v = coordinate("robot.radius", s.value).map_err(|e| e.at_line(s.referenced.line()))?;
             if v < 0.0 {
                 return Err(ScenarioError::new("robot.radius", format!("must be >= 0, got {v}")).at_line(s.referenced.line()));
             }
