@@ -34,7 +34,7 @@ test-rust:
 # The core must stay buildable for the browser; skipped (with a note) where the target
 # cannot be installed.
 wasm-check:
-	@if rustup target list --installed 2>/dev/null | grep -q wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown >/dev/null 2>&1; then \
+	@if rustup target list --installed 2>/dev/null | grep -q wasm32-unknown-unknown || timeout 120 rustup target add wasm32-unknown-unknown >/dev/null 2>&1; then \
 		cargo build -q -p apfplan --target wasm32-unknown-unknown && echo "wasm32-unknown-unknown: core builds"; \
 	else echo "wasm32-unknown-unknown: target not installable here, check skipped"; fi
 
