@@ -6,6 +6,15 @@ use super::ScenarioError;
 use crate::geometry::{check_simple, Circle, Polygon, Shape, Vec2};
 use crate::world::{ObstacleMotion, Path, World};
 
+/// A number for a message: plain when short, scientific when huge or tiny.
+pub(crate) fn show(v: f64) -> String {
+    if v.is_finite() && v != 0.0 && !(1e-4..1e7).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// Largest coordinate or length accepted in a scene: far beyond any robot's world, and far
 /// enough from f64's range that squared distances cannot overflow.
 pub const COORDINATE_LIMIT: f64 = 1e12;
@@ -25,7 +34,7 @@ pub(crate) fn finite(path: &str, v: f64) -> Result<f64, ScenarioError> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(ScenarioError::new(path, format!("must be a finite number, got {v}")))
+        Err(ScenarioError::new(path, format!("must be a finite number, got {}", show(v))))
     }
 }
 
@@ -33,7 +42,7 @@ pub(crate) fn positive(path: &str, v: f64) -> Result<f64, ScenarioError> {
     if finite(path, v)? > 0.0 {
         Ok(v)
     } else {
-        Err(ScenarioError::new(path, format!("must be > 0, got {v}")))
+        Err(ScenarioError::new(path, format!("must be > 0, got {}", show(v))))
     }
 }
 
@@ -217,7 +226,7 @@ pub fn build_world(spec: &ScenarioSpec) -> Result<World, ScenarioError> {
         Some(s) => {
             let v = coordinate("robot.radius", s.value).map_err(|e| e.at_line(s.referenced.line()))?;
             if v < 0.0 {
-                return Err(ScenarioError::new("robot.radius", format!("must be >= 0, got {v}")).at_line(s.referenced.line()));
+                return Err(ScenarioError::new("robot.radius", format!("must be >= 0, got {}", show(v))).at_line(s.referenced.line()));
             }
             v
         }
