@@ -30,7 +30,8 @@ settings.register_profile(
 settings.load_profile("apfplan")
 
 BUNDLED = ("gnron", "narrow-gap", "paper-fig2", "paper-fig3", "symmetric-pair", "u-trap")
-PRESETS = ("traditional", "improved", "paper", "khatib", "ge-cui")
+PRESETS = ("traditional", "improved", "paper", "paper-lateral", "khatib", "ge-cui", "improved+boundary", "paper+boundary",
+           "paper+boundary+smooth", "improved+random-walk", "improved+virtual-obstacle", "guided")
 
 
 # --------------------------------------------------------------------------------------------
@@ -198,20 +199,32 @@ def check_result_invariants(sc: apfplan.Scenario, r: apfplan.PlanResult, planner
     else:
         assert len(r.escapes) <= params["escape"]["max_escapes"]
     last = -1
+    esc = params["escape"]
+    chain = [esc["kind"]] if isinstance(esc["kind"], str) else esc["kind"]
     for i, e in enumerate(r.escapes):
-        assert e.step > last
+        assert e.kind in chain
+        assert e.step >= last
         last = e.step
+        assert e.released_step is None or e.step <= e.released_step
+        if r.smoothed:
+            continue  # escape steps refer to the path as walked, before smoothing
+        assert e.released_step is None or e.released_step <= r.steps
         assert np.array_equal(r.path[e.step], np.asarray(e.stall_point))
-        assert e.released_step is None or e.step <= e.released_step <= r.steps
         if e.released_step is None:
-            assert i == len(r.escapes) - 1  # only the last target can still be active
+            assert i == len(r.escapes) - 1  # only the last escape can still be running
+            continue
+        if e.kind == "virtual-obstacle":
+            assert e.released_step == e.step  # placed at once, never removed
+        if e.kind in ("boundary-following", "random-walk"):
+            assert np.array_equal(r.path[e.released_step], np.asarray(e.target))  # handed back there
+        if e.kind != "virtual-target":
             continue
         # a target is released at the first step that is `hold_steps` after its placement or
         # farther than `release_distance` from the stall point, or when the next stall replaces it
-        esc = params["escape"]
+        vt = esc
 
         def due(k: int) -> bool:
-            return k - e.step >= esc["hold_steps"] or np.linalg.norm(r.path[k] - e.stall_point) > esc["release_distance"]
+            return k - e.step >= vt["hold_steps"] or np.linalg.norm(r.path[k] - e.stall_point) > vt["release_distance"]
 
         replaced = i + 1 < len(r.escapes) and e.released_step == r.escapes[i + 1].step
         assert replaced or due(e.released_step)

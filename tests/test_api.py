@@ -28,7 +28,7 @@ def test_bundled_names_are_the_shipped_scenarios():
 def test_presets_and_statuses():
     assert [n for n, _ in apfplan.presets()] == list(PRESETS)
     assert all(isinstance(s, str) and s for _, s in apfplan.presets())
-    assert apfplan.STATUSES == ("reached", "collision", "local_minimum", "max_steps")
+    assert apfplan.STATUSES == ("reached", "collision", "local_minimum", "unreachable", "max_steps")
     assert isinstance(apfplan.__version__, str) and apfplan.__version__.count(".") == 2
 
 
@@ -286,7 +286,7 @@ def test_plan_result_to_dict(planned):
     assert d["path"] == r.path.tolist()
     assert d["path_length"] == r.path_length and d["planner"] == "paper"
     assert d["escapes"] == [
-        {"step": e.step, "stall_point": e.stall_point, "target": e.target, "released_step": e.released_step}
+        {"kind": e.kind, "step": e.step, "stall_point": e.stall_point, "target": e.target, "released_step": e.released_step}
         for e in r.escapes
     ]
     assert "path" not in r.to_dict(include_path=False)
@@ -436,7 +436,11 @@ def test_preset_defaults_scale_with_the_workspace():
     assert table["paper"]["escape"]["placement"] == "goal-offset"
     assert table["khatib"]["repulsive"]["kind"] == "khatib"
     assert table["ge-cui"]["goal_factor"]["kind"] == "power"
-    assert {k for k, p in table.items() if p["escape"]["kind"] != "none"} == {"paper"}
+    assert {k for k, p in table.items() if p["escape"]["kind"] == "none"} == {"traditional", "improved", "khatib", "ge-cui"}
+    assert table["paper-lateral"]["escape"]["placement"] == "lateral"
+    assert table["paper+boundary"]["escape"]["kind"] == ["virtual-target", "boundary-following"]
+    assert table["guided"]["guide"]["lookahead"] == table["guided"]["repulsive"]["influence"]
+    assert table["paper+boundary+smooth"]["smooth"] > 0 and table["paper+boundary"]["smooth"] is False
 
 
 def test_step_override_changes_the_step(bundled):

@@ -75,14 +75,30 @@ def test_gnron(bundled, planned, geo):
     assert planned("gnron", "paper").escapes == []
 
 
-@pytest.mark.parametrize("planner", PRESETS)
-def test_u_trap_defeats_every_preset(bundled, planned, planner):
+FIELD_ONLY = [p for p in PRESETS if p in ("traditional", "improved", "paper", "paper-lateral", "khatib", "ge-cui")]
+
+
+@pytest.mark.parametrize("planner", FIELD_ONLY)
+def test_u_trap_defeats_every_field_only_preset(bundled, planned, planner):
     sc = bundled["u-trap"]
     r = planned("u-trap", planner)
     _not_reached_stall(r, sc, planner)
     # the robot ends in the cup's pocket (between its arms, in front of its bottom)
     x, y = r.path[-1]
     assert 45 < x < 60 and 26 < y < 54
+
+
+@pytest.mark.parametrize("planner", ["improved+boundary", "paper+boundary", "paper+boundary+smooth", "guided"])
+def test_u_trap_is_escaped_by_boundary_following_and_the_guided_planner(bundled, planned, planner):
+    sc = bundled["u-trap"]
+    r = planned("u-trap", planner)
+    assert r.status == "reached", planner
+    kinds = {e.kind for e in r.escapes}
+    assert kinds <= {"virtual-target", "boundary-following"}
+    if planner != "guided":
+        assert "boundary-following" in kinds
+    else:
+        assert len(r.guide) >= 3  # start, corners of the U, goal
 
 
 def test_u_trap_paper_uses_up_its_escape_budget(bundled, planned):

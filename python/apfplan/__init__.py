@@ -12,12 +12,13 @@ variants, with a Rust core::
 """
 
 from ._core import __version__
-from .planning import STATUSES, Escape, PlanResult, force, plan, plan_many, planner_table, potential, presets
+from .planning import ESCAPE_KINDS, STATUSES, Escape, PlanResult, force, plan, plan_many, planner_table, potential, presets
 from .scenario import Circle, Polygon, Rectangle, Scenario, ScenarioError, Triangle, bundled_names, load
 
 __all__ = [
     "STATUSES",
     "Circle",
+    "ESCAPE_KINDS",
     "Escape",
     "PlanResult",
     "Polygon",

@@ -292,7 +292,7 @@ def _cmd_examples(args: argparse.Namespace) -> int:
             gf = p["goal_factor"]
             gf_s = gf["kind"] + (f" sigma={gf['scale']:.4g}" if "scale" in gf else "")
             t.add_row(row["name"], row["summary"], f"{p['step']:.4g}", f"{p['repulsive']['influence']:.4g}",
-                      f"{p['repulsive']['gain']:.4g}", gf_s, p["escape"]["kind"])
+                      f"{p['repulsive']['gain']:.4g}", gf_s, _escape_text(p))
         Console(width=200).print(t)
         return EXIT_OK
     from .scenario import bundled_names, load
@@ -407,6 +407,17 @@ COMMANDS = {
     "generate": _cmd_generate,
     "bench": _cmd_bench,
 }
+
+
+def _escape_text(params: dict) -> str:
+    """The escape chain (and guide / smoothing) of a resolved planner, in a few words."""
+    kind = params["escape"]["kind"]
+    text = " then ".join(kind) if isinstance(kind, list) else kind
+    if "guide" in params:
+        text += ", carrot on the global path"
+    if params.get("smooth") is not False:
+        text += ", shortcut afterwards"
+    return text
 
 
 def main(argv: Sequence[str] | None = None) -> int:

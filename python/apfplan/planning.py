@@ -13,7 +13,10 @@ from .scenario import Scenario, _overrides_json
 
 #: Every status a plan can end with. ``reached`` is reported only when the robot is within
 #: the goal tolerance.
-STATUSES = ("reached", "collision", "local_minimum", "max_steps")
+STATUSES = ("reached", "collision", "local_minimum", "unreachable", "max_steps")
+
+#: The escape strategies, in the order the docs present them.
+ESCAPE_KINDS = ("virtual-target", "boundary-following", "random-walk", "virtual-obstacle")
 
 
 def presets() -> list[tuple[str, str]]:
@@ -23,8 +26,11 @@ def presets() -> list[tuple[str, str]]:
 
 @dataclass(frozen=True)
 class Escape:
-    """One virtual-target escape: where the robot stalled and where the target went."""
+    """One escape: which strategy ran (:data:`ESCAPE_KINDS`), where the robot stalled, the
+    strategy's point (virtual target, virtual obstacle centre, or where boundary following /
+    the random walk handed back to the field), and the steps it covered."""
 
+    kind: str
     step: int
     stall_point: tuple[float, float]
     target: tuple[float, float]
@@ -98,8 +104,19 @@ class PlanResult:
 
     @property
     def escapes(self) -> list[Escape]:
-        """Each virtual target: where the robot stalled, where the target went, and when."""
-        return [Escape(s, sp, t, rel) for s, sp, t, rel in self._c.escapes()]
+        """Each escape, in order: kind, stall step and point, its point, and when it ended."""
+        return [Escape(k, s, sp, t, rel) for k, s, sp, t, rel in self._c.escapes()]
+
+    @property
+    def smoothed(self) -> bool:
+        """Whether the path was shortcut after planning (``smooth``); escape steps then refer
+        to the path as walked."""
+        return bool(self._c.smoothed)
+
+    @property
+    def guide(self) -> np.ndarray:
+        """The ``guided`` planner's global path (M×2; empty for the pure APF presets)."""
+        return self._c.guide()
 
     @property
     def collision(self) -> dict[str, Any] | None:
@@ -121,6 +138,7 @@ class PlanResult:
             "time_step": self.time_step,
             "final_goal_distance": self.final_goal_distance,
             "escapes": [e.__dict__ for e in self.escapes],
+            "smoothed": self.smoothed,
             "collision": self.collision,
             "compute_time_s": self.compute_time_s,
         }

@@ -3,7 +3,7 @@
 
 use apfplan::field::evaluate_field_at;
 use apfplan::geometry::Shape;
-use apfplan::planner::{plan_in, Escape, Motion, Placement, PlanResult, PlannerParams, Preset, Problem};
+use apfplan::planner::{plan_in, EscapeKind, LeaveRule, Motion, Placement, PlanResult, PlannerParams, Preset, Problem, TurnSide};
 use apfplan::scenario::{parse_preset, PlannerSpec};
 use apfplan::{Scenario, ScenarioError as CoreError, Vec2};
 use numpy::ndarray::Array2;
@@ -149,24 +149,37 @@ fn params_json(p: &PlannerParams) -> serde_json::Value {
         apfplan::field::GoalFactor::Exponential { scale } => json!({"kind": "exponential", "scale": scale}),
         apfplan::field::GoalFactor::Power { scale, exponent } => json!({"kind": "power", "scale": scale, "exponent": exponent}),
     };
-    let escape = match p.escape {
-        Escape::None => json!({"kind": "none"}),
-        Escape::VirtualTarget(v) => json!({
-            "kind": "virtual-target",
-            "placement": match v.placement { Placement::GoalOffset => "goal-offset", Placement::Lateral => "lateral" },
-            "offset": v.offset, "lateral": v.lateral, "gain": v.gain, "max_escapes": v.max_escapes,
-            "hold_steps": v.hold_steps, "release_distance": v.release_distance,
-        }),
-    };
+    let e = &p.escape;
+    let vt = &e.virtual_target;
+    let bf = &e.boundary;
+    let chain: Vec<&str> = e.chain().map(EscapeKind::name).collect();
+    // Flat, in the scenario schema's own shape, so a reproduction file can be written from it.
+    let escape = json!({
+        "kind": match chain.len() { 0 => json!("none"), 1 => json!(chain[0]), _ => json!(chain) },
+        "max_escapes": e.max_escapes,
+        "placement": match vt.placement { Placement::GoalOffset => "goal-offset", Placement::Lateral => "lateral" },
+        "offset": vt.offset, "lateral": vt.lateral, "gain": vt.gain,
+        "hold_steps": vt.hold_steps, "release_distance": vt.release_distance,
+        "clearance": bf.clearance, "lookahead": bf.lookahead,
+        "leave": match bf.leave { LeaveRule::Distance => "distance", LeaveRule::Bug2 => "bug2" },
+        "side": match bf.side { TurnSide::Auto => "auto", TurnSide::Left => "left", TurnSide::Right => "right" },
+        "walk_steps": e.random_walk.steps, "walk_growth": e.random_walk.growth, "seed": e.random_walk.seed,
+        "obstacle_radius": e.virtual_obstacle.radius, "obstacle_gain": e.virtual_obstacle.gain,
+    });
     let motion = match p.motion {
         Motion::Step => json!({"kind": "step"}),
         Motion::Gradient { alpha } => json!({"kind": "gradient", "alpha": alpha}),
     };
-    json!({
+    let mut out = json!({
         "step": p.step, "max_steps": p.max_steps, "goal_tolerance": p.goal_tolerance, "motion": motion,
         "attractive": attractive, "repulsive": repulsive, "goal_factor": goal_factor, "escape": escape,
+        "smooth": match p.smooth { None => json!(false), Some(m) => json!(m) },
         "stall": {"force_threshold": p.stall.force_threshold, "window": p.stall.window, "fraction": p.stall.fraction},
-    })
+    });
+    if let Some(g) = p.guide {
+        out["guide"] = json!({"lookahead": g.lookahead});
+    }
+    out
 }
 
 /// The result of one plan; the Python `PlanResult` wraps it without copying.
@@ -211,10 +224,19 @@ impl CorePlan {
         let flat: Vec<f64> = self.r.path.iter().flat_map(|p| [p.x, p.y]).collect();
         Array2::from_shape_vec((self.r.path.len(), 2), flat).expect("n x 2").into_pyarray(py)
     }
-    /// `[(step, stall_point, target, released_step)]`.
+    /// `[(kind, step, stall_point, target, released_step)]`.
     #[allow(clippy::type_complexity)]
-    fn escapes(&self) -> Vec<(usize, (f64, f64), (f64, f64), Option<usize>)> {
-        self.r.escapes.iter().map(|e| (e.step, pair(e.stall_point), pair(e.target), e.released_step)).collect()
+    fn escapes(&self) -> Vec<(&'static str, usize, (f64, f64), (f64, f64), Option<usize>)> {
+        self.r.escapes.iter().map(|e| (e.kind.name(), e.step, pair(e.stall_point), pair(e.target), e.released_step)).collect()
+    }
+    #[getter]
+    fn smoothed(&self) -> bool {
+        self.r.smoothed
+    }
+    /// The `guided` planner's global path as an N×2 array (0×2 for the other planners).
+    fn guide<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray2<f64>> {
+        let flat: Vec<f64> = self.r.guide.iter().flat_map(|p| [p.x, p.y]).collect();
+        Array2::from_shape_vec((self.r.guide.len(), 2), flat).expect("n x 2").into_pyarray(py)
     }
     /// `(obstacle index or "workspace", step, time, point)` or None.
     fn collision<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {

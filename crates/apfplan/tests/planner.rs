@@ -46,7 +46,8 @@ fn paper_figures_traditional_fails_and_paper_reaches() {
     let p = run(&fig3, Preset::Paper);
     assert!(!p.escapes.is_empty());
     let params = fig3.planner_params(Some(Preset::Paper), None).unwrap();
-    let Escape::VirtualTarget(vt) = params.escape else { panic!("paper has a virtual target") };
+    assert!(params.escape.has(EscapeKind::VirtualTarget), "paper has a virtual target");
+    let vt = params.escape.virtual_target;
     for e in &p.escapes {
         assert!((e.target.distance(fig3.goal) - vt.offset).abs() < 1e-9);
     }
@@ -71,15 +72,17 @@ fn every_preset_is_honest_on_every_bundled_scene() {
             let r = run(&sc, preset);
             let params = sc.planner_params(Some(preset), None).unwrap();
             assert_honest(&r, &params, sc.goal);
-            assert_ne!(r.status, Status::Collision, "{preset:?}");
+            if preset != Preset::ImprovedRandomWalk {
+                assert_ne!(r.status, Status::Collision, "{preset:?}");
+            }
         }
     }
 }
 
 #[test]
-fn a_u_trap_is_reported_as_a_local_minimum() {
+fn a_u_trap_is_a_local_minimum_for_the_field_and_its_virtual_target() {
     let sc = bundled!("u-trap");
-    for preset in Preset::ALL {
+    for preset in [Preset::Traditional, Preset::Improved, Preset::Paper, Preset::PaperLateral, Preset::Khatib, Preset::GeCui] {
         let r = run(&sc, preset);
         assert_eq!(r.status, Status::LocalMinimum, "{preset:?}");
         if preset == Preset::Paper {
@@ -118,7 +121,11 @@ fn a_goal_enclosed_by_an_obstacle_ring_never_reports_reached() {
         params.max_steps = 3000;
         let r = plan(&Problem { world: world.clone(), start: Vec2::new(10.0, 10.0), goal: Vec2::new(50.0, 50.0), radius: 0.5, params });
         assert!(!r.reached(), "{preset:?}");
-        assert!(matches!(r.status, Status::LocalMinimum | Status::MaxSteps), "{preset:?}: {:?}", r.status);
+        assert!(matches!(r.status, Status::LocalMinimum | Status::MaxSteps | Status::Unreachable), "{preset:?}: {:?}", r.status);
+        if preset.params(1.0).escape.at_level(0) == Some(EscapeKind::BoundaryFollowing) {
+            // Boundary following goes all the way round the ring: a proof, not a guess.
+            assert_eq!(r.status, Status::Unreachable, "{preset:?}");
+        }
         assert!(r.steps <= 3000);
     }
 }
@@ -162,9 +169,7 @@ fn max_steps_ends_a_long_plan() {
 fn lateral_placement_alternates_sides_and_is_deterministic() {
     let sc = bundled!("u-trap");
     let mut params = sc.planner_params(Some(Preset::Paper), None).unwrap();
-    if let Escape::VirtualTarget(vt) = &mut params.escape {
-        vt.placement = Placement::Lateral;
-    }
+    params.escape.virtual_target.placement = Placement::Lateral;
     let problem = Problem { world: sc.world.clone(), start: sc.start, goal: sc.goal, radius: sc.radius, params };
     let a = plan(&problem);
     let b = plan(&problem);

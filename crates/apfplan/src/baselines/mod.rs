@@ -5,4 +5,4 @@ mod grid_astar;
 mod shortcut;
 
 pub use grid_astar::{grid_astar, GridAstarParams};
-pub use shortcut::shortcut;
+pub use shortcut::{resample, shortcut};

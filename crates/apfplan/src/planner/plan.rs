@@ -1,12 +1,24 @@
 //! The APF planner: follow the force from the start until the goal is reached, a step
 //! collides, the robot stalls with no escape left, or the step budget runs out.
+//!
+//! On a stall the escape chain picks a strategy: the first one for a stall at a new place,
+//! the next one each time the robot stalls again within the influence distance of the
+//! previous stall point. Virtual targets and virtual obstacles reshape the field; boundary
+//! following and random walks take over the steps until they hand back to the field.
 
+use super::boundary_following::{BoundaryFollower, FollowStep};
+use super::escape::EscapeEvent;
+use super::guided::Carrot;
+use super::random_walk::RandomWalker;
 use super::stall::StallDetector;
-use super::virtual_target::{EscapeEvent, VirtualTargetEscape};
-use super::{Escape, Motion, PlannerParams, Status};
+use super::virtual_obstacle::VirtualObstacle;
+use super::virtual_target::VirtualTargetEscape;
+use super::{EscapeKind, Motion, PlannerParams, Status};
+use crate::baselines::{resample, shortcut};
 use crate::field::evaluate_field_at;
 use crate::geometry::Vec2;
 use crate::metrics::path_length;
+use crate::shortest_path::{shortest_path, Bound};
 use crate::world::{Contact, PoseCache, World};
 
 /// The input of one plan.
@@ -49,6 +61,11 @@ pub struct PlanResult {
     pub final_goal_distance: f64,
     pub escapes: Vec<EscapeEvent>,
     pub collision: Option<CollisionInfo>,
+    /// The global path of the `guided` planner (empty otherwise).
+    pub guide: Vec<Vec2>,
+    /// Whether `path` was shortcut after planning (`PlannerParams::smooth`); the escapes'
+    /// step indices then refer to the path as walked, before smoothing.
+    pub smoothed: bool,
 }
 
 impl PlanResult {
@@ -63,6 +80,25 @@ pub fn plan(problem: &Problem) -> PlanResult {
     plan_in(world, *start, *goal, *radius, params)
 }
 
+/// Who moves the robot.
+enum Mode {
+    Field,
+    Boundary(BoundaryFollower),
+    Walk(usize),
+}
+
+/// End the running escape (if any) at `step`, optionally recording where.
+fn end_escape(escapes: &mut [EscapeEvent], step: usize, at: Option<Vec2>) {
+    if let Some(last) = escapes.last_mut() {
+        if last.released_step.is_none() {
+            last.released_step = Some(step);
+            if let Some(q) = at {
+                last.target = q;
+            }
+        }
+    }
+}
+
 /// [`plan`] with the parts of a [`Problem`] passed separately (no copy of the world).
 pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &PlannerParams) -> PlanResult {
     let mut p = start;
@@ -70,64 +106,194 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
     path.push(p);
     let mut min_clearance = f64::INFINITY;
     let mut stall = StallDetector::new(params.stall, params.step);
-    let mut escape = match params.escape {
-        Escape::None => None,
-        Escape::VirtualTarget(vt) => Some(VirtualTargetEscape::new(vt, params.field.attractive.gain)),
-    };
+    let esc = &params.escape;
+    let mut virtual_target = esc.has(EscapeKind::VirtualTarget).then(|| VirtualTargetEscape::new(esc.virtual_target, params.field.attractive.gain));
+    let mut walker = esc.has(EscapeKind::RandomWalk).then(|| RandomWalker::new(esc.random_walk.seed));
+    let mut virtual_obstacles: Vec<VirtualObstacle> = Vec::new();
+    let mut mode = Mode::Field;
+    let mut level = 0usize;
+    let mut last_side: Option<f64> = None;
     let mut escapes: Vec<EscapeEvent> = Vec::new();
     let mut collision = None;
     let mut status = Status::MaxSteps;
     let mut steps = 0;
     let dt = world.time_step;
     let mut poses = PoseCache::at(world, 0.0);
+    let repeat_radius = params.field.repulsive.influence;
+    // The paper's own method (virtual target only) keeps a workspace exit a collision.
+    let bounds_stall = esc.chain().any(|k| k != EscapeKind::VirtualTarget);
+
+    let mut guide = Vec::new();
+    let mut carrot = match params.guide {
+        None => None,
+        Some(g) => match shortest_path(world, start, goal, radius, Bound::Upper) {
+            Some(sp) => {
+                guide = sp.points.clone();
+                Some(Carrot::new(sp.points, g.lookahead))
+            }
+            None => {
+                status = Status::Unreachable;
+                None
+            }
+        },
+    };
 
     // A stall seen after a step is handled at the top of the next iteration, after that
     // point's clearance and goal test, so a stall inside the goal tolerance is `reached`.
     let mut stalled = false;
-    loop {
+    while status != Status::Unreachable {
         let t = steps as f64 * dt;
-        let sample = evaluate_field_at(&params.field, world, &mut poses, t, radius, goal, p, escape.as_ref().and_then(|e| e.active()));
+        let attractor = carrot.as_mut().map_or(goal, |c| c.update(p));
+        let vt = match mode {
+            Mode::Field => virtual_target.as_ref().and_then(|e| e.active()),
+            _ => None,
+        };
+        let mut sample = evaluate_field_at(&params.field, world, &mut poses, t, radius, attractor, p, vt);
         min_clearance = min_clearance.min(sample.clearance);
         let to_goal = p.distance(goal);
         if to_goal.is_finite() && to_goal <= params.goal_tolerance {
             status = Status::Reached;
             break;
         }
-        let force = sample.force();
-        let fnorm = force.norm();
-        if stalled || stall.force_vanishes(fnorm) {
-            stalled = false;
-            match escape.as_mut() {
-                Some(esc) if escapes.len() < esc.max_escapes() => {
-                    let previous = escapes.last().map(|e| e.stall_point);
-                    if let Some(last) = escapes.last_mut() {
-                        last.released_step.get_or_insert(steps);
-                    }
-                    let target = esc.place(world, poses.all_exact(world, t), radius, goal, p, steps, previous);
-                    escapes.push(EscapeEvent { step: steps, stall_point: p, target, released_step: None });
+        // The escapes that take over the steps.
+        let escape_move = match &mut mode {
+            Mode::Field => None,
+            _ if steps >= params.max_steps => break,
+            Mode::Boundary(f) => match f.step(world, poses.all_exact(world, t), radius, goal, p, params.step, &mut |_| sample.force()) {
+                FollowStep::Move(q) => Some(q),
+                FollowStep::Leave => {
+                    end_escape(&mut escapes, steps, Some(p));
+                    mode = Mode::Field;
                     stall.reset();
-                    // Evaluate the field again with the new attractor before stepping.
                     continue;
                 }
-                _ => {
-                    status = Status::LocalMinimum;
+                FollowStep::Stuck => {
+                    end_escape(&mut escapes, steps, Some(p));
+                    mode = Mode::Field;
+                    stalled = true;
+                    continue;
+                }
+                FollowStep::Loop => {
+                    end_escape(&mut escapes, steps, Some(p));
+                    status = Status::Unreachable;
                     break;
                 }
-            }
-        }
-        if steps >= params.max_steps {
-            break;
-        }
-        let limit = params.step.min(to_goal);
-        let d = match params.motion {
-            Motion::Step => force * (limit / fnorm),
-            Motion::Gradient { alpha } => {
-                let d = force * alpha;
-                let n = d.norm();
-                if n > limit { d * (limit / n) } else { d }
+            },
+            Mode::Walk(remaining) => {
+                let q = if *remaining == 0 { None } else { walker.as_mut().and_then(|w| w.step(world, poses.all_exact(world, t), radius, p, params.step)) };
+                match q {
+                    Some(q) => {
+                        *remaining -= 1;
+                        Some(q)
+                    }
+                    None => {
+                        end_escape(&mut escapes, steps, Some(p));
+                        mode = Mode::Field;
+                        stall.reset();
+                        continue;
+                    }
+                }
             }
         };
-        let next = p + d;
+        let next = match escape_move {
+            Some(q) => q,
+            None => {
+                for vo in &virtual_obstacles {
+                    let (u, g) = vo.evaluate(p);
+                    sample.potential += u;
+                    sample.gradient += g;
+                }
+                let force = sample.force();
+                let fnorm = force.norm();
+                if stalled || stall.force_vanishes(fnorm) {
+                    stalled = false;
+                    let previous = escapes.last().map(|e| e.stall_point);
+                    let repeated = previous.is_some_and(|q| q.distance(p) <= repeat_radius);
+                    level = if repeated { level + 1 } else { 0 };
+                    let kind = match esc.at_level(level) {
+                        Some(k) if escapes.len() < esc.max_escapes => k,
+                        _ => {
+                            status = Status::LocalMinimum;
+                            break;
+                        }
+                    };
+                    end_escape(&mut escapes, steps, None);
+                    if let Some(v) = virtual_target.as_mut() {
+                        v.clear();
+                    }
+                    let mut event = EscapeEvent { kind, step: steps, stall_point: p, target: p, released_step: None };
+                    match kind {
+                        EscapeKind::VirtualTarget => {
+                            let v = virtual_target.as_mut().expect("the chain has a virtual target");
+                            event.target = v.place(world, poses.all_exact(world, t), radius, goal, p, steps, previous);
+                        }
+                        EscapeKind::VirtualObstacle => {
+                            let attraction = params.field.attractive.evaluate(p, attractor).1.norm();
+                            // The centre goes to the side with less clearance, so the push
+                            // is toward the more open side.
+                            let n = (attractor - p).perp().normalized();
+                            let probe = esc.virtual_obstacle.radius;
+                            let all = poses.all_exact(world, t);
+                            let open_left = world.clearance_posed(p + n * probe, radius, all).0 >= world.clearance_posed(p - n * probe, radius, all).0;
+                            let side = if open_left { -1.0 } else { 1.0 };
+                            let vo = VirtualObstacle::place(esc.virtual_obstacle, p, attractor, attraction, side);
+                            event.target = vo.center;
+                            event.released_step = Some(steps);
+                            virtual_obstacles.push(vo);
+                        }
+                        EscapeKind::BoundaryFollowing => {
+                            let f = match (repeated, last_side) {
+                                (true, Some(side)) => BoundaryFollower::start(esc.boundary, world, poses.all_exact(world, t), radius, goal, p, Some(side)),
+                                _ => {
+                                    let budget = (params.max_steps - steps.min(params.max_steps)).min(4000);
+                                    let mut probe_poses = PoseCache::at(world, t);
+                                    let mut force_at = |q: Vec2| {
+                                        let a = carrot.as_ref().map_or(goal, |c| c.peek(q));
+                                        evaluate_field_at(&params.field, world, &mut probe_poses, t, radius, a, q, None).force()
+                                    };
+                                    BoundaryFollower::start_probing(esc.boundary, world, poses.all_exact(world, t), radius, goal, p, params.step, budget, &mut force_at)
+                                }
+                            };
+                            last_side = Some(f.side());
+                            mode = Mode::Boundary(f);
+                        }
+                        EscapeKind::RandomWalk => {
+                            let n = esc.random_walk.steps as f64 * esc.random_walk.growth.powi(level.min(60) as i32);
+                            mode = Mode::Walk(n.min(params.max_steps as f64) as usize);
+                        }
+                    }
+                    escapes.push(event);
+                    stall.reset();
+                    // Evaluate the field again (or hand over to the escape) before stepping.
+                    continue;
+                }
+                if steps >= params.max_steps {
+                    break;
+                }
+                let limit = params.step.min(to_goal);
+                let d = match params.motion {
+                    Motion::Step => force * (limit / fnorm),
+                    Motion::Gradient { alpha } => {
+                        let d = force * alpha;
+                        let n = d.norm();
+                        if n > limit {
+                            d * (limit / n)
+                        } else {
+                            d
+                        }
+                    }
+                };
+                let q = p + d;
+                // With a step-taking or field-reshaping escape in the chain, the workspace
+                // bounds are part of the boundary: a field step that would leave them is a
+                // stall, not a collision.
+                if bounds_stall && !world.contains_disc(q, radius) {
+                    stalled = true;
+                    continue;
+                }
+                q
+            }
+        };
         steps += 1;
         if let Some(hit) = world.swept_contact_during(p, next, radius, sample.clearance, &mut poses, t, dt) {
             path.push(next);
@@ -138,11 +304,27 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
         }
         p = next;
         path.push(p);
-        stalled = stall.push(p);
-        if let (Some(esc), Some(last)) = (escape.as_mut(), escapes.last_mut()) {
-            if last.released_step.is_none() && esc.maybe_release(p, last.stall_point, steps) {
-                last.released_step = Some(steps);
+        if let Mode::Field = mode {
+            stalled = stall.push(p);
+            if let (Some(v), Some(last)) = (virtual_target.as_mut(), escapes.last_mut()) {
+                if last.kind == EscapeKind::VirtualTarget && last.released_step.is_none() && v.maybe_release(p, last.stall_point, steps) {
+                    last.released_step = Some(steps);
+                }
             }
+        }
+    }
+
+    let mut smoothed = false;
+    if let (Some(margin), Status::Reached, false) = (params.smooth, status, world.is_dynamic()) {
+        let short = shortcut(world, &path, radius + margin);
+        let fine = resample(&short, params.step);
+        if fine.len() < path.len() {
+            path = fine;
+            steps = path.len() - 1;
+            // The same clearance as the field reports: obstacles, and the bounds when they are walls.
+            let walls = |q: Vec2| if world.walls { world.wall_distances(q).iter().map(|w| w.0 - radius).fold(f64::INFINITY, f64::min) } else { f64::INFINITY };
+            min_clearance = path.iter().map(|&q| world.clearance(q, radius).0.min(walls(q))).fold(f64::INFINITY, f64::min);
+            smoothed = true;
         }
     }
 
@@ -156,5 +338,7 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
         time_step: dt,
         escapes,
         collision,
+        guide,
+        smoothed,
     }
 }

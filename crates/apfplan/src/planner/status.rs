@@ -9,6 +9,10 @@ pub enum Status {
     Collision,
     /// The robot stalled (zero force or oscillation) and no escape was left.
     LocalMinimum,
+    /// Proven unreachable at the planner's settings: boundary following went all the way
+    /// around the blocking obstacles (at its clearance) without a leave point, or the guided
+    /// planner found no global path.
+    Unreachable,
     /// The step budget ran out before any other outcome.
     MaxSteps,
 }
@@ -19,6 +23,7 @@ impl Status {
             Status::Reached => "reached",
             Status::Collision => "collision",
             Status::LocalMinimum => "local_minimum",
+            Status::Unreachable => "unreachable",
             Status::MaxSteps => "max_steps",
         }
     }

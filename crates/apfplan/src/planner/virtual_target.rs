@@ -6,17 +6,6 @@ use crate::field::VirtualTarget;
 use crate::geometry::Vec2;
 use crate::world::{Pose, World};
 
-/// One escape: where the robot stalled and where the virtual target went.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct EscapeEvent {
-    /// Step at which the stall was detected.
-    pub step: usize,
-    pub stall_point: Vec2,
-    pub target: Vec2,
-    /// Step at which the target was removed (`None` if the plan ended first).
-    pub released_step: Option<usize>,
-}
-
 /// Chooses where virtual targets go and when they are released.
 #[derive(Clone, Debug)]
 pub struct VirtualTargetEscape {
@@ -29,10 +18,6 @@ pub struct VirtualTargetEscape {
 impl VirtualTargetEscape {
     pub fn new(params: VirtualTargetParams, attractive_gain: f64) -> Self {
         VirtualTargetEscape { params, attractive_gain, last_side: 0.0, active: None }
-    }
-
-    pub fn max_escapes(&self) -> usize {
-        self.params.max_escapes
     }
 
     pub fn active(&self) -> Option<&VirtualTarget> {
@@ -64,6 +49,11 @@ impl VirtualTargetEscape {
         let point = goal + n * (side * dist);
         self.active = Some((VirtualTarget { point, gain: self.params.gain * self.attractive_gain }, step));
         point
+    }
+
+    /// Remove the active target (another escape takes over).
+    pub fn clear(&mut self) {
+        self.active = None;
     }
 
     /// Release the active target when the robot at `p` has left the stall region or held it

@@ -4,7 +4,7 @@ use super::schema::*;
 use super::validate::{finite, positive};
 use super::{did_you_mean, ScenarioError};
 use crate::field::{AttractiveKind, GoalFactor, RepulsiveKind};
-use crate::planner::{Escape, Motion, Placement, PlannerParams, Preset, VirtualTargetParams};
+use crate::planner::{EscapeKind, EscapeParams, GuideParams, LeaveRule, Motion, Placement, PlannerParams, Preset, TurnSide};
 
 /// Largest `max_steps`: a path of this many points takes 160 MB.
 pub const MAX_STEPS_LIMIT: u64 = 10_000_000;
@@ -155,16 +155,45 @@ impl PlannerSpec {
                 p.stall.fraction = positive("planner.stall.fraction", v)?;
             }
         }
+        // Escape settings: the defaults for the resolved step and influence, the preset's
+        // chain and placement, then the spec's overrides.
+        let preset_escape = p.escape;
+        let mut ep = EscapeParams::defaults(p.step, d0).with_chain(&preset_escape.chain().collect::<Vec<_>>());
+        ep.max_escapes = preset_escape.max_escapes;
+        ep.virtual_target.placement = preset_escape.virtual_target.placement;
         if let Some(e) = &self.escape {
-            let placement = match p.escape {
-                Escape::VirtualTarget(vt) => vt.placement,
-                Escape::None => Placement::GoalOffset,
-            };
-            let mut vt = VirtualTargetParams::defaults(placement, p.step, d0);
-            let mut enabled = matches!(p.escape, Escape::VirtualTarget(_));
-            if let Some(k) = e.kind {
-                enabled = k == EscapeKindSpec::VirtualTarget;
+            if let Some(kinds) = &e.kind {
+                let names = kinds.names();
+                let mut chain = Vec::new();
+                for (i, name) in names.iter().enumerate() {
+                    if *name == "none" && names.len() == 1 {
+                        break;
+                    }
+                    let at = if names.len() == 1 { "planner.escape.kind".to_string() } else { format!("planner.escape.kind[{i}]") };
+                    match EscapeKind::from_name(name) {
+                        Some(k) => chain.push(k),
+                        None => {
+                            let all = ["none", "virtual-target", "boundary-following", "random-walk", "virtual-obstacle"];
+                            let hint = match did_you_mean(name, all) {
+                                Some(s) => format!(" (did you mean `{s}`?)"),
+                                None => format!("; expected one of {}", all.join(", ")),
+                            };
+                            return Err(ScenarioError::new(&at, format!("unknown escape `{name}`{hint}")));
+                        }
+                    }
+                }
+                if chain.len() > 4 {
+                    return Err(ScenarioError::new("planner.escape.kind", format!("at most 4 escapes in a chain, got {}", chain.len())));
+                }
+                ep = ep.with_chain(&chain);
             }
+            if let Some(v) = e.max_escapes {
+                if v > MAX_STEPS_LIMIT {
+                    return Err(ScenarioError::new("planner.escape.max_escapes", format!("must be <= {MAX_STEPS_LIMIT}, got {v}")));
+                }
+                ep.max_escapes = v as usize;
+            }
+            let vt = &mut ep.virtual_target;
             if let Some(pl) = e.placement {
                 vt.placement = match pl {
                     PlacementSpec::GoalOffset => Placement::GoalOffset,
@@ -180,22 +209,77 @@ impl PlannerSpec {
             if let Some(v) = e.gain {
                 vt.gain = positive("planner.escape.gain", v)?;
             }
-            if let Some(v) = e.max_escapes {
-                if v > MAX_STEPS_LIMIT {
-                    return Err(ScenarioError::new("planner.escape.max_escapes", format!("must be <= {MAX_STEPS_LIMIT}, got {v}")));
-                }
-                vt.max_escapes = v as usize;
-            }
             if let Some(v) = e.hold_steps {
                 vt.hold_steps = count("planner.escape.hold_steps", v, MAX_STEPS_LIMIT)?;
             }
             if let Some(v) = e.release_distance {
                 vt.release_distance = positive("planner.escape.release_distance", v)?;
             }
-            p.escape = if enabled { Escape::VirtualTarget(vt) } else { Escape::None };
-        } else if let Escape::VirtualTarget(vt) = &mut p.escape {
-            // Keep the default offsets tied to the resolved step and influence.
-            *vt = VirtualTargetParams { offset: 0.5 * p.step, release_distance: d0, ..*vt };
+            let bf = &mut ep.boundary;
+            if let Some(v) = e.clearance {
+                bf.clearance = positive("planner.escape.clearance", v)?;
+            }
+            if let Some(v) = e.lookahead {
+                bf.lookahead = positive("planner.escape.lookahead", v)?;
+            }
+            if let Some(l) = e.leave {
+                bf.leave = match l {
+                    LeaveRuleSpec::Distance => LeaveRule::Distance,
+                    LeaveRuleSpec::Bug2 => LeaveRule::Bug2,
+                };
+            }
+            if let Some(sd) = e.side {
+                bf.side = match sd {
+                    TurnSideSpec::Auto => TurnSide::Auto,
+                    TurnSideSpec::Left => TurnSide::Left,
+                    TurnSideSpec::Right => TurnSide::Right,
+                };
+            }
+            if let Some(v) = e.walk_steps {
+                ep.random_walk.steps = count("planner.escape.walk_steps", v, MAX_STEPS_LIMIT)?;
+            }
+            if let Some(v) = e.walk_growth {
+                let v = finite("planner.escape.walk_growth", v)?;
+                if !(1.0..=100.0).contains(&v) {
+                    return Err(ScenarioError::new("planner.escape.walk_growth", format!("must be in [1, 100], got {v}")));
+                }
+                ep.random_walk.growth = v;
+            }
+            if let Some(v) = e.seed {
+                ep.random_walk.seed = v;
+            }
+            if let Some(v) = e.obstacle_radius {
+                ep.virtual_obstacle.radius = positive("planner.escape.obstacle_radius", v)?;
+            }
+            if let Some(v) = e.obstacle_gain {
+                ep.virtual_obstacle.gain = positive("planner.escape.obstacle_gain", v)?;
+            }
+        }
+        p.escape = ep;
+        match self.smooth {
+            None => {
+                if p.smooth.is_some() {
+                    p.smooth = Some(p.escape.boundary.clearance);
+                }
+            }
+            Some(SmoothSpec::On(false)) => p.smooth = None,
+            Some(SmoothSpec::On(true)) => p.smooth = Some(p.escape.boundary.clearance),
+            Some(SmoothSpec::Margin(m)) => {
+                let m = finite("planner.smooth", m)?;
+                if m < 0.0 {
+                    return Err(ScenarioError::new("planner.smooth", format!("must be true, false or a margin >= 0, got {m}")));
+                }
+                p.smooth = Some(m);
+            }
+        }
+        if let Some(g) = &self.guide {
+            let lookahead = match g.lookahead {
+                Some(v) => positive("planner.guide.lookahead", v)?,
+                None => d0,
+            };
+            p.guide = Some(GuideParams { lookahead });
+        } else if p.guide.is_some() {
+            p.guide = Some(GuideParams { lookahead: d0 });
         }
         Ok(p)
     }

@@ -184,6 +184,11 @@ pub struct PlannerSpec {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub escape: Option<EscapeSpec>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub guide: Option<GuideSpec>,
+    /// Shortcut a reached path (static worlds): `true`, `false`, or the clearance margin.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub smooth: Option<SmoothSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stall: Option<StallSpec>,
 }
 
@@ -270,11 +275,29 @@ pub struct GoalFactorSpec {
     pub exponent: Option<f64>,
 }
 
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
-pub enum EscapeKindSpec {
-    None,
-    VirtualTarget,
+/// `planner.smooth:` — a switch or a clearance margin.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(untagged)]
+pub enum SmoothSpec {
+    On(bool),
+    Margin(f64),
+}
+
+/// One name or a list of names.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(untagged)]
+pub enum NameOrList {
+    One(String),
+    Many(Vec<String>),
+}
+
+impl NameOrList {
+    pub fn names(&self) -> Vec<&str> {
+        match self {
+            NameOrList::One(s) => vec![s.as_str()],
+            NameOrList::Many(v) => v.iter().map(String::as_str).collect(),
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
@@ -284,12 +307,33 @@ pub enum PlacementSpec {
     Lateral,
 }
 
-/// `planner.escape:`
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum LeaveRuleSpec {
+    Distance,
+    Bug2,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum TurnSideSpec {
+    Auto,
+    Left,
+    Right,
+}
+
+/// `planner.escape:` — the strategy (or a chain of them, tried in order on repeated stalls
+/// at one place) and every strategy's settings.
 #[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct EscapeSpec {
+    /// `none`, one of `virtual-target`, `boundary-following`, `random-walk`,
+    /// `virtual-obstacle`, or a list of them.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub kind: Option<EscapeKindSpec>,
+    pub kind: Option<NameOrList>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_escapes: Option<u64>,
+    // virtual target
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub placement: Option<PlacementSpec>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -299,11 +343,38 @@ pub struct EscapeSpec {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gain: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub max_escapes: Option<u64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hold_steps: Option<u64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub release_distance: Option<f64>,
+    // boundary following
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clearance: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub leave: Option<LeaveRuleSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub side: Option<TurnSideSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lookahead: Option<f64>,
+    // random walk
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub walk_steps: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub walk_growth: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+    // virtual obstacle
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub obstacle_radius: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub obstacle_gain: Option<f64>,
+}
+
+/// `planner.guide:` — track a carrot on the global shortest path (the `guided` planner).
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct GuideSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lookahead: Option<f64>,
 }
 
 /// `planner.stall:`
