@@ -29,12 +29,21 @@
 //! | baselines: grid A* (octile), shortcut smoothing | [`baselines::grid_astar`], [`baselines::shortcut`] | |
 //! | path metrics | [`metrics`] | |
 //! | batches of plans (feature `parallel`) | [`batch::plan_many`] | |
+//! | segment–box distance (swept test against a grid cell) | [`geometry::distance_segment_aabb`] | |
+//! | occupancy grid and its placement (origin, yaw, resolution) | [`map::OccupancyGrid`] | |
+//! | exact Euclidean distance transform (Felzenszwalb–Huttenlocher, integer) | [`map::squared_edt`] | |
+//! | distance field of a map: exact lattice distances, bilinear field, exact clearance and swept test | [`map::DistanceMap`] | ρ for a grid |
+//! | ROS map_server YAML and pixel rules | [`map::parse_ros_yaml`], [`map::ros_occupancy`] | |
+//! | PGM and PNG decoding | [`map::decode_image`] | |
+//! | MovingAI `.map` and `.scen` | [`map::parse_movingai_map`], [`map::parse_scen`] | |
+//! | occupied regions → simple polygons (Douglas–Peucker) | [`map::trace_polygons`] | |
 
 pub mod baselines;
 pub mod batch;
 pub mod field;
 pub mod generate;
 pub mod geometry;
+pub mod map;
 pub mod metrics;
 pub mod planner;
 pub mod scenario;

@@ -30,7 +30,7 @@ pub struct FieldSample {
     pub gradient: Vec2,
     /// Least clearance (distance minus robot radius) to any obstacle, walls included.
     pub clearance: f64,
-    /// Index of the nearest obstacle (`None` for a wall or an empty world).
+    /// Index of the nearest obstacle (`None` for a wall, the map or an empty world).
     pub nearest: Option<usize>,
 }
 
@@ -123,6 +123,19 @@ pub fn evaluate_field_at(
             _ => 1.0,
         };
         add(rho, dir, scale, &mut u, &mut grad);
+    }
+    if let Some(map) = &world.map {
+        // One obstacle through the nearest occupied point: the interpolated distance d and its
+        // analytic gradient drive the repulsion; the reported clearance is exact.
+        if map.lower_bound(p) - radius < clearance {
+            let c = map.exact_distance(p) - radius;
+            if c < clearance {
+                clearance = c;
+                nearest = None;
+            }
+        }
+        let (d, dir) = map.distance(p);
+        add(d - radius, dir, 1.0, &mut u, &mut grad);
     }
     if world.walls {
         for (d, dir) in world.wall_distances(p) {

@@ -4,6 +4,7 @@
 mod distance_point_circle;
 mod distance_point_polygon;
 mod distance_point_segment;
+mod distance_segment_aabb;
 mod distance_segment_shape;
 mod segment_crosses_convex;
 mod segments_intersect;
@@ -15,6 +16,7 @@ mod vec2;
 pub use distance_point_circle::distance_point_circle;
 pub use distance_point_polygon::distance_point_polygon;
 pub use distance_point_segment::{distance_point_segment, distance_sq_point_segment, nearest_point_segment};
+pub use distance_segment_aabb::{distance_point_aabb, distance_segment_aabb};
 pub use distance_segment_shape::distance_segment_shape;
 pub use segment_crosses_convex::{point_inside_convex, segment_crosses_convex};
 pub use segments_intersect::segments_intersect;

@@ -2,6 +2,7 @@
 //! [`World`], planner resolution and `--set key.path=value` overrides.
 
 mod error;
+mod map_source;
 mod parse;
 mod resolve;
 pub mod schema;
@@ -10,10 +11,13 @@ mod validate;
 pub use error::{did_you_mean, humanize_serde_message, ScenarioError};
 pub use parse::{from_json_value, from_yaml_str};
 pub use resolve::parse_preset;
-pub use schema::{ObstacleSpec, PlannerSpec, ScenarioSpec, ShapeKind};
+pub use map_source::{join_relative, load_grid, map_format, FileSource, MapFormat, MemoryFiles, NoFiles};
+pub use schema::{MapSpec, ObstacleSpec, PlannerSpec, ScenarioSpec, ShapeKind, UnknownCells};
 pub use validate::obstacle_shape;
 
 use crate::geometry::Vec2;
+use crate::map::DistanceMap;
+use std::sync::Arc;
 use crate::planner::{PlannerParams, Preset, Problem};
 use crate::world::World;
 
@@ -28,9 +32,14 @@ pub struct Scenario {
 }
 
 impl Scenario {
-    /// Parse and validate YAML or JSON text.
+    /// Parse and validate YAML or JSON text (without map files: see [`Scenario::from_text_with`]).
     pub fn from_text(text: &str) -> Result<Scenario, ScenarioError> {
-        Scenario::from_spec(from_yaml_str(text)?).map_err(|e| {
+        Scenario::from_text_with(text, &NoFiles)
+    }
+
+    /// Parse and validate YAML or JSON text, reading the map files it refers to from `files`.
+    pub fn from_text_with(text: &str, files: &dyn FileSource) -> Result<Scenario, ScenarioError> {
+        Scenario::from_spec_with(from_yaml_str(text)?, files, None).map_err(|e| {
             // Planner errors are found after the merge with the preset; point at the section.
             if e.line.is_none() && e.path.starts_with("planner") {
                 #[derive(serde::Deserialize)]
@@ -46,9 +55,15 @@ impl Scenario {
         })
     }
 
-    /// Validate a spec.
+    /// Validate a spec (without map files).
     pub fn from_spec(spec: ScenarioSpec) -> Result<Scenario, ScenarioError> {
-        let world = validate::build_world(&spec)?;
+        Scenario::from_spec_with(spec, &NoFiles, None)
+    }
+
+    /// Validate a spec, reading map files from `files`; `reuse` is an already built map for
+    /// the spec's `map:` section (it is not read again).
+    pub fn from_spec_with(spec: ScenarioSpec, files: &dyn FileSource, reuse: Option<Arc<DistanceMap>>) -> Result<Scenario, ScenarioError> {
+        let world = validate::build_world(&spec, files, reuse)?;
         // Check the planner section now so a bad file fails at load time.
         if let Some(p) = &spec.planner {
             p.resolve(world.diagonal())?;
@@ -98,7 +113,11 @@ impl Scenario {
                 node = obj.entry(part.to_string()).or_insert_with(|| serde_json::Value::Object(Default::default()));
             }
         }
-        Scenario::from_spec(from_json_value(root, "")?)
+        let spec: ScenarioSpec = from_json_value(root, "")?;
+        // The map is static data: an unchanged `map:` section keeps the map already built.
+        let same_map = spec.map.as_ref().map(|m| &m.value) == self.spec.map.as_ref().map(|m| &m.value);
+        let reuse = if same_map { self.world.map.clone() } else { None };
+        Scenario::from_spec_with(spec, &NoFiles, reuse)
     }
 
     /// Resolve the planner: `preset` (if given) replaces the file's preset; the file's

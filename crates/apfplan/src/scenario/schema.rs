@@ -14,8 +14,13 @@ pub struct ScenarioSpec {
     pub name: Option<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
-    pub workspace: WorkspaceSpec,
+    /// Required unless there is a `map` (whose extent is then the workspace).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub workspace: Option<WorkspaceSpec>,
     pub robot: RobotSpec,
+    /// An occupancy-grid map beside the shape obstacles.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub map: Option<Spanned<MapSpec>>,
     /// Seconds of world time per planner step (ties the robot's step to obstacle motion).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub time_step: Option<Spanned<f64>>,
@@ -48,6 +53,37 @@ pub struct BenchmarkSpec {
 
 fn one() -> u32 {
     1
+}
+
+/// What unknown map cells are.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum UnknownCells {
+    Occupied,
+    Free,
+}
+
+/// `map:` — an occupancy grid from a file (a ROS map_server YAML, or a MovingAI `.map`) or
+/// written inline as `rows` of MovingAI characters (top row first).
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct MapSpec {
+    /// Path relative to the scenario file's directory.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub file: Option<String>,
+    /// Inline grid rows, top row first (`.` free, `@` occupied; MovingAI characters).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rows: Option<Vec<String>>,
+    /// Cell side for MovingAI and inline maps (default 1); a ROS map's YAML sets its own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub resolution: Option<f64>,
+    /// World position of the grid's lower-left corner for MovingAI and inline maps (default
+    /// [0, 0]); a ROS map's YAML sets its own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub origin: Option<[f64; 2]>,
+    /// Unknown cells of a ROS map: `occupied` (default) or `free`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unknown: Option<UnknownCells>,
 }
 
 /// `workspace:` — the rectangle the robot must stay in.

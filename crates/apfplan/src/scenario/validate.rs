@@ -2,7 +2,9 @@
 //! well formed, start and goal free and inside the workspace.
 
 use super::schema::{MotionModelKind, MotionModelSpec, ObstacleSpec, ScenarioSpec, ShapeKind, WaypointMode};
-use super::ScenarioError;
+use super::{load_grid, FileSource, ScenarioError};
+use crate::map::DistanceMap;
+use std::sync::Arc;
 use crate::geometry::{check_simple, Circle, Polygon, Shape, Vec2};
 use crate::world::{ObstacleMotion, Path, World};
 
@@ -190,23 +192,39 @@ pub fn obstacle_motion(path: &str, m: &MotionModelSpec, shape: &Shape, world: &W
 }
 
 /// Validate the whole scenario and build its world.
-pub fn build_world(spec: &ScenarioSpec) -> Result<World, ScenarioError> {
+pub fn build_world(spec: &ScenarioSpec, files: &dyn FileSource, reuse: Option<Arc<DistanceMap>>) -> Result<World, ScenarioError> {
     if spec.version != 1 {
         return Err(ScenarioError::new("version", format!("unsupported version {} (this apfplan reads version 1)", spec.version)));
     }
-    let b = &spec.workspace.bounds;
-    let line = b.referenced.line();
-    let lo = point("workspace.bounds[0]", b.value[0]).map_err(|e| e.at_line(line))?;
-    let hi = point("workspace.bounds[1]", b.value[1]).map_err(|e| e.at_line(line))?;
-    if !(lo.x < hi.x && lo.y < hi.y) {
-        return Err(ScenarioError::new("workspace.bounds", "must be [[x_min, y_min], [x_max, y_max]] with x_min < x_max and y_min < y_max").at_line(line));
-    }
+    let map = match (&spec.map, reuse) {
+        (None, _) => None,
+        (Some(_), Some(m)) => Some(m),
+        (Some(m), None) => Some(Arc::new(DistanceMap::new(load_grid(&m.value, m.referenced.line(), files)?))),
+    };
+    let (lo, hi, walls) = match (&spec.workspace, &map) {
+        (Some(ws), _) => {
+            let b = &ws.bounds;
+            let line = b.referenced.line();
+            let lo = point("workspace.bounds[0]", b.value[0]).map_err(|e| e.at_line(line))?;
+            let hi = point("workspace.bounds[1]", b.value[1]).map_err(|e| e.at_line(line))?;
+            if !(lo.x < hi.x && lo.y < hi.y) {
+                return Err(ScenarioError::new("workspace.bounds", "must be [[x_min, y_min], [x_max, y_max]] with x_min < x_max and y_min < y_max").at_line(line));
+            }
+            (lo, hi, ws.walls)
+        }
+        (None, Some(m)) => {
+            let (lo, hi) = m.grid().extent();
+            (lo, hi, false)
+        }
+        (None, None) => return Err(ScenarioError::new("workspace", "missing: a scenario needs `workspace` (or a `map`, whose extent is then the workspace)")),
+    };
     let mut obstacles = Vec::with_capacity(spec.obstacles.len());
     for (i, o) in spec.obstacles.iter().enumerate() {
         let shape = obstacle_shape(&format!("obstacles[{i}]"), &o.value).map_err(|e| e.at_line(o.referenced.line()))?;
         obstacles.push(shape);
     }
-    let mut world = World::new(lo, hi, spec.workspace.walls, obstacles);
+    let mut world = World::new(lo, hi, walls, obstacles);
+    world.map = map;
     if let Some(dt) = &spec.time_step {
         world.time_step = positive("time_step", dt.value).map_err(|e| e.at_line(dt.referenced.line()))?;
     }
@@ -240,8 +258,11 @@ pub fn build_world(spec: &ScenarioSpec) -> Result<World, ScenarioError> {
         }
         let (c, which) = world.clearance(p, radius);
         if c <= 0.0 {
-            let i = which.unwrap_or(0);
-            return Err(ScenarioError::new(name, format!("({}, {}) is inside or touching obstacles[{i}]", p.x, p.y)).at_line(line));
+            let what = match which {
+                Some(i) => format!("obstacles[{i}]"),
+                None => "an occupied map cell".to_string(),
+            };
+            return Err(ScenarioError::new(name, format!("({}, {}) is inside or touching {what}", p.x, p.y)).at_line(line));
         }
     }
     Ok(world)

@@ -145,6 +145,9 @@ impl Ord for Entry {
 /// The shortest path from `start` to `goal` for a disc of `radius` among the world's
 /// obstacles (at rest), inside the workspace; `None` when there is none.
 pub fn shortest_path(world: &World, start: Vec2, goal: Vec2, radius: f64, bound: Bound) -> Option<ShortestPath> {
+    if world.map.is_some() {
+        return None; // the visibility graph is over shapes; trace a map into polygons first
+    }
     let parts = parts(world, radius, bound);
     let scale = world.diagonal().max(1.0);
     let eps = 1e-9 * scale;

@@ -1,5 +1,5 @@
-//! The world a robot plans in: rectangular workspace bounds, optional boundary walls, and the
-//! obstacles, some of which may move.
+//! The world a robot plans in: rectangular workspace bounds, optional boundary walls, the
+//! obstacles, some of which may move, and optionally a static occupancy-grid map.
 
 mod motion;
 mod pose;
@@ -10,6 +10,8 @@ pub use pose::Pose;
 pub use pose_cache::PoseCache;
 
 use crate::geometry::{distance_segment_shape, Shape, Vec2};
+use crate::map::DistanceMap;
+use std::sync::Arc;
 
 /// Workspace bounds and obstacles.
 #[derive(Clone, Debug, PartialEq)]
@@ -26,6 +28,9 @@ pub struct World {
     pub motions: Vec<Option<ObstacleMotion>>,
     /// Seconds of world time per planner step (ties the robot's step to obstacle motion).
     pub time_step: f64,
+    /// A static occupancy-grid map beside the shapes (outside its grid is free); it acts as
+    /// one obstacle through its nearest occupied point.
+    pub map: Option<Arc<DistanceMap>>,
 }
 
 /// The earliest fraction τ of the segment `a`–`b` at which a disc of radius `r` moving along
@@ -64,12 +69,20 @@ pub enum Contact {
     Obstacle(usize),
     /// The workspace bounds.
     Workspace,
+    /// An occupied cell of the map.
+    Map,
 }
 
 impl World {
     /// A world of static obstacles.
     pub fn new(lo: Vec2, hi: Vec2, walls: bool, obstacles: Vec<Shape>) -> Self {
-        World { lo, hi, walls, obstacles, motions: Vec::new(), time_step: 1.0 }
+        World { lo, hi, walls, obstacles, motions: Vec::new(), time_step: 1.0, map: None }
+    }
+
+    /// The same world with an occupancy-grid map.
+    pub fn with_map(mut self, map: Arc<DistanceMap>) -> Self {
+        self.map = Some(map);
+        self
     }
 
     /// Whether any obstacle moves.
@@ -152,9 +165,13 @@ impl World {
         self.clearance_posed(p, r, &[])
     }
 
-    /// Least clearance from `p` to any obstacle in the given poses, with the obstacle.
+    /// Least clearance from `p` to any obstacle in the given poses, with the obstacle
+    /// (`None` when the map is nearest, or nothing is there).
     pub fn clearance_posed(&self, p: Vec2, r: f64, poses: &[Pose]) -> (f64, Option<usize>) {
         let mut best = (f64::INFINITY, None);
+        if let Some(map) = &self.map {
+            best.0 = map.exact_distance(p) - r;
+        }
         for i in 0..self.obstacles.len() {
             if self.lower_bound_posed(i, p, poses) - r >= best.0 {
                 continue;
@@ -193,6 +210,13 @@ impl World {
         }
         let len = a.distance(b);
         let reach = len + r;
+        if let Some(map) = &self.map {
+            if clearance_at_a <= len {
+                if let Some((clearance, tau)) = map.swept_contact(a, b, r) {
+                    return Some(Hit { contact: Contact::Map, time: t0 + dt * tau, clearance });
+                }
+            }
+        }
         for (i, ob) in self.obstacles.iter().enumerate() {
             match self.motion(i) {
                 None => {

@@ -1,0 +1,163 @@
+//! The ROS map_server format: a YAML file of metadata (`image`, `resolution`,
+//! `origin: [x, y, yaw]`, `negate`, `occupied_thresh`, `free_thresh`, `mode`) beside an image.
+//! The pixel rules are those of map_server's `image_loader.cpp`:
+//!
+//! - v = mean of the colour channels (in `trinary` mode, or without alpha, of ALL channels,
+//!   alpha included — map_server's quirk); with `negate`, v = 255 − v;
+//! - `trinary` / `scale`: occ = (255 − v) / 255; occ > occupied_thresh → occupied,
+//!   occ < free_thresh → free, otherwise unknown (in `scale` mode an intermediate cost, also
+//!   unknown for a boolean grid; a transparent pixel in `scale` mode is unknown);
+//! - `raw`: v is the cell value itself, 0..=100 percent (occupied above
+//!   100·occupied_thresh, free below 100·free_thresh), anything above 100 (255 = −1) unknown.
+//!
+//! Unknown cells are occupied unless the scenario says `unknown: free`.
+
+use super::{DecodedImage, MapError};
+use crate::geometry::Vec2;
+use crate::scenario::from_yaml_str;
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+
+/// `mode:` of a map_server YAML.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RosMode {
+    Trinary,
+    Scale,
+    Raw,
+}
+
+/// The metadata of a map_server YAML file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RosMapMeta {
+    /// The image path as written (relative to the YAML file's directory unless absolute).
+    pub image: String,
+    pub resolution: f64,
+    pub origin: Vec2,
+    pub yaw: f64,
+    pub negate: bool,
+    pub occupied_thresh: f64,
+    pub free_thresh: f64,
+    pub mode: RosMode,
+    /// Line of `image:` (for errors about the image).
+    pub image_line: u64,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum Flag {
+    Bool(bool),
+    Int(i64),
+}
+
+#[derive(Deserialize)]
+struct RosYaml {
+    image: Spanned<String>,
+    resolution: Spanned<f64>,
+    origin: Spanned<Vec<f64>>,
+    #[serde(default)]
+    negate: Option<Spanned<Flag>>,
+    occupied_thresh: Spanned<f64>,
+    free_thresh: Spanned<f64>,
+    #[serde(default)]
+    mode: Option<Spanned<String>>,
+}
+
+/// Parse and check the metadata of a map_server YAML file.
+pub fn parse_ros_yaml(text: &str) -> Result<RosMapMeta, MapError> {
+    let y: RosYaml = from_yaml_str(text).map_err(|e| MapError::new(e.line.unwrap_or(0), e.path, e.message))?;
+    let line = |s: &Spanned<f64>| s.referenced.line();
+    let res = y.resolution.value;
+    if !(res.is_finite() && res > 0.0 && res <= 1e9) {
+        return Err(MapError::new(line(&y.resolution), "resolution", format!("must be a finite number > 0, got {res}")));
+    }
+    let o = &y.origin.value;
+    if o.len() != 3 || o.iter().any(|v| !v.is_finite() || v.abs() > 1e12) {
+        return Err(MapError::new(y.origin.referenced.line(), "origin", "must be [x, y, yaw] with finite numbers"));
+    }
+    for (name, s) in [("occupied_thresh", &y.occupied_thresh), ("free_thresh", &y.free_thresh)] {
+        let v = s.value;
+        if !(0.0..=1.0).contains(&v) {
+            return Err(MapError::new(line(s), name, format!("must be in [0, 1], got {v}")));
+        }
+    }
+    if y.free_thresh.value > y.occupied_thresh.value {
+        return Err(MapError::new(
+            line(&y.free_thresh),
+            "free_thresh",
+            format!("must not exceed occupied_thresh ({}), got {}", y.occupied_thresh.value, y.free_thresh.value),
+        ));
+    }
+    let negate = match &y.negate {
+        None => false,
+        Some(s) => match s.value {
+            Flag::Bool(b) => b,
+            Flag::Int(0) => false,
+            Flag::Int(1) => true,
+            Flag::Int(v) => return Err(MapError::new(s.referenced.line(), "negate", format!("must be 0 or 1, got {v}"))),
+        },
+    };
+    let mode = match &y.mode {
+        None => RosMode::Trinary,
+        Some(s) => match s.value.as_str() {
+            "trinary" => RosMode::Trinary,
+            "scale" => RosMode::Scale,
+            "raw" => RosMode::Raw,
+            other => return Err(MapError::new(s.referenced.line(), "mode", format!("unknown mode `{other}`; expected one of trinary, scale, raw"))),
+        },
+    };
+    if y.image.value.trim().is_empty() {
+        return Err(MapError::new(y.image.referenced.line(), "image", "must name an image file"));
+    }
+    Ok(RosMapMeta {
+        image: y.image.value.clone(),
+        resolution: res,
+        origin: Vec2::new(o[0], o[1]),
+        yaw: o[2],
+        negate,
+        occupied_thresh: y.occupied_thresh.value,
+        free_thresh: y.free_thresh.value,
+        mode,
+        image_line: y.image.referenced.line(),
+    })
+}
+
+/// Occupancy of every pixel (top row first) by map_server's rules; unknown pixels are
+/// occupied unless `unknown_free`.
+pub fn ros_occupancy(meta: &RosMapMeta, img: &DecodedImage, unknown_free: bool) -> Vec<bool> {
+    let n = img.channels;
+    let avg = if meta.mode == RosMode::Trinary || !img.has_alpha { n } else { n - 1 };
+    let unknown = !unknown_free;
+    img.data
+        .chunks_exact(n)
+        .map(|px| {
+            let sum: u32 = px[..avg].iter().map(|&c| u32::from(c)).sum();
+            let mut v = f64::from(sum) / avg as f64;
+            if meta.negate {
+                v = 255.0 - v;
+            }
+            if meta.mode == RosMode::Raw {
+                // map_server stores the (truncated) value itself as the cell's occupancy.
+                let value = v as u32;
+                if value > 100 {
+                    return unknown;
+                }
+                let occ = f64::from(value) / 100.0;
+                return if occ > meta.occupied_thresh {
+                    true
+                } else if occ < meta.free_thresh {
+                    false
+                } else {
+                    unknown
+                };
+            }
+            let occ = (255.0 - v) / 255.0;
+            if occ > meta.occupied_thresh {
+                true
+            } else if occ < meta.free_thresh {
+                false
+            } else {
+                unknown // trinary: unknown; scale: a cost between the thresholds
+            }
+        })
+        .collect()
+}
