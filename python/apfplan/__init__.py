@@ -13,12 +13,13 @@ variants, with a Rust core::
 
 from ._core import __version__
 from .planning import STATUSES, Escape, PlanResult, force, plan, plan_many, planner_table, potential, presets
-from .scenario import Circle, Polygon, Rectangle, Scenario, ScenarioError, Triangle, bundled_names, load
+from .scenario import Circle, GridMap, Polygon, Rectangle, Scenario, ScenarioError, Triangle, bundled_names, load
 
 __all__ = [
     "STATUSES",
     "Circle",
     "Escape",
+    "GridMap",
     "PlanResult",
     "Polygon",
     "Rectangle",

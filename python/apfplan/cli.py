@@ -76,6 +76,26 @@ def _positive_float(text: str) -> float:
     return v
 
 
+def _xy(text: str) -> tuple[float, float]:
+    try:
+        x, y = (float(v) for v in text.replace(" ", "").strip("[]()").split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a point x,y, got {text!r}") from None
+    if not all(abs(v) < float("inf") for v in (x, y)):
+        raise argparse.ArgumentTypeError(f"expected finite coordinates, got {text!r}")
+    return x, y
+
+
+def _length(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (0 <= v < float("inf")):
+        raise argparse.ArgumentTypeError(f"expected a finite number >= 0, got {text!r}")
+    return v
+
+
 def _planners(text: str) -> list[str]:
     names = [p.strip() for p in text.split(",") if p.strip()]
     if not names:
@@ -92,9 +112,20 @@ def _build_parser() -> argparse.ArgumentParser:
     sub.required = True
 
     def scenario_args(q: argparse.ArgumentParser) -> None:
-        q.add_argument("scenario", metavar="FILE|NAME", help="a scenario file (YAML/JSON) or a bundled name (see `apfplan examples`)")
+        q.add_argument("scenario", metavar="FILE|NAME",
+                       help="a scenario file (YAML/JSON), a bundled name (see `apfplan examples`), or a map "
+                            "(ROS map_server YAML or MovingAI .map) with --start and --goal")
         q.add_argument("--set", dest="settings", action="append", default=[], metavar="KEY.PATH=VALUE",
                        help="override a scenario field, e.g. planner.repulsive.gain=1e5 (repeatable)")
+        map_args(q)
+
+    def map_args(q: argparse.ArgumentParser, robot: bool = True) -> None:
+        if robot:
+            q.add_argument("--start", type=_xy, metavar="X,Y", help="robot start (required with a map file)")
+            q.add_argument("--goal", type=_xy, metavar="X,Y", help="robot goal (required with a map file)")
+        q.add_argument("--radius", type=_length, metavar="R", help="robot radius (map files: default a quarter of a cell)")
+        q.add_argument("--resolution", type=_length, metavar="RES", help="cell side of a MovingAI map (default 1)")
+        q.add_argument("--unknown", choices=("occupied", "free"), help="unknown cells of a ROS map (default occupied)")
 
     q = sub.add_parser("plan", help="plan a scenario and report its status")
     scenario_args(q)
@@ -124,8 +155,27 @@ def _build_parser() -> argparse.ArgumentParser:
     q.add_argument("--size", type=_size, default=(800, 640), metavar="WxH", help="frame size in pixels (default 800x640)")
     q.add_argument("-o", "--output", required=True, help="out.gif or out.mp4")
 
-    q = sub.add_parser("validate", help="check a scenario file")
+    q = sub.add_parser("validate", help="check a scenario file (or a map file)")
     q.add_argument("scenario", metavar="FILE|NAME")
+    map_args(q)
+
+    q = sub.add_parser("scen", help="run a MovingAI .scen problem set on its map: success and length vs the .scen optimum, by bucket")
+    q.add_argument("scen", metavar="FILE.map.scen")
+    q.add_argument("--bucket", type=int, help="only this bucket")
+    q.add_argument("--limit", type=int, help="at most N problems (after --bucket)")
+    q.add_argument("--planner", "-p", type=_planners, default=["paper"], metavar="P1,P2",
+                   help="presets and baselines as for `bench` (default paper)")
+    q.add_argument("--jobs", "-j", type=int, default=0, help="threads for the APF plans (0: all cores)")
+    q.add_argument("-o", "--output", help="results.csv or results.parquet")
+    map_args(q, robot=False)
+
+    q = sub.add_parser("map", help="map conversions: `apfplan map polygons FILE -o scenario.yaml`")
+    q.add_argument("action", choices=("polygons",), help="polygons: trace the occupied regions into simple polygons")
+    q.add_argument("map_file", metavar="FILE", help="a ROS map_server YAML or a MovingAI .map")
+    q.add_argument("--tolerance", type=_length, metavar="T", help="Douglas–Peucker tolerance in world units (default half a cell)")
+    q.add_argument("--max-vertices", type=int, default=256, metavar="N", help="most vertices per polygon (default 256)")
+    q.add_argument("-o", "--output", required=True, help="scenario.yaml to write")
+    map_args(q)
 
     q = sub.add_parser("examples", help="list the bundled scenarios (or the planner presets)")
     q.add_argument("--planners", action="store_true", help="list the planner presets instead")
@@ -155,9 +205,28 @@ def _build_parser() -> argparse.ArgumentParser:
 
 
 def _load(args: argparse.Namespace):
+    from .maps import is_map_file, map_scenario
     from .scenario import load
 
-    sc = load(args.scenario)
+    start, goal, radius = getattr(args, "start", None), getattr(args, "goal", None), getattr(args, "radius", None)
+    if is_map_file(args.scenario):
+        if start is None or goal is None:
+            raise UsageError(f"{args.scenario} is a map: give the robot's --start X,Y and --goal X,Y")
+        sc = map_scenario(args.scenario, start, goal, radius, getattr(args, "resolution", None), getattr(args, "unknown", None))
+    else:
+        sc = load(args.scenario)
+        robot = [f"robot.{k}=[{v[0]!r}, {v[1]!r}]" for k, v in (("start", start), ("goal", goal)) if v is not None]
+        if radius is not None:
+            robot.append(f"robot.radius={radius!r}")
+        if robot:
+            from .scenario import ScenarioError
+
+            try:
+                sc = sc.with_settings(robot)
+            except ScenarioError as e:
+                from .maps import _flag
+
+                raise ScenarioError(f"{sc.source or sc.name}: {_flag(str(e))}") from None
     settings = getattr(args, "settings", [])
     if settings:
         from .scenario import ScenarioError
@@ -195,8 +264,9 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         c.print(f"  steps {r.steps}, path length {r.path_length:.2f}, min clearance {r.min_clearance:.2f}, "
                 f"distance to goal {r.final_goal_distance:.2f}, escapes {len(r.escapes)}, {r.compute_time_s * 1e3:.3f} ms")
         if r.collision:
-            c.print(f"  collided with obstacle {r.collision['obstacle']} at step {r.collision['step']} "
-                    f"(t = {r.collision['time']:.3f} s)")
+            who = r.collision["obstacle"]
+            what = "the map" if who == "map" else "the workspace bounds" if who == "workspace" else f"obstacle {who}"
+            c.print(f"  collided with {what} at step {r.collision['step']} (t = {r.collision['time']:.3f} s)")
     return EXIT_OK if r.reached else EXIT_NOT_REACHED
 
 
@@ -272,8 +342,58 @@ def _cmd_animate(args: argparse.Namespace) -> int:
 
 
 def _cmd_validate(args: argparse.Namespace) -> int:
+    from .maps import is_map_file, load_grid
+
+    if is_map_file(args.scenario) and (args.start is None or args.goal is None):
+        g = load_grid(args.scenario, args.resolution, args.unknown)
+        occ = g.occupancy()
+        (x0, y0), (x1, y1) = g.extent()
+        print(f"ok: {args.scenario}: map of {g.width} x {g.height} cells of {g.resolution:g}, {int(occ.sum())} occupied, "
+              f"extent [{x0:g}, {y0:g}] to [{x1:g}, {y1:g}]")
+        return EXIT_OK
     sc = _load(args)
-    print(f"ok: {sc.name}: {len(sc.obstacles)} obstacles, start {sc.start.tolist()}, goal {sc.goal.tolist()}")
+    extra = ""
+    if sc.map_info:
+        m = sc.map_info
+        extra = f", a map of {m['width']} x {m['height']} cells of {m['resolution']:g}"
+    print(f"ok: {sc.name}: {len(sc.obstacles)} obstacles{extra}, start {sc.start.tolist()}, goal {sc.goal.tolist()}")
+    return EXIT_OK
+
+
+def _cmd_scen(args: argparse.Namespace) -> int:
+    from . import bench
+    from .maps import run_scen
+
+    if args.limit is not None and args.limit < 1:
+        raise UsageError(f"--limit must be >= 1, got {args.limit}")
+    if args.jobs < 0:
+        raise UsageError(f"--jobs must be >= 0, got {args.jobs}")
+    if args.output and Path(args.output).suffix.lower() not in (".csv", ".parquet"):
+        raise UsageError(f"-o {args.output}: results are written as .csv or .parquet")
+    res = args.resolution if args.resolution else 1.0
+    planners = bench.check_planners(args.planner)
+    rows = run_scen(args.scen, planners, args.bucket, args.limit, res, args.radius, args.output, args.jobs)
+    summary = bench.summarize(rows)
+    bench.print_summary(summary)
+    print("length / opt: path length over the .scen optimal (octile, 8-connected) length; an any-angle path can be shorter than 1")
+    if args.output:
+        print(f"{len(rows)} rows in {args.output}")
+    return EXIT_OK
+
+
+def _cmd_map(args: argparse.Namespace) -> int:
+    from ._io import write_text
+    from .maps import polygons_scenario
+
+    if args.max_vertices < 4:
+        raise UsageError(f"--max-vertices must be >= 4, got {args.max_vertices}")
+    if Path(args.output).suffix.lower() not in (".yaml", ".yml", ".json"):
+        raise UsageError(f"-o {args.output}: a scenario is written as .yaml or .json")
+    sc = polygons_scenario(args.map_file, args.tolerance, args.resolution, args.unknown, args.start, args.goal,
+                           args.radius, args.max_vertices)
+    text = json.dumps(sc.to_dict(), indent=1) + "\n" if Path(args.output).suffix.lower() == ".json" else sc.to_yaml()
+    write_text(args.output, text)
+    print(f"wrote {args.output}: {len(sc.obstacles)} simple polygons from {args.map_file}")
     return EXIT_OK
 
 
@@ -406,6 +526,8 @@ COMMANDS = {
     "demo": _cmd_demo,
     "generate": _cmd_generate,
     "bench": _cmd_bench,
+    "scen": _cmd_scen,
+    "map": _cmd_map,
 }
 
 

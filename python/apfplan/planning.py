@@ -103,7 +103,7 @@ class PlanResult:
 
     @property
     def collision(self) -> dict[str, Any] | None:
-        """``{"obstacle": index or "workspace", "step": k, "time": t, "point": (x, y)}`` or None."""
+        """``{"obstacle": index, "workspace" or "map", "step": k, "time": t, "point": (x, y)}`` or None."""
         c = self._c.collision()
         return None if c is None else {"obstacle": c[0], "step": c[1], "time": c[2], "point": c[3]}
 

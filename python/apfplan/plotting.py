@@ -79,11 +79,34 @@ def reference_track(scenario: Scenario, index: int, times: np.ndarray) -> np.nda
     return np.asarray(pts, dtype=float).reshape(-1, 2)
 
 
+MAP_CMAP = "Greys"
+
+
+def draw_map(ax: "Axes", scenario: Scenario, alpha: float = 0.85) -> Any:
+    """The occupancy-grid map as a grey image under everything else (occupied dark), placed
+    at its origin and rotated by its yaw; None without a map."""
+    info = scenario.map_info
+    if info is None:
+        return None
+    from matplotlib.transforms import Affine2D
+
+    occ = scenario.map_occupancy()
+    res, (ox, oy), yaw = info["resolution"], info["origin"], info["yaw"]
+    extent = (ox, ox + info["width"] * res, oy, oy + info["height"] * res)
+    im = ax.imshow(occ.astype(np.uint8), origin="lower", extent=extent, cmap=MAP_CMAP, vmin=0, vmax=1.25,
+                   interpolation="nearest", alpha=alpha, zorder=0.5, aspect="equal")
+    if yaw:
+        im.set_transform(Affine2D().rotate_around(ox, oy, yaw) + ax.transData)
+    return im
+
+
 def draw_scenario(ax: "Axes", scenario: Scenario, t: float = 0.0) -> list:
-    """Workspace, filled obstacles (at time ``t``), start and goal; returns the obstacle patches."""
+    """Workspace, the map (if any), filled obstacles (at time ``t``), start and goal; returns
+    the obstacle patches."""
     from matplotlib.patches import Circle as CirclePatch
     from matplotlib.patches import Rectangle as RectPatch
 
+    draw_map(ax, scenario)
     (x0, y0), (x1, y1) = scenario.bounds
     ax.add_patch(RectPatch((x0, y0), x1 - x0, y1 - y0, fill=False, lw=1.5 if scenario.walls else 0.8, ec="0.2"))
     patches = obstacle_patches(scenario, t)

@@ -79,6 +79,27 @@ def Triangle(vertices: Sequence[PointLike], name: str | None = None) -> Polygon:
 Obstacle = Union[Circle, Rectangle, Polygon]
 
 
+@dataclass(frozen=True)
+class GridMap:
+    """An occupancy grid given as a numpy array: ``occupied[j, i]`` is cell (i, j) — column i,
+    row j counted from the BOTTOM (y up, as with ``imshow(origin="lower")``); cells of side
+    ``resolution``, the grid's lower-left corner at ``origin``. Written into the scenario as
+    inline ``rows`` (top row first, ``.`` free, ``@`` occupied)."""
+
+    occupied: Any
+    resolution: float = 1.0
+    origin: PointLike = (0.0, 0.0)
+
+    def to_dict(self) -> dict[str, Any]:
+        a = np.asarray(self.occupied)
+        if a.ndim != 2 or a.size == 0:
+            raise ScenarioError(f"map: the occupancy must be a non-empty 2-D array, got shape {a.shape}")
+        a = a.astype(bool)
+        table = np.array([ord("."), ord("@")], dtype=np.uint8)
+        rows = [table[r.astype(np.uint8)].tobytes().decode("ascii") for r in a[::-1]]
+        return {"rows": rows, "resolution": float(self.resolution), "origin": _point(self.origin)}
+
+
 def _named(d: dict[str, Any], name: str | None) -> dict[str, Any]:
     if name is not None:
         d["name"] = name
@@ -107,7 +128,7 @@ class Scenario:
 
     def __init__(
         self,
-        bounds: Sequence[PointLike],
+        bounds: Sequence[PointLike] | None,
         start: PointLike,
         goal: PointLike,
         obstacles: Iterable[Obstacle | Mapping[str, Any]] = (),
@@ -116,40 +137,54 @@ class Scenario:
         name: str | None = None,
         walls: bool = False,
         description: str | None = None,
+        map: GridMap | Mapping[str, Any] | None = None,
+        base_dir: str | None = None,
     ) -> None:
+        """``bounds`` may be None with a ``map`` (its extent is then the workspace); a map is a
+        :class:`GridMap` or a ``map:`` section such as ``{"file": "office.yaml"}`` (relative to
+        ``base_dir``)."""
         spec: dict[str, Any] = {
             "version": 1,
-            "workspace": {"bounds": [_point(b) for b in bounds], "walls": bool(walls)},
             "robot": {"start": _point(start), "goal": _point(goal), "radius": float(robot_radius)},
             "obstacles": [o.to_dict() if hasattr(o, "to_dict") else dict(o) for o in obstacles],
         }
+        if bounds is not None:
+            spec["workspace"] = {"bounds": [_point(b) for b in bounds], "walls": bool(walls)}
+        if map is not None:
+            spec["map"] = map.to_dict() if hasattr(map, "to_dict") else dict(map)
         if name is not None:
             spec["name"] = name
         if description is not None:
             spec["description"] = description
         if planner:
             spec["planner"] = dict(planner)
-        self._init(_core.CoreScenario.from_text(json.dumps(spec)), None)
+        self._init(_core.CoreScenario.from_text(json.dumps(spec), base_dir), None, base_dir)
 
-    def _init(self, core: Any, source: str | None) -> None:
+    def _init(self, core: Any, source: str | None, base_dir: str | None = None) -> None:
         self._core = core
         self.source = source
+        #: Directory that the ``map:`` file is relative to.
+        self.base_dir = base_dir
         self._spec: dict[str, Any] = json.loads(core.to_json())
 
     @classmethod
-    def _from_core(cls, core: Any, source: str | None = None) -> "Scenario":
+    def _from_core(cls, core: Any, source: str | None = None, base_dir: str | None = None) -> "Scenario":
         self = cls.__new__(cls)
-        self._init(core, source)
+        self._init(core, source, base_dir)
         return self
 
     @classmethod
-    def from_text(cls, text: str, source: str | None = None) -> "Scenario":
-        """Parse YAML or JSON text; errors name ``source`` and the line."""
+    def from_text(cls, text: str, source: str | None = None, base_dir: str | None = None) -> "Scenario":
+        """Parse YAML or JSON text; errors name ``source`` and the line (or the map file and
+        its line). A ``map: {file: ...}`` is read relative to ``base_dir`` (default: the
+        directory of ``source``)."""
+        if base_dir is None and source is not None:
+            base_dir = str(Path(source).parent)
         try:
-            core = _core.CoreScenario.from_text(text)
+            core = _core.CoreScenario.from_text(text, base_dir)
         except ScenarioError as e:
-            raise ScenarioError(_locate(str(e), source)) from None
-        return cls._from_core(core, source)
+            raise ScenarioError(_locate(str(e), source, getattr(e, "file", None))) from None
+        return cls._from_core(core, source, base_dir)
 
     # -- views ---------------------------------------------------------------------------
     @property
@@ -200,6 +235,36 @@ class Scenario:
         """Indices of the obstacles that move."""
         return list(self._core.moving())
 
+    # -- the occupancy-grid map --------------------------------------------------------------
+    @property
+    def has_map(self) -> bool:
+        return self._core.map_info() is not None
+
+    @property
+    def map_spec(self) -> dict[str, Any] | None:
+        """The file's ``map:`` section, as written."""
+        m = self._spec.get("map")
+        return dict(m) if m else None
+
+    @property
+    def map_info(self) -> dict[str, Any] | None:
+        """``width``, ``height`` (cells), ``resolution``, ``origin`` (lower-left corner), ``yaw``
+        (radians) and ``subdivisions`` (lattice points per cell side) of the map, or None."""
+        info = self._core.map_info()
+        if info is None:
+            return None
+        w, h, res, origin, yaw, s = info
+        return {"width": w, "height": h, "resolution": res, "origin": origin, "yaw": yaw, "subdivisions": s}
+
+    def map_occupancy(self) -> np.ndarray | None:
+        """The map's cells as a ``height × width`` bool array, row 0 at the bottom."""
+        return self._core.map_occupancy()
+
+    def map_distance(self) -> np.ndarray | None:
+        """Exact distance to the occupied cells at the map's lattice points (world units),
+        row 0 at the bottom, ``s·height + 1`` rows of ``s·width + 1``."""
+        return self._core.map_distance()
+
     def obstacle_geometry(self) -> list[tuple]:
         """Exact geometry of each obstacle at rest: ``("circle", (x, y), r)`` or ``("polygon", [(x, y), ...])``."""
         return list(self._core.geometry(0.0))
@@ -221,7 +286,7 @@ class Scenario:
         params = self.planner_params(planner, **overrides)
         params["preset"] = planner or self.planner.get("preset") or "paper"
         d["planner"] = params
-        return Scenario.from_text(json.dumps(d), self.source).to_yaml()
+        return Scenario.from_text(json.dumps(d), self.source, self.base_dir).to_yaml()
 
     # -- conversions -----------------------------------------------------------------------
     def to_yaml(self) -> str:
@@ -235,16 +300,17 @@ class Scenario:
         settings = list(settings)
         if not settings:
             return self
-        return Scenario._from_core(self._core.with_settings(settings), self.source)
+        return Scenario._from_core(self._core.with_settings(settings), self.source, self.base_dir)
 
     def __repr__(self) -> str:
         return f"Scenario({self.name!r}, {len(self._spec.get('obstacles', []))} obstacles, start={self.start.tolist()}, goal={self.goal.tolist()})"
 
 
-def _locate(message: str, source: str | None) -> str:
-    """``line 12: x: msg`` → ``file.yaml:12: x: msg``."""
+def _locate(message: str, source: str | None, named_file: str | None = None) -> str:
+    """``line 12: x: msg`` → ``file.yaml:12: x: msg``; a message that already names its
+    file (an error inside a map file) is kept."""
     m = _LINE.match(message)
-    if source is None:
+    if source is None or named_file:
         return message
     if m:
         return f"{source}:{m.group(1)}: {message[m.end():]}"
@@ -302,7 +368,7 @@ def load(path_or_name: Union[str, Path]) -> Scenario:
     root = resources.files("apfplan") / "scenarios"
     f = root / f"{name}.yaml"
     if f.is_file():
-        return Scenario.from_text(f.read_text(encoding="utf-8"), name)
+        return Scenario.from_text(f.read_text(encoding="utf-8"), name, base_dir=str(root))
     if p.suffix or "/" in name or "\\" in name:
         raise ScenarioError(f"{p}: no such file")
     names = bundled_names()

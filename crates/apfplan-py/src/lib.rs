@@ -18,7 +18,49 @@ use std::time::Instant;
 create_exception!(apfplan._core, ScenarioError, PyValueError, "A bad scenario, planner name or override.");
 
 fn err(e: CoreError) -> PyErr {
-    ScenarioError::new_err(e.to_string())
+    let file = e.file.clone();
+    let py_err = ScenarioError::new_err(e.to_string());
+    // `file` tells the facade that the message already names its file (a map file).
+    if let Some(f) = file {
+        Python::attach(|py| {
+            let _ = py_err.value(py).setattr("file", f);
+        });
+    }
+    py_err
+}
+
+/// Reads map files relative to a base directory (the scenario file's).
+struct DirSource {
+    base: Option<std::path::PathBuf>,
+}
+
+impl DirSource {
+    fn resolve(&self, path: &str) -> std::path::PathBuf {
+        match &self.base {
+            Some(b) if !std::path::Path::new(path).is_absolute() => b.join(path),
+            _ => std::path::PathBuf::from(path),
+        }
+    }
+}
+
+impl apfplan::scenario::FileSource for DirSource {
+    fn read(&self, path: &str) -> Result<Vec<u8>, String> {
+        let p = self.resolve(path);
+        if p.is_dir() {
+            return Err("is a directory".to_string());
+        }
+        std::fs::read(&p).map_err(|e| match e.kind() {
+            std::io::ErrorKind::NotFound => "no such file".to_string(),
+            _ => e.to_string(),
+        })
+    }
+    fn display(&self, path: &str) -> String {
+        self.resolve(path).display().to_string()
+    }
+}
+
+fn dir_source(base_dir: Option<&str>) -> DirSource {
+    DirSource { base: base_dir.filter(|b| !b.is_empty()).map(std::path::PathBuf::from) }
 }
 
 /// A validated scenario (immutable).
@@ -33,11 +75,33 @@ fn pair(v: Vec2) -> (f64, f64) {
 
 #[pymethods]
 impl CoreScenario {
-    /// Parse and validate YAML or JSON text.
+    /// Parse and validate YAML or JSON text; map files are read relative to `base_dir`.
     #[staticmethod]
-    fn from_text(py: Python<'_>, text: &str) -> PyResult<Self> {
-        let inner = py.detach(|| Scenario::from_text(text)).map_err(err)?;
+    #[pyo3(signature = (text, base_dir=None))]
+    fn from_text(py: Python<'_>, text: &str, base_dir: Option<&str>) -> PyResult<Self> {
+        let files = dir_source(base_dir);
+        let inner = py.detach(|| Scenario::from_text_with(text, &files)).map_err(err)?;
         Ok(CoreScenario { inner })
+    }
+
+    /// `(width, height, resolution, (origin_x, origin_y), yaw, subdivisions)` of the map, or None.
+    fn map_info(&self) -> Option<(usize, usize, f64, (f64, f64), f64, usize)> {
+        let m = self.inner.world.map.as_ref()?;
+        let g = m.grid();
+        Some((g.width(), g.height(), g.resolution(), pair(g.origin()), g.yaw(), m.subdivisions()))
+    }
+
+    /// The map's cells as a height × width bool array, row 0 at the bottom (or None).
+    fn map_occupancy<'py>(&self, py: Python<'py>) -> Option<Bound<'py, numpy::PyArray2<bool>>> {
+        let g = self.inner.world.map.as_ref()?.grid();
+        Some(Array2::from_shape_vec((g.height(), g.width()), g.cells().to_vec()).expect("h x w").into_pyarray(py))
+    }
+
+    /// Exact distances to the occupied cells at the map's lattice points (world units), as
+    /// an array of (s·height + 1) × (s·width + 1), row 0 at the bottom (or None).
+    fn map_distance<'py>(&self, py: Python<'py>) -> Option<Bound<'py, numpy::PyArray2<f64>>> {
+        let (lw, lh, v) = self.inner.world.map.as_ref()?.lattice_distances();
+        Some(Array2::from_shape_vec((lh, lw), v).expect("lh x lw").into_pyarray(py))
     }
 
     /// A copy with `key.path=value` overrides applied.
@@ -222,6 +286,7 @@ impl CorePlan {
         let who: Bound<'py, PyAny> = match c.contact {
             apfplan::world::Contact::Obstacle(i) => i.into_pyobject(py)?.into_any(),
             apfplan::world::Contact::Workspace => "workspace".into_pyobject(py)?.into_any(),
+            apfplan::world::Contact::Map => "map".into_pyobject(py)?.into_any(),
         };
         Ok(Some((who, c.step, c.time, pair(c.point)).into_pyobject(py)?.into_any()))
     }
@@ -400,6 +465,82 @@ fn is_free(scenario: &CoreScenario, x: f64, y: f64, margin: f64) -> bool {
     sc.world.contains_disc(p, sc.radius + margin) && sc.world.clearance(p, sc.radius).0 > margin
 }
 
+/// An occupancy grid read from a map file (ROS map_server YAML or MovingAI `.map`).
+#[pyclass(name = "CoreGrid", module = "apfplan._core", frozen)]
+struct CoreGrid {
+    inner: apfplan::map::OccupancyGrid,
+}
+
+#[pymethods]
+impl CoreGrid {
+    /// Read `file` (relative to `base_dir`); `resolution`, `origin` for MovingAI maps,
+    /// `unknown` ("occupied" or "free") for ROS maps.
+    #[staticmethod]
+    #[pyo3(signature = (file, base_dir=None, resolution=None, origin=None, unknown=None))]
+    fn load(py: Python<'_>, file: &str, base_dir: Option<&str>, resolution: Option<f64>, origin: Option<(f64, f64)>, unknown: Option<&str>) -> PyResult<Self> {
+        use apfplan::scenario::{load_grid, MapSpec, UnknownCells};
+        let unknown = match unknown {
+            None => None,
+            Some("occupied") => Some(UnknownCells::Occupied),
+            Some("free") => Some(UnknownCells::Free),
+            Some(u) => return Err(ScenarioError::new_err(format!("unknown: expected occupied or free, got `{u}`"))),
+        };
+        let spec = MapSpec { file: Some(file.to_string()), resolution, origin: origin.map(|o| [o.0, o.1]), unknown, ..MapSpec::default() };
+        let files = dir_source(base_dir);
+        let inner = py.detach(|| load_grid(&spec, 0, &files)).map_err(err)?;
+        Ok(CoreGrid { inner })
+    }
+    #[getter]
+    fn width(&self) -> usize {
+        self.inner.width()
+    }
+    #[getter]
+    fn height(&self) -> usize {
+        self.inner.height()
+    }
+    #[getter]
+    fn resolution(&self) -> f64 {
+        self.inner.resolution()
+    }
+    #[getter]
+    fn origin(&self) -> (f64, f64) {
+        pair(self.inner.origin())
+    }
+    #[getter]
+    fn yaw(&self) -> f64 {
+        self.inner.yaw()
+    }
+    /// `((x_min, y_min), (x_max, y_max))` of the grid in the world.
+    fn extent(&self) -> ((f64, f64), (f64, f64)) {
+        let (lo, hi) = self.inner.extent();
+        (pair(lo), pair(hi))
+    }
+    /// Height × width bool array, row 0 at the bottom.
+    fn occupancy<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray2<bool>> {
+        let g = &self.inner;
+        Array2::from_shape_vec((g.height(), g.width()), g.cells().to_vec()).expect("h x w").into_pyarray(py)
+    }
+    /// World centre of cell (i, j) (column i, row j from the bottom).
+    fn cell_center(&self, i: usize, j: usize) -> (f64, f64) {
+        pair(self.inner.cell_center(i, j))
+    }
+    /// Simple polygons covering the occupied cells (Douglas–Peucker within `tolerance`).
+    #[pyo3(signature = (tolerance=0.0, max_vertices=256))]
+    fn polygons<'py>(&self, py: Python<'py>, tolerance: f64, max_vertices: usize) -> Vec<Bound<'py, numpy::PyArray2<f64>>> {
+        let params = apfplan::map::TraceParams { tolerance, max_vertices };
+        let polys = py.detach(|| apfplan::map::trace_polygons(&self.inner, params));
+        polys.iter().map(|p| array_of(py, p)).collect()
+    }
+}
+
+/// Problems of a MovingAI `.scen` text: `[(line, bucket, map, width, height, (sx, sy), (gx, gy), optimal)]`.
+#[allow(clippy::type_complexity)]
+#[pyfunction]
+fn parse_scen(text: &str) -> PyResult<Vec<(u64, u32, String, usize, usize, (usize, usize), (usize, usize), f64)>> {
+    let ps = apfplan::map::parse_scen(text).map_err(|e| ScenarioError::new_err(e.to_string()))?;
+    Ok(ps.into_iter().map(|p| (p.line, p.bucket, p.map, p.width, p.height, p.start, p.goal, p.optimal)).collect())
+}
+
 /// `[(name, one-line summary)]` of the presets.
 #[pyfunction]
 fn presets() -> Vec<(&'static str, &'static str)> {
@@ -410,6 +551,8 @@ fn presets() -> Vec<(&'static str, &'static str)> {
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<CoreScenario>()?;
     m.add_class::<CorePlan>()?;
+    m.add_class::<CoreGrid>()?;
+    m.add_function(wrap_pyfunction!(parse_scen, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(plan_many, m)?)?;
     m.add_function(wrap_pyfunction!(field, m)?)?;

@@ -1,0 +1,223 @@
+"""Occupancy-grid maps: ROS map_server YAML (+ PGM/PNG) and MovingAI ``.map`` files as
+scenarios, MovingAI ``.scen`` problem sets, and the conversion of a map into polygons.
+
+Parsing, the distance transform and the field live in the Rust core; this module finds
+files and builds scenarios around them.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from . import _core
+from .scenario import Scenario, ScenarioError
+
+_ROS_IMAGE = re.compile(r"^image\s*:", re.M)
+_ROBOT = re.compile(r"^robot\s*:", re.M)
+
+
+def is_map_file(path: str | Path) -> bool:
+    """Whether ``path`` is a map file rather than a scenario: a MovingAI ``.map``, or a YAML
+    with an ``image:`` key and no ``robot:`` section (a ROS map_server map)."""
+    p = Path(path)
+    if not p.is_file():
+        return False
+    if p.suffix.lower() == ".map":
+        return True
+    if p.suffix.lower() in (".yaml", ".yml"):
+        try:
+            text = p.read_text(encoding="utf-8", errors="replace")
+        except OSError:
+            return False
+        return bool(_ROS_IMAGE.search(text)) and not _ROBOT.search(text)
+    return False
+
+
+def load_grid(path: str | Path, resolution: float | None = None, unknown: str | None = None) -> Any:
+    """The core's grid of a map file (``resolution`` for MovingAI maps; ``unknown`` =
+    ``"occupied"`` or ``"free"`` for ROS maps)."""
+    p = Path(path)
+    try:
+        return _core.CoreGrid.load(p.name, str(p.parent), resolution, None, unknown)
+    except ScenarioError as e:
+        msg = str(e)
+        if getattr(e, "file", None) is None and not msg.startswith(str(p)):
+            msg = f"{p}: {re.sub(r'^line [0-9]+: ', '', msg)}"
+        raise ScenarioError(msg) from None
+
+
+def _flag(message: str) -> str:
+    """A core message about the robot → one about the command-line flags."""
+    message = re.sub(r"^line [0-9]+: ", "", message)
+    for key, flag in (("robot.start", "--start"), ("robot.goal", "--goal"), ("robot.radius", "--radius")):
+        message = message.replace(key, flag)
+    return message
+
+
+def map_scenario(path: str | Path, start: Sequence[float], goal: Sequence[float], radius: float | None = None,
+                 resolution: float | None = None, unknown: str | None = None, planner: dict[str, Any] | None = None) -> Scenario:
+    """A map-only scenario: the map's extent is the workspace; the robot radius defaults to a
+    quarter of a cell."""
+    p = Path(path)
+    grid = load_grid(p, resolution, unknown)
+    r = 0.25 * grid.resolution if radius is None else float(radius)
+    spec: dict[str, Any] = {"file": p.name}
+    if resolution is not None:
+        spec["resolution"] = float(resolution)
+    if unknown is not None:
+        spec["unknown"] = unknown
+    try:
+        sc = Scenario(None, start, goal, robot_radius=r, map=spec, name=p.stem, base_dir=str(p.parent), planner=planner)
+    except ScenarioError as e:
+        raise ScenarioError(_flag(str(e))) from None
+    sc.source = str(p)
+    return sc
+
+
+# -- MovingAI .scen -------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class ScenProblem:
+    line: int
+    bucket: int
+    map: str
+    width: int
+    height: int
+    start: tuple[int, int]
+    goal: tuple[int, int]
+    #: Optimal octile length in cells.
+    optimal: float
+
+
+def read_scen(path: str | Path) -> list[ScenProblem]:
+    """The problems of a ``.scen`` file; errors name the file and the line."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as e:
+        raise ScenarioError(f"{p}: cannot read: {e}") from None
+    try:
+        rows = _core.parse_scen(text)
+    except ScenarioError as e:
+        m = re.match(r"^line ([0-9]+): ", str(e))
+        raise ScenarioError(f"{p}:{m.group(1)}: {str(e)[m.end():]}" if m else f"{p}: {e}") from None
+    return [ScenProblem(*r) for r in rows]
+
+
+def find_scen_map(scen: Path, name: str) -> Path:
+    """The map a ``.scen`` line names: as written relative to the ``.scen`` file, else its
+    file name beside it, else the ``.scen`` file's own name without ``.scen``."""
+    candidates = [scen.parent / name, scen.parent / Path(name).name]
+    if scen.name.endswith(".scen"):
+        candidates.append(scen.with_name(scen.name[: -len(".scen")]))
+    for c in candidates:
+        if c.is_file():
+            return c
+    raise ScenarioError(f"{scen}: map `{name}` not found (looked for {', '.join(str(c) for c in candidates)})")
+
+
+def scen_scenarios(path: str | Path, problems: Sequence[ScenProblem], resolution: float = 1.0,
+                   radius: float | None = None) -> list[Scenario]:
+    """One scenario per problem: start and goal at the cell centres ((x + 0.5)·res,
+    (H − y − 0.5)·res); each map is read and transformed once."""
+    scen = Path(path)
+    base: dict[str, Scenario] = {}
+    out = []
+    for pr in problems:
+        s = _cell(pr, pr.start, resolution)
+        g = _cell(pr, pr.goal, resolution)
+        if pr.map not in base:
+            mp = find_scen_map(scen, pr.map)
+            sc = map_scenario(mp, s, g, radius, resolution)
+            info = sc.map_info or {}
+            if (info.get("width"), info.get("height")) != (pr.width, pr.height):
+                raise ScenarioError(f"{scen}:{pr.line}: the map is {info.get('width')} x {info.get('height')}, the .scen says {pr.width} x {pr.height}")
+            base[pr.map] = sc
+        try:
+            sc = base[pr.map].with_settings([f"robot.start=[{s[0]!r}, {s[1]!r}]", f"robot.goal=[{g[0]!r}, {g[1]!r}]"])
+        except ScenarioError as e:
+            raise ScenarioError(f"{scen}:{pr.line}: {_flag(str(e))}") from None
+        sc.source = f"{scen.name}:{pr.line}"
+        out.append(sc)
+    return out
+
+
+def _cell(pr: ScenProblem, cell: tuple[int, int], res: float) -> tuple[float, float]:
+    x, y = cell
+    return ((x + 0.5) * res, (pr.height - y - 0.5) * res)
+
+
+def run_scen(path: str | Path, planners: Sequence[str], bucket: int | None = None, limit: int | None = None,
+             resolution: float = 1.0, radius: float | None = None, output: str | None = None, jobs: int = 0,
+             progress: Any = None) -> list[dict[str, Any]]:
+    """Run the problems of a ``.scen`` file through the benchmark sweep (one family per
+    bucket); the optimum of each row is the ``.scen`` optimal length times the resolution."""
+    from . import bench
+
+    problems = read_scen(path)
+    if bucket is not None:
+        problems = [p for p in problems if p.bucket == bucket]
+    if limit is not None:
+        problems = problems[:limit]
+    if not problems:
+        raise ScenarioError(f"{path}: no problems" + (f" in bucket {bucket}" if bucket is not None else ""))
+    scs = scen_scenarios(path, problems, resolution, radius)
+    items = [bench.Item(f"{Path(path).name}:{p.line}", f"bucket {p.bucket:03d}", sc, None, i,
+                        p.optimal * resolution if p.optimal > 0 else None, None)
+             for i, (p, sc) in enumerate(zip(problems, scs))]
+    return bench.sweep(items, planners, output, jobs=jobs, progress=progress)
+
+
+# -- polygons -------------------------------------------------------------------------------
+
+def free_corners(occupied: np.ndarray) -> tuple[tuple[int, int], tuple[int, int]]:
+    """Two free cells far apart (nearest the lower-left and the upper-right corner), as
+    (i, j) with row j from the bottom."""
+    occ = np.asarray(occupied, dtype=bool)
+    # prefer cells whose 8 neighbours are free too (clear by a cell of any traced outline)
+    padded = np.pad(occ, 1, constant_values=True)
+    near = np.zeros_like(occ)
+    for dj in (0, 1, 2):
+        for di in (0, 1, 2):
+            near |= padded[dj:dj + occ.shape[0], di:di + occ.shape[1]]
+    free = np.argwhere(~near)
+    if len(free) == 0:
+        free = np.argwhere(~occ)
+    if len(free) == 0:
+        raise ScenarioError("the map has no free cell")
+    s = free[:, 0] + free[:, 1]
+    a, b = free[np.argmin(s)], free[np.argmax(s)]
+    return (int(a[1]), int(a[0])), (int(b[1]), int(b[0]))
+
+
+def polygons_scenario(path: str | Path, tolerance: float | None = None, resolution: float | None = None,
+                      unknown: str | None = None, start: Sequence[float] | None = None,
+                      goal: Sequence[float] | None = None, radius: float | None = None,
+                      max_vertices: int = 256) -> Scenario:
+    """A scenario whose obstacles are the map's occupied regions traced into simple polygons
+    (Douglas–Peucker within ``tolerance``, default half a cell), workspace = the map's
+    extent; start and goal default to free cells near opposite corners."""
+    from .scenario import Polygon
+
+    p = Path(path)
+    grid = load_grid(p, resolution, unknown)
+    res = grid.resolution
+    tol = 0.5 * res if tolerance is None else float(tolerance)
+    polys = grid.polygons(tol, int(max_vertices))
+    occ = grid.occupancy()
+    a, b = free_corners(occ)
+    s = start if start is not None else grid.cell_center(*a)
+    g = goal if goal is not None else grid.cell_center(*b)
+    r = 0.25 * res if radius is None else float(radius)
+    lo, hi = grid.extent()
+    obstacles = [Polygon([tuple(map(float, v)) for v in poly]) for poly in polys]
+    try:
+        return Scenario([lo, hi], s, g, obstacles, robot_radius=r, name=f"{p.stem}-polygons",
+                        description=f"{p.name} traced into {len(polys)} simple polygons (tolerance {tol:g})")
+    except ScenarioError as e:
+        raise ScenarioError(_flag(str(e))) from None
