@@ -15,6 +15,8 @@ from pathlib import Path
 from typing import Any, Sequence
 
 EXIT_OK, EXIT_NOT_REACHED, EXIT_USAGE = 0, 1, 2
+#: The problem of the bundled rooms-64.map.scen that `apfplan demo` draws.
+DEMO_SCEN_LINE = 8
 
 
 class UsageError(Exception):
@@ -422,6 +424,10 @@ def _cmd_examples(args: argparse.Namespace) -> int:
     t.add_column("description")
     for n in bundled_names():
         t.add_row(n, load(n).description)
+    from .scenario import bundled_map_names
+
+    for n in bundled_map_names():
+        t.add_row(n, load(n).description)
     Console(width=160).print(t)
     return EXIT_OK
 
@@ -462,8 +468,21 @@ def _cmd_demo(args: argparse.Namespace) -> int:
         animate(fig4, fig4_results, str(out / "paper-fig4.gif"))
     except WriterUnavailable as e:
         print(f"paper-fig4 animation skipped: {e}")
+    # Maps: the bundled ROS map scenario, and a MovingAI map with a problem of its .scen file.
+    from .maps import read_scen, scen_scenarios
+    from .scenario import bundled_map_dir
+
+    office = load("office-map")
+    office_results = [plan(office, p) for p in args.planners]
+    save(plot_plans(office, office_results, size_px=(900, 700), title="office-map: a ROS map_server map"), str(out / "office-map.png"))
+    scen = bundled_map_dir() / "rooms-64.map.scen"
+    problem = [p for p in read_scen(scen) if p.line == DEMO_SCEN_LINE]
+    rooms = scen_scenarios(scen, problem)[0]
+    save(plot_plans(rooms, [plan(rooms, p) for p in args.planners], size_px=(820, 820),
+                    title=f"rooms-64.map (MovingAI), .scen line {DEMO_SCEN_LINE}"), str(out / "rooms-64-map.png"))
     Console(width=140).print(t)
-    print(f"pictures written to {out}/ (paper-fig4.gif is the animation of the moving-obstacle scene)")
+    print(f"pictures written to {out}/ (paper-fig4.gif is the animation of the moving-obstacle scene; "
+          "office-map.png and rooms-64-map.png are plans on maps)")
     return EXIT_OK
 
 

@@ -347,6 +347,17 @@ def _overrides_json(overrides: Mapping[str, Any]) -> str | None:
         raise ScenarioError(f"planner overrides: {e}") from None
 
 
+def bundled_map_names() -> list[str]:
+    """Names of the bundled scenarios that use an occupancy-grid map (in ``scenarios/maps/``)."""
+    root = resources.files("apfplan") / "scenarios" / "maps"
+    return sorted(p.name[: -len(".yaml")] for p in root.iterdir() if p.name.endswith("-map.yaml"))
+
+
+def bundled_map_dir() -> Path:
+    """Directory of the bundled example maps (ROS ``office.yaml``, MovingAI ``rooms-64.map``)."""
+    return Path(str(resources.files("apfplan") / "scenarios" / "maps"))
+
+
 def bundled_names() -> list[str]:
     """Names of the scenarios shipped with the package."""
     root = resources.files("apfplan") / "scenarios"
@@ -366,9 +377,10 @@ def load(path_or_name: Union[str, Path]) -> Scenario:
         raise ScenarioError(f"{p}: is a directory, not a scenario file")
     name = str(path_or_name)
     root = resources.files("apfplan") / "scenarios"
-    f = root / f"{name}.yaml"
-    if f.is_file():
-        return Scenario.from_text(f.read_text(encoding="utf-8"), name, base_dir=str(root))
+    for folder in (root, root / "maps"):
+        f = folder / f"{name}.yaml"
+        if f.is_file():
+            return Scenario.from_text(f.read_text(encoding="utf-8"), name, base_dir=str(folder))
     if p.suffix or "/" in name or "\\" in name:
         raise ScenarioError(f"{p}: no such file")
     names = bundled_names()
