@@ -13,8 +13,10 @@ use super::distance_transform::{squared_edt, UNREACHED};
 use super::OccupancyGrid;
 use crate::geometry::{distance_point_aabb, distance_segment_aabb, Vec2};
 
-/// Largest lattice (points) for the 2× refined one; larger maps use the cell corners.
-const REFINED_LIMIT: usize = 70_000_000;
+/// Largest lattice (points) for the 2× refined one (maps up to about 512 × 512 cells);
+/// larger maps use the cell corners, so the transform of a 1024 × 1024 map stays well under
+/// 100 ms (docs/performance.md).
+const REFINED_LIMIT: usize = 1_100_000;
 
 /// An occupancy grid with its distance field.
 #[derive(Clone, PartialEq)]
@@ -37,9 +39,9 @@ impl core::fmt::Debug for DistanceMap {
 }
 
 impl DistanceMap {
-    /// The field of `grid`, on the 2× refined lattice (spacing half a cell) when it stays
-    /// under 70 million points and the map under 16384 cells a side, on the cell corners
-    /// otherwise. Linear time; 4 bytes per lattice point.
+    /// The field of `grid`, on the 2× refined lattice (spacing half a cell: a one-cell
+    /// corridor keeps a positive distance on its centre line) when it stays under 1.1 million
+    /// points, on the cell corners otherwise. Linear time; 4 bytes per lattice point.
     pub fn new(grid: OccupancyGrid) -> Self {
         let (w, h) = (grid.width(), grid.height());
         let refined = (2 * w + 1) * (2 * h + 1) <= REFINED_LIMIT && w.max(h) <= 16_384;
