@@ -13,13 +13,14 @@ variants, with a Rust core::
 
 from ._core import __version__
 from .planning import ESCAPE_KINDS, STATUSES, Escape, PlanResult, force, plan, plan_many, planner_table, potential, presets
-from .scenario import Circle, Polygon, Rectangle, Scenario, ScenarioError, Triangle, bundled_names, load
+from .scenario import Circle, GridMap, Polygon, Rectangle, Scenario, ScenarioError, Triangle, bundled_names, load
 
 __all__ = [
     "STATUSES",
     "Circle",
     "ESCAPE_KINDS",
     "Escape",
+    "GridMap",
     "PlanResult",
     "Polygon",
     "Rectangle",

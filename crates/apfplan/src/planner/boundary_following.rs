@@ -31,24 +31,37 @@ fn nearest_with_source(world: &World, p: Vec2, r: f64, poses: &[Pose]) -> (f64, 
         }
     }
     let (c, i) = world.clearance_posed(p, r, poses);
-    if let Some(i) = i {
-        if c < best.0 {
-            let (d, q) = world.distance_posed(i, p, poses);
-            let n = (p - q).normalized();
-            let n = if d < 0.0 { -n } else { n };
-            best = (c, if n == Vec2::ZERO { best.1 } else { n }, false);
-        }
+    if c < best.0 {
+        let n = match (i, &world.map) {
+            (Some(i), _) => {
+                let (d, q) = world.distance_posed(i, p, poses);
+                let n = (p - q).normalized();
+                if d < 0.0 {
+                    -n
+                } else {
+                    n
+                }
+            }
+            // The map is nearest: the direction of its distance field's gradient.
+            (None, Some(map)) => map.distance(p).1.normalized(),
+            (None, None) => Vec2::ZERO,
+        };
+        best = (c, if n == Vec2::ZERO { best.1 } else { n }, false);
     }
     best
 }
 
 /// Least clearance of a disc of radius `r` swept from `a` to `b` against the obstacles in the
-/// given poses and the workspace bounds (exact segment–shape distances).
+/// given poses, the map and the workspace bounds (exact segment–shape and segment–cell
+/// distances).
 pub fn segment_clearance(world: &World, a: Vec2, b: Vec2, r: f64, poses: &[Pose]) -> f64 {
     let mut best = [a.x - world.lo.x, world.hi.x - a.x, a.y - world.lo.y, world.hi.y - a.y, b.x - world.lo.x, world.hi.x - b.x, b.y - world.lo.y, world.hi.y - b.y]
         .into_iter()
         .fold(f64::INFINITY, f64::min)
         - r;
+    if let Some(map) = &world.map {
+        best = best.min(map.segment_distance(a, b) - r);
+    }
     let reach = a.distance(b);
     for (i, ob) in world.obstacles.iter().enumerate() {
         let (la, lb) = match poses.get(i) {

@@ -14,7 +14,7 @@ use super::stall::StallDetector;
 use super::virtual_obstacle::VirtualObstacle;
 use super::virtual_target::VirtualTargetEscape;
 use super::{EscapeKind, Motion, PlannerParams, Status};
-use crate::baselines::{resample, shortcut};
+use crate::baselines::{grid_astar, resample, shortcut, GridAstarParams};
 use crate::field::evaluate_field_at;
 use crate::geometry::Vec2;
 use crate::metrics::path_length;
@@ -80,6 +80,19 @@ pub fn plan(problem: &Problem) -> PlanResult {
     plan_in(world, *start, *goal, *radius, params)
 }
 
+/// The `guided` planner's global path: the visibility-graph shortest path (tangent bound,
+/// strictly clear) among shapes; on a world with an occupancy-grid map, grid A* at half the
+/// map's resolution, shortcut under the exact swept test.
+fn global_path(world: &World, start: Vec2, goal: Vec2, radius: f64) -> Option<Vec<Vec2>> {
+    match &world.map {
+        None => shortest_path(world, start, goal, radius, Bound::Upper).map(|sp| sp.points),
+        Some(map) => {
+            let cell = 0.5 * map.grid().resolution();
+            grid_astar(world, start, goal, radius, GridAstarParams { cell }).map(|p| shortcut(world, &p, radius))
+        }
+    }
+}
+
 /// Who moves the robot.
 enum Mode {
     Field,
@@ -126,10 +139,10 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
     let mut guide = Vec::new();
     let mut carrot = match params.guide {
         None => None,
-        Some(g) => match shortest_path(world, start, goal, radius, Bound::Upper) {
-            Some(sp) => {
-                guide = sp.points.clone();
-                Some(Carrot::new(sp.points, g.lookahead))
+        Some(g) => match global_path(world, start, goal, radius) {
+            Some(points) => {
+                guide = points.clone();
+                Some(Carrot::new(points, g.lookahead))
             }
             None => {
                 status = Status::Unreachable;
