@@ -118,7 +118,8 @@ def test_demo_writes_pictures_and_table(capsys, tmp_path):
     assert rc == 0 and se == ""
     names = sorted(p.name for p in out.iterdir())
     assert names == sorted([f"{n}.png" for n in apfplan.bundled_names()]
-                           + ["paper-fig3-field.png", "paper-fig4-triptych.png", "paper-fig4.gif", "office-map.png", "rooms-64-map.png"])
+                           + ["paper-fig3-field.png", "paper-fig4-triptych.png", "paper-fig4.gif", "office-map.png", "rooms-64-map.png",
+                              "u-trap-escapes.png", "lattice-escapes.png"])
     for p in out.iterdir():
         with Image.open(p) as img:
             assert img.format == ("GIF" if p.suffix == ".gif" else "PNG")

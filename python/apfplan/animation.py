@@ -170,7 +170,9 @@ def animate(
                 k = min(len(r.path) - 1, int(round(t / r.time_step)))
                 line.set_data(r.path[: k + 1, 0], r.path[: k + 1, 1])
                 dot.set_data([r.path[k, 0]], [r.path[k, 1]])
-                active = [e.target for e in r.escapes if e.step <= k and (e.released_step is None or e.released_step > k)]
+                # Virtual targets while active; virtual obstacles once placed (they stay).
+                active = [e.target for e in r.escapes if e.step <= k and (e.kind == "virtual-obstacle" or (
+                    e.kind == "virtual-target" and (e.released_step is None or e.released_step > k)))]
                 vt.set_data([a[0] for a in active], [a[1] for a in active])
                 lines.append(f"{r.planner}: {r.status if k == len(r.path) - 1 else 'running'}")
             clock.set_text(plain_text(f"t = {t:6.2f} s\n" + "\n".join(lines)))

@@ -432,6 +432,10 @@ def _cmd_examples(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+#: The planners of the demo's escape pictures.
+ESCAPE_DEMO = ("paper", "paper+boundary", "improved+random-walk", "guided")
+
+
 def _cmd_demo(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.table import Table
@@ -480,9 +484,19 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     rooms = scen_scenarios(scen, problem)[0]
     save(plot_plans(rooms, [plan(rooms, p) for p in args.planners], size_px=(820, 820),
                     title=f"rooms-64.map (MovingAI), .scen line {DEMO_SCEN_LINE}"), str(out / "rooms-64-map.png"))
+    # Escapes beyond the paper: a U-trap and a cluttered lattice, with the escape steps drawn.
+    from .bench import generate
+
+    utrap = load("u-trap")
+    save(plot_plans(utrap, [plan(utrap, p) for p in ESCAPE_DEMO], size_px=(900, 740),
+                    title="u-trap: the paper's method stalls; boundary following and the guided planner get out"),
+         str(out / "u-trap-escapes.png"))
+    lattice = generate("lattice", 1, 1)[0]
+    save(plot_plans(lattice, [plan(lattice, p) for p in ("paper", "paper+boundary", "paper+boundary+smooth")], size_px=(1000, 720),
+                    title="lattice: paper vs paper+boundary (and smoothed)"), str(out / "lattice-escapes.png"))
     Console(width=140).print(t)
     print(f"pictures written to {out}/ (paper-fig4.gif is the animation of the moving-obstacle scene; "
-          "office-map.png and rooms-64-map.png are plans on maps)")
+          "office-map.png and rooms-64-map.png are plans on maps; u-trap-escapes.png and lattice-escapes.png show the escapes)")
     return EXIT_OK
 
 

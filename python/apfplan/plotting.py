@@ -150,16 +150,49 @@ def draw_field(ax: "Axes", scenario: Scenario, planner: str | None = None, resol
     ax.quiver(pts[ok, 0], pts[ok, 1], F[ok, 0], F[ok, 1], color="0.25", alpha=0.6, width=0.002, zorder=1)
 
 
+#: Marker of each escape's point and the line style of the steps an escape took over.
+ESCAPE_STYLE = {
+    "virtual-target": ("P", "virtual target"),
+    "virtual-obstacle": ("h", "virtual obstacle"),
+    "boundary-following": ("D", "left boundary"),
+    "random-walk": ("v", "walk ended"),
+}
+
+
+def escape_segments(result: PlanResult) -> list[tuple[str, np.ndarray]]:
+    """``[(kind, points)]``: the parts of the path that boundary following and random walks
+    walked (empty for a smoothed path, whose steps no longer match the walk)."""
+    if result.smoothed:
+        return []
+    out = []
+    for e in result.escapes:
+        if e.kind in ("boundary-following", "random-walk"):
+            end = result.steps if e.released_step is None else e.released_step
+            out.append((e.kind, result.path[e.step : end + 1]))
+    return out
+
+
 def draw_result(ax: "Axes", result: PlanResult, color: str, label: str | None = None, index: int = 0) -> None:
-    """The path, its end state and any virtual targets; later paths are drawn thinner and
-    dashed on top so that overlapping paths stay visible."""
+    """The path, its end state and the escapes (each kind its own marker; boundary
+    following dotted and random walks dash-dotted, in black over the path); later paths are
+    drawn thinner and dashed on top so that overlapping paths stay visible. The ``guided``
+    planner's global path is drawn thin and grey."""
     p = result.path
     text = label or result.planner or "plan"
+    if len(result.guide):
+        ax.plot(result.guide[:, 0], result.guide[:, 1], "-", color="0.45", lw=0.9, zorder=3, label="global path (guided)")
     ax.plot(p[:, 0], p[:, 1], "-" if index == 0 else "--", color=color, lw=max(1.4, 3.4 - 1.2 * index), zorder=4 + 0.1 * index,
             label=plain_text(f"{text}: {result.status} ({result.steps} steps)"))
-    ax.plot(p[-1, 0], p[-1, 1], marker="X" if not result.reached else "o", ms=8, color=color, mec="k", zorder=6, ls="none")
-    for i, e in enumerate(result.escapes):
-        ax.plot(*e.target, marker="P", ms=9, color=color, mec="k", zorder=6, ls="none", label="virtual target" if i == 0 else None)
+    seen: set[str] = set()
+    for kind, seg in escape_segments(result):
+        ax.plot(seg[:, 0], seg[:, 1], ":" if kind == "boundary-following" else "-.", color="k", lw=1.6, zorder=5,
+                label=kind if kind not in seen else None)
+        seen.add(kind)
+    shown: set[str] = set()
+    for e in result.escapes:
+        marker, name = ESCAPE_STYLE.get(e.kind, ("P", e.kind))
+        ax.plot(*e.target, marker=marker, ms=8, color=color, mec="k", zorder=6, ls="none", label=name if name not in shown else None)
+        shown.add(name)
         ax.plot(*e.stall_point, marker="s", ms=5, mfc="none", mec=color, zorder=6, ls="none")
 
 

@@ -134,6 +134,8 @@ impl BoundaryFollower {
     /// The `auto` side by look-ahead: follow both sides on copies, with the obstacles frozen
     /// in their current poses, alternating one step each for at most `budget` steps per side,
     /// and take the side that reaches a leave point first (neither: the tangent rule's side).
+    /// Also returns the winning copy's moves up to its leave point, which a static world can
+    /// replay instead of following again.
     #[allow(clippy::too_many_arguments)]
     pub fn start_probing(
         params: BoundaryParams,
@@ -145,20 +147,26 @@ impl BoundaryFollower {
         s: f64,
         budget: usize,
         force_at: &mut dyn FnMut(Vec2) -> Vec2,
-    ) -> Self {
+    ) -> (Self, Option<Vec<Vec2>>) {
         let rule = Self::start(params, world, poses, r, goal, p, None);
         if params.side != TurnSide::Auto {
-            return rule;
+            return (rule, None);
         }
-        let mut sides = [(rule.clone(), p, true), (rule.clone().with_side(-rule.side), p, true)];
+        let mut sides = [(rule.clone(), p, true, Vec::new()), (rule.clone().with_side(-rule.side), p, true, Vec::new())];
         for _ in 0..budget {
-            for (f, q, alive) in sides.iter_mut() {
+            for (f, q, alive, moves) in sides.iter_mut() {
                 if !*alive {
                     continue;
                 }
                 match f.step(world, poses, r, goal, *q, s, force_at) {
-                    FollowStep::Move(n) => *q = n,
-                    FollowStep::Leave => return rule.with_side(if f.reversed { -f.side } else { f.side }),
+                    FollowStep::Move(n) => {
+                        *q = n;
+                        moves.push(n);
+                    }
+                    FollowStep::Leave => {
+                        let side = if f.reversed { -f.side } else { f.side };
+                        return (rule.with_side(side), Some(std::mem::take(moves)));
+                    }
                     FollowStep::Stuck | FollowStep::Loop => *alive = false,
                 }
             }
@@ -166,7 +174,7 @@ impl BoundaryFollower {
                 break;
             }
         }
-        rule
+        (rule, None)
     }
 
     /// A follower on a given side (+1 left, −1 right).

@@ -97,6 +97,8 @@ fn global_path(world: &World, start: Vec2, goal: Vec2, radius: f64) -> Option<Ve
 enum Mode {
     Field,
     Boundary(BoundaryFollower),
+    /// The moves of a boundary-following look-ahead (static worlds), then hand back.
+    Replay(Vec<Vec2>, usize),
     Walk(usize),
 }
 
@@ -192,6 +194,18 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
                     break;
                 }
             },
+            Mode::Replay(moves, next) => match moves.get(*next) {
+                Some(&q) => {
+                    *next += 1;
+                    Some(q)
+                }
+                None => {
+                    end_escape(&mut escapes, steps, Some(p));
+                    mode = Mode::Field;
+                    stall.reset();
+                    continue;
+                }
+            },
             Mode::Walk(remaining) => {
                 let q = if *remaining == 0 { None } else { walker.as_mut().and_then(|w| w.step(world, poses.all_exact(world, t), radius, p, params.step)) };
                 match q {
@@ -255,8 +269,8 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
                             virtual_obstacles.push(vo);
                         }
                         EscapeKind::BoundaryFollowing => {
-                            let f = match (repeated, last_side) {
-                                (true, Some(side)) => BoundaryFollower::start(esc.boundary, world, poses.all_exact(world, t), radius, goal, p, Some(side)),
+                            let (f, moves) = match (repeated, last_side) {
+                                (true, Some(side)) => (BoundaryFollower::start(esc.boundary, world, poses.all_exact(world, t), radius, goal, p, Some(side)), None),
                                 _ => {
                                     let budget = (params.max_steps - steps.min(params.max_steps)).min(4000);
                                     let mut probe_poses = PoseCache::at(world, t);
@@ -268,7 +282,12 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
                                 }
                             };
                             last_side = Some(f.side());
-                            mode = Mode::Boundary(f);
+                            // The look-ahead's moves are exactly what following would do in a
+                            // static world (and a guided carrot cannot change them).
+                            mode = match moves {
+                                Some(m) if !world.is_dynamic() && carrot.is_none() => Mode::Replay(m, 0),
+                                _ => Mode::Boundary(f),
+                            };
                         }
                         EscapeKind::RandomWalk => {
                             let n = esc.random_walk.steps as f64 * esc.random_walk.growth.powi(level.min(60) as i32);
