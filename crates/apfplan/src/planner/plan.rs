@@ -102,6 +102,15 @@ enum Mode {
     Walk(usize),
 }
 
+/// What the escape in charge does with this step.
+enum Taken {
+    /// Nothing: the field moves the robot.
+    Field,
+    Move(Vec2),
+    /// The escape is over; the field takes over again here.
+    HandBack,
+}
+
 /// End the running escape (if any) at `step`, optionally recording where.
 fn end_escape(escapes: &mut [EscapeEvent], step: usize, at: Option<Vec2>) {
     if let Some(last) = escapes.last_mut() {
@@ -171,17 +180,12 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
             break;
         }
         // The escapes that take over the steps.
-        let escape_move = match &mut mode {
-            Mode::Field => None,
+        let taken = match &mut mode {
+            Mode::Field => Taken::Field,
             _ if steps >= params.max_steps => break,
             Mode::Boundary(f) => match f.step(world, poses.all_exact(world, t), radius, goal, p, params.step, &mut |_| sample.force()) {
-                FollowStep::Move(q) => Some(q),
-                FollowStep::Leave => {
-                    end_escape(&mut escapes, steps, Some(p));
-                    mode = Mode::Field;
-                    stall.reset();
-                    continue;
-                }
+                FollowStep::Move(q) => Taken::Move(q),
+                FollowStep::Leave => Taken::HandBack,
                 FollowStep::Stuck => {
                     end_escape(&mut escapes, steps, Some(p));
                     mode = Mode::Field;
@@ -197,34 +201,25 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
             Mode::Replay(moves, next) => match moves.get(*next) {
                 Some(&q) => {
                     *next += 1;
-                    Some(q)
+                    Taken::Move(q)
                 }
-                None => {
-                    end_escape(&mut escapes, steps, Some(p));
-                    mode = Mode::Field;
-                    stall.reset();
-                    continue;
-                }
+                None => Taken::HandBack,
             },
             Mode::Walk(remaining) => {
                 let q = if *remaining == 0 { None } else { walker.as_mut().and_then(|w| w.step(world, poses.all_exact(world, t), radius, p, params.step)) };
-                match q {
-                    Some(q) => {
-                        *remaining -= 1;
-                        Some(q)
-                    }
-                    None => {
-                        end_escape(&mut escapes, steps, Some(p));
-                        mode = Mode::Field;
-                        stall.reset();
-                        continue;
-                    }
-                }
+                *remaining = remaining.saturating_sub(1);
+                q.map_or(Taken::HandBack, Taken::Move)
             }
         };
-        let next = match escape_move {
-            Some(q) => q,
-            None => {
+        let next = match taken {
+            Taken::Move(q) => q,
+            Taken::HandBack => {
+                end_escape(&mut escapes, steps, Some(p));
+                mode = Mode::Field;
+                stall.reset();
+                continue;
+            }
+            Taken::Field => {
                 for vo in &virtual_obstacles {
                     let (u, g) = vo.evaluate(p);
                     sample.potential += u;
