@@ -183,12 +183,13 @@ def draw_result(ax: "Axes", result: PlanResult, color: str, label: str | None = 
         ax.plot(result.guide[:, 0], result.guide[:, 1], "-", color="0.45", lw=0.9, zorder=3, label="global path (guided)")
     ax.plot(p[:, 0], p[:, 1], "-" if index == 0 else "--", color=color, lw=max(1.4, 3.4 - 1.2 * index), zorder=4 + 0.1 * index,
             label=plain_text(f"{text}: {result.status} ({result.steps} steps)"))
-    seen: set[str] = set()
+    # One legend entry per kind of escape on the whole picture.
+    seen: set[str] = ax.__dict__.setdefault("_apfplan_escape_labels", set())
     for kind, seg in escape_segments(result):
         ax.plot(seg[:, 0], seg[:, 1], ":" if kind == "boundary-following" else "-.", color="k", lw=1.6, zorder=5,
                 label=kind if kind not in seen else None)
         seen.add(kind)
-    shown: set[str] = set()
+    shown = seen
     for e in result.escapes:
         marker, name = ESCAPE_STYLE.get(e.kind, ("P", e.kind))
         ax.plot(*e.target, marker=marker, ms=8, color=color, mec="k", zorder=6, ls="none", label=name if name not in shown else None)
