@@ -769,3 +769,15 @@ def test_report_with_full_success(tmp_path):
     assert [r["reached"] for r in rows] == [True] * 4  # the precondition: 4 of 4 reached
     md = bench.report(results, tmp_path / "rep")
     assert md.is_file() and (tmp_path / "rep" / "success.png").is_file()
+
+
+def test_sweep_on_dask_reads_map_files(tmp_path):
+    """Scenarios with a `map:` file travel to the workers with the directory it is read from."""
+    pytest.importorskip("dask.distributed")
+    from apfplan.scenario import bundled_map_dir
+
+    items = bench.resolve_sets([str(bundled_map_dir() / "office-map.yaml")], 1, 1)
+    local = bench.sweep(items, ["paper"], tmp_path / "local.csv")
+    remote = bench.sweep(items, ["paper"], tmp_path / "dask.csv", dask="local:1")
+    assert [r["status"] for r in remote] == [r["status"] for r in local] == ["reached"]
+    assert remote[0]["path_length"] == local[0]["path_length"]

@@ -262,10 +262,15 @@ def run_chunk(items: Sequence[Item], planner: str, jobs: int) -> list[dict[str, 
     return run_apf(items, planner, jobs)
 
 
+def _abs_dir(d: str | None) -> str | None:
+    return None if d is None else str(Path(d).resolve())
+
+
 def _dask_task(payload: list[tuple[Any, ...]], planner: str) -> list[dict[str, Any]]:
-    """Runs on a Dask worker: scenarios travel as YAML text with their item fields."""
-    items = [Item(i, fam, Scenario.from_text(text), seed, index, lo, hi, params)
-             for i, fam, text, seed, index, lo, hi, params in payload]
+    """Runs on a Dask worker: scenarios travel as YAML text with their item fields, and the
+    absolute directory their map files are read from (the workers must see those files)."""
+    items = [Item(i, fam, Scenario.from_text(text, base_dir=base), seed, index, lo, hi, params)
+             for i, fam, text, base, seed, index, lo, hi, params in payload]
     return run_chunk(items, planner, 1)
 
 
@@ -331,8 +336,8 @@ def _run_dask(tasks: list[tuple[str, list[Item]]], address: str) -> Iterator[tup
     try:
         futures = {}
         for p, c in tasks:
-            payload = [(it.id, it.family, it.scenario.to_yaml(), it.seed, it.index, it.optimal_length, it.optimal_upper, it.params)
-                       for it in c]
+            payload = [(it.id, it.family, it.scenario.to_yaml(), _abs_dir(it.scenario.base_dir), it.seed, it.index,
+                        it.optimal_length, it.optimal_upper, it.params) for it in c]
             futures[client.submit(_dask_task, payload, p, pure=False)] = p
         for fut in as_completed(futures):
             yield futures[fut], fut.result()
