@@ -119,3 +119,46 @@ def test_escape_example_runs(tmp_path, monkeypatch, capsys):
     out = capsys.readouterr().out
     assert "improved+boundary" in out and "reached" in out
     assert (tmp_path / "out" / "07_escapes.png").stat().st_size > 10_000
+
+
+def test_a_wall_from_bound_to_bound_is_unreachable_not_max_steps(capsys, tmp_path):
+    m = tmp_path / "split.map"
+    m.write_text("type octile\nheight 5\nwidth 9\nmap\n" + "....@....\n" * 5)
+    for planner in ("improved+boundary", "paper+boundary"):
+        rc, out, err = run(capsys, "plan", m, "--start", "1.5,2.5", "--goal", "7.5,2.5", "-p", planner, "--json")
+        d = json.loads(out)
+        assert rc == 1 and d["status"] == "unreachable", (planner, d["status"])
+        assert d["steps"] < 2000
+
+
+def test_boundary_following_does_not_chatter_in_a_doorway(capsys):
+    from apfplan.scenario import bundled_map_dir
+
+    m = bundled_map_dir() / "rooms-64.map"
+    for planner in ("improved+boundary", "paper+boundary"):
+        rc, out, err = run(capsys, "plan", m, "--start", "2.5,32.5", "--goal", "31.5,24.5", "-p", planner, "--json")
+        assert json.loads(out)["status"] == "reached", planner
+
+
+def test_repro_of_a_map_scenario_reruns_from_anywhere(capsys, tmp_path):
+    repro = tmp_path / "elsewhere" / "r.yaml"
+    repro.parent.mkdir()
+    rc, out, _ = run(capsys, "plan", "office-map", "-p", "paper+boundary", "--json", "--repro", repro)
+    rc2, out2, _ = run(capsys, "plan", repro, "--json")
+    assert rc2 == rc and json.loads(out2)["path_length"] == json.loads(out)["path_length"]
+
+
+def test_outputs_never_replace_the_inputs(capsys):
+    from apfplan.scenario import bundled_map_dir
+
+    target = bundled_map_dir() / "office.yaml"
+    before = target.read_bytes()
+    for flag in ("-o", "--repro"):
+        line = assert_usage_error(*run(capsys, "plan", "office-map", flag, target))
+        assert "is an input of this run" in line
+    assert target.read_bytes() == before
+
+
+def test_none_cannot_be_chained(capsys):
+    line = assert_usage_error(*run(capsys, "plan", "u-trap", "--set", "planner.escape.kind=[none, boundary-following]"))
+    assert "`none` cannot be combined" in line

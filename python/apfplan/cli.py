@@ -131,7 +131,7 @@ def _build_parser() -> argparse.ArgumentParser:
 
     q = sub.add_parser("plan", help="plan a scenario and report its status")
     scenario_args(q)
-    q.add_argument("--planner", "-p", help="preset: traditional, improved, paper, khatib, ge-cui")
+    q.add_argument("--planner", "-p", help="preset (`apfplan examples --planners` lists them): " + ", ".join(_preset_names()))
     q.add_argument("--json", action="store_true", help="print one JSON object")
     q.add_argument("-o", "--output", help="write the path to a .json or .csv file")
     q.add_argument("--repro", metavar="FILE.yaml",
@@ -244,6 +244,9 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     from .planning import plan
 
     sc = _load(args)
+    for target in (args.output, args.repro):
+        if target:
+            _refuse_inputs(target, sc)
     r = plan(sc, args.planner)
     if args.output:
         _write_path(args.output, r)
@@ -562,6 +565,25 @@ COMMANDS = {
     "scen": _cmd_scen,
     "map": _cmd_map,
 }
+
+
+def _preset_names() -> list[str]:
+    from .planning import presets
+
+    return [n for n, _ in presets()]
+
+
+def _refuse_inputs(target: str, sc: Any) -> None:
+    """Outputs never replace what the run reads: the scenario file or its map files."""
+    from .scenario import ScenarioError
+
+    # A bundled scene's source is its name; its file is NAME.yaml in its directory.
+    own = [sc.source, str(Path(sc.base_dir or ".") / f"{sc.source}.yaml")] if sc.source else []
+    inputs = [p for p in (*own, *sc.input_files()) if p]
+    t = Path(target).resolve()
+    for p in inputs:
+        if Path(p).resolve() == t:
+            raise ScenarioError(f"{target}: is an input of this run (the scenario or one of its map files); choose another output")
 
 
 def _escape_text(params: dict) -> str:

@@ -240,6 +240,14 @@ class Scenario:
     def has_map(self) -> bool:
         return self._core.map_info() is not None
 
+    def input_files(self) -> list[str]:
+        """Absolute paths of the files this scenario reads besides its own (its map file)."""
+        spec = self.map_spec
+        if not spec or not spec.get("file"):
+            return []
+        f = Path(spec["file"])
+        return [str(f if f.is_absolute() else (Path(self.base_dir or ".") / f).resolve())]
+
     @property
     def map_spec(self) -> dict[str, Any] | None:
         """The file's ``map:`` section, as written."""
@@ -283,6 +291,9 @@ class Scenario:
         written out), so a plan can be rerun exactly with ``apfplan plan FILE`` — e.g. to
         report a failing input."""
         d = self.to_dict()
+        # The map file as an absolute path: the reproduction may be written anywhere.
+        if isinstance(d.get("map"), dict) and d["map"].get("file"):
+            d["map"]["file"] = self.input_files()[0]
         params = self.planner_params(planner, **overrides)
         params["preset"] = planner or self.planner.get("preset") or "paper"
         d["planner"] = params

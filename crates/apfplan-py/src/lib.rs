@@ -43,11 +43,22 @@ impl DirSource {
     }
 }
 
+/// Largest map file (image or text) read: 1 GiB.
+const MAX_MAP_FILE_BYTES: u64 = 1 << 30;
+
 impl apfplan::scenario::FileSource for DirSource {
     fn read(&self, path: &str) -> Result<Vec<u8>, String> {
         let p = self.resolve(path);
         if p.is_dir() {
             return Err("is a directory".to_string());
+        }
+        // A map is a regular file of bounded size (not /dev/zero, a pipe or a socket).
+        match std::fs::metadata(&p) {
+            Ok(m) if !m.is_file() => return Err("is not a regular file".to_string()),
+            Ok(m) if m.len() > MAX_MAP_FILE_BYTES => {
+                return Err(format!("is {} bytes, more than the {MAX_MAP_FILE_BYTES} a map file may have", m.len()))
+            }
+            _ => {}
         }
         std::fs::read(&p).map_err(|e| match e.kind() {
             std::io::ErrorKind::NotFound => "no such file".to_string(),

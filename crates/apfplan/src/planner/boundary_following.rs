@@ -10,7 +10,7 @@
 //! line to one step; a second loop proves that, at this clearance, the goal cannot be reached
 //! around this boundary (status `unreachable`).
 
-use super::{BoundaryParams, LeaveRule, TurnSide};
+use super::{BoundaryParams, LeaveRule, StallDetector, StallParams, TurnSide};
 use crate::geometry::{distance_segment_shape, Vec2};
 use crate::world::{Pose, World};
 use std::f64::consts::PI;
@@ -104,6 +104,8 @@ pub struct BoundaryFollower {
     reversed: bool,
     near_bound: bool,
     anchor: Option<Vec2>,
+    /// Net progress over the last steps: a follower that chatters in place is stuck.
+    watch: StallDetector,
 }
 
 impl BoundaryFollower {
@@ -128,6 +130,7 @@ impl BoundaryFollower {
             reversed: false,
             near_bound: false,
             anchor: None,
+            watch: StallDetector::new(StallParams { force_threshold: 0.0, window: 40, fraction: 0.05 }, 1.0),
         }
     }
 
@@ -207,11 +210,16 @@ impl BoundaryFollower {
             if !self.near_bound {
                 self.near_bound = true;
                 if self.reversed {
-                    return FollowStep::Stuck;
+                    // From bound to bound along the obstacles without a leave point: the
+                    // followed boundary and the bounds close the region, like a full loop.
+                    return FollowStep::Loop;
                 }
                 self.reversed = true;
                 self.side = -self.side;
                 self.away = false;
+                self.anchor = None;
+                // The way back is the second pass: leave with the relaxed clear line.
+                self.loops = 1;
             }
         } else {
             self.near_bound = false;
@@ -262,9 +270,23 @@ impl BoundaryFollower {
             let (cq, _) = nearest_boundary(world, q, r, poses);
             if cq >= self.floor && segment_clearance(world, p, q, r, poses) > 0.0 {
                 self.steps += 1;
+                // The watch's window is in steps of length `s` (it was built for s = 1).
+                if self.watch.push(q / s) {
+                    return self.stuck();
+                }
                 return FollowStep::Move(q);
             }
         }
-        FollowStep::Stuck
+        self.stuck()
+    }
+
+    /// Stuck; after turning back at the workspace bounds, stuck at the other end of the
+    /// boundary (a corner with the bounds): the region is closed, as by a loop.
+    fn stuck(&self) -> FollowStep {
+        if self.reversed {
+            FollowStep::Loop
+        } else {
+            FollowStep::Stuck
+        }
     }
 }

@@ -102,6 +102,10 @@ enum Mode {
     Walk(usize),
 }
 
+/// How many times boundary following halves its clearance at one stall place before a full
+/// loop counts as a proof of unreachability.
+const MAX_NARROWING: u32 = 3;
+
 /// What the escape in charge does with this step.
 enum Taken {
     /// Nothing: the field moves the robot.
@@ -137,6 +141,11 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
     let mut mode = Mode::Field;
     let mut level = 0usize;
     let mut last_side: Option<f64> = None;
+    // Boundary following at this stall place: how many times the clearance was halved after
+    // an escape that got stuck or went round without a leave point, and whether the next
+    // stall continues that escape.
+    let mut narrowed = 0u32;
+    let mut retry = false;
     let mut escapes: Vec<EscapeEvent> = Vec::new();
     let mut collision = None;
     let mut status = Status::MaxSteps;
@@ -186,6 +195,16 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
             Mode::Boundary(f) => match f.step(world, poses.all_exact(world, t), radius, goal, p, params.step, &mut |_| sample.force()) {
                 FollowStep::Move(q) => Taken::Move(q),
                 FollowStep::Leave => Taken::HandBack,
+                FollowStep::Stuck | FollowStep::Loop if narrowed < MAX_NARROWING => {
+                    // Perhaps a passage narrower than the clearance: try again at half of it,
+                    // as a continuation of the same stall.
+                    end_escape(&mut escapes, steps, Some(p));
+                    narrowed += 1;
+                    retry = true;
+                    mode = Mode::Field;
+                    stalled = true;
+                    continue;
+                }
                 FollowStep::Stuck => {
                     end_escape(&mut escapes, steps, Some(p));
                     mode = Mode::Field;
@@ -230,8 +249,12 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
                 if stalled || stall.force_vanishes(fnorm) {
                     stalled = false;
                     let previous = escapes.last().map(|e| e.stall_point);
-                    let repeated = previous.is_some_and(|q| q.distance(p) <= repeat_radius);
+                    let repeated = retry || previous.is_some_and(|q| q.distance(p) <= repeat_radius);
                     level = if repeated { level + 1 } else { 0 };
+                    if !repeated {
+                        narrowed = 0;
+                    }
+                    let probe = !repeated || std::mem::take(&mut retry);
                     let kind = match esc.at_level(level) {
                         Some(k) if escapes.len() < esc.max_escapes => k,
                         _ => {
@@ -264,8 +287,10 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
                             virtual_obstacles.push(vo);
                         }
                         EscapeKind::BoundaryFollowing => {
-                            let (f, moves) = match (repeated, last_side) {
-                                (true, Some(side)) => (BoundaryFollower::start(esc.boundary, world, poses.all_exact(world, t), radius, goal, p, Some(side)), None),
+                            let mut bp = esc.boundary;
+                            bp.clearance *= 0.5f64.powi(narrowed as i32);
+                            let (f, moves) = match (probe, last_side) {
+                                (false, Some(side)) => (BoundaryFollower::start(bp, world, poses.all_exact(world, t), radius, goal, p, Some(side)), None),
                                 _ => {
                                     let budget = (params.max_steps - steps.min(params.max_steps)).min(4000);
                                     let mut probe_poses = PoseCache::at(world, t);
@@ -273,7 +298,7 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
                                         let a = carrot.as_ref().map_or(goal, |c| c.peek(q));
                                         evaluate_field_at(&params.field, world, &mut probe_poses, t, radius, a, q, None).force()
                                     };
-                                    BoundaryFollower::start_probing(esc.boundary, world, poses.all_exact(world, t), radius, goal, p, params.step, budget, &mut force_at)
+                                    BoundaryFollower::start_probing(bp, world, poses.all_exact(world, t), radius, goal, p, params.step, budget, &mut force_at)
                                 }
                             };
                             last_side = Some(f.side());

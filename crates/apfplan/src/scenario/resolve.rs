@@ -1,7 +1,7 @@
 //! Resolving a `planner:` section (a preset plus overrides) into [`PlannerParams`].
 
 use super::schema::*;
-use super::validate::{finite, positive};
+use super::validate::{finite, positive, show};
 use super::{did_you_mean, ScenarioError};
 use crate::field::{AttractiveKind, GoalFactor, RepulsiveKind};
 use crate::planner::{EscapeKind, EscapeParams, GuideParams, LeaveRule, Motion, Placement, PlannerParams, Preset, TurnSide};
@@ -166,8 +166,11 @@ impl PlannerSpec {
                 let names = kinds.names();
                 let mut chain = Vec::new();
                 for (i, name) in names.iter().enumerate() {
-                    if *name == "none" && names.len() == 1 {
-                        break;
+                    if *name == "none" {
+                        if names.len() == 1 {
+                            break;
+                        }
+                        return Err(ScenarioError::new(format!("planner.escape.kind[{i}]"), "`none` cannot be combined with other escapes"));
                     }
                     let at = if names.len() == 1 { "planner.escape.kind".to_string() } else { format!("planner.escape.kind[{i}]") };
                     match EscapeKind::from_name(name) {
@@ -249,10 +252,18 @@ impl PlannerSpec {
                 ep.random_walk.seed = v;
             }
             if let Some(v) = e.obstacle_radius {
-                ep.virtual_obstacle.radius = positive("planner.escape.obstacle_radius", v)?;
+                let v = positive("planner.escape.obstacle_radius", v)?;
+                if v > diagonal {
+                    return Err(ScenarioError::new("planner.escape.obstacle_radius", format!("must be at most the workspace diagonal {}, got {}", show(diagonal), show(v))));
+                }
+                ep.virtual_obstacle.radius = v;
             }
             if let Some(v) = e.obstacle_gain {
-                ep.virtual_obstacle.gain = positive("planner.escape.obstacle_gain", v)?;
+                let v = positive("planner.escape.obstacle_gain", v)?;
+                if v > 1e6 {
+                    return Err(ScenarioError::new("planner.escape.obstacle_gain", format!("must be <= 1e6, got {}", show(v))));
+                }
+                ep.virtual_obstacle.gain = v;
             }
         }
         p.escape = ep;
