@@ -314,3 +314,21 @@ def test_bundled_maps():
     for f in ("office.yaml", "office.pgm", "rooms-64.map", "rooms-64.map.scen"):
         assert (d / f).stat().st_size < 100_000
     assert len(read_scen(d / "rooms-64.map.scen")) == 24
+
+
+def test_resolution_out_of_range_is_a_one_line_error(capsys, tmp_path):
+    m = tmp_path / "tiny.map"
+    m.write_text("type octile\nheight 2\nwidth 2\nmap\n..\n..\n")
+    for res in ("1e-300", "1e12"):
+        p = tmp_path / f"s{res}.yaml"
+        p.write_text(f"version: 1\nmap: {{file: tiny.map, resolution: {res}}}\nrobot: {{start: [0.5, 0.5], goal: [1.5, 1.5]}}\n")
+        line = assert_usage_error(*run(capsys, "validate", p))
+        assert f"{p.name}:2: map.resolution: must be in [1e-6, 1e9]" in line, line
+
+
+def test_a_blocked_scen_problem_names_its_line(capsys, tmp_path):
+    (tmp_path / "b.map").write_text("type octile\nheight 2\nwidth 3\nmap\n@..\n...\n")
+    scen = tmp_path / "b.map.scen"
+    scen.write_text("version 1\n0\tb.map\t3\t2\t0\t0\t2\t1\t2.5\n")
+    line = assert_usage_error(*run(capsys, "scen", scen))
+    assert "b.map.scen:2: start:" in line and "--start" not in line, line

@@ -133,7 +133,11 @@ def scen_scenarios(path: str | Path, problems: Sequence[ScenProblem], resolution
         g = _cell(pr, pr.goal, resolution)
         if pr.map not in base:
             mp = find_scen_map(scen, pr.map)
-            sc = map_scenario(mp, s, g, radius, resolution)
+            try:
+                sc = map_scenario(mp, s, g, radius, resolution)
+            except ScenarioError as e:
+                # The first problem's start or goal builds the scenario: name its .scen line.
+                raise ScenarioError(f"{scen}:{pr.line}: {_scen_flag(str(e))}") from None
             info = sc.map_info or {}
             if (info.get("width"), info.get("height")) != (pr.width, pr.height):
                 raise ScenarioError(f"{scen}:{pr.line}: the map is {info.get('width')} x {info.get('height')}, the .scen says {pr.width} x {pr.height}")
@@ -141,10 +145,15 @@ def scen_scenarios(path: str | Path, problems: Sequence[ScenProblem], resolution
         try:
             sc = base[pr.map].with_settings([f"robot.start=[{s[0]!r}, {s[1]!r}]", f"robot.goal=[{g[0]!r}, {g[1]!r}]"])
         except ScenarioError as e:
-            raise ScenarioError(f"{scen}:{pr.line}: {_flag(str(e))}") from None
+            raise ScenarioError(f"{scen}:{pr.line}: {_scen_flag(str(e))}") from None
         sc.source = f"{scen.name}:{pr.line}"
         out.append(sc)
     return out
+
+
+def _scen_flag(message: str) -> str:
+    """A message about the robot, for a .scen problem: its start or goal, not a flag."""
+    return _flag(message).replace("--start", "start").replace("--goal", "goal").replace("--radius", "radius")
 
 
 def _cell(pr: ScenProblem, cell: tuple[int, int], res: float) -> tuple[float, float]:

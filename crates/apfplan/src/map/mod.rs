@@ -16,7 +16,7 @@ pub use distance_transform::{squared_edt, squared_edt_brute_force, UNREACHED};
 pub use image::{decode_image, DecodedImage};
 pub use movingai::{parse_movingai_map, parse_scen, ScenProblem};
 pub use occupancy_grid::{OccupancyGrid, MAX_CELLS, MAX_SIDE};
-pub use ros_map::{parse_ros_yaml, ros_occupancy, RosMapMeta, RosMode};
+pub use ros_map::{parse_ros_yaml, ros_occupancy, RosMapMeta, RosMode, MAX_RESOLUTION, MIN_RESOLUTION};
 pub use trace_polygons::{trace_polygons, TraceParams};
 
 /// An error in a map file: the 1-based line when known (0: none) and the message.

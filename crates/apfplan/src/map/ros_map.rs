@@ -62,13 +62,19 @@ struct RosYaml {
     mode: Option<Spanned<String>>,
 }
 
+/// Smallest cell size accepted: below it coordinates lose their meaning in f64 (squared
+/// distances of a few cells underflow).
+pub const MIN_RESOLUTION: f64 = 1e-6;
+/// Largest cell size accepted (with the ±1e12 coordinate limit of scenarios).
+pub const MAX_RESOLUTION: f64 = 1e9;
+
 /// Parse and check the metadata of a map_server YAML file.
 pub fn parse_ros_yaml(text: &str) -> Result<RosMapMeta, MapError> {
     let y: RosYaml = from_yaml_str(text).map_err(|e| MapError::new(e.line.unwrap_or(0), e.path, e.message))?;
     let line = |s: &Spanned<f64>| s.referenced.line();
     let res = y.resolution.value;
-    if !(res.is_finite() && res > 0.0 && res <= 1e9) {
-        return Err(MapError::new(line(&y.resolution), "resolution", format!("must be a finite number > 0, got {res}")));
+    if !(res.is_finite() && (MIN_RESOLUTION..=MAX_RESOLUTION).contains(&res)) {
+        return Err(MapError::new(line(&y.resolution), "resolution", format!("must be in [1e-6, 1e9] (metres per cell), got {}", crate::scenario::show_number(res))));
     }
     let o = &y.origin.value;
     if o.len() != 3 || o.iter().any(|v| !v.is_finite() || v.abs() > 1e12) {

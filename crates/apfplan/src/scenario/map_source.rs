@@ -5,7 +5,7 @@
 use super::schema::{MapSpec, UnknownCells};
 use super::ScenarioError;
 use crate::geometry::Vec2;
-use crate::map::{decode_image, parse_movingai_map, parse_ros_yaml, ros_occupancy, MapError, OccupancyGrid};
+use crate::map::{decode_image, parse_movingai_map, parse_ros_yaml, ros_occupancy, MapError, OccupancyGrid, MAX_RESOLUTION, MIN_RESOLUTION};
 use std::collections::BTreeMap;
 
 /// Reads the files a scenario refers to (map files, map images). Paths are as written in the
@@ -84,7 +84,9 @@ fn text<'a>(file: &str, bytes: &'a [u8]) -> Result<&'a str, ScenarioError> {
 pub fn load_grid(spec: &MapSpec, line: u64, files: &dyn FileSource) -> Result<OccupancyGrid, ScenarioError> {
     let at = |path: &str, msg: String| ScenarioError::new(path, msg).at_line(line);
     let resolution = match spec.resolution {
-        Some(r) if !(r.is_finite() && r > 0.0 && r <= 1e9) => return Err(at("map.resolution", format!("must be a finite number > 0, got {r}"))),
+        Some(r) if !(r.is_finite() && (MIN_RESOLUTION..=MAX_RESOLUTION).contains(&r)) => {
+            return Err(at("map.resolution", format!("must be in [1e-6, 1e9] (world units per cell), got {}", super::show_number(r))))
+        }
         Some(r) => r,
         None => 1.0,
     };

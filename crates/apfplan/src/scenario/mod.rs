@@ -14,6 +14,8 @@ pub use resolve::parse_preset;
 pub use map_source::{join_relative, load_grid, map_format, FileSource, MapFormat, MemoryFiles, NoFiles};
 pub use schema::{MapSpec, ObstacleSpec, PlannerSpec, ScenarioSpec, ShapeKind, UnknownCells};
 pub use validate::obstacle_shape;
+/// A number as error messages show it (scientific notation when huge or tiny).
+pub use validate::show as show_number;
 
 use crate::geometry::Vec2;
 use crate::map::DistanceMap;

@@ -9,7 +9,7 @@ use crate::geometry::{check_simple, Circle, Polygon, Shape, Vec2};
 use crate::world::{ObstacleMotion, Path, World};
 
 /// A number for a message: plain when short, scientific when huge or tiny.
-pub(crate) fn show(v: f64) -> String {
+pub fn show(v: f64) -> String {
     if v.is_finite() && v != 0.0 && !(1e-4..1e7).contains(&v.abs()) {
         format!("{v:e}")
     } else {
