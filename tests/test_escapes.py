@@ -162,3 +162,13 @@ def test_outputs_never_replace_the_inputs(capsys):
 def test_none_cannot_be_chained(capsys):
     line = assert_usage_error(*run(capsys, "plan", "u-trap", "--set", "planner.escape.kind=[none, boundary-following]"))
     assert "`none` cannot be combined" in line
+
+
+@pytest.mark.parametrize("setting, words", [
+    ("planner.smooth=maybe", "expected true, false or a clearance margin"),
+    ("planner.escape.kind={a: 1}", "expected an escape name or a list of names"),
+    ("planner.escape.seed=1.5", "expected a whole number >= 0"),
+])
+def test_type_errors_say_what_is_expected(capsys, setting, words):
+    line = assert_usage_error(*run(capsys, "plan", "u-trap", "--set", setting))
+    assert words in line and "untagged" not in line and "u64" not in line, line

@@ -95,5 +95,22 @@ pub fn humanize_serde_message(msg: &str) -> String {
             }
         }
     }
+    // Untagged enums say only that nothing matched: say what is expected instead.
+    if msg.starts_with("data did not match any variant of untagged enum NameOrList") {
+        return "expected an escape name or a list of names (none, virtual-target, boundary-following, random-walk, virtual-obstacle)".to_string();
+    }
+    if msg.starts_with("data did not match any variant of untagged enum SmoothSpec") {
+        return "expected true, false or a clearance margin >= 0".to_string();
+    }
+    if let Some(rest) = msg.strip_prefix("invalid type: ") {
+        if let Some((got, want)) = rest.split_once(", expected ") {
+            let want = match want {
+                "u64" => "a whole number >= 0",
+                "f64" => "a number",
+                w => w,
+            };
+            return format!("expected {want}, got {got}");
+        }
+    }
     msg.to_string()
 }
