@@ -134,8 +134,13 @@ def animate(
                        label=plain_text(f"{r.planner}: {r.status}"))[0]
         dot = ax.plot([], [], marker="o", ms=8, color=col, mec="k", zorder=6, ls="none")[0]
         vt = ax.plot([], [], marker="P", ms=10, color=col, mec="k", zorder=6, ls="none")[0]
-        robots.append((r, line, dot, vt))
-        dynamic.extend((line, dot, vt))
+        # The steps that boundary following (dotted) and random walks (dash-dotted) took over,
+        # drawn in black over the trail as they happen.
+        segs = [(e.step, e.released_step if e.released_step is not None else r.steps,
+                 ax.plot([], [], ":" if e.kind == "boundary-following" else "-.", color="k", lw=1.6, zorder=5)[0])
+                for e in ([] if r.smoothed else r.escapes) if e.kind in ("boundary-following", "random-walk")]
+        robots.append((r, line, dot, vt, segs))
+        dynamic.extend((line, dot, vt, *(g for _, _, g in segs)))
     clock = ax.text(0.01, 0.99, "", transform=ax.transAxes, va="top", ha="left", fontsize=10, zorder=10,
                     family="monospace", bbox=dict(fc="white", ec="0.7", alpha=0.85))
     dynamic.append(clock)
@@ -166,9 +171,12 @@ def animate(
             for i in moving:
                 track_lines[i].set_data(tracks[i][: frame + 1, 0], tracks[i][: frame + 1, 1])
             lines = []
-            for r, line, dot, vt in robots:
+            for r, line, dot, vt, segs in robots:
                 k = min(len(r.path) - 1, int(round(t / r.time_step)))
                 line.set_data(r.path[: k + 1, 0], r.path[: k + 1, 1])
+                for a, b, seg in segs:
+                    part = r.path[a : min(b, k) + 1] if k >= a else r.path[:0]
+                    seg.set_data(part[:, 0], part[:, 1])
                 dot.set_data([r.path[k, 0]], [r.path[k, 1]])
                 # Virtual targets while active; virtual obstacles once placed (they stay).
                 active = [e.target for e in r.escapes if e.step <= k and (e.kind == "virtual-obstacle" or (
