@@ -124,3 +124,22 @@ fn defaults_scale_with_the_workspace() {
     assert!((pb.step / ps.step - 10.0).abs() < 1e-9);
     assert!((pb.field.repulsive.influence / ps.field.repulsive.influence - 10.0).abs() < 1e-9);
 }
+
+#[test]
+fn planner_errors_point_at_the_fields_line() {
+    let head = "version: 1\nworkspace: {bounds: [[0, 0], [100, 60]]}\nrobot: {start: [10, 30], goal: [90, 30], radius: 1}\nobstacles: []\n";
+    for (planner, path, line) in [
+        ("planner:\n  preset: improved\n  escape:\n    kind: boundary-following\n    clearance: -1\n", "planner.escape.clearance", 9),
+        ("planner:\n  preset: improved\n  step: -2\n", "planner.step", 7),
+        ("planner:\n  preset: improved\n  escape: {kind: random-walk, walk_growth: 1000}\n", "planner.escape.walk_growth", 7),
+        ("planner:\n  preset: improved\n  smooth: -1\n", "planner.smooth", 7),
+        ("planner:\n  escape:\n    kind: [virtual-target, none]\n", "planner.escape.kind", 7),
+    ] {
+        let e = Scenario::from_text(&format!("{head}{planner}")).unwrap_err();
+        assert!(e.path.starts_with(path), "{e}");
+        assert_eq!(e.line, Some(line), "{e}");
+    }
+    // JSON too.
+    let json = "{\"version\": 1, \"workspace\": {\"bounds\": [[0, 0], [100, 60]]},\n \"robot\": {\"start\": [10, 30], \"goal\": [90, 30]},\n \"planner\": {\"preset\": \"paper\",\n  \"step\": -1}}";
+    assert_eq!(Scenario::from_text(json).unwrap_err().line, Some(4));
+}

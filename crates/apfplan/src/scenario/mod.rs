@@ -2,6 +2,7 @@
 //! [`World`], planner resolution and `--set key.path=value` overrides.
 
 mod error;
+mod locate;
 mod map_source;
 mod parse;
 mod resolve;
@@ -50,7 +51,10 @@ impl Scenario {
                     planner: Option<serde_saphyr::Spanned<serde::de::IgnoredAny>>,
                 }
                 if let Ok(Sections { planner: Some(p) }) = from_yaml_str::<Sections>(text) {
-                    return e.at_line(p.referenced.line());
+                    // The field's own line when the text shows it, else the section's.
+                    let section = p.referenced.line();
+                    let line = locate::key_line(text, &e.path, section).unwrap_or(section);
+                    return e.at_line(line);
                 }
             }
             e
