@@ -238,6 +238,9 @@ fn movingai_map_errors_name_the_line() {
     let e = parse_movingai_map("type octile\nheight 2\nwidth 2\nmap\n..\n.?\n", 1.0, Vec2::ZERO).unwrap_err();
     assert_eq!(e.line, 6);
     assert!(e.message.contains("unknown cell `?`"), "{e}");
+    // A non-ASCII cell is one unknown cell (not a row of the wrong length in bytes).
+    let e = parse_movingai_map("type octile\nheight 1\nwidth 5\nmap\n..\u{e9}..\n", 1.0, Vec2::ZERO).unwrap_err();
+    assert_eq!((e.line, e.message.as_str()), (5, "row 0, column 2: unknown cell `\u{e9}` (passable: . G S; blocked: @ O T W)"));
     let e = parse_movingai_map("type octile\nheight 3\nwidth 2\nmap\n..\n..\n", 1.0, Vec2::ZERO).unwrap_err();
     assert!(e.message.contains("2 rows, expected 3"), "{e}");
     assert_eq!(e.to_string(), "the map has 2 rows, expected 3");

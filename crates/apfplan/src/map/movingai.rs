@@ -57,6 +57,10 @@ pub fn parse_movingai_map(text: &str, resolution: f64, origin: Vec2) -> Result<O
             return Err(MapError::new(n, "", format!("more than the {height} rows of the header")));
         }
         let b = l.as_bytes();
+        // A non-ASCII character is one unknown cell, not several bytes of a wrong length.
+        if let Some((x, c)) = l.chars().enumerate().find(|(_, c)| !c.is_ascii()) {
+            return Err(MapError::new(n, "", format!("row {rows}, column {x}: unknown cell `{c}` (passable: . G S; blocked: @ O T W)")));
+        }
         if b.len() != width {
             return Err(MapError::new(n, "", format!("row {rows} has {} cells, expected {width}", b.len())));
         }
