@@ -896,3 +896,28 @@ fn velocity_gain_uses_the_normal_component_only() {
     assert_close(aware.force(), plain.force() * 1.5, 1e-9 * plain.force().norm());
 }
 
+
+proptest::proptest! {
+    /// The pose cache's straight pieces (poses moved by velocity × time within a piece) and
+    /// incremental rotations give the motion model's own poses, through bounces and spins,
+    /// for a robot's sequence of step times.
+    #[test]
+    fn cached_straight_pieces_equal_the_motion_model(vx in -30.0f64..30.0, vy in -30.0f64..30.0, x in 6.0f64..94.0, y in 6.0f64..54.0,
+                                                     bounce in proptest::bool::ANY, dt in 0.01f64..0.5, spin in -3.0f64..3.0,
+                                                     back in proptest::bool::ANY) {
+        use apfplan::world::{ObstacleMotion, Path};
+        let shape = Shape::Circle(apfplan::geometry::Circle { center: Vec2::new(x, y), radius: 2.0 });
+        let mut world = World::new(Vec2::new(0.0, 0.0), Vec2::new(100.0, 60.0), false, vec![shape]);
+        let m = ObstacleMotion::new(Path::Linear { velocity: Vec2::new(vx, vy), bounce }, spin, Vec2::new(x, y), 2.0, Vec2::new(2.0, 2.0), Vec2::new(98.0, 58.0));
+        world.motions = vec![Some(m.clone())];
+        let mut cache = PoseCache::at(&world, 0.0);
+        for k in 0..400 {
+            // Forward at a constant step, or back and forth (as a benchmark does).
+            let t = if back { (k % 2) as f64 * dt + 3.0 } else { k as f64 * dt };
+            let a = cache.exact(&world, 0, t);
+            let b = m.pose(t);
+            proptest::prop_assert!(a.translation.distance(b.translation) < 1e-9 * (1.0 + t), "t = {}: {:?} vs {:?}", t, a, b);
+            proptest::prop_assert!((a.cos - b.cos).abs() < 1e-12 && (a.sin - b.sin).abs() < 1e-12, "t = {}: {:?} vs {:?}", t, a, b);
+        }
+    }
+}

@@ -98,6 +98,12 @@ pub fn evaluate_field_at(
         // and farther than the nearest one found so far (the clearance stays exact).
         let lb = match poses.stale(world, i, time) {
             None => world.obstacles[i].distance_lower_bound(p),
+            // A rotated pose: the disc of radius `extent` about the moved pivot bounds the
+            // obstacle whatever its angle, so no rotation is needed to rule it out.
+            Some((pose, slack)) if pose.sin != 0.0 => match world.motion(i) {
+                Some(m) => (p - (m.pivot + pose.translation)).norm() - m.extent - slack,
+                None => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
+            },
             Some((pose, slack)) => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
         } - radius;
         if lb > d0 && lb >= clearance {

@@ -241,7 +241,8 @@ impl World {
                     }
                     // One exact piece when the obstacle translates at constant velocity through
                     // the whole step (no bounce, corner or wrap in between).
-                    let straight = m.angular_velocity == 0.0 && !matches!(m.path, Path::Orbit { .. }) && m.piece(t0) == m.piece(t0 + dt);
+                    let straight = poses.straight_through(self, i, t0, t0 + dt)
+                        || (m.angular_velocity == 0.0 && !matches!(m.path, Path::Orbit { .. }) && m.piece(t0) == m.piece(t0 + dt));
                     let quarter = 0.25 * len.max(r).max(1e-9);
                     let k = if straight { 1 } else { ((shift.max(len) / quarter).ceil() as usize).clamp(1, 64) };
                     let mut la = p0.to_local(a);

@@ -33,6 +33,8 @@ pub struct ObstacleMotion {
     /// Upper bound of the speed of any point of the obstacle (precomputed by
     /// [`ObstacleMotion::new`]).
     pub max_point_speed: f64,
+    /// Largest distance from `pivot` to any point of the obstacle (a rotation-free bound).
+    pub extent: f64,
 }
 
 /// Position along [a, b] of a point that started at `x0` and moves at `v`, reflecting at the
@@ -72,7 +74,7 @@ impl ObstacleMotion {
     /// `extent` the largest distance from `pivot` to any point of the obstacle; `lo`/`hi` is
     /// the range of the reference point for bouncing or stopping.
     pub fn new(path: Path, angular_velocity: f64, pivot: Vec2, extent: f64, lo: Vec2, hi: Vec2) -> Self {
-        let mut m = ObstacleMotion { path, angular_velocity, pivot, lo, hi, max_point_speed: 0.0 };
+        let mut m = ObstacleMotion { path, angular_velocity, pivot, lo, hi, max_point_speed: 0.0, extent };
         m.max_point_speed = m.max_speed() + angular_velocity.abs() * extent;
         m
     }
@@ -153,6 +155,37 @@ impl ObstacleMotion {
             }
             Path::Orbit { .. } => (0, 0),
         }
+    }
+
+    /// For linear motion: the time interval `[t_lo, t_hi]` of the straight piece at time `t`
+    /// and its velocity, so that the pose's translation at t′ is the one at t plus
+    /// velocity·(t′ − t) for every t′ in it (a spin, if any, comes on top). `None` for
+    /// waypoints and orbits (their poses are evaluated each time).
+    pub fn straight_piece(&self, t: f64) -> Option<(f64, f64, Vec2)> {
+        let Path::Linear { velocity, bounce } = &self.path else { return None };
+        // One axis: the interval of t in which the coordinate moves at a constant velocity.
+        fn axis(x0: f64, v: f64, t: f64, a: f64, b: f64, bounce: bool) -> (f64, f64, f64) {
+            let len = b - a;
+            if len <= 0.0 || v == 0.0 {
+                return (f64::NEG_INFINITY, f64::INFINITY, 0.0);
+            }
+            let off = x0 - a;
+            if bounce {
+                let k = ((off + v * t) / len).floor();
+                let (t1, t2) = ((k * len - off) / v, ((k + 1.0) * len - off) / v);
+                let vel = if (k as i64).rem_euclid(2) == 0 { v } else { -v };
+                (t1.min(t2), t1.max(t2), vel)
+            } else {
+                let stop = if v > 0.0 { (len - off) / v } else { -off / v };
+                if t < stop { (f64::NEG_INFINITY, stop, v) } else { (stop, f64::INFINITY, 0.0) }
+            }
+        }
+        let (xl, xh, vx) = axis(self.pivot.x, velocity.x, t, self.lo.x, self.hi.x, *bounce);
+        let (yl, yh, vy) = axis(self.pivot.y, velocity.y, t, self.lo.y, self.hi.y, *bounce);
+        let (lo, hi) = (xl.max(yl), xh.min(yh));
+        // Keep a margin from the piece's ends, where rounding could put t′ in the next piece.
+        let eps = 1e-9 * (1.0 + t.abs());
+        (lo + eps < hi - eps && t >= lo && t <= hi).then_some((lo + eps, hi - eps, Vec2::new(vx, vy)))
     }
 
     /// An upper bound of the speed of the reference point (for the swept test's cheap

@@ -4,13 +4,28 @@
 //! still gives a valid lower bound of the distance.
 
 use super::{Pose, World};
+use crate::geometry::Vec2;
 
-/// Per-obstacle poses with the time each was evaluated at (empty for a static world).
+/// Per-obstacle poses with the time each was evaluated at (empty for a static world), and
+/// for obstacles translating on a straight piece, that piece: within it a pose is the cached
+/// one moved by velocity × elapsed time (no reflection arithmetic per step).
 #[derive(Clone, Debug, Default)]
 pub struct PoseCache {
     poses: Vec<Pose>,
     stamps: Vec<f64>,
+    pieces: Vec<Option<Piece>>,
+    /// Spinning obstacles: the rotation over the last time difference |Δt| as
+    /// `(|Δt|, cos ωΔt, sin ωΔt)`, and how many poses were rotated incrementally since the
+    /// last exact one (a robot steps at a constant Δt, so one `sin_cos` serves every step;
+    /// an exact angle every [`EXACT_EVERY`] poses bounds the rounding drift).
+    turns: Vec<(f64, f64, f64, u32)>,
 }
+
+/// A straight piece: `(t_lo, t_hi, velocity, time of the base pose, base translation)`.
+type Piece = (f64, f64, Vec2, f64, Vec2);
+
+/// Incremental rotations between two exact ones.
+const EXACT_EVERY: u32 = 32;
 
 impl PoseCache {
     /// Poses at time `t` for every obstacle, all exact.
@@ -19,6 +34,8 @@ impl PoseCache {
         if world.is_dynamic() {
             world.poses_at(t, &mut c.poses);
             c.stamps = vec![t; c.poses.len()];
+            c.pieces = vec![None; c.poses.len()];
+            c.turns = vec![(f64::NAN, 1.0, 0.0, EXACT_EVERY); c.poses.len()];
         }
         c
     }
@@ -37,12 +54,50 @@ impl PoseCache {
             None => Pose::IDENTITY,
             Some(m) => {
                 if self.stamps[i] != t {
-                    self.poses[i] = m.pose(t);
+                    let (old, t_old) = (self.poses[i], self.stamps[i]);
+                    let mut pose = match self.pieces[i] {
+                        Some((lo, hi, v, t0, at)) if t >= lo && t <= hi => Pose { translation: at + v * (t - t0), ..old },
+                        _ => {
+                            let pose = m.pose(t);
+                            self.pieces[i] = m.straight_piece(t).map(|(lo, hi, v)| (lo, hi, v, t, pose.translation));
+                            self.turns[i].3 = 0;
+                            self.stamps[i] = t;
+                            self.poses[i] = pose;
+                            return pose;
+                        }
+                    };
+                    let w = m.angular_velocity;
+                    if w != 0.0 {
+                        let d = t - t_old;
+                        let (key, c, s, n) = &mut self.turns[i];
+                        if *n < EXACT_EVERY && *key == d.abs() {
+                            // cos/sin(θ + ωΔt) from the cached angle and the cached turn.
+                            let s = if d < 0.0 { -*s } else { *s };
+                            pose.cos = old.cos * *c - old.sin * s;
+                            pose.sin = old.sin * *c + old.cos * s;
+                            *n += 1;
+                        } else {
+                            let (sn, cs) = (w * t).sin_cos();
+                            pose.cos = cs;
+                            pose.sin = sn;
+                            let (ts, tc) = (w * d.abs()).sin_cos();
+                            *self.turns.get_mut(i).expect("one per obstacle") = (d.abs(), tc, ts, 0);
+                        }
+                    }
+                    self.poses[i] = pose;
                     self.stamps[i] = t;
                 }
                 self.poses[i]
             }
         }
+    }
+
+    /// Whether obstacle `i` moves at constant velocity (one straight piece, no spin) through
+    /// the whole interval [t0, t1], as far as the cache knows (false when it does not know).
+    #[inline]
+    pub fn straight_through(&self, world: &World, i: usize, t0: f64, t1: f64) -> bool {
+        world.motion(i).is_some_and(|m| m.angular_velocity == 0.0)
+            && matches!(self.pieces.get(i), Some(Some((lo, hi, ..))) if t0.min(t1) >= *lo && t0.max(t1) <= *hi)
     }
 
     /// Every pose exact at `t` (for the rare queries that look at the whole world).
