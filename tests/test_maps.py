@@ -332,3 +332,13 @@ def test_a_blocked_scen_problem_names_its_line(capsys, tmp_path):
     scen.write_text("version 1\n0\tb.map\t3\t2\t0\t0\t2\t1\t2.5\n")
     line = assert_usage_error(*run(capsys, "scen", scen))
     assert "b.map.scen:2: start:" in line and "--start" not in line, line
+
+
+def test_an_image_given_as_the_map_file_says_what_to_give(capsys, tmp_path):
+    from PIL import Image
+
+    Image.new("L", (4, 3), 255).save(tmp_path / "plain.pgm")
+    p = tmp_path / "s.yaml"
+    p.write_text("version: 1\nmap: {file: plain.pgm}\nrobot: {start: [0.5, 0.5], goal: [2.5, 1.5]}\n")
+    line = assert_usage_error(*run(capsys, "validate", p))
+    assert "s.yaml:2: map.file:" in line and "is an image; give the ROS map YAML" in line, line

@@ -117,6 +117,12 @@ pub fn load_grid(spec: &MapSpec, line: u64, files: &dyn FileSource) -> Result<Oc
         (Some(file), None) => {
             let shown = files.display(file);
             let bytes = files.read(file).map_err(|e| at("map.file", format!("cannot read {shown}: {e}")))?;
+            // An image given where its ROS YAML belongs: say so, at the scenario's line.
+            let lower = file.to_ascii_lowercase();
+            let named_map = [".yaml", ".yml", ".map"].iter().any(|x| lower.ends_with(x));
+            if !named_map && (bytes.starts_with(b"\x89PNG") || (bytes.len() > 1 && bytes[0] == b'P' && (b'1'..=b'6').contains(&bytes[1]))) {
+                return Err(at("map.file", format!("{shown} is an image; give the ROS map YAML that names it (or a MovingAI .map)")));
+            }
             match map_format(file, &bytes) {
                 MapFormat::MovingAi => parse_movingai_map(text(&shown, &bytes)?, resolution, origin).map_err(|e| map_error(&shown, e)),
                 MapFormat::Ros => {
