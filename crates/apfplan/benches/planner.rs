@@ -116,6 +116,14 @@ fn bench_plan(c: &mut Criterion) {
             g.bench_function(format!("{name}/{}", preset.name()), |b| b.iter(|| plan(black_box(&problem))));
         }
     }
+    // The escapes on a trap the field cannot leave: the bundled U and a generated lattice.
+    let lattice = apfplan::generate::generate(apfplan::generate::Family::Lattice, 1, 0).unwrap();
+    for (name, sc) in [("u-trap", Scenario::from_text(include_str!("../../../python/apfplan/scenarios/u-trap.yaml")).unwrap()), ("lattice-1-0", lattice)] {
+        for preset in [Preset::ImprovedBoundary, Preset::PaperBoundary, Preset::PaperBoundarySmooth, Preset::Guided] {
+            let problem = sc.problem(Some(preset), None).unwrap();
+            g.bench_function(format!("{name}/{}", preset.name()), |b| b.iter(|| plan(black_box(&problem))));
+        }
+    }
     g.finish();
 }
 
