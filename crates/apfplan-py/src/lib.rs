@@ -55,9 +55,7 @@ impl apfplan::scenario::FileSource for DirSource {
         // A map is a regular file of bounded size (not /dev/zero, a pipe or a socket).
         match std::fs::metadata(&p) {
             Ok(m) if !m.is_file() => return Err("is not a regular file".to_string()),
-            Ok(m) if m.len() > MAX_MAP_FILE_BYTES => {
-                return Err(format!("is {} bytes, more than the {MAX_MAP_FILE_BYTES} a map file may have", m.len()))
-            }
+            Ok(m) if m.len() > MAX_MAP_FILE_BYTES => return Err(format!("is {} bytes, more than the {MAX_MAP_FILE_BYTES} a map file may have", m.len())),
             _ => {}
         }
         std::fs::read(&p).map_err(|e| match e.kind() {
@@ -188,8 +186,7 @@ fn overrides_spec(overrides: Option<&str>) -> PyResult<Option<PlannerSpec>> {
     match overrides {
         None => Ok(None),
         Some(text) => {
-            let value: serde_json::Value =
-                serde_json::from_str(text).map_err(|e| ScenarioError::new_err(format!("planner overrides: {e}")))?;
+            let value: serde_json::Value = serde_json::from_str(text).map_err(|e| ScenarioError::new_err(format!("planner overrides: {e}")))?;
             Ok(Some(apfplan::scenario::from_json_value(value, "planner").map_err(err)?))
         }
     }
@@ -351,10 +348,7 @@ fn plan_many<'py>(
     jobs: usize,
 ) -> PyResult<Vec<CorePlan>> {
     use rayon::prelude::*;
-    let items = scenarios
-        .iter()
-        .map(|s| Ok((&s.inner, params(&s.inner, planner, overrides)?)))
-        .collect::<PyResult<Vec<_>>>()?;
+    let items = scenarios.iter().map(|s| Ok((&s.inner, params(&s.inner, planner, overrides)?))).collect::<PyResult<Vec<_>>>()?;
     let run = |(sc, p): &(&Scenario, PlannerParams)| {
         let t = Instant::now();
         let r = plan_in(&sc.world, sc.start, sc.goal, sc.radius, p);
@@ -364,10 +358,7 @@ fn plan_many<'py>(
         if jobs == 1 {
             return Ok(items.iter().map(run).collect());
         }
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(jobs)
-            .build()
-            .map(|pool| pool.install(|| items.par_iter().map(run).collect::<Vec<_>>()))
+        rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map(|pool| pool.install(|| items.par_iter().map(run).collect::<Vec<_>>()))
     });
     out.map_err(|e| PyValueError::new_err(format!("cannot start {jobs} threads: {e}")))
 }
@@ -403,10 +394,7 @@ fn field<'py>(
         (u, f)
     });
     let n = u.len();
-    Ok((
-        numpy::ndarray::Array1::from_vec(u).into_pyarray(py),
-        Array2::from_shape_vec((n, 2), f).expect("m x 2").into_pyarray(py),
-    ))
+    Ok((numpy::ndarray::Array1::from_vec(u).into_pyarray(py), Array2::from_shape_vec((n, 2), f).expect("m x 2").into_pyarray(py)))
 }
 
 fn points_of(a: &PyReadonlyArray2<'_, f64>) -> PyResult<Vec<Vec2>> {
@@ -460,8 +448,8 @@ fn grid_astar<'py>(py: Python<'py>, scenario: &CoreScenario, smooth: bool, cell:
     let sc = &scenario.inner;
     let (path, secs) = py.detach(|| {
         let t = Instant::now();
-        let p = grid_astar(&sc.world, sc.start, sc.goal, sc.radius, GridAstarParams { cell })
-            .map(|p| if smooth { shortcut(&sc.world, &p, sc.radius) } else { p });
+        let p =
+            grid_astar(&sc.world, sc.start, sc.goal, sc.radius, GridAstarParams { cell }).map(|p| if smooth { shortcut(&sc.world, &p, sc.radius) } else { p });
         (p, t.elapsed().as_secs_f64())
     });
     (path.map(|p| array_of(py, &p)), secs)
@@ -474,8 +462,8 @@ fn path_metrics<'py>(py: Python<'py>, scenario: &CoreScenario, path: PyReadonlyA
     let pts = points_of(&path)?;
     let sc = &scenario.inner;
     let m = apfplan::metrics::path_metrics(&pts, &sc.world, sc.radius);
-    let collision_free = pts.windows(2).all(|w| sc.world.swept_contact(w[0], w[1], sc.radius).is_none())
-        && pts.iter().all(|&p| sc.world.contains_disc(p, sc.radius));
+    let collision_free =
+        pts.windows(2).all(|w| sc.world.swept_contact(w[0], w[1], sc.radius).is_none()) && pts.iter().all(|&p| sc.world.contains_disc(p, sc.radius));
     let d = pyo3::types::PyDict::new(py);
     d.set_item("path_length", m.length)?;
     d.set_item("min_clearance", m.min_clearance)?;

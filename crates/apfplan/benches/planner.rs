@@ -12,10 +12,14 @@ fn ngon(c: Vec2, r: f64, n: usize) -> Shape {
     if n == 1 {
         return Shape::Circle(Circle { center: c, radius: r });
     }
-    Shape::Polygon(Polygon::new((0..n).map(|i| {
-        let a = i as f64 * std::f64::consts::TAU / n as f64;
-        c + Vec2::new(a.cos(), a.sin()) * r
-    }).collect()))
+    Shape::Polygon(Polygon::new(
+        (0..n)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::TAU / n as f64;
+                c + Vec2::new(a.cos(), a.sin()) * r
+            })
+            .collect(),
+    ))
 }
 
 /// One step as the planner does it: the field at p (all distance queries) and the swept
@@ -41,11 +45,13 @@ fn bench_step(c: &mut Criterion) {
     }
     for &m in &[10usize, 100, 1000] {
         // m triangles spread over the workspace: the broad phase skips most of them.
-        let obstacles = (0..m).map(|i| {
-            let x = 20.0 + (i % 40) as f64 * 10.5;
-            let y = 20.0 + (i / 40) as f64 * 12.0 % 320.0;
-            ngon(Vec2::new(x, y), 2.0, 3)
-        }).collect();
+        let obstacles = (0..m)
+            .map(|i| {
+                let x = 20.0 + (i % 40) as f64 * 10.5;
+                let y = 20.0 + (i / 40) as f64 * 12.0 % 320.0;
+                ngon(Vec2::new(x, y), 2.0, 3)
+            })
+            .collect();
         let world = World::new(Vec2::new(0.0, 0.0), Vec2::new(450.0, 360.0), false, obstacles);
         let params = Preset::Paper.params(world.diagonal());
         g.throughput(Throughput::Elements(3 * m as u64));
@@ -64,20 +70,31 @@ fn bench_moving(c: &mut Criterion) {
     // `clustered`: every hexagon within a few steps of the robot (each needs the exact swept
     // test); `spread`: hexagons over the whole workspace, a few near the robot.
     for (layout, m) in [("clustered", 10usize), ("clustered", 100), ("spread", 100), ("spread", 1000)] {
-        let obstacles: Vec<Shape> = (0..m).map(|i| {
-            let (x, y) = if layout == "clustered" {
-                (190.0 + (i % 10) as f64 * 4.0, 130.0 + (i / 10) as f64 * 4.0)
-            } else {
-                let k = (m as f64).sqrt().ceil() as usize;
-                (10.0 + (i % k) as f64 * 430.0 / k as f64, 10.0 + (i / k) as f64 * 340.0 / k as f64)
-            };
-            ngon(Vec2::new(x, y), 1.0, 6)
-        }).collect();
+        let obstacles: Vec<Shape> = (0..m)
+            .map(|i| {
+                let (x, y) = if layout == "clustered" {
+                    (190.0 + (i % 10) as f64 * 4.0, 130.0 + (i / 10) as f64 * 4.0)
+                } else {
+                    let k = (m as f64).sqrt().ceil() as usize;
+                    (10.0 + (i % k) as f64 * 430.0 / k as f64, 10.0 + (i / k) as f64 * 340.0 / k as f64)
+                };
+                ngon(Vec2::new(x, y), 1.0, 6)
+            })
+            .collect();
         let motion = |spin: f64| -> Vec<Option<ObstacleMotion>> {
-            obstacles.iter().map(|s| Some(ObstacleMotion::new(
-                Path::Linear { velocity: Vec2::new(0.6, -0.4), bounce: true }, spin,
-                s.bound_center(), s.bound_radius(), Vec2::new(5.0, 5.0), Vec2::new(445.0, 355.0),
-            ))).collect()
+            obstacles
+                .iter()
+                .map(|s| {
+                    Some(ObstacleMotion::new(
+                        Path::Linear { velocity: Vec2::new(0.6, -0.4), bounce: true },
+                        spin,
+                        s.bound_center(),
+                        s.bound_radius(),
+                        Vec2::new(5.0, 5.0),
+                        Vec2::new(445.0, 355.0),
+                    ))
+                })
+                .collect()
         };
         let mut moving = World::new(Vec2::new(0.0, 0.0), Vec2::new(450.0, 360.0), false, obstacles.clone());
         moving.motions = motion(0.0);
@@ -92,13 +109,16 @@ fn bench_moving(c: &mut Criterion) {
             // between calls (alternating T, T + 0.05 so the scene stays the same).
             let mut poses = PoseCache::at(world, T);
             let mut k = 0u64;
-            g.bench_function(format!("{layout}/{label}/{m}"), |b| b.iter(|| {
-                k += 1;
-                let t = if k % 2 == 0 { T } else { T + 0.05 };
-                let s = evaluate_field_at(&params.field, world, &mut poses, t, 0.0, goal, black_box(p), None);
-                let f = s.force();
-                let next = p + f * (params.step / f.norm());
-                black_box(world.swept_contact_during(p, next, 0.0, s.clearance, &mut poses, t, 0.05))            }));
+            g.bench_function(format!("{layout}/{label}/{m}"), |b| {
+                b.iter(|| {
+                    k += 1;
+                    let t = if k % 2 == 0 { T } else { T + 0.05 };
+                    let s = evaluate_field_at(&params.field, world, &mut poses, t, 0.0, goal, black_box(p), None);
+                    let f = s.force();
+                    let next = p + f * (params.step / f.norm());
+                    black_box(world.swept_contact_during(p, next, 0.0, s.clearance, &mut poses, t, 0.05))
+                })
+            });
         }
     }
     g.finish();

@@ -20,7 +20,16 @@ fn main() {
             let last = r.path.last().unwrap();
             println!(
                 "{path:40} {:12} {:14} steps {:5} len {:8.1} clear {:7.2} esc {:2} end ({:.1},{:.1}) dist {:.2} {:?}",
-                preset.name(), r.status.as_str(), r.steps, r.path_length, r.min_clearance, r.escapes.len(), last.x, last.y, r.final_goal_distance, dt
+                preset.name(),
+                r.status.as_str(),
+                r.steps,
+                r.path_length,
+                r.min_clearance,
+                r.escapes.len(),
+                last.x,
+                last.y,
+                r.final_goal_distance,
+                dt
             );
         }
     }

@@ -7,7 +7,11 @@ use apfplan::World;
 use proptest::prelude::*;
 
 fn world() -> World {
-    World::new(Vec2::new(0.0, 0.0), Vec2::new(100.0, 100.0), true, vec![
+    World::new(
+        Vec2::new(0.0, 0.0),
+        Vec2::new(100.0, 100.0),
+        true,
+        vec![
             Shape::Circle(Circle { center: Vec2::new(40.0, 50.0), radius: 8.0 }),
             Shape::Polygon(Polygon::rectangle(Vec2::new(70.0, 30.0), [12.0, 6.0], 30.0)),
             Shape::Polygon(Polygon::new(vec![Vec2::new(20.0, 75.0), Vec2::new(35.0, 80.0), Vec2::new(25.0, 90.0)])),
@@ -18,7 +22,12 @@ fn world() -> World {
 fn all_params() -> Vec<FieldParams> {
     let mut out = Vec::new();
     for rk in [RepulsiveKind::Paper, RepulsiveKind::Khatib] {
-        for gf in [GoalFactor::None, GoalFactor::Exponential { scale: 15.0 }, GoalFactor::Power { scale: 50.0, exponent: 2.0 }, GoalFactor::Power { scale: 30.0, exponent: 1.5 }] {
+        for gf in [
+            GoalFactor::None,
+            GoalFactor::Exponential { scale: 15.0 },
+            GoalFactor::Power { scale: 50.0, exponent: 2.0 },
+            GoalFactor::Power { scale: 30.0, exponent: 1.5 },
+        ] {
             for ak in [AttractiveKind::Quadratic, AttractiveKind::Conic { switch_distance: 25.0 }] {
                 out.push(FieldParams {
                     attractive: AttractiveParams { kind: ak, gain: 1.3 },

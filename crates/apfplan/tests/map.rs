@@ -429,7 +429,9 @@ fn map_and_polygons_give_the_same_plan_outcome() {
     let (lo, hi) = (Vec2::ZERO, Vec2::new(40.0, 30.0));
     let map_world = World::new(lo, hi, false, vec![]).with_map(Arc::new(DistanceMap::new(grid)));
     let poly_world = World::new(lo, hi, false, shapes);
-    for (start, goal) in [(Vec2::new(3.0, 14.0), Vec2::new(37.0, 16.5)), (Vec2::new(3.0, 3.0), Vec2::new(37.0, 27.0)), (Vec2::new(5.0, 15.0), Vec2::new(35.0, 15.0))] {
+    for (start, goal) in
+        [(Vec2::new(3.0, 14.0), Vec2::new(37.0, 16.5)), (Vec2::new(3.0, 3.0), Vec2::new(37.0, 27.0)), (Vec2::new(5.0, 15.0), Vec2::new(35.0, 15.0))]
+    {
         for preset in [Preset::Traditional, Preset::Paper] {
             let params = preset.params(lo.distance(hi));
             let a = plan(&apfplan::Problem { world: map_world.clone(), start, goal, radius: 0.5, params: params.clone() });
@@ -462,7 +464,8 @@ fn a_step_into_the_map_is_a_map_collision() {
     for j in 0..10 {
         cells[j * 10 + 5] = true;
     }
-    let thin = World::new(Vec2::ZERO, Vec2::new(10.0, 10.0), false, vec![]).with_map(Arc::new(DistanceMap::new(OccupancyGrid::new(10, 10, 1.0, Vec2::ZERO, 0.0, cells).unwrap())));
+    let thin = World::new(Vec2::ZERO, Vec2::new(10.0, 10.0), false, vec![])
+        .with_map(Arc::new(DistanceMap::new(OccupancyGrid::new(10, 10, 1.0, Vec2::ZERO, 0.0, cells).unwrap())));
     assert_eq!(thin.swept_contact(Vec2::new(4.5, 5.0), Vec2::new(6.5, 5.0), 0.0), Some(Contact::Map));
     // the planner reports it
     let mut params = Preset::Traditional.params(14.0);

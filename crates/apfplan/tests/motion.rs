@@ -7,7 +7,7 @@ use apfplan::field::{evaluate_field_at, FieldParams};
 use apfplan::geometry::{Shape, Vec2};
 use apfplan::planner::{plan, PlanResult, Preset, Status};
 use apfplan::scenario::PlannerSpec;
-use apfplan::world::{Contact, Pose, World, PoseCache};
+use apfplan::world::{Contact, Pose, PoseCache, World};
 use apfplan::Scenario;
 use proptest::prelude::*;
 
@@ -252,13 +252,7 @@ fn waypoints_pingpong_returns_along_the_same_path() {
     // An L-shaped open polyline: ping-pong retraces the L, a loop would cut the corner.
     let l = "  - {shape: circle, center: [10, 10], radius: 2, motion: {kind: waypoints, points: [[10, 10], [30, 10], [30, 30]], speed: 10, mode: MODE}}\n";
     let pp = corner_scene(&l.replace("MODE", "pingpong"));
-    let cases = [
-        (4.0, v(30.0, 30.0)),
-        (5.0, v(30.0, 20.0)),
-        (6.0, v(30.0, 10.0)),
-        (7.0, v(20.0, 10.0)),
-        (8.0, v(10.0, 10.0)),
-    ];
+    let cases = [(4.0, v(30.0, 30.0)), (5.0, v(30.0, 20.0)), (6.0, v(30.0, 10.0)), (7.0, v(20.0, 10.0)), (8.0, v(10.0, 10.0))];
     for (t, at) in cases {
         assert_close(reference(&pp, 0, t).0, at, 1e-9);
     }
@@ -480,7 +474,10 @@ fn a_static_world_has_no_poses_and_is_not_dynamic() {
     assert!(poses(&sc.world, 3.0).is_empty());
     assert_eq!(sc.world.shapes_at(123.0), sc.world.obstacles);
     // A mix: the static obstacle's pose is the identity.
-    let mixed = crossing("", "  - {shape: circle, center: [50, 20], radius: 5}\n  - {shape: circle, center: [50, 80], radius: 5, motion: {kind: linear, velocity: [1, 0]}}\n");
+    let mixed = crossing(
+        "",
+        "  - {shape: circle, center: [50, 20], radius: 5}\n  - {shape: circle, center: [50, 80], radius: 5, motion: {kind: linear, velocity: [1, 0]}}\n",
+    );
     let ps = poses(&mixed.world, 3.0);
     assert_eq!(ps[0], Pose::IDENTITY);
     assert!(mixed.world.motion(0).is_none());
@@ -895,7 +892,6 @@ fn velocity_gain_uses_the_normal_component_only() {
     let aware = evaluate_field_at(&field, world, &mut PoseCache::at(&world, 1.0), 1.0, 1.0, p, p, None);
     assert_close(aware.force(), plain.force() * 1.5, 1e-9 * plain.force().norm());
 }
-
 
 proptest::proptest! {
     /// The pose cache's straight pieces (poses moved by velocity × time within a piece) and

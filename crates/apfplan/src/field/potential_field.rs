@@ -44,14 +44,7 @@ impl FieldSample {
 /// Evaluate the field of `params` in `world` (obstacles at rest) for a robot of radius
 /// `radius` at `p`.
 #[inline]
-pub fn evaluate_field(
-    params: &FieldParams,
-    world: &World,
-    radius: f64,
-    goal: Vec2,
-    p: Vec2,
-    virtual_target: Option<&VirtualTarget>,
-) -> FieldSample {
+pub fn evaluate_field(params: &FieldParams, world: &World, radius: f64, goal: Vec2, p: Vec2, virtual_target: Option<&VirtualTarget>) -> FieldSample {
     evaluate_field_at(params, world, &mut PoseCache::at(world, 0.0), 0.0, radius, goal, p, virtual_target)
 }
 

@@ -96,11 +96,13 @@ fn shape(r: &mut ChaCha8Rng, c: [f64; 2], s: f64) -> Value {
 
 fn random(r: &mut ChaCha8Rng) -> Draw {
     let n = r.random_range(8..17);
-    let obstacles: Vec<Value> = (0..n).map(|_| {
-        let c = pt(r.random_range(10.0..90.0), r.random_range(10.0..90.0));
-        let s = r.random_range(4.0..9.0);
-        shape(r, c, s)
-    }).collect();
+    let obstacles: Vec<Value> = (0..n)
+        .map(|_| {
+            let c = pt(r.random_range(10.0..90.0), r.random_range(10.0..90.0));
+            let s = r.random_range(4.0..9.0);
+            shape(r, c, s)
+        })
+        .collect();
     let (mut s, mut g);
     loop {
         s = pt(r.random_range(3.0..97.0), r.random_range(3.0..97.0));
@@ -159,8 +161,10 @@ fn u_trap(r: &mut ChaCha8Rng) -> Draw {
         bar(at(0.0, width / 2.0), depth + thick, thick, theta),
         bar(at(0.0, -width / 2.0), depth + thick, thick, theta),
     ];
-    (base(w, h, start, goal, 1.0, obstacles),
-     json!({"depth": round(depth), "width": round(width), "thickness": round(thick), "angle_deg": round(theta.to_degrees())}))
+    (
+        base(w, h, start, goal, 1.0, obstacles),
+        json!({"depth": round(depth), "width": round(width), "thickness": round(thick), "angle_deg": round(theta.to_degrees())}),
+    )
 }
 
 fn narrow_gap(r: &mut ChaCha8Rng) -> Draw {

@@ -20,7 +20,7 @@ pub use distance_segment_aabb::{distance_point_aabb, distance_segment_aabb};
 pub use distance_segment_shape::distance_segment_shape;
 pub use segment_crosses_convex::{point_inside_convex, segment_crosses_convex};
 pub use segments_intersect::segments_intersect;
-pub use triangulate::triangulate;
 pub use shape::{Circle, Polygon, Shape};
 pub use simple_polygon::{check_simple, PolygonDefect};
+pub use triangulate::triangulate;
 pub use vec2::Vec2;

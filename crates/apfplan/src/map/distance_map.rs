@@ -101,7 +101,11 @@ impl DistanceMap {
     #[inline]
     fn lattice(&self, i: usize, j: usize) -> f64 {
         let v = self.sq[j * self.lw + i];
-        if v == UNREACHED { f64::INFINITY } else { (v as f64).sqrt() / self.s as f64 }
+        if v == UNREACHED {
+            f64::INFINITY
+        } else {
+            (v as f64).sqrt() / self.s as f64
+        }
     }
 
     /// The exact distance (world units) at every lattice point, row-major from the bottom,
@@ -208,11 +212,7 @@ impl DistanceMap {
             let first = ((g.x - outer - 1.0).ceil() as i64).max(0);
             let last = ((g.x + outer).floor() as i64).min(w - 1);
             // Cells closer than `inner` in x are closer than D − δ: free, skipped.
-            let (gap_lo, gap_hi) = if inner > 0.0 {
-                ((g.x - inner - 1.0).floor() as i64 + 1, (g.x + inner).ceil() as i64 - 1)
-            } else {
-                (1, 0)
-            };
+            let (gap_lo, gap_hi) = if inner > 0.0 { ((g.x - inner - 1.0).floor() as i64 + 1, (g.x + inner).ceil() as i64 - 1) } else { (1, 0) };
             let row = &cells[(j * w) as usize..((j + 1) * w) as usize];
             let mut i = first;
             while i <= last {

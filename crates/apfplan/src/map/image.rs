@@ -115,7 +115,9 @@ fn decode_pgm(bytes: &[u8]) -> Result<DecodedImage, String> {
         // exactly one whitespace byte after maxval
         pos += 1;
         let bpp = if maxval < 256 { 1 } else { 2 };
-        let body = bytes.get(pos..pos + n * bpp).ok_or_else(|| format!("the PGM is truncated: expected {} bytes of pixels, got {}", n * bpp, bytes.len().saturating_sub(pos)))?;
+        let body = bytes
+            .get(pos..pos + n * bpp)
+            .ok_or_else(|| format!("the PGM is truncated: expected {} bytes of pixels, got {}", n * bpp, bytes.len().saturating_sub(pos)))?;
         if bpp == 1 {
             for &b in body {
                 data.push(scale(u64::from(b))?);

@@ -123,7 +123,11 @@ pub fn parse_scen(text: &str) -> Result<Vec<ScenProblem>, MapError> {
         }
         let f: Vec<&str> = l.split('\t').collect();
         if f.len() != 9 {
-            return Err(MapError::new(n, "", format!("expected 9 tab-separated fields (bucket, map, width, height, start x, start y, goal x, goal y, optimal), got {}", f.len())));
+            return Err(MapError::new(
+                n,
+                "",
+                format!("expected 9 tab-separated fields (bucket, map, width, height, start x, start y, goal x, goal y, optimal), got {}", f.len()),
+            ));
         }
         const NAMES: [&str; 9] = ["bucket", "map", "width", "height", "start x", "start y", "goal x", "goal y", "optimal"];
         let int = |k: usize| -> Result<usize, MapError> {

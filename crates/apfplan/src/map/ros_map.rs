@@ -74,7 +74,11 @@ pub fn parse_ros_yaml(text: &str) -> Result<RosMapMeta, MapError> {
     let line = |s: &Spanned<f64>| s.referenced.line();
     let res = y.resolution.value;
     if !(res.is_finite() && (MIN_RESOLUTION..=MAX_RESOLUTION).contains(&res)) {
-        return Err(MapError::new(line(&y.resolution), "resolution", format!("must be in [1e-6, 1e9] (metres per cell), got {}", crate::scenario::show_number(res))));
+        return Err(MapError::new(
+            line(&y.resolution),
+            "resolution",
+            format!("must be in [1e-6, 1e9] (metres per cell), got {}", crate::scenario::show_number(res)),
+        ));
     }
     let o = &y.origin.value;
     if o.len() != 3 || o.iter().any(|v| !v.is_finite() || v.abs() > 1e12) {

@@ -184,11 +184,13 @@ fn douglas_peucker(v: &[Vec2], chain: &[usize], tol: f64, keep: &mut [bool]) {
         return;
     }
     let (a, b) = (v[chain[0]], v[chain[chain.len() - 1]]);
-    let (k, d) = chain[1..chain.len() - 1]
-        .iter()
-        .enumerate()
-        .map(|(k, &i)| (k + 1, distance_point_segment(v[i], a, b)))
-        .fold((0, -1.0), |best, x| if x.1 > best.1 { x } else { best });
+    let (k, d) = chain[1..chain.len() - 1].iter().enumerate().map(|(k, &i)| (k + 1, distance_point_segment(v[i], a, b))).fold((0, -1.0), |best, x| {
+        if x.1 > best.1 {
+            x
+        } else {
+            best
+        }
+    });
     if d > tol {
         keep[chain[k]] = true;
         douglas_peucker(v, &chain[..=k], tol, keep);

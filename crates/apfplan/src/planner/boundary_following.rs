@@ -55,10 +55,11 @@ fn nearest_with_source(world: &World, p: Vec2, r: f64, poses: &[Pose]) -> (f64, 
 /// given poses, the map and the workspace bounds (exact segment–shape and segment–cell
 /// distances).
 pub fn segment_clearance(world: &World, a: Vec2, b: Vec2, r: f64, poses: &[Pose]) -> f64 {
-    let mut best = [a.x - world.lo.x, world.hi.x - a.x, a.y - world.lo.y, world.hi.y - a.y, b.x - world.lo.x, world.hi.x - b.x, b.y - world.lo.y, world.hi.y - b.y]
-        .into_iter()
-        .fold(f64::INFINITY, f64::min)
-        - r;
+    let mut best =
+        [a.x - world.lo.x, world.hi.x - a.x, a.y - world.lo.y, world.hi.y - a.y, b.x - world.lo.x, world.hi.x - b.x, b.y - world.lo.y, world.hi.y - b.y]
+            .into_iter()
+            .fold(f64::INFINITY, f64::min)
+            - r;
     if let Some(map) = &world.map {
         best = best.min(map.segment_distance(a, b) - r);
     }

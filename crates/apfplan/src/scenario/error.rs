@@ -66,12 +66,7 @@ fn edit_distance(a: &str, b: &str) -> usize {
 
 /// The closest of `candidates` to `word`, if it is close enough to be a typo.
 pub fn did_you_mean<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
-    candidates
-        .into_iter()
-        .map(|c| (edit_distance(word, c), c))
-        .filter(|&(d, c)| d <= 2.max(c.len() / 3) && d < c.len())
-        .min_by_key(|&(d, _)| d)
-        .map(|(_, c)| c)
+    candidates.into_iter().map(|c| (edit_distance(word, c), c)).filter(|&(d, c)| d <= 2.max(c.len() / 3) && d < c.len()).min_by_key(|&(d, _)| d).map(|(_, c)| c)
 }
 
 /// Rewrite serde's "unknown field `x`, expected one of `a`, `b`" (and the same for

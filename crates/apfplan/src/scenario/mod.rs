@@ -10,9 +10,9 @@ pub mod schema;
 mod validate;
 
 pub use error::{did_you_mean, humanize_serde_message, ScenarioError};
+pub use map_source::{join_relative, load_grid, map_format, FileSource, MapFormat, MemoryFiles, NoFiles};
 pub use parse::{from_json_value, from_yaml_str};
 pub use resolve::parse_preset;
-pub use map_source::{join_relative, load_grid, map_format, FileSource, MapFormat, MemoryFiles, NoFiles};
 pub use schema::{MapSpec, ObstacleSpec, PlannerSpec, ScenarioSpec, ShapeKind, UnknownCells};
 pub use validate::obstacle_shape;
 /// A number as error messages show it (scientific notation when huge or tiny).
@@ -20,9 +20,9 @@ pub use validate::show as show_number;
 
 use crate::geometry::Vec2;
 use crate::map::DistanceMap;
-use std::sync::Arc;
 use crate::planner::{PlannerParams, Preset, Problem};
 use crate::world::World;
+use std::sync::Arc;
 
 /// A validated scenario: its spec (kept for round trips) and the world built from it.
 #[derive(Clone, Debug)]
@@ -75,13 +75,7 @@ impl Scenario {
             p.resolve(world.diagonal())?;
         }
         let r = &spec.robot;
-        Ok(Scenario {
-            start: Vec2::from(r.start.value),
-            goal: Vec2::from(r.goal.value),
-            radius: r.radius.as_ref().map_or(0.0, |s| s.value),
-            world,
-            spec,
-        })
+        Ok(Scenario { start: Vec2::from(r.start.value), goal: Vec2::from(r.goal.value), radius: r.radius.as_ref().map_or(0.0, |s| s.value), world, spec })
     }
 
     /// The scenario as YAML (points and vertex lists in flow style: `[x, y]`).
@@ -100,9 +94,7 @@ impl Scenario {
         let mut root = self.to_json();
         for s in settings {
             let s = s.as_ref();
-            let (key, raw) = s
-                .split_once('=')
-                .ok_or_else(|| ScenarioError::new(s, "an override must look like key.path=value"))?;
+            let (key, raw) = s.split_once('=').ok_or_else(|| ScenarioError::new(s, "an override must look like key.path=value"))?;
             let key = key.trim();
             let value: serde_json::Value = from_yaml_str(raw.trim()).map_err(|e| ScenarioError::new(key, format!("bad value `{raw}`: {}", e.message)))?;
             let mut node = &mut root;
@@ -143,13 +135,7 @@ impl Scenario {
 
     /// The planning problem for a planner.
     pub fn problem(&self, preset: Option<Preset>, overrides: Option<&PlannerSpec>) -> Result<Problem, ScenarioError> {
-        Ok(Problem {
-            world: self.world.clone(),
-            start: self.start,
-            goal: self.goal,
-            radius: self.radius,
-            params: self.planner_params(preset, overrides)?,
-        })
+        Ok(Problem { world: self.world.clone(), start: self.start, goal: self.goal, radius: self.radius, params: self.planner_params(preset, overrides)? })
     }
 }
 
@@ -173,9 +159,7 @@ impl serde::Serialize for FlowPoints<'_> {
         use serde_json::Value;
         let numeric = |v: &Value| v.as_array().is_some_and(|a| a.iter().all(Value::is_number));
         match self.0 {
-            Value::Array(a) if a.iter().all(|v| v.is_number() || numeric(v)) && !a.is_empty() => {
-                serde_saphyr::FlowSeq(a).serialize(s)
-            }
+            Value::Array(a) if a.iter().all(|v| v.is_number() || numeric(v)) && !a.is_empty() => serde_saphyr::FlowSeq(a).serialize(s),
             Value::Array(a) => {
                 let mut seq = s.serialize_seq(Some(a.len()))?;
                 for v in a {

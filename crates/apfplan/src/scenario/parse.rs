@@ -42,5 +42,9 @@ pub fn from_json_value<T: DeserializeOwned>(value: serde_json::Value, context: &
 /// or an unknown position.
 fn clean_path(path: &str) -> String {
     let p = path.replace(".value", "");
-    if p == "." || p == "?" { String::new() } else { p }
+    if p == "." || p == "?" {
+        String::new()
+    } else {
+        p
+    }
 }

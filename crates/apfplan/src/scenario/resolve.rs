@@ -254,7 +254,10 @@ impl PlannerSpec {
             if let Some(v) = e.obstacle_radius {
                 let v = positive("planner.escape.obstacle_radius", v)?;
                 if v > diagonal {
-                    return Err(ScenarioError::new("planner.escape.obstacle_radius", format!("must be at most the workspace diagonal {}, got {}", show(diagonal), show(v))));
+                    return Err(ScenarioError::new(
+                        "planner.escape.obstacle_radius",
+                        format!("must be at most the workspace diagonal {}, got {}", show(diagonal), show(v)),
+                    ));
                 }
                 ep.virtual_obstacle.radius = v;
             }

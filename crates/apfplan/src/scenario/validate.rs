@@ -3,10 +3,10 @@
 
 use super::schema::{MotionModelKind, MotionModelSpec, ObstacleSpec, ScenarioSpec, ShapeKind, WaypointMode};
 use super::{load_grid, FileSource, ScenarioError};
-use crate::map::DistanceMap;
-use std::sync::Arc;
 use crate::geometry::{check_simple, Circle, Polygon, Shape, Vec2};
+use crate::map::DistanceMap;
 use crate::world::{ObstacleMotion, Path, World};
+use std::sync::Arc;
 
 /// A number for a message: plain when short, scientific when huge or tiny.
 pub fn show(v: f64) -> String {
@@ -208,7 +208,9 @@ pub fn build_world(spec: &ScenarioSpec, files: &dyn FileSource, reuse: Option<Ar
             let lo = point("workspace.bounds[0]", b.value[0]).map_err(|e| e.at_line(line))?;
             let hi = point("workspace.bounds[1]", b.value[1]).map_err(|e| e.at_line(line))?;
             if !(lo.x < hi.x && lo.y < hi.y) {
-                return Err(ScenarioError::new("workspace.bounds", "must be [[x_min, y_min], [x_max, y_max]] with x_min < x_max and y_min < y_max").at_line(line));
+                return Err(
+                    ScenarioError::new("workspace.bounds", "must be [[x_min, y_min], [x_max, y_max]] with x_min < x_max and y_min < y_max").at_line(line)
+                );
             }
             (lo, hi, ws.walls)
         }
@@ -233,7 +235,9 @@ pub fn build_world(spec: &ScenarioSpec, files: &dyn FileSource, reuse: Option<Ar
         for (i, o) in spec.obstacles.iter().enumerate() {
             let m = match &o.value.motion {
                 None => None,
-                Some(m) => Some(obstacle_motion(&format!("obstacles[{i}].motion"), m, &world.obstacles[i], &world).map_err(|e| e.at_line(o.referenced.line()))?),
+                Some(m) => {
+                    Some(obstacle_motion(&format!("obstacles[{i}].motion"), m, &world.obstacles[i], &world).map_err(|e| e.at_line(o.referenced.line()))?)
+                }
             };
             motions.push(m);
         }

@@ -156,9 +156,7 @@ pub fn shortest_path(world: &World, start: Vec2, goal: Vec2, radius: f64, bound:
     let in_box = |p: Vec2| p.x >= lo.x - eps && p.x <= hi.x + eps && p.y >= lo.y - eps && p.y <= hi.y + eps;
     let boxes: Vec<(Vec2, Vec2)> = parts
         .iter()
-        .map(|v| {
-            v.iter().fold((v[0], v[0]), |(a, b), &q| (Vec2::new(a.x.min(q.x), a.y.min(q.y)), Vec2::new(b.x.max(q.x), b.y.max(q.y))))
-        })
+        .map(|v| v.iter().fold((v[0], v[0]), |(a, b), &q| (Vec2::new(a.x.min(q.x), a.y.min(q.y)), Vec2::new(b.x.max(q.x), b.y.max(q.y)))))
         .collect();
     let blocked_point = |p: Vec2| parts.iter().any(|v| point_inside_convex(p, v, eps));
     if !in_box(start) || !in_box(goal) || blocked_point(start) || blocked_point(goal) {
@@ -177,9 +175,7 @@ pub fn shortest_path(world: &World, start: Vec2, goal: Vec2, radius: f64, bound:
     }
     let visible = |a: Vec2, b: Vec2| {
         let (mn, mx) = (Vec2::new(a.x.min(b.x), a.y.min(b.y)), Vec2::new(a.x.max(b.x), a.y.max(b.y)));
-        !parts.iter().zip(&boxes).any(|(v, (bl, bh))| {
-            !(bh.x < mn.x || bl.x > mx.x || bh.y < mn.y || bl.y > mx.y) && segment_crosses_convex(a, b, v, eps)
-        })
+        !parts.iter().zip(&boxes).any(|(v, (bl, bh))| !(bh.x < mn.x || bl.x > mx.x || bh.y < mn.y || bl.y > mx.y) && segment_crosses_convex(a, b, v, eps))
     };
     // Only segments tangent to the part at a corner can be on a shortest path.
     let tangent = |from: Vec2, node: usize| match owner[node] {

@@ -46,13 +46,23 @@ fn reflect(x0: f64, v: f64, t: f64, a: f64, b: f64, bounce: bool) -> (f64, f64) 
     }
     if !bounce {
         let x = x0 + v * t;
-        return if x < a { (a, 0.0) } else if x > b { (b, 0.0) } else { (x, v) };
+        return if x < a {
+            (a, 0.0)
+        } else if x > b {
+            (b, 0.0)
+        } else {
+            (x, v)
+        };
     }
     let period = 2.0 * len;
     let w = x0 - a + v * t;
     // rem_euclid without the slow fmod.
     let u = w - period * (w / period).floor();
-    if u <= len { (a + u, v) } else { (a + 2.0 * len - u, -v) }
+    if u <= len {
+        (a + u, v)
+    } else {
+        (a + 2.0 * len - u, -v)
+    }
 }
 
 impl Path {
@@ -95,7 +105,11 @@ impl ObstacleMotion {
                 let travelled = speed * t;
                 let (s, sign) = if *pingpong {
                     let u = travelled.rem_euclid(2.0 * total);
-                    if u <= total { (u, 1.0) } else { (2.0 * total - u, -1.0) }
+                    if u <= total {
+                        (u, 1.0)
+                    } else {
+                        (2.0 * total - u, -1.0)
+                    }
                 } else {
                     (travelled.rem_euclid(total), 1.0)
                 };
@@ -135,10 +149,9 @@ impl ObstacleMotion {
             }
         }
         match &self.path {
-            Path::Linear { velocity, bounce } => (
-                axis(self.pivot.x, velocity.x, t, self.lo.x, self.hi.x, *bounce),
-                axis(self.pivot.y, velocity.y, t, self.lo.y, self.hi.y, *bounce),
-            ),
+            Path::Linear { velocity, bounce } => {
+                (axis(self.pivot.x, velocity.x, t, self.lo.x, self.hi.x, *bounce), axis(self.pivot.y, velocity.y, t, self.lo.y, self.hi.y, *bounce))
+            }
             Path::Waypoints { speed, pingpong, cumulative, .. } => {
                 let total = *cumulative.last().unwrap_or(&0.0);
                 if total <= 0.0 {
@@ -177,7 +190,11 @@ impl ObstacleMotion {
                 (t1.min(t2), t1.max(t2), vel)
             } else {
                 let stop = if v > 0.0 { (len - off) / v } else { -off / v };
-                if t < stop { (f64::NEG_INFINITY, stop, v) } else { (stop, f64::INFINITY, 0.0) }
+                if t < stop {
+                    (f64::NEG_INFINITY, stop, v)
+                } else {
+                    (stop, f64::INFINITY, 0.0)
+                }
             }
         }
         let (xl, xh, vx) = axis(self.pivot.x, velocity.x, t, self.lo.x, self.hi.x, *bounce);
