@@ -1,7 +1,7 @@
 //! Thin PyO3 bindings: the private module `apfplan._core`. Everything else lives in the
 //! `apfplan` core crate (logic) and the `apfplan` Python package (facade, CLI, plots).
 
-use apfplan::field::evaluate_field_at;
+use apfplan::field::{evaluate_field_at, FieldTerms};
 use apfplan::geometry::Shape;
 use apfplan::planner::{plan_in, EscapeKind, LeaveRule, Motion, Placement, PlanResult, PlannerParams, Preset, Problem, TurnSide};
 use apfplan::scenario::{parse_preset, PlannerSpec};
@@ -386,7 +386,7 @@ fn field<'py>(
         let mut f = Vec::with_capacity(pts.len() * 2);
         let mut poses = apfplan::world::PoseCache::at(&pb.world, t);
         for &p in &pts {
-            let s = evaluate_field_at(&pb.params.field, &pb.world, &mut poses, t, pb.radius, pb.goal, p, None);
+            let s = evaluate_field_at(&pb.params.field, &pb.world, &mut poses, t, pb.radius, pb.goal, p, &FieldTerms::NONE);
             u.push(s.potential);
             f.push(-s.gradient.x);
             f.push(-s.gradient.y);

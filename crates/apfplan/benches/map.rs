@@ -2,7 +2,7 @@
 //! planner step (field evaluation + swept test) on maps with few and with many occupied cells
 //! (the same local situation: the robot 3 cells from a wall, the rest of the map varies).
 
-use apfplan::field::evaluate_field;
+use apfplan::field::{evaluate_field, FieldTerms};
 use apfplan::geometry::Vec2;
 use apfplan::map::{DistanceMap, OccupancyGrid};
 use apfplan::planner::Preset;
@@ -44,7 +44,7 @@ fn bench(c: &mut Criterion) {
         let (p, goal) = (Vec2::new(512.3, 512.6), Vec2::new(600.0, 530.0));
         c.bench_function(&format!("map/step_{name}_occupied_{occupied}"), |b| {
             b.iter(|| {
-                let s = evaluate_field(&params.field, &world, 0.25, goal, black_box(p), None);
+                let s = evaluate_field(&params.field, &world, 0.25, goal, black_box(p), &FieldTerms::NONE);
                 let next = p + s.force().normalized() * params.step;
                 black_box(world.swept_contact(p, next, 0.25))
             })

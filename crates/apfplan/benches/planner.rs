@@ -1,7 +1,7 @@
 //! Criterion benchmarks: one planner step against the number of obstacle edges, and whole
 //! plans on the paper's scenes. `cargo bench -p apfplan --bench planner`
 
-use apfplan::field::evaluate_field;
+use apfplan::field::{evaluate_field, FieldTerms};
 use apfplan::geometry::{Circle, Polygon, Shape, Vec2};
 use apfplan::{plan, Preset, Scenario, World};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
@@ -25,7 +25,7 @@ fn ngon(c: Vec2, r: f64, n: usize) -> Shape {
 /// One step as the planner does it: the field at p (all distance queries) and the swept
 /// collision test of the move.
 fn step(world: &World, params: &apfplan::PlannerParams, p: Vec2, goal: Vec2) -> Vec2 {
-    let s = evaluate_field(&params.field, world, 0.0, goal, p, None);
+    let s = evaluate_field(&params.field, world, 0.0, goal, p, &FieldTerms::NONE);
     let f = s.force();
     let next = p + f * (params.step / f.norm());
     black_box(world.swept_contact_during(p, next, 0.0, s.clearance, &mut apfplan::world::PoseCache::default(), 0.0, 1.0));
@@ -113,7 +113,7 @@ fn bench_moving(c: &mut Criterion) {
                 b.iter(|| {
                     k += 1;
                     let t = if k % 2 == 0 { T } else { T + 0.05 };
-                    let s = evaluate_field_at(&params.field, world, &mut poses, t, 0.0, goal, black_box(p), None);
+                    let s = evaluate_field_at(&params.field, world, &mut poses, t, 0.0, goal, black_box(p), &FieldTerms::NONE);
                     let f = s.force();
                     let next = p + f * (params.step / f.norm());
                     black_box(world.swept_contact_during(p, next, 0.0, s.clearance, &mut poses, t, 0.05))

@@ -23,7 +23,7 @@
 //! | virtual target escape | [`planner::VirtualTargetEscape`] | §3.2 |
 //! | boundary following (distance-decrease / Bug2 leave, unreachable proof) | [`planner::BoundaryFollower`] | |
 //! | random-walk escape (Barraquand & Latombe) | [`planner::RandomWalker`] | |
-//! | virtual obstacles | [`planner::VirtualObstacle`] | |
+//! | virtual obstacles | [`field::VirtualObstacle`] | |
 //! | guided planner: carrot on a global path | [`planner::Carrot`] | |
 //! | the planner | [`planner::plan`] | §4 |
 //! | scenario schema and validation | [`scenario`] | |

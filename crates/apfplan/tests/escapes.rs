@@ -165,7 +165,7 @@ fn virtual_obstacles_stay_and_reshape_the_field() {
         assert_eq!(e.released_step, Some(e.step), "placed at once, never removed");
         assert!(e.target.distance(e.stall_point) > 0.0);
     }
-    let vo = VirtualObstacle::place(VirtualObstacleParams { radius: 4.0, gain: 2.0 }, Vec2::new(0.0, 0.0), Vec2::new(10.0, 0.0), 3.0, 1.0);
+    let vo = apfplan::field::VirtualObstacle::place(4.0, 2.0, Vec2::new(0.0, 0.0), Vec2::new(10.0, 0.0), 3.0, 1.0);
     // Analytic gradient against central differences.
     for q in [Vec2::new(0.3, 0.2), Vec2::new(-1.0, 2.0), Vec2::new(2.5, -0.5)] {
         let (_, grad) = vo.evaluate(q);

@@ -51,7 +51,7 @@ proptest! {
         let w = world();
         let p = Vec2::new(x, y);
         let target = VirtualTarget { point: Vec2::new(60.0, 85.0), gain: 4.0 };
-        let vt = vt.then_some(&target);
+        let vt = &if vt { FieldTerms::with_target(target) } else { FieldTerms::NONE };
         let s = evaluate_field(&params, &w, 0.5, GOAL, p, vt);
         // Stay off the influence boundary (the paper force jumps there) and out of obstacles.
         let d0 = params.repulsive.influence;
@@ -76,19 +76,19 @@ fn exponential_goal_factor_cancels_repulsion_at_the_goal() {
         goal_factor: GoalFactor::None,
     };
     // Traditional: the goal is inside the influence region, the force there points away.
-    let s = evaluate_field(&base, &w, 0.0, GOAL, GOAL, None);
+    let s = evaluate_field(&base, &w, 0.0, GOAL, GOAL, &FieldTerms::NONE);
     assert!(s.force().y < -1.0, "{:?}", s.force());
     assert!(s.potential > 0.0);
     // Improved: force and potential vanish exactly at the goal.
     let improved = FieldParams { goal_factor: GoalFactor::Exponential { scale: 10.0 }, ..base };
-    let s = evaluate_field(&improved, &w, 0.0, GOAL, GOAL, None);
+    let s = evaluate_field(&improved, &w, 0.0, GOAL, GOAL, &FieldTerms::NONE);
     assert_eq!(s.force(), Vec2::ZERO);
     assert_eq!(s.potential, 0.0);
     // And the goal is the minimum: nearby points have a larger potential.
     for k in 0..16 {
         let a = k as f64 * std::f64::consts::TAU / 16.0;
         let q = GOAL + Vec2::new(a.cos(), a.sin()) * 0.5;
-        assert!(evaluate_field(&improved, &w, 0.0, GOAL, q, None).potential > 0.0);
+        assert!(evaluate_field(&improved, &w, 0.0, GOAL, q, &FieldTerms::NONE).potential > 0.0);
     }
 }
 

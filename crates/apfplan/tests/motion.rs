@@ -3,7 +3,7 @@
 //! the swept test against fast obstacles, determinism, input validation and the
 //! velocity-aware repulsion.
 
-use apfplan::field::{evaluate_field_at, FieldParams};
+use apfplan::field::{evaluate_field_at, FieldParams, FieldTerms};
 use apfplan::geometry::{Shape, Vec2};
 use apfplan::planner::{plan, PlanResult, Preset, Status};
 use apfplan::scenario::PlannerSpec;
@@ -842,7 +842,7 @@ fn field_from(vx: f64, kappa: f64) -> (apfplan::field::FieldSample, FieldParams)
     field.repulsive.velocity_gain = kappa;
     let p = v(40.0, 50.0);
     assert_close(sc.world.shapes_at(1.0)[0].distance(p).1, v(43.0, 50.0), 1e-9);
-    (evaluate_field_at(&field, &sc.world, &mut PoseCache::at(&sc.world, 1.0), 1.0, 1.0, p, p, None), field)
+    (evaluate_field_at(&field, &sc.world, &mut PoseCache::at(&sc.world, 1.0), 1.0, 1.0, p, p, &FieldTerms::NONE), field)
 }
 
 #[test]
@@ -872,9 +872,9 @@ fn velocity_gain_leaves_a_receding_or_tangential_obstacle_alone() {
     let sc = crossing("", "  - {shape: circle, center: [48, 50], radius: 5}\n");
     let mut field = sc.planner_params(Some(Preset::Traditional), None).unwrap().field;
     let p = v(40.0, 50.0);
-    let a = evaluate_field_at(&field, &sc.world, &mut PoseCache::at(&sc.world, 1.0), 1.0, 1.0, p, p, None);
+    let a = evaluate_field_at(&field, &sc.world, &mut PoseCache::at(&sc.world, 1.0), 1.0, 1.0, p, p, &FieldTerms::NONE);
     field.repulsive.velocity_gain = 3.0;
-    let b = evaluate_field_at(&field, &sc.world, &mut PoseCache::at(&sc.world, 1.0), 1.0, 1.0, p, p, None);
+    let b = evaluate_field_at(&field, &sc.world, &mut PoseCache::at(&sc.world, 1.0), 1.0, 1.0, p, p, &FieldTerms::NONE);
     assert_eq!(a, b);
 }
 
@@ -887,9 +887,9 @@ fn velocity_gain_uses_the_normal_component_only() {
     assert_close(world.shapes_at(1.0)[0].distance(v(40.0, 50.0)).1, v(43.0, 50.0), 1e-9);
     let mut field = sc.planner_params(Some(Preset::Traditional), None).unwrap().field;
     let p = v(40.0, 50.0);
-    let plain = evaluate_field_at(&field, world, &mut PoseCache::at(&world, 1.0), 1.0, 1.0, p, p, None);
+    let plain = evaluate_field_at(&field, world, &mut PoseCache::at(&world, 1.0), 1.0, 1.0, p, p, &FieldTerms::NONE);
     field.repulsive.velocity_gain = 0.25;
-    let aware = evaluate_field_at(&field, world, &mut PoseCache::at(&world, 1.0), 1.0, 1.0, p, p, None);
+    let aware = evaluate_field_at(&field, world, &mut PoseCache::at(&world, 1.0), 1.0, 1.0, p, p, &FieldTerms::NONE);
     assert_close(aware.force(), plain.force() * 1.5, 1e-9 * plain.force().norm());
 }
 

@@ -1,7 +1,6 @@
 //! Greedy shortcut smoothing of a polyline under the exact swept test.
 
 use crate::geometry::Vec2;
-use crate::planner::segment_clearance;
 use crate::world::World;
 
 /// From each kept point, jump to a far later point that the disc of `radius` reaches in a
@@ -14,7 +13,7 @@ pub fn shortcut(world: &World, path: &[Vec2], radius: f64) -> Vec<Vec2> {
         return path.to_vec();
     }
     // Only whether the line is clear (no first-contact time is needed).
-    let visible = |a: Vec2, b: Vec2| segment_clearance(world, a, b, radius, &[]) > 0.0;
+    let visible = |a: Vec2, b: Vec2| world.segment_is_clear(a, b, radius);
     let last = path.len() - 1;
     let mut out = vec![path[0]];
     let mut i = 0;

@@ -1,7 +1,7 @@
-//! The total potential U = U_att + Σ_i f·U_rep,i (+ a virtual target's attraction) and its
-//! analytic gradient; the force is F = −∇U.
+//! The total potential U = U_att + Σ_i f·U_rep,i (+ the escapes' terms: a virtual target's
+//! attraction, virtual obstacles) and its analytic gradient; the force is F = −∇U.
 
-use super::{AttractiveParams, GoalFactor, RepulsiveParams};
+use super::{AttractiveParams, GoalFactor, RepulsiveParams, VirtualObstacle, VirtualTarget};
 use crate::geometry::Vec2;
 use crate::world::{PoseCache, World};
 
@@ -13,12 +13,37 @@ pub struct FieldParams {
     pub goal_factor: GoalFactor,
 }
 
-/// An extra attractor: the paper's virtual target point.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct VirtualTarget {
-    pub point: Vec2,
-    /// Gain of its quadratic attraction.
-    pub gain: f64,
+/// The terms the planner's escapes add to the field at a step: the paper's virtual target
+/// (while it is held) and the virtual obstacles placed so far. `potential`/`force` take them
+/// too, so they evaluate exactly the field the planner followed at that step.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FieldTerms {
+    pub virtual_target: Option<VirtualTarget>,
+    pub virtual_obstacles: Vec<VirtualObstacle>,
+}
+
+impl FieldTerms {
+    /// No extra term: the field of the parameters alone.
+    pub const NONE: FieldTerms = FieldTerms { virtual_target: None, virtual_obstacles: Vec::new() };
+
+    /// Only a virtual target.
+    pub fn with_target(target: VirtualTarget) -> Self {
+        FieldTerms { virtual_target: Some(target), virtual_obstacles: Vec::new() }
+    }
+
+    #[inline]
+    fn add(&self, p: Vec2, u: &mut f64, grad: &mut Vec2) {
+        if let Some(vt) = &self.virtual_target {
+            let (uv, gv) = vt.evaluate(p);
+            *u += uv;
+            *grad += gv;
+        }
+        for vo in &self.virtual_obstacles {
+            let (uv, gv) = vo.evaluate(p);
+            *u += uv;
+            *grad += gv;
+        }
+    }
 }
 
 /// The field evaluated at one point.
@@ -44,8 +69,8 @@ impl FieldSample {
 /// Evaluate the field of `params` in `world` (obstacles at rest) for a robot of radius
 /// `radius` at `p`.
 #[inline]
-pub fn evaluate_field(params: &FieldParams, world: &World, radius: f64, goal: Vec2, p: Vec2, virtual_target: Option<&VirtualTarget>) -> FieldSample {
-    evaluate_field_at(params, world, &mut PoseCache::at(world, 0.0), 0.0, radius, goal, p, virtual_target)
+pub fn evaluate_field(params: &FieldParams, world: &World, radius: f64, goal: Vec2, p: Vec2, terms: &FieldTerms) -> FieldSample {
+    evaluate_field_at(params, world, &mut PoseCache::at(world, 0.0), 0.0, radius, goal, p, terms)
 }
 
 /// Evaluate the field with the obstacles in their poses at time `time` (`poses` caches them:
@@ -64,14 +89,10 @@ pub fn evaluate_field_at(
     radius: f64,
     goal: Vec2,
     p: Vec2,
-    virtual_target: Option<&VirtualTarget>,
+    terms: &FieldTerms,
 ) -> FieldSample {
     let (mut u, mut grad) = params.attractive.evaluate(p, goal);
-    if let Some(vt) = virtual_target {
-        let d = p - vt.point;
-        u += 0.5 * vt.gain * d.norm_sq();
-        grad += d * vt.gain;
-    }
+    terms.add(p, &mut u, &mut grad);
     let (f, grad_f) = params.goal_factor.evaluate(p, goal);
     let d0 = params.repulsive.influence;
     let kappa = params.repulsive.velocity_gain;

@@ -1,28 +1,24 @@
-//! The planner: parameters and presets, the step loop, stall detection, and the escapes —
-//! the paper's virtual target, boundary following, random walks, virtual obstacles — plus
-//! the `guided` planner's carrot.
+//! The planner as parts: parameters and presets, the driver (the step loop), stall detection,
+//! the escapes as strategies — the paper's virtual target, boundary following, random walks,
+//! virtual obstacles — and the stages around the loop: the global guide of the `guided`
+//! planner before it, smoothing after it.
 
-mod boundary_following;
-mod escape;
-mod guided;
+mod driver;
+pub mod escape;
+mod followed_field;
 mod params;
-mod plan;
-mod random_walk;
+mod problem;
+pub mod stages;
 mod stall;
 mod status;
-mod virtual_obstacle;
-mod virtual_target;
 
-pub use boundary_following::{nearest_boundary, segment_clearance, BoundaryFollower, FollowStep};
-pub use escape::EscapeEvent;
-pub use guided::Carrot;
+pub use driver::{plan, plan_in};
+pub use escape::{BoundaryFollower, EscapeEvent, FieldTerm, FollowStep, RandomWalker, VirtualTargetEscape};
 pub use params::{
     BoundaryParams, EscapeKind, EscapeParams, GuideParams, LeaveRule, Motion, Placement, PlannerParams, Preset, RandomWalkParams, StallParams, TurnSide,
     VirtualObstacleParams, VirtualTargetParams,
 };
-pub use plan::{plan, plan_in, CollisionInfo, PlanResult, Problem};
-pub use random_walk::RandomWalker;
+pub use problem::{CollisionInfo, PlanResult, Problem};
+pub use stages::Carrot;
 pub use stall::StallDetector;
 pub use status::Status;
-pub use virtual_obstacle::VirtualObstacle;
-pub use virtual_target::VirtualTargetEscape;

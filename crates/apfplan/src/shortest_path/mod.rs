@@ -8,6 +8,8 @@
 //! shape, so a path found is strictly collision-free and its length an upper bound). With `arc_segments` chords per half
 //! turn the two differ by a few tenths of a per cent; both are reported.
 
+mod connectivity;
 mod visibility_graph;
 
+pub use connectivity::provably_disconnected;
 pub use visibility_graph::{shortest_path, Bound, ShortestPath};

@@ -4,10 +4,12 @@
 mod motion;
 mod pose;
 mod pose_cache;
+mod queries;
 
 pub use motion::{ObstacleMotion, Path};
 pub use pose::Pose;
 pub use pose_cache::PoseCache;
+pub use queries::Nearest;
 
 use crate::geometry::{distance_segment_shape, Shape, Vec2};
 use crate::map::DistanceMap;
@@ -83,6 +85,16 @@ impl World {
     pub fn with_map(mut self, map: Arc<DistanceMap>) -> Self {
         self.map = Some(map);
         self
+    }
+
+    /// The same world without its moving obstacles.
+    pub fn statics(&self) -> World {
+        let keep: Vec<usize> = (0..self.obstacles.len()).filter(|&i| self.motion(i).is_none()).collect();
+        World { obstacles: keep.iter().map(|&i| self.obstacles[i].clone()).collect(), motions: Vec::new(), ..self.clone_empty() }
+    }
+
+    fn clone_empty(&self) -> World {
+        World { lo: self.lo, hi: self.hi, walls: self.walls, obstacles: Vec::new(), motions: Vec::new(), time_step: self.time_step, map: self.map.clone() }
     }
 
     /// Whether any obstacle moves.

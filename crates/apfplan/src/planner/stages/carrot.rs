@@ -1,6 +1,6 @@
-//! The `guided` planner's carrot: a point that moves along a global path (the visibility-graph
-//! shortest path) a fixed arc length ahead of the robot's projection onto it, which the field
-//! attracts the robot to — the global-planner-plus-local-controller pattern of navigation
+//! The `guided` planner's carrot: a point that moves along the guide stage's global path a
+//! fixed arc length ahead of the robot's projection onto it, which the field attracts the
+//! robot to — the global-planner-plus-local-controller pattern of navigation
 //! stacks. Not a pure potential-field planner, and reported as its own planner.
 
 use crate::geometry::{nearest_point_segment, Vec2};

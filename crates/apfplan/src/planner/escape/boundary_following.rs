@@ -10,72 +10,12 @@
 //! line to one step; a second loop proves that, at this clearance, the goal cannot be reached
 //! around this boundary (status `unreachable`).
 
-use super::{BoundaryParams, LeaveRule, StallDetector, StallParams, TurnSide};
-use crate::geometry::{distance_segment_shape, Vec2};
-use crate::world::{Pose, World};
+use super::{Ctx, Escape, EscapeStep, Stall, Takeover};
+use crate::field::FieldTerms;
+use crate::geometry::Vec2;
+use crate::planner::{BoundaryParams, EscapeKind, LeaveRule, StallDetector, StallParams, TurnSide};
+use crate::world::{Pose, PoseCache, World};
 use std::f64::consts::PI;
-
-/// Clearance (distance minus `r`) from `p` to the nearest obstacle or workspace bound, with
-/// the unit normal pointing away from it.
-pub fn nearest_boundary(world: &World, p: Vec2, r: f64, poses: &[Pose]) -> (f64, Vec2) {
-    let (c, n, _) = nearest_with_source(world, p, r, poses);
-    (c, n)
-}
-
-/// [`nearest_boundary`] and whether the nearest thing is a workspace bound.
-fn nearest_with_source(world: &World, p: Vec2, r: f64, poses: &[Pose]) -> (f64, Vec2, bool) {
-    let mut best = (f64::INFINITY, Vec2::new(0.0, 1.0), false);
-    for (d, n) in world.wall_distances(p) {
-        if d - r < best.0 {
-            best = (d - r, n, true);
-        }
-    }
-    let (c, i) = world.clearance_posed(p, r, poses);
-    if c < best.0 {
-        let n = match (i, &world.map) {
-            (Some(i), _) => {
-                let (d, q) = world.distance_posed(i, p, poses);
-                let n = (p - q).normalized();
-                if d < 0.0 {
-                    -n
-                } else {
-                    n
-                }
-            }
-            // The map is nearest: the direction of its distance field's gradient.
-            (None, Some(map)) => map.distance(p).1.normalized(),
-            (None, None) => Vec2::ZERO,
-        };
-        best = (c, if n == Vec2::ZERO { best.1 } else { n }, false);
-    }
-    best
-}
-
-/// Least clearance of a disc of radius `r` swept from `a` to `b` against the obstacles in the
-/// given poses, the map and the workspace bounds (exact segment–shape and segment–cell
-/// distances).
-pub fn segment_clearance(world: &World, a: Vec2, b: Vec2, r: f64, poses: &[Pose]) -> f64 {
-    let mut best =
-        [a.x - world.lo.x, world.hi.x - a.x, a.y - world.lo.y, world.hi.y - a.y, b.x - world.lo.x, world.hi.x - b.x, b.y - world.lo.y, world.hi.y - b.y]
-            .into_iter()
-            .fold(f64::INFINITY, f64::min)
-            - r;
-    if let Some(map) = &world.map {
-        best = best.min(map.segment_distance(a, b) - r);
-    }
-    let reach = a.distance(b);
-    for (i, ob) in world.obstacles.iter().enumerate() {
-        let (la, lb) = match poses.get(i) {
-            None => (a, b),
-            Some(pose) => (pose.to_local(a), pose.to_local(b)),
-        };
-        if ob.distance_lower_bound(la) - r - reach >= best {
-            continue;
-        }
-        best = best.min(distance_segment_shape(la, lb, ob) - r);
-    }
-    best
-}
 
 /// One step of boundary following.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -113,7 +53,9 @@ impl BoundaryFollower {
     /// Start following at the stall point `p`; `previous_side` is the side of the last
     /// boundary escape at the same place, kept by the `auto` rule.
     pub fn start(params: BoundaryParams, world: &World, poses: &[Pose], r: f64, goal: Vec2, p: Vec2, previous_side: Option<f64>) -> Self {
-        let (c, n) = nearest_boundary(world, p, r, poses);
+        let n = world.nearest_boundary(p, r, poses);
+        let c = n.clearance;
+        let n = n.normal;
         let side = match params.side {
             TurnSide::Left => 1.0,
             TurnSide::Right => -1.0,
@@ -204,7 +146,7 @@ impl BoundaryFollower {
     /// back to where it stalled.
     #[allow(clippy::too_many_arguments)]
     pub fn step(&mut self, world: &World, poses: &[Pose], r: f64, goal: Vec2, p: Vec2, s: f64, force_at: &mut dyn FnMut(Vec2) -> Vec2) -> FollowStep {
-        let (c, n, bound) = nearest_with_source(world, p, r, poses);
+        let crate::world::Nearest { clearance: c, normal: n, bound } = world.nearest_boundary(p, r, poses);
         // The workspace bounds are not an obstacle to go around (without walls they do not
         // repel): turn back once along the obstacles; a second time, give up.
         if bound && !world.walls && c < self.params.clearance + s {
@@ -241,7 +183,7 @@ impl BoundaryFollower {
             let look = if self.loops > 0 { s } else { self.params.lookahead };
             if on_line && dg > 0.0 {
                 let end = p + (goal - p) * (look.min(dg) / dg);
-                if segment_clearance(world, p, end, r, poses) > 0.0 && force_at(p).dot(goal - p) > 0.0 {
+                if world.segment_clearance(p, end, r, poses) > 0.0 && force_at(p).dot(goal - p) > 0.0 {
                     return FollowStep::Leave;
                 }
             }
@@ -268,8 +210,8 @@ impl BoundaryFollower {
         for k in 0..=12 {
             let dir = base.rotated(-self.side * k as f64 * PI / 12.0);
             let q = p + dir * s;
-            let (cq, _) = nearest_boundary(world, q, r, poses);
-            if cq >= self.floor && segment_clearance(world, p, q, r, poses) > 0.0 {
+            let cq = world.nearest_boundary(q, r, poses).clearance;
+            if cq >= self.floor && world.segment_clearance(p, q, r, poses) > 0.0 {
                 self.steps += 1;
                 // The watch's window is in steps of length `s` (it was built for s = 1).
                 if self.watch.push(q / s) {
@@ -289,5 +231,98 @@ impl BoundaryFollower {
         } else {
             FollowStep::Stuck
         }
+    }
+}
+
+/// How many times boundary following halves its clearance at one stall place before a full
+/// loop counts as a claim of unreachability.
+const MAX_NARROWING: u32 = 3;
+
+/// Who moves the robot while boundary following is in charge.
+#[derive(Clone, Debug)]
+enum Following {
+    Idle,
+    Follow(BoundaryFollower),
+    /// The moves of the look-ahead (static worlds): what following would do, replayed.
+    Replay(Vec<Vec2>, usize),
+}
+
+/// The boundary-following escape: the side chosen by look-ahead on a fresh stall (kept on a
+/// repeated one), the clearance halved up to [`MAX_NARROWING`] times for passages narrower
+/// than it, a closed loop at the smallest clearance claimed as unreachable.
+#[derive(Clone, Debug)]
+pub struct BoundaryFollowing {
+    params: BoundaryParams,
+    narrowed: u32,
+    last_side: Option<f64>,
+    mode: Following,
+}
+
+impl BoundaryFollowing {
+    pub fn new(params: BoundaryParams) -> Self {
+        BoundaryFollowing { params, narrowed: 0, last_side: None, mode: Following::Idle }
+    }
+}
+
+impl Escape for BoundaryFollowing {
+    fn kind(&self) -> EscapeKind {
+        EscapeKind::BoundaryFollowing
+    }
+
+    fn on_stall(&mut self, ctx: &Ctx, stall: Stall, terms: &mut FieldTerms) -> Takeover {
+        if stall.level == 0 {
+            self.narrowed = 0;
+        }
+        let mut bp = self.params;
+        bp.clearance *= 0.5f64.powi(self.narrowed as i32);
+        let (world, poses, r, goal, p) = (ctx.world, ctx.poses, ctx.radius, ctx.goal, ctx.p);
+        let (f, moves) = match (stall.fresh, self.last_side) {
+            (false, Some(side)) => (BoundaryFollower::start(bp, world, poses, r, goal, p, Some(side)), None),
+            _ => {
+                let budget = ctx.steps_left.min(4000);
+                let mut probe_poses = PoseCache::at(world, ctx.t);
+                let terms = &*terms;
+                let mut force_at = |q: Vec2| ctx.field.force_peek(&mut probe_poses, ctx.t, q, terms);
+                BoundaryFollower::start_probing(bp, world, poses, r, goal, p, ctx.step, budget, &mut force_at)
+            }
+        };
+        self.last_side = Some(f.side());
+        // The look-ahead's moves are exactly what following would do in a static world (and a
+        // guided carrot cannot change them).
+        self.mode = match moves {
+            Some(m) if !world.is_dynamic() && !ctx.field.is_guided() => Following::Replay(m, 0),
+            _ => Following::Follow(f),
+        };
+        Takeover::Steps
+    }
+
+    fn step(&mut self, ctx: &Ctx) -> EscapeStep {
+        let force = ctx.force;
+        let s = match &mut self.mode {
+            Following::Idle => EscapeStep::HandBack,
+            Following::Replay(moves, next) => match moves.get(*next) {
+                Some(&q) => {
+                    *next += 1;
+                    EscapeStep::Move(q)
+                }
+                None => EscapeStep::HandBack,
+            },
+            Following::Follow(f) => match f.step(ctx.world, ctx.poses, ctx.radius, ctx.goal, ctx.p, ctx.step, &mut |_| force) {
+                FollowStep::Move(q) => EscapeStep::Move(q),
+                FollowStep::Leave => EscapeStep::HandBack,
+                // Perhaps a passage narrower than the clearance: try again at half of it, as a
+                // continuation of the same stall.
+                FollowStep::Stuck | FollowStep::Loop if self.narrowed < MAX_NARROWING => {
+                    self.narrowed += 1;
+                    EscapeStep::Stalled { same_place: true }
+                }
+                FollowStep::Stuck => EscapeStep::Stalled { same_place: false },
+                FollowStep::Loop => EscapeStep::Closed,
+            },
+        };
+        if !matches!(s, EscapeStep::Move(_)) {
+            self.mode = Following::Idle;
+        }
+        s
     }
 }

@@ -1,9 +1,10 @@
 //! The paper's virtual target point (§3.2): on a stall, an extra attractor near the goal
 //! breaks the balance of forces; it is removed once the robot has left the stall region.
 
-use super::{Placement, VirtualTargetParams};
-use crate::field::VirtualTarget;
+use super::{Ctx, Escape, Stall, Takeover};
+use crate::field::{FieldTerms, VirtualTarget};
 use crate::geometry::Vec2;
+use crate::planner::{EscapeKind, Placement, VirtualTargetParams};
 use crate::world::{Pose, World};
 
 /// Chooses where virtual targets go and when they are released.
@@ -22,6 +23,11 @@ impl VirtualTargetEscape {
 
     pub fn active(&self) -> Option<&VirtualTarget> {
         self.active.as_ref().map(|(t, _)| t)
+    }
+
+    /// The target placed on a stall, as the field term.
+    fn term(&self) -> Option<VirtualTarget> {
+        self.active.map(|(t, _)| t)
     }
 
     /// Place a virtual target for a stall at `p` (step `step`); `previous` is the stall point
@@ -66,5 +72,30 @@ impl VirtualTargetEscape {
             }
         }
         false
+    }
+}
+
+impl Escape for VirtualTargetEscape {
+    fn kind(&self) -> EscapeKind {
+        EscapeKind::VirtualTarget
+    }
+
+    fn on_stall(&mut self, ctx: &Ctx, stall: Stall, terms: &mut FieldTerms) -> Takeover {
+        let target = self.place(ctx.world, ctx.poses, ctx.radius, ctx.goal, ctx.p, ctx.steps, stall.previous);
+        terms.virtual_target = self.term();
+        Takeover::Reshaped { target, done: false }
+    }
+
+    fn after_field_step(&mut self, p: Vec2, stall_point: Vec2, steps: usize, terms: &mut FieldTerms) -> bool {
+        let released = self.maybe_release(p, stall_point, steps);
+        if released {
+            terms.virtual_target = None;
+        }
+        released
+    }
+
+    fn interrupt(&mut self, terms: &mut FieldTerms) {
+        self.clear();
+        terms.virtual_target = None;
     }
 }

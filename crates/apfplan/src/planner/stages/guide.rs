@@ -1,0 +1,36 @@
+//! The global guide stage (`guided` planner): a global path from start to goal before the
+//! step loop — the visibility-graph shortest path (tangent bound, strictly clear) among
+//! shapes; on a world with an occupancy-grid map, grid A* at half the map's resolution,
+//! shortcut under the exact swept test.
+
+use crate::baselines::{grid_astar, shortcut, GridAstarParams};
+use crate::geometry::Vec2;
+use crate::shortest_path::{provably_disconnected, shortest_path, Bound};
+use crate::world::World;
+
+/// What the guide stage found.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Guide {
+    /// A collision-free global path.
+    Path(Vec<Vec2>),
+    /// Proven: no path exists (the independent connectivity check).
+    Unreachable,
+    /// No global path found, but none is proven impossible: the field plans alone.
+    None,
+}
+
+/// The guide for a disc of `radius` from `start` to `goal`.
+pub fn global_guide(world: &World, start: Vec2, goal: Vec2, radius: f64) -> Guide {
+    let found = match &world.map {
+        None => shortest_path(world, start, goal, radius, Bound::Upper).map(|sp| sp.points),
+        Some(map) => {
+            let cell = 0.5 * map.grid().resolution();
+            grid_astar(world, start, goal, radius, GridAstarParams { cell }).map(|p| shortcut(world, &p, radius))
+        }
+    };
+    match found {
+        Some(points) => Guide::Path(points),
+        None if provably_disconnected(world, start, goal, radius) => Guide::Unreachable,
+        None => Guide::None,
+    }
+}

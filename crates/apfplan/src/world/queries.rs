@@ -1,0 +1,91 @@
+//! World queries shared by the planner's escapes, the stages and the baselines: the nearest
+//! boundary (obstacles, map and workspace bounds) with its normal, and the clearance of a
+//! swept disc. Each is exact; the planner, the escapes and the smoothing stage use these, not
+//! their own variants.
+
+use super::{Pose, World};
+use crate::geometry::{distance_segment_shape, Vec2};
+
+/// What is nearest to a point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Nearest {
+    /// Clearance: distance minus the robot radius (negative inside).
+    pub clearance: f64,
+    /// Unit normal pointing away from the nearest thing.
+    pub normal: Vec2,
+    /// Whether the nearest thing is a workspace bound.
+    pub bound: bool,
+}
+
+impl World {
+    /// Clearance from `p` to the nearest obstacle, the map or a workspace bound (walls or
+    /// not), with the normal pointing away from it.
+    pub fn nearest_boundary(&self, p: Vec2, r: f64, poses: &[Pose]) -> Nearest {
+        let mut best = Nearest { clearance: f64::INFINITY, normal: Vec2::new(0.0, 1.0), bound: false };
+        for (d, n) in self.wall_distances(p) {
+            if d - r < best.clearance {
+                best = Nearest { clearance: d - r, normal: n, bound: true };
+            }
+        }
+        let (c, i) = self.clearance_posed(p, r, poses);
+        if c < best.clearance {
+            let n = match (i, &self.map) {
+                (Some(i), _) => {
+                    let (d, q) = self.distance_posed(i, p, poses);
+                    let n = (p - q).normalized();
+                    if d < 0.0 {
+                        -n
+                    } else {
+                        n
+                    }
+                }
+                // The map is nearest: the direction of its distance field's gradient.
+                (None, Some(map)) => map.distance(p).1.normalized(),
+                (None, None) => Vec2::ZERO,
+            };
+            best = Nearest { clearance: c, normal: if n == Vec2::ZERO { best.normal } else { n }, bound: false };
+        }
+        best
+    }
+
+    /// Least clearance of a disc of radius `r` swept from `a` to `b` against the obstacles in
+    /// the given poses, the map and the workspace bounds (exact segment–shape and segment–cell
+    /// distances).
+    pub fn segment_clearance(&self, a: Vec2, b: Vec2, r: f64, poses: &[Pose]) -> f64 {
+        let (lo, hi) = (self.lo, self.hi);
+        let mut best = [a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y, b.x - lo.x, hi.x - b.x, b.y - lo.y, hi.y - b.y].into_iter().fold(f64::INFINITY, f64::min) - r;
+        if let Some(map) = &self.map {
+            best = best.min(map.segment_distance(a, b) - r);
+        }
+        let reach = a.distance(b);
+        for (i, ob) in self.obstacles.iter().enumerate() {
+            let (la, lb) = match poses.get(i) {
+                None => (a, b),
+                Some(pose) => (pose.to_local(a), pose.to_local(b)),
+            };
+            if ob.distance_lower_bound(la) - r - reach >= best {
+                continue;
+            }
+            best = best.min(distance_segment_shape(la, lb, ob) - r);
+        }
+        best
+    }
+
+    /// Whether a disc of radius `r` moves from `a` to `b` in a straight line without touching
+    /// anything at rest (obstacles, map, bounds).
+    #[inline]
+    pub fn segment_is_clear(&self, a: Vec2, b: Vec2, r: f64) -> bool {
+        self.segment_clearance(a, b, r, &[]) > 0.0
+    }
+
+    /// The clearance the planner reports at `p` for obstacles at rest: obstacles and the map,
+    /// and the workspace bounds when they are walls.
+    pub fn reported_clearance(&self, p: Vec2, r: f64) -> f64 {
+        let c = self.clearance(p, r).0;
+        if self.walls {
+            self.wall_distances(p).iter().map(|w| w.0 - r).fold(c, f64::min)
+        } else {
+            c
+        }
+    }
+}
