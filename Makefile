@@ -9,7 +9,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.apfplan-installed
 SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name '*.pyi' -o -name '*.yaml' -o -name 'Cargo.toml' 2>/dev/null) pyproject.toml Cargo.toml
 
-.PHONY: demo test test-rust test-python wasm-check bench install clean
+.PHONY: demo test test-rust test-python lint-rust wasm-check bench install clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -26,7 +26,13 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(VENV)/bin/apfplan demo -o out
 
-test: test-rust wasm-check test-python
+test: lint-rust test-rust wasm-check test-python
+
+# Gates: formatting and clippy with warnings as errors over every target of both crates.
+lint-rust: $(PY)
+	@rustup component list --installed 2>/dev/null | grep -q '^clippy' || rustup component add clippy rustfmt
+	cargo fmt --all --check
+	PYO3_PYTHON=$(abspath $(PY)) cargo clippy --workspace --all-targets -- -D warnings
 
 test-rust:
 	cargo test -p apfplan

@@ -12,11 +12,18 @@ variants, with a Rust core::
 """
 
 from ._core import __version__
+from .catalogue import DEFAULT_PRESET, FAMILIES, PRESETS
+from .errors import ApfplanError, MapError
 from .planning import ESCAPE_KINDS, STATUSES, Escape, PlanResult, force, plan, plan_many, planner_table, potential, presets
 from .scenario import Circle, GridMap, Polygon, Rectangle, Scenario, ScenarioError, Triangle, bundled_names, load
 
 __all__ = [
+    "DEFAULT_PRESET",
+    "FAMILIES",
+    "PRESETS",
     "STATUSES",
+    "ApfplanError",
+    "MapError",
     "Circle",
     "ESCAPE_KINDS",
     "Escape",

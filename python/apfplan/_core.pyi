@@ -7,8 +7,6 @@ import numpy.typing as npt
 
 __version__: str
 
-class ScenarioError(ValueError): ...
-
 class CoreScenario:
     @staticmethod
     def from_text(text: str, base_dir: str | None = None) -> CoreScenario: ...
@@ -58,8 +56,11 @@ def field(
     planner: str | None = None,
     overrides: str | None = None,
     t: float = 0.0,
+    plan: CorePlan | None = None,
+    step: int = 0,
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
 def presets() -> list[tuple[str, str]]: ...
+def catalogue() -> str: ...
 
 class CoreGrid:
     @staticmethod

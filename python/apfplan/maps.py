@@ -45,18 +45,26 @@ def load_grid(path: str | Path, resolution: float | None = None, unknown: str | 
     try:
         return _core.CoreGrid.load(p.name, str(p.parent), resolution, None, unknown)
     except ScenarioError as e:
-        msg = str(e)
-        if getattr(e, "file", None) is None and not msg.startswith(str(p)):
-            msg = f"{p}: {re.sub(r'^line [0-9]+: ', '', msg)}"
-        raise ScenarioError(msg) from None
+        raise e.located(str(p)) from None
 
 
-def _flag(message: str) -> str:
-    """A core message about the robot → one about the command-line flags."""
-    message = re.sub(r"^line [0-9]+: ", "", message)
-    for key, flag in (("robot.start", "--start"), ("robot.goal", "--goal"), ("robot.radius", "--radius")):
-        message = message.replace(key, flag)
-    return message
+_FLAGS = (("robot.start", "--start"), ("robot.goal", "--goal"), ("robot.radius", "--radius"))
+
+
+def _flag(error: ScenarioError | str) -> str:
+    """A core error about the robot → one about the command-line flags (no line: the values
+    came from the command line)."""
+    if isinstance(error, str):  # an already formatted message (kept for older callers)
+        head, _, rest = error.partition(": ")
+        if head.startswith("line ") and head[5:].isdigit():
+            error = rest
+        for key, flag in _FLAGS:
+            error = error.replace(key, flag)
+        return error
+    e = ScenarioError(error.message, file=error.file, line=error.line if error.file else None, path=error.path)
+    for key, flag in _FLAGS:
+        e = e.renamed(key, flag)
+    return str(e)
 
 
 def map_scenario(path: str | Path, start: Sequence[float], goal: Sequence[float], radius: float | None = None,
@@ -74,7 +82,7 @@ def map_scenario(path: str | Path, start: Sequence[float], goal: Sequence[float]
     try:
         sc = Scenario(None, start, goal, robot_radius=r, map=spec, name=p.stem, base_dir=str(p.parent), planner=planner)
     except ScenarioError as e:
-        raise ScenarioError(_flag(str(e))) from None
+        raise ScenarioError(_flag(e)) from None
     sc.source = str(p)
     return sc
 
@@ -104,8 +112,7 @@ def read_scen(path: str | Path) -> list[ScenProblem]:
     try:
         rows = _core.parse_scen(text)
     except ScenarioError as e:
-        m = re.match(r"^line ([0-9]+): ", str(e))
-        raise ScenarioError(f"{p}:{m.group(1)}: {str(e)[m.end():]}" if m else f"{p}: {e}") from None
+        raise e.located(str(p)) from None
     return [ScenProblem(*r) for r in rows]
 
 
@@ -229,4 +236,4 @@ def polygons_scenario(path: str | Path, tolerance: float | None = None, resoluti
         return Scenario([lo, hi], s, g, obstacles, robot_radius=r, name=f"{p.stem}-polygons",
                         description=f"{p.name} traced into {len(polys)} simple polygons (tolerance {tol:g})")
     except ScenarioError as e:
-        raise ScenarioError(_flag(str(e))) from None
+        raise ScenarioError(_flag(e)) from None

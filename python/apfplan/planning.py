@@ -11,17 +11,14 @@ import numpy as np
 from . import _core
 from .scenario import Scenario, _overrides_json
 
-#: Every status a plan can end with. ``reached`` is reported only when the robot is within
-#: the goal tolerance.
-STATUSES = ("reached", "collision", "local_minimum", "unreachable", "max_steps")
+from .catalogue import DEFAULT_PRESET, ESCAPE_KINDS, PRESET_SUMMARIES, STATUSES
 
-#: The escape strategies, in the order the docs present them.
-ESCAPE_KINDS = ("virtual-target", "boundary-following", "random-walk", "virtual-obstacle")
+__all__ = ["ESCAPE_KINDS", "STATUSES", "Escape", "PlanResult", "force", "plan", "plan_many", "planner_table", "potential", "presets"]
 
 
 def presets() -> list[tuple[str, str]]:
-    """``[(name, summary)]`` of the planner presets."""
-    return list(_core.presets())
+    """``[(name, summary)]`` of the planner presets (the core's catalogue)."""
+    return list(PRESET_SUMMARIES.items())
 
 
 @dataclass(frozen=True)
@@ -155,7 +152,7 @@ class PlanResult:
 
 
 def _planner_name(scenario: Scenario, planner: str | None) -> str:
-    return planner or scenario.planner.get("preset") or "paper"
+    return planner or scenario.planner.get("preset") or DEFAULT_PRESET
 
 
 def plan(scenario: Scenario, planner: str | None = None, **overrides: Any) -> PlanResult:
@@ -188,17 +185,35 @@ def _points(points: Iterable[Sequence[float]] | np.ndarray) -> np.ndarray:
     return a
 
 
-def potential(scenario: Scenario, points: Any, planner: str | None = None, t: float = 0.0, **overrides: Any) -> np.ndarray:
+def _field(scenario: Scenario, points: Any, planner: str | None, t: float, plan: PlanResult | None, step: int | None,
+           overrides: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
+    if plan is not None:
+        planner = planner or plan.planner
+        k = 0 if step is None else int(step)
+        if not 0 <= k <= plan.steps:
+            raise ValueError(f"step must be from 0 to the plan's {plan.steps} steps, got {k}")
+        if step is not None and t == 0.0:
+            t = k * plan.time_step
+        return _core.field(scenario._core, _points(points), planner, _overrides_json(overrides) if overrides else None, float(t), plan._c, k)
+    return _core.field(scenario._core, _points(points), planner, _overrides_json(overrides) if overrides else None, float(t))
+
+
+def potential(scenario: Scenario, points: Any, planner: str | None = None, t: float = 0.0, *, plan: PlanResult | None = None,
+              step: int | None = None, **overrides: Any) -> np.ndarray:
     """Total potential of ``planner``'s field at M points (+inf inside obstacles), with the
-    obstacles in their poses at time ``t``."""
-    u, _ = _core.field(scenario._core, _points(points), planner, _overrides_json(overrides), float(t))
-    return u
+    obstacles in their poses at time ``t``.
+
+    With ``plan`` (a :class:`PlanResult` of this scenario) and ``step``, the field that plan
+    followed at that step: its virtual target, if one was held then, and its virtual obstacles
+    placed so far are part of it (``t`` defaults to that step's time)."""
+    return _field(scenario, points, planner, t, plan, step, overrides)[0]
 
 
-def force(scenario: Scenario, points: Any, planner: str | None = None, t: float = 0.0, **overrides: Any) -> np.ndarray:
-    """Total force −∇U of ``planner``'s field at M points, as an M×2 array (obstacles at time ``t``)."""
-    _, f = _core.field(scenario._core, _points(points), planner, _overrides_json(overrides), float(t))
-    return f
+def force(scenario: Scenario, points: Any, planner: str | None = None, t: float = 0.0, *, plan: PlanResult | None = None,
+          step: int | None = None, **overrides: Any) -> np.ndarray:
+    """Total force −∇U of ``planner``'s field at M points, as an M×2 array (obstacles at time
+    ``t``); ``plan`` and ``step`` as for :func:`potential`."""
+    return _field(scenario, points, planner, t, plan, step, overrides)[1]
 
 
 def planner_table(scenario: Scenario | None = None) -> list[dict[str, Any]]:

@@ -9,19 +9,19 @@ import numpy as np
 from .planning import PlanResult, force, potential
 from .scenario import Scenario
 
+from .catalogue import PRESETS
+
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-#: One colour per preset, stable across pictures.
-PLANNER_COLORS = {
-    "traditional": "#d62728",
-    "improved": "#ff7f0e",
-    "paper": "#1f77b4",
-    "khatib": "#9467bd",
-    "ge-cui": "#2ca02c",
-}
-_FALLBACK = ["#17becf", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22"]
+#: One colour and line style per preset of the core's catalogue, stable across pictures and
+#: distinct for every preset.
+_PALETTE = ["#d62728", "#ff7f0e", "#1f77b4", "#17becf", "#9467bd", "#2ca02c", "#8c564b", "#e377c2", "#000000", "#bcbd22",
+            "#7f7f7f", "#393b79"]
+PLANNER_COLORS: dict[str, str] = dict(zip(PRESETS, _PALETTE))
+PLANNER_STYLES: dict[str, str] = {name: ("-" if i < 6 else "--" if i < 11 else "-.") for i, name in enumerate(PRESETS)}
+_FALLBACK = ["#aec7e8", "#ffbb78", "#98df8a", "#ff9896", "#c5b0d5"]
 
 
 def _pyplot():

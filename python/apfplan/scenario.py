@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import json
 import math
-import re
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -17,9 +16,9 @@ import numpy as np
 
 from . import _core
 
-ScenarioError = _core.ScenarioError
+from .errors import ApfplanError, MapError, ScenarioError
 
-_LINE = re.compile(r"^line (\d+): ")
+__all__ = ["ApfplanError", "MapError", "ScenarioError"]
 PointLike = Sequence[float]
 
 
@@ -158,7 +157,12 @@ class Scenario:
             spec["description"] = description
         if planner:
             spec["planner"] = dict(planner)
-        self._init(_core.CoreScenario.from_text(json.dumps(spec), base_dir), None, base_dir)
+        try:
+            core = _core.CoreScenario.from_text(json.dumps(spec), base_dir)
+        except ScenarioError as e:
+            # Built in code: no text, so no line; the field path says where.
+            raise ScenarioError(e.message, file=e.file, line=e.line if e.file else None, path=e.path) from None
+        self._init(core, None, base_dir)
 
     def _init(self, core: Any, source: str | None, base_dir: str | None = None) -> None:
         self._core = core
@@ -183,7 +187,7 @@ class Scenario:
         try:
             core = _core.CoreScenario.from_text(text, base_dir)
         except ScenarioError as e:
-            raise ScenarioError(_locate(str(e), source, getattr(e, "file", None))) from None
+            raise e.located(source) from None
         return cls._from_core(core, source, base_dir)
 
     # -- views ---------------------------------------------------------------------------
@@ -315,17 +319,6 @@ class Scenario:
 
     def __repr__(self) -> str:
         return f"Scenario({self.name!r}, {len(self._spec.get('obstacles', []))} obstacles, start={self.start.tolist()}, goal={self.goal.tolist()})"
-
-
-def _locate(message: str, source: str | None, named_file: str | None = None) -> str:
-    """``line 12: x: msg`` → ``file.yaml:12: x: msg``; a message that already names its
-    file (an error inside a map file) is kept."""
-    m = _LINE.match(message)
-    if source is None or named_file:
-        return message
-    if m:
-        return f"{source}:{m.group(1)}: {message[m.end():]}"
-    return f"{source}: {message}"
 
 
 def _non_finite(value: Any, path: str) -> str | None:

@@ -3,30 +3,40 @@
 
 use apfplan::field::{evaluate_field_at, FieldTerms};
 use apfplan::geometry::Shape;
-use apfplan::planner::{plan_in, EscapeKind, LeaveRule, Motion, Placement, PlanResult, PlannerParams, Preset, Problem, TurnSide};
+use apfplan::planner::{plan_in, PlanResult, PlannerParams, Preset, Problem};
 use apfplan::scenario::{parse_preset, PlannerSpec};
 use apfplan::{Scenario, ScenarioError as CoreError, Vec2};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyReadonlyArray2};
-use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyList;
-use serde_json::json;
 use std::time::Instant;
 
-create_exception!(apfplan._core, ScenarioError, PyValueError, "A bad scenario, planner name or override.");
+/// A Python `apfplan.errors` exception (`ScenarioError` or `MapError`) with its parts set:
+/// the facade never re-parses a message.
+fn raise(class: &str, message: &str, file: Option<&str>, line: Option<u64>, path: &str) -> PyErr {
+    Python::attach(|py| {
+        let made = (|| -> PyResult<PyErr> {
+            let cls = py.import("apfplan.errors")?.getattr(class)?;
+            let kwargs = pyo3::types::PyDict::new(py);
+            kwargs.set_item("file", file)?;
+            kwargs.set_item("line", line)?;
+            kwargs.set_item("path", if path.is_empty() { None } else { Some(path) })?;
+            Ok(PyErr::from_value(cls.call((message,), Some(&kwargs))?))
+        })();
+        made.unwrap_or_else(|e| e)
+    })
+}
 
 fn err(e: CoreError) -> PyErr {
-    let file = e.file.clone();
-    let py_err = ScenarioError::new_err(e.to_string());
-    // `file` tells the facade that the message already names its file (a map file).
-    if let Some(f) = file {
-        Python::attach(|py| {
-            let _ = py_err.value(py).setattr("file", f);
-        });
-    }
-    py_err
+    let class = if e.file.is_some() { "MapError" } else { "ScenarioError" };
+    raise(class, &e.message, e.file.as_deref(), e.line, &e.path)
+}
+
+/// A plain message as a `ScenarioError`.
+fn bad(message: impl AsRef<str>) -> PyErr {
+    raise("ScenarioError", message.as_ref(), None, None, "")
 }
 
 /// Reads map files relative to a base directory (the scenario file's).
@@ -94,6 +104,7 @@ impl CoreScenario {
     }
 
     /// `(width, height, resolution, (origin_x, origin_y), yaw, subdivisions)` of the map, or None.
+    #[allow(clippy::type_complexity)] // (width, height, resolution, origin, yaw, occupied)
     fn map_info(&self) -> Option<(usize, usize, f64, (f64, f64), f64, usize)> {
         let m = self.inner.world.map.as_ref()?;
         let g = m.grid();
@@ -174,11 +185,12 @@ impl CoreScenario {
         Ok(out)
     }
 
-    /// The resolved planner parameters as JSON.
+    /// The resolved planner parameters as JSON: the core's own `planner:` section that
+    /// resolves to exactly them.
     #[pyo3(signature = (planner=None, overrides=None))]
     fn planner_params(&self, planner: Option<&str>, overrides: Option<&str>) -> PyResult<String> {
         let problem = problem(&self.inner, planner, overrides)?;
-        Ok(params_json(&problem.params).to_string())
+        Ok(serde_json::to_string(&PlannerSpec::of(&problem.params)).expect("parameters serialise"))
     }
 }
 
@@ -186,7 +198,7 @@ fn overrides_spec(overrides: Option<&str>) -> PyResult<Option<PlannerSpec>> {
     match overrides {
         None => Ok(None),
         Some(text) => {
-            let value: serde_json::Value = serde_json::from_str(text).map_err(|e| ScenarioError::new_err(format!("planner overrides: {e}")))?;
+            let value: serde_json::Value = serde_json::from_str(text).map_err(|e| bad(format!("planner overrides: {e}")))?;
             Ok(Some(apfplan::scenario::from_json_value(value, "planner").map_err(err)?))
         }
     }
@@ -202,56 +214,6 @@ fn problem(sc: &Scenario, planner: Option<&str>, overrides: Option<&str>) -> PyR
     let preset = planner.map(parse_preset).transpose().map_err(err)?;
     let spec = overrides_spec(overrides)?;
     sc.problem(preset, spec.as_ref()).map_err(err)
-}
-
-fn params_json(p: &PlannerParams) -> serde_json::Value {
-    let f = &p.field;
-    let attractive = match f.attractive.kind {
-        apfplan::field::AttractiveKind::Quadratic => json!({"kind": "quadratic", "gain": f.attractive.gain}),
-        apfplan::field::AttractiveKind::Conic { switch_distance } => {
-            json!({"kind": "conic", "gain": f.attractive.gain, "switch_distance": switch_distance})
-        }
-    };
-    let repulsive = json!({
-        "kind": match f.repulsive.kind { apfplan::field::RepulsiveKind::Paper => "paper", apfplan::field::RepulsiveKind::Khatib => "khatib" },
-        "gain": f.repulsive.gain, "influence": f.repulsive.influence, "velocity_gain": f.repulsive.velocity_gain,
-    });
-    let goal_factor = match f.goal_factor {
-        apfplan::field::GoalFactor::None => json!({"kind": "none"}),
-        apfplan::field::GoalFactor::Exponential { scale } => json!({"kind": "exponential", "scale": scale}),
-        apfplan::field::GoalFactor::Power { scale, exponent } => json!({"kind": "power", "scale": scale, "exponent": exponent}),
-    };
-    let e = &p.escape;
-    let vt = &e.virtual_target;
-    let bf = &e.boundary;
-    let chain: Vec<&str> = e.chain().map(EscapeKind::name).collect();
-    // Flat, in the scenario schema's own shape, so a reproduction file can be written from it.
-    let escape = json!({
-        "kind": match chain.len() { 0 => json!("none"), 1 => json!(chain[0]), _ => json!(chain) },
-        "max_escapes": e.max_escapes,
-        "placement": match vt.placement { Placement::GoalOffset => "goal-offset", Placement::Lateral => "lateral" },
-        "offset": vt.offset, "lateral": vt.lateral, "gain": vt.gain,
-        "hold_steps": vt.hold_steps, "release_distance": vt.release_distance,
-        "clearance": bf.clearance, "lookahead": bf.lookahead,
-        "leave": match bf.leave { LeaveRule::Distance => "distance", LeaveRule::Bug2 => "bug2" },
-        "side": match bf.side { TurnSide::Auto => "auto", TurnSide::Left => "left", TurnSide::Right => "right" },
-        "walk_steps": e.random_walk.steps, "walk_growth": e.random_walk.growth, "seed": e.random_walk.seed,
-        "obstacle_radius": e.virtual_obstacle.radius, "obstacle_gain": e.virtual_obstacle.gain,
-    });
-    let motion = match p.motion {
-        Motion::Step => json!({"kind": "step"}),
-        Motion::Gradient { alpha } => json!({"kind": "gradient", "alpha": alpha}),
-    };
-    let mut out = json!({
-        "step": p.step, "max_steps": p.max_steps, "goal_tolerance": p.goal_tolerance, "motion": motion,
-        "attractive": attractive, "repulsive": repulsive, "goal_factor": goal_factor, "escape": escape,
-        "smooth": match p.smooth { None => json!(false), Some(m) => json!(m) },
-        "stall": {"force_threshold": p.stall.force_threshold, "window": p.stall.window, "fraction": p.stall.fraction},
-    });
-    if let Some(g) = p.guide {
-        out["guide"] = json!({"lookahead": g.lookahead});
-    }
-    out
 }
 
 /// The result of one plan; the Python `PlanResult` wraps it without copying.
@@ -363,10 +325,15 @@ fn plan_many<'py>(
     out.map_err(|e| PyValueError::new_err(format!("cannot start {jobs} threads: {e}")))
 }
 
+/// Potential (M) and force (M×2).
+type PotentialAndForce<'py> = (Bound<'py, numpy::PyArray1<f64>>, Bound<'py, numpy::PyArray2<f64>>);
+
 /// Total potential (M) and force (M×2) of a planner's field at M points, with the obstacles
-/// in their poses at time `t`.
+/// in their poses at time `t`; with `plan` and `step`, the field that plan followed at that
+/// step (its virtual target and virtual obstacles included).
 #[pyfunction]
-#[pyo3(signature = (scenario, points, planner=None, overrides=None, t=0.0))]
+#[pyo3(signature = (scenario, points, planner=None, overrides=None, t=0.0, plan=None, step=0))]
+#[allow(clippy::too_many_arguments)]
 fn field<'py>(
     py: Python<'py>,
     scenario: &CoreScenario,
@@ -374,8 +341,12 @@ fn field<'py>(
     planner: Option<&str>,
     overrides: Option<&str>,
     t: f64,
-) -> PyResult<(Bound<'py, numpy::PyArray1<f64>>, Bound<'py, numpy::PyArray2<f64>>)> {
+    plan: Option<&CorePlan>,
+    step: usize,
+) -> PyResult<PotentialAndForce<'py>> {
     let pb = problem(&scenario.inner, planner, overrides)?;
+    // The escapes' terms of the field that `plan` followed at `step` (none without a plan).
+    let terms = plan.map_or(FieldTerms::NONE, |p| p.r.field_terms_at(step));
     let pts = points.as_array();
     if pts.ncols() != 2 {
         return Err(PyValueError::new_err(format!("points must be an M x 2 array, got {} columns", pts.ncols())));
@@ -386,7 +357,7 @@ fn field<'py>(
         let mut f = Vec::with_capacity(pts.len() * 2);
         let mut poses = apfplan::world::PoseCache::at(&pb.world, t);
         for &p in &pts {
-            let s = evaluate_field_at(&pb.params.field, &pb.world, &mut poses, t, pb.radius, pb.goal, p, &FieldTerms::NONE);
+            let s = evaluate_field_at(&pb.params.field, &pb.world, &mut poses, t, pb.radius, pb.goal, p, &terms);
             u.push(s.potential);
             f.push(-s.gradient.x);
             f.push(-s.gradient.y);
@@ -423,7 +394,7 @@ fn generate(py: Python<'_>, family: &str, seed: u64, count: u64) -> PyResult<Vec
         let names = families();
         let hint = apfplan::scenario::did_you_mean(family, names.iter().copied())
             .map_or_else(|| format!("; families: {}", names.join(", ")), |s| format!(" (did you mean `{s}`?)"));
-        ScenarioError::new_err(format!("unknown family `{family}`{hint}"))
+        bad(format!("unknown family `{family}`{hint}"))
     })?;
     let out = py.detach(|| apfplan::generate::generate_many(fam, seed, count)).map_err(err)?;
     Ok(out.into_iter().map(|inner| CoreScenario { inner }).collect())
@@ -504,7 +475,7 @@ impl CoreGrid {
             None => None,
             Some("occupied") => Some(UnknownCells::Occupied),
             Some("free") => Some(UnknownCells::Free),
-            Some(u) => return Err(ScenarioError::new_err(format!("unknown: expected occupied or free, got `{u}`"))),
+            Some(u) => return Err(bad(format!("unknown: expected occupied or free, got `{u}`"))),
         };
         let spec = MapSpec { file: Some(file.to_string()), resolution, origin: origin.map(|o| [o.0, o.1]), unknown, ..MapSpec::default() };
         let files = dir_source(base_dir);
@@ -558,7 +529,7 @@ impl CoreGrid {
 #[allow(clippy::type_complexity)]
 #[pyfunction]
 fn parse_scen(text: &str) -> PyResult<Vec<(u64, u32, String, usize, usize, (usize, usize), (usize, usize), f64)>> {
-    let ps = apfplan::map::parse_scen(text).map_err(|e| ScenarioError::new_err(e.to_string()))?;
+    let ps = apfplan::map::parse_scen(text).map_err(|e| raise("MapError", &e.message, None, (e.line > 0).then_some(e.line), &e.key))?;
     Ok(ps.into_iter().map(|p| (p.line, p.bucket, p.map, p.width, p.height, p.start, p.goal, p.optimal)).collect())
 }
 
@@ -566,6 +537,13 @@ fn parse_scen(text: &str) -> PyResult<Vec<(u64, u32, String, usize, usize, (usiz
 #[pyfunction]
 fn presets() -> Vec<(&'static str, &'static str)> {
     Preset::ALL.iter().map(|p| (p.name(), p.summary())).collect()
+}
+
+/// The core's catalogues as JSON: statuses, escape kinds, presets (with their parameters for
+/// a unit diagonal), the default preset, generator families, numeric limits.
+#[pyfunction]
+fn catalogue() -> String {
+    serde_json::to_string(&apfplan::catalogue::catalogue()).expect("the catalogue serialises")
 }
 
 #[pymodule]
@@ -578,13 +556,13 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plan_many, m)?)?;
     m.add_function(wrap_pyfunction!(field, m)?)?;
     m.add_function(wrap_pyfunction!(presets, m)?)?;
+    m.add_function(wrap_pyfunction!(catalogue, m)?)?;
     m.add_function(wrap_pyfunction!(families, m)?)?;
     m.add_function(wrap_pyfunction!(generate, m)?)?;
     m.add_function(wrap_pyfunction!(shortest_path, m)?)?;
     m.add_function(wrap_pyfunction!(grid_astar, m)?)?;
     m.add_function(wrap_pyfunction!(path_metrics, m)?)?;
     m.add_function(wrap_pyfunction!(is_free, m)?)?;
-    m.add("ScenarioError", m.py().get_type::<ScenarioError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

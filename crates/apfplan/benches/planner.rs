@@ -112,7 +112,7 @@ fn bench_moving(c: &mut Criterion) {
             g.bench_function(format!("{layout}/{label}/{m}"), |b| {
                 b.iter(|| {
                     k += 1;
-                    let t = if k % 2 == 0 { T } else { T + 0.05 };
+                    let t = if k.is_multiple_of(2) { T } else { T + 0.05 };
                     let s = evaluate_field_at(&params.field, world, &mut poses, t, 0.0, goal, black_box(p), &FieldTerms::NONE);
                     let f = s.force();
                     let next = p + f * (params.step / f.norm());

@@ -15,7 +15,7 @@ fn hwm() -> String {
 
 fn main() {
     let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(4096);
-    let cells: Vec<bool> = (0..n * n).map(|k| (k % n) % 97 == 0 || (k / n) % 131 == 0).collect();
+    let cells: Vec<bool> = (0..n * n).map(|k| (k % n).is_multiple_of(97) || (k / n).is_multiple_of(131)).collect();
     let grid = OccupancyGrid::new(n, n, 0.05, Vec2::ZERO, 0.0, cells).unwrap();
     println!("{n} x {n} grid built; peak RSS {}", hwm());
     let t = Instant::now();

@@ -20,12 +20,16 @@
 //! | total field and force | [`field::evaluate_field`] | eq. 5 |
 //! | presets | [`planner::Preset`] | §2, §3 |
 //! | stall detection | [`planner::StallDetector`] | local minimum, oscillation |
-//! | virtual target escape | [`planner::VirtualTargetEscape`] | §3.2 |
-//! | boundary following (distance-decrease / Bug2 leave, unreachable proof) | [`planner::BoundaryFollower`] | |
-//! | random-walk escape (Barraquand & Latombe) | [`planner::RandomWalker`] | |
-//! | virtual obstacles | [`field::VirtualObstacle`] | |
-//! | guided planner: carrot on a global path | [`planner::Carrot`] | |
-//! | the planner | [`planner::plan`] | §4 |
+//! | the driver (step loop) | [`planner::plan`] | §4 |
+//! | escapes as strategies (one trait, a chain) | [`planner::escape::Escape`], [`planner::escape::EscapeChain`] | |
+//! | virtual target escape (placement, release; the field term) | [`planner::escape::VirtualTargetEscape`], [`field::VirtualTarget`] | §3.2 |
+//! | boundary following (distance-decrease / Bug2 leave, closed-loop claim) | [`planner::escape::BoundaryFollowing`] | |
+//! | random-walk escape (Barraquand & Latombe) | [`planner::escape::RandomWalk`] | |
+//! | virtual obstacles (placement; the field term) | [`planner::escape::VirtualObstacles`], [`field::VirtualObstacle`] | |
+//! | stages: global guide (visibility graph, A* on maps), carrot, smoothing | [`planner::stages`] | |
+//! | proof of unreachability (connectivity) | [`shortest_path::provably_disconnected`] | |
+//! | world queries: nearest boundary, swept clearance | [`world::World::nearest_boundary`], [`world::World::segment_clearance`] | |
+//! | catalogues (statuses, escapes, presets, families, limits) | [`catalogue::catalogue`] | |
 //! | scenario schema and validation | [`scenario`] | |
 //! | triangulation (ear clipping) | [`geometry::triangulate`] | |
 //! | optimal length for a disc robot (visibility graph, lower and upper bound) | [`shortest_path::shortest_path`] | |
@@ -44,6 +48,7 @@
 
 pub mod baselines;
 pub mod batch;
+pub mod catalogue;
 pub mod field;
 pub mod generate;
 pub mod geometry;

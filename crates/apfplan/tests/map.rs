@@ -434,7 +434,7 @@ fn map_and_polygons_give_the_same_plan_outcome() {
     {
         for preset in [Preset::Traditional, Preset::Paper] {
             let params = preset.params(lo.distance(hi));
-            let a = plan(&apfplan::Problem { world: map_world.clone(), start, goal, radius: 0.5, params: params.clone() });
+            let a = plan(&apfplan::Problem { world: map_world.clone(), start, goal, radius: 0.5, params });
             let b = plan(&apfplan::Problem { world: poly_world.clone(), start, goal, radius: 0.5, params });
             assert_eq!(a.status, b.status, "{preset:?} {start:?} -> {goal:?}");
             // clearances agree (exact on both sides, up to the path's own differences)

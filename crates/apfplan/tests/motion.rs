@@ -811,7 +811,7 @@ fn time_step_must_be_positive_and_finite() {
 fn velocity_gain_must_be_non_negative() {
     let ok = with_motion("{kind: linear, velocity: [1, 0]}");
     let e = err(&format!("{ok}planner: {{repulsive: {{velocity_gain: -1}}}}\n"));
-    assert!(e.contains("planner.repulsive.velocity_gain: must be >= 0"), "{e}");
+    assert!(e.contains("planner.repulsive.velocity_gain: must be in [0, "), "{e}");
     let sc = Scenario::from_text(&format!("{ok}planner: {{repulsive: {{velocity_gain: 0.25}}}}\n")).unwrap();
     assert_eq!(sc.planner_params(None, None).unwrap().field.repulsive.velocity_gain, 0.25);
     assert_eq!(Scenario::from_text(&ok).unwrap().planner_params(None, None).unwrap().field.repulsive.velocity_gain, 0.0);
@@ -887,9 +887,9 @@ fn velocity_gain_uses_the_normal_component_only() {
     assert_close(world.shapes_at(1.0)[0].distance(v(40.0, 50.0)).1, v(43.0, 50.0), 1e-9);
     let mut field = sc.planner_params(Some(Preset::Traditional), None).unwrap().field;
     let p = v(40.0, 50.0);
-    let plain = evaluate_field_at(&field, world, &mut PoseCache::at(&world, 1.0), 1.0, 1.0, p, p, &FieldTerms::NONE);
+    let plain = evaluate_field_at(&field, world, &mut PoseCache::at(world, 1.0), 1.0, 1.0, p, p, &FieldTerms::NONE);
     field.repulsive.velocity_gain = 0.25;
-    let aware = evaluate_field_at(&field, world, &mut PoseCache::at(&world, 1.0), 1.0, 1.0, p, p, &FieldTerms::NONE);
+    let aware = evaluate_field_at(&field, world, &mut PoseCache::at(world, 1.0), 1.0, 1.0, p, p, &FieldTerms::NONE);
     assert_close(aware.force(), plain.force() * 1.5, 1e-9 * plain.force().norm());
 }
 

@@ -49,7 +49,8 @@ pub fn shortcut(world: &World, path: &[Vec2], radius: f64) -> Vec<Vec2> {
     out
 }
 
-/// Points along the polyline at most `step` apart (each segment cut into equal pieces).
+/// Points along the polyline at most `step` apart (each segment cut into equal pieces); the
+/// polyline's own points are kept exactly.
 pub fn resample(path: &[Vec2], step: f64) -> Vec<Vec2> {
     let mut out = Vec::with_capacity(path.len());
     if let Some(&first) = path.first() {
@@ -57,9 +58,10 @@ pub fn resample(path: &[Vec2], step: f64) -> Vec<Vec2> {
     }
     for w in path.windows(2) {
         let n = ((w[0].distance(w[1]) / step).ceil() as usize).max(1);
-        for k in 1..=n {
+        for k in 1..n {
             out.push(w[0] + (w[1] - w[0]) * (k as f64 / n as f64));
         }
+        out.push(w[1]);
     }
     out
 }

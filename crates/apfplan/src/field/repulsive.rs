@@ -1,8 +1,9 @@
 //! Repulsive potential of one obstacle as a function of the clearance ρ (the distance to the
 //! obstacle minus the robot radius), zero beyond the influence distance d0.
 
-/// Shape of the repulsive potential.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// Shape of the repulsive potential (`paper`, `khatib` in scenario files).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum RepulsiveKind {
     /// U = ½·η·(1/ρ² − 1/d0²) (paper eq. 2); force η/ρ³·∇ρ (paper eq. 4).
     Paper,

@@ -42,6 +42,17 @@ impl Family {
         Family::ALL.into_iter().find(|f| f.name() == s)
     }
 
+    /// One line that says what the family is.
+    pub fn summary(self) -> &'static str {
+        match self {
+            Family::Random => "8-16 mixed obstacles (discs, rotated rectangles, triangles, convex polygons) in 100 x 100",
+            Family::Gnron => "goal non-reachable with obstacles nearby: the goal within the influence distance of an obstacle",
+            Family::UTrap => "a U of three bars between start and goal, opening toward the start",
+            Family::NarrowGap => "a wall across the workspace with one gap of 1.5-4 robot diameters",
+            Family::Lattice => "clutter of small cylinders on a lattice grown by a cellular automaton",
+        }
+    }
+
     pub(crate) fn draw(self, r: &mut ChaCha8Rng) -> Draw {
         match self {
             Family::Random => random(r),

@@ -77,7 +77,7 @@ pub fn parse_ros_yaml(text: &str) -> Result<RosMapMeta, MapError> {
         return Err(MapError::new(
             line(&y.resolution),
             "resolution",
-            format!("must be in [1e-6, 1e9] (metres per cell), got {}", crate::scenario::show_number(res)),
+            format!("must be in [{MIN_RESOLUTION:e}, {MAX_RESOLUTION:e}] (metres per cell), got {}", crate::scenario::show_number(res)),
         ));
     }
     let o = &y.origin.value;

@@ -191,21 +191,35 @@ impl<'a> Run<'a> {
         false
     }
 
-    /// Within the goal tolerance: the last leg to the goal itself, one time step, swept like
-    /// any step; false (planning goes on) when it is not clear.
+    /// Within the goal tolerance: the last leg to the goal itself, swept like any step (in
+    /// pieces of at most one step length, one time step each); false (planning goes on) when
+    /// it is not clear.
     fn final_leg(&mut self, clearance: f64, t: f64) -> bool {
-        if self.p == self.goal {
+        let d = self.p.distance(self.goal);
+        if d == 0.0 {
             return true;
         }
+        let n = (d / self.params.step).ceil().max(1.0) as usize;
         let dt = self.world.time_step;
-        if self.world.swept_contact_during(self.p, self.goal, self.radius, clearance, &mut self.poses, t, dt).is_some() {
-            return false;
+        let (from, mut poses) = (self.p, self.poses.clone());
+        let (mut c, mut least) = (clearance, self.min_clearance);
+        let mut leg = Vec::with_capacity(n);
+        for k in 1..=n {
+            let a = leg.last().copied().unwrap_or(from);
+            let b = if k == n { self.goal } else { from + (self.goal - from) * (k as f64 / n as f64) };
+            let tk = t + (k - 1) as f64 * dt;
+            if self.world.swept_contact_during(a, b, self.radius, c, &mut poses, tk, dt).is_some() {
+                return false;
+            }
+            c = self.field.sample(&mut poses, tk + dt, b, &self.terms).clearance;
+            least = least.min(c);
+            leg.push(b);
         }
-        self.steps += 1;
+        self.steps += n;
         self.p = self.goal;
-        self.path.push(self.goal);
-        let at_goal = self.field.sample(&mut self.poses, t + dt, self.goal, &self.terms);
-        self.min_clearance = self.min_clearance.min(at_goal.clearance);
+        self.path.extend(leg);
+        self.min_clearance = least;
+        self.poses = poses;
         true
     }
 

@@ -16,7 +16,7 @@ pub use driver::{plan, plan_in};
 pub use escape::{BoundaryFollower, EscapeEvent, FieldTerm, FollowStep, RandomWalker, VirtualTargetEscape};
 pub use params::{
     BoundaryParams, EscapeKind, EscapeParams, GuideParams, LeaveRule, Motion, Placement, PlannerParams, Preset, RandomWalkParams, StallParams, TurnSide,
-    VirtualObstacleParams, VirtualTargetParams,
+    VirtualObstacleParams, VirtualTargetParams, PRESET_NAMES,
 };
 pub use problem::{CollisionInfo, PlanResult, Problem};
 pub use stages::Carrot;

@@ -23,7 +23,8 @@ pub struct StallParams {
 }
 
 /// Where the paper's virtual target is placed when a stall is detected.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum Placement {
     /// Paper-literal: at distance `offset` (ε) from the goal, perpendicular to the
     /// robot–goal line, on the side with more clearance.
@@ -50,7 +51,8 @@ pub struct VirtualTargetParams {
 }
 
 /// The escape strategies (one interface: a stall in, steps or a reshaped field out).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum EscapeKind {
     /// The paper's virtual target point near the goal (§3.2).
     VirtualTarget,
@@ -78,10 +80,21 @@ impl EscapeKind {
     pub fn from_name(s: &str) -> Option<EscapeKind> {
         EscapeKind::ALL.into_iter().find(|k| k.name() == s)
     }
+
+    /// One line that says what the strategy does.
+    pub fn summary(self) -> &'static str {
+        match self {
+            EscapeKind::VirtualTarget => "the paper's virtual target point near the goal (section 3.2)",
+            EscapeKind::BoundaryFollowing => "follow the blocking boundary at a set clearance; leave by distance decrease or Bug2",
+            EscapeKind::RandomWalk => "seeded random walks of growing length (Barraquand-Latombe)",
+            EscapeKind::VirtualObstacle => "a permanent repulsive virtual obstacle at the stall point",
+        }
+    }
 }
 
 /// When boundary following hands back to the field.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum LeaveRule {
     /// Closer to the goal than the stall point by a step, with a clear straight line toward
     /// the goal for `lookahead` (a distance-decrease rule, as in DistBug).
@@ -92,7 +105,8 @@ pub enum LeaveRule {
 }
 
 /// Which way boundary following turns.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum TurnSide {
     /// Look ahead: follow both sides (obstacles frozen) and take the one that reaches a leave
     /// point first; when neither does, the side whose tangent makes the smaller angle with
@@ -256,6 +270,9 @@ pub enum Preset {
 }
 
 impl Preset {
+    /// The planner used when a scenario names none: the paper's full method.
+    pub const DEFAULT: Preset = Preset::Paper;
+
     pub const ALL: [Preset; 12] = [
         Preset::Traditional,
         Preset::Improved,
@@ -272,20 +289,7 @@ impl Preset {
     ];
 
     pub fn name(self) -> &'static str {
-        match self {
-            Preset::Traditional => "traditional",
-            Preset::Improved => "improved",
-            Preset::Paper => "paper",
-            Preset::PaperLateral => "paper-lateral",
-            Preset::Khatib => "khatib",
-            Preset::GeCui => "ge-cui",
-            Preset::ImprovedBoundary => "improved+boundary",
-            Preset::PaperBoundary => "paper+boundary",
-            Preset::PaperBoundarySmooth => "paper+boundary+smooth",
-            Preset::ImprovedRandomWalk => "improved+random-walk",
-            Preset::ImprovedVirtualObstacle => "improved+virtual-obstacle",
-            Preset::Guided => "guided",
-        }
+        PRESET_NAMES[self as usize]
     }
 
     pub fn from_name(s: &str) -> Option<Preset> {
@@ -374,3 +378,32 @@ impl VirtualTargetParams {
         VirtualTargetParams { placement, offset: 0.5 * step, lateral: 0.5, gain: 5.0, hold_steps: 80, release_distance: d0 }
     }
 }
+
+impl serde::Serialize for Preset {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Preset {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(d)?;
+        Preset::from_name(&name).ok_or_else(|| serde::de::Error::unknown_variant(&name, &PRESET_NAMES))
+    }
+}
+
+/// The presets' names, in [`Preset::ALL`]'s order.
+pub const PRESET_NAMES: [&str; 12] = [
+    "traditional",
+    "improved",
+    "paper",
+    "paper-lateral",
+    "khatib",
+    "ge-cui",
+    "improved+boundary",
+    "paper+boundary",
+    "paper+boundary+smooth",
+    "improved+random-walk",
+    "improved+virtual-obstacle",
+    "guided",
+];

@@ -65,4 +65,3 @@ impl PlanResult {
         field_terms_at(&self.escapes, step)
     }
 }
-

@@ -1,7 +1,8 @@
 //! How a plan ended. Exactly one status per plan; `Reached` only when the goal was reached.
 
 /// The outcome of a plan.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Status {
     /// The robot is within the goal tolerance.
     Reached,
@@ -9,15 +10,34 @@ pub enum Status {
     Collision,
     /// The robot stalled (zero force or oscillation) and no escape was left.
     LocalMinimum,
-    /// Proven unreachable at the planner's settings: boundary following went all the way
-    /// around the blocking obstacles (at its clearance) without a leave point, or the guided
-    /// planner found no global path.
+    /// Proven unreachable: an escape (boundary following around a closed boundary) or the
+    /// guide stage claimed it, and the independent connectivity check
+    /// ([`crate::shortest_path::provably_disconnected`]) proves that the robot's and the
+    /// goal's free-space components differ.
     Unreachable,
     /// The step budget ran out before any other outcome.
     MaxSteps,
 }
 
 impl Status {
+    /// Every status, in the catalogue's order.
+    pub const ALL: [Status; 5] = [Status::Reached, Status::Collision, Status::LocalMinimum, Status::Unreachable, Status::MaxSteps];
+
+    /// One line that says what the status means.
+    pub fn summary(self) -> &'static str {
+        match self {
+            Status::Reached => "the robot reached the goal: the last path point is the goal itself",
+            Status::Collision => "a step touched an obstacle or left the workspace",
+            Status::LocalMinimum => "the robot stalled (vanishing force or oscillation) and no escape was left",
+            Status::Unreachable => "proven unreachable: the robot's and the goal's free-space components differ",
+            Status::MaxSteps => "the step budget ran out first",
+        }
+    }
+
+    pub fn from_name(s: &str) -> Option<Status> {
+        Status::ALL.into_iter().find(|k| k.as_str() == s)
+    }
+
     pub fn as_str(self) -> &'static str {
         match self {
             Status::Reached => "reached",

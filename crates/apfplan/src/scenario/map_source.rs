@@ -85,7 +85,15 @@ pub fn load_grid(spec: &MapSpec, line: u64, files: &dyn FileSource) -> Result<Oc
     let at = |path: &str, msg: String| ScenarioError::new(path, msg).at_line(line);
     let resolution = match spec.resolution {
         Some(r) if !(r.is_finite() && (MIN_RESOLUTION..=MAX_RESOLUTION).contains(&r)) => {
-            return Err(at("map.resolution", format!("must be in [1e-6, 1e9] (world units per cell), got {}", super::show_number(r))))
+            return Err(at(
+                "map.resolution",
+                format!(
+                    "must be in [{:e}, {:e}] (world units per cell), got {}",
+                    crate::map::MIN_RESOLUTION,
+                    crate::map::MAX_RESOLUTION,
+                    super::show_number(r)
+                ),
+            ))
         }
         Some(r) => r,
         None => 1.0,

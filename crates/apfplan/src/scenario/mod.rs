@@ -7,16 +7,18 @@ mod map_source;
 mod parse;
 mod resolve;
 pub mod schema;
+mod spec_of;
 mod validate;
 
 pub use error::{did_you_mean, humanize_serde_message, ScenarioError};
 pub use map_source::{join_relative, load_grid, map_format, FileSource, MapFormat, MemoryFiles, NoFiles};
 pub use parse::{from_json_value, from_yaml_str};
-pub use resolve::parse_preset;
+pub use resolve::{parse_preset, GAIN_FACTOR_LIMIT, MAX_ESCAPES_LIMIT, MAX_STEPS_LIMIT, STALL_WINDOW_LIMIT};
 pub use schema::{MapSpec, ObstacleSpec, PlannerSpec, ScenarioSpec, ShapeKind, UnknownCells};
 pub use validate::obstacle_shape;
 /// A number as error messages show it (scientific notation when huge or tiny).
 pub use validate::show as show_number;
+pub use validate::COORDINATE_LIMIT;
 
 use crate::geometry::Vec2;
 use crate::map::DistanceMap;

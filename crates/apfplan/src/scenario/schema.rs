@@ -1,6 +1,8 @@
 //! The scenario file format (YAML or JSON), version 1. Field names here are the file's keys;
 //! unknown keys are errors. Validation into a [`super::Scenario`] is in `validate.rs`.
 
+use crate::field::RepulsiveKind;
+use crate::planner::{LeaveRule, Placement, TurnSide};
 use serde::{Deserialize, Serialize};
 use serde_saphyr::Spanned;
 
@@ -266,19 +268,12 @@ pub struct AttractiveSpec {
     pub switch_distance: Option<f64>,
 }
 
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
-pub enum RepulsiveKindSpec {
-    Paper,
-    Khatib,
-}
-
 /// `planner.repulsive:`
 #[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct RepulsiveSpec {
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub kind: Option<RepulsiveKindSpec>,
+    pub kind: Option<RepulsiveKind>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gain: Option<f64>,
     /// d0.
@@ -336,28 +331,6 @@ impl NameOrList {
     }
 }
 
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
-pub enum PlacementSpec {
-    GoalOffset,
-    Lateral,
-}
-
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
-pub enum LeaveRuleSpec {
-    Distance,
-    Bug2,
-}
-
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
-pub enum TurnSideSpec {
-    Auto,
-    Left,
-    Right,
-}
-
 /// `planner.escape:` — the strategy (or a chain of them, tried in order on repeated stalls
 /// at one place) and every strategy's settings.
 #[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
@@ -371,7 +344,7 @@ pub struct EscapeSpec {
     pub max_escapes: Option<u64>,
     // virtual target
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub placement: Option<PlacementSpec>,
+    pub placement: Option<Placement>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub offset: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -386,9 +359,9 @@ pub struct EscapeSpec {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub clearance: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub leave: Option<LeaveRuleSpec>,
+    pub leave: Option<LeaveRule>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub side: Option<TurnSideSpec>,
+    pub side: Option<TurnSide>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub lookahead: Option<f64>,
     // random walk

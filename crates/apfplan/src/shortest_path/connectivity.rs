@@ -8,13 +8,14 @@
 //!   ([`Bound::Lower`]: each inflated shape shrinks, the free space grows); no path in it ⇒ no
 //!   path at all;
 //! - worlds with an occupancy-grid map: an 8-connected flood fill over a lattice of spacing h
+//!   (at most half a cell and at most the robot radius)
 //!   whose node v counts as possibly free when clearance(v) + h/√2 > 0 (every point of the
 //!   h × h square about v is within h/√2 of v, and the clearance is 1-Lipschitz), so the
 //!   possibly-free squares cover the free space; a free path crosses only such squares.
 
-use crate::world::World;
-use crate::geometry::Vec2;
 use super::{shortest_path, Bound};
+use crate::geometry::Vec2;
+use crate::world::World;
 
 /// Lattice nodes of the flood fill at most (the spacing grows to fit).
 const MAX_NODES: f64 = 4.0e6;
@@ -34,7 +35,10 @@ fn flood_fill_disconnected(world: &World, a: Vec2, b: Vec2, r: f64) -> bool {
     if !(size.x > 0.0 && size.y > 0.0) {
         return false;
     }
-    let mut h = world.map.as_ref().map_or(f64::INFINITY, |m| 0.5 * m.grid().resolution());
+    // A spacing of at most the robot radius: a node on or inside an occupied cell (distance
+    // 0) is then blocked, so a wall one cell thick separates.
+    let res = world.map.as_ref().map_or(f64::INFINITY, |m| m.grid().resolution());
+    let mut h = (0.5 * res).min(r.max(0.1 * res));
     h = h.max((size.x * size.y / MAX_NODES).sqrt());
     let (nx, ny) = ((size.x / h).ceil() as usize + 1, (size.y / h).ceil() as usize + 1);
     let slack = h * std::f64::consts::FRAC_1_SQRT_2;

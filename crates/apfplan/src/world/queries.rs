@@ -53,7 +53,8 @@ impl World {
     /// distances).
     pub fn segment_clearance(&self, a: Vec2, b: Vec2, r: f64, poses: &[Pose]) -> f64 {
         let (lo, hi) = (self.lo, self.hi);
-        let mut best = [a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y, b.x - lo.x, hi.x - b.x, b.y - lo.y, hi.y - b.y].into_iter().fold(f64::INFINITY, f64::min) - r;
+        let mut best =
+            [a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y, b.x - lo.x, hi.x - b.x, b.y - lo.y, hi.y - b.y].into_iter().fold(f64::INFINITY, f64::min) - r;
         if let Some(map) = &self.map {
             best = best.min(map.segment_distance(a, b) - r);
         }

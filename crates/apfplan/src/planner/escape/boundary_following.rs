@@ -248,7 +248,7 @@ enum Following {
 }
 
 /// The boundary-following escape: the side chosen by look-ahead on a fresh stall (kept on a
-/// repeated one), the clearance halved up to [`MAX_NARROWING`] times for passages narrower
+/// repeated one), the clearance halved up to three times for passages narrower
 /// than it, a closed loop at the smallest clearance claimed as unreachable.
 #[derive(Clone, Debug)]
 pub struct BoundaryFollowing {

@@ -63,7 +63,9 @@ pub enum EscapeStep {
     HandBack,
     /// Stuck here: a new stall; `same_place` continues this stall (the chain's level rises and
     /// the strategy may retry with other settings).
-    Stalled { same_place: bool },
+    Stalled {
+        same_place: bool,
+    },
     /// The strategy went all the way around a closed boundary: a claim that the goal is
     /// unreachable, which the driver accepts only with an independent proof.
     Closed,

@@ -1,0 +1,66 @@
+//! Wrong results found in reviews, kept fixed.
+
+use apfplan::generate::{generate, Family};
+use apfplan::geometry::{Circle, Shape, Vec2};
+use apfplan::planner::{plan, plan_in, Preset, Status};
+use apfplan::shortest_path::{provably_disconnected, shortest_path, Bound};
+use apfplan::World;
+
+#[test]
+fn a_reached_path_ends_on_the_goal_and_is_never_shorter_than_the_optimum() {
+    // `apfplan generate random --count 30 --seed 424242` benched with traditional and paper
+    // reported 8 of 60 reached paths shorter than the optimum (random-424242-0004: 74.95
+    // against 75.23): the path stopped up to the goal tolerance short of the goal.
+    for index in 0..30 {
+        let sc = generate(Family::Random, 424242, index).unwrap();
+        let lower = shortest_path(&sc.world, sc.start, sc.goal, sc.radius, Bound::Lower).unwrap().length;
+        for preset in [Preset::Traditional, Preset::Paper] {
+            let r = plan(&sc.problem(Some(preset), None).unwrap());
+            if r.reached() {
+                assert_eq!(*r.path.last().unwrap(), sc.goal, "index {index} {preset:?}");
+                assert_eq!(r.final_goal_distance, 0.0);
+                assert!(r.path_length >= lower, "index {index} {preset:?}: {} < {lower}", r.path_length);
+            }
+        }
+    }
+}
+
+/// A ring of touching-but-one circles around the goal with a gap of `gap` between two of them.
+fn ring_with_gap(gap: f64) -> (World, Vec2, Vec2) {
+    let (c, big, n) = (Vec2::new(50.0, 50.0), 12.0, 24);
+    // Circles on a ring of radius `big`, each of radius a bit more than half their spacing,
+    // except between the last and the first: there the gap is `gap` wide.
+    let spacing = 2.0 * std::f64::consts::PI * big / n as f64;
+    let radius = 0.5 * spacing + 0.2;
+    let mut obstacles = Vec::new();
+    for k in 0..n {
+        let a = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
+        let mut r = radius;
+        if k == 0 || k == n - 1 {
+            // Shrink the two circles at the gap so that the gap between them is `gap`.
+            r = 0.5 * (spacing - gap);
+        }
+        obstacles.push(Shape::Circle(Circle { center: c + Vec2::new(a.cos(), a.sin()) * big, radius: r }));
+    }
+    (World::new(Vec2::ZERO, Vec2::new(100.0, 100.0), false, obstacles), Vec2::new(50.0, 5.0), c)
+}
+
+#[test]
+fn a_closed_boundary_loop_is_unreachable_only_when_the_connectivity_check_proves_it() {
+    // A robot of radius 0.5 fits through a gap of 1.02 with 0.01 to spare: boundary following
+    // at its default clearance (halved three times) goes round the ring without a leave point,
+    // which used to be reported as `unreachable` — a false status.
+    let (w, s, g) = ring_with_gap(1.02);
+    let r = 0.5;
+    assert!(!provably_disconnected(&w, s, g, r));
+    for preset in [Preset::ImprovedBoundary, Preset::PaperBoundary, Preset::Guided] {
+        let p = preset.params(w.diagonal());
+        let result = plan_in(&w, s, g, r, &p);
+        assert_ne!(result.status, Status::Unreachable, "{preset:?}");
+    }
+    // Closed for the robot: now `unreachable` is proven.
+    let (w, s, g) = ring_with_gap(0.98);
+    assert!(provably_disconnected(&w, s, g, r));
+    let result = plan_in(&w, s, g, r, &Preset::ImprovedBoundary.params(w.diagonal()));
+    assert_eq!(result.status, Status::Unreachable);
+}
