@@ -20,11 +20,11 @@ import apfplan
 def bench(scene: str, planner: str, repeat: int) -> tuple[float, float]:
     sc = apfplan.load(scene)
     for _ in range(50):
-        apfplan.plan(sc, planner)
+        apfplan.plan(sc, planner=planner)
     wall, core = [], []
     for _ in range(repeat):
         t = time.perf_counter()
-        r = apfplan.plan(sc, planner)
+        r = apfplan.plan(sc, planner=planner)
         wall.append(time.perf_counter() - t)
         core.append(r.compute_time_s)
     return statistics.median(wall), statistics.median(core)
@@ -40,7 +40,7 @@ def main() -> None:
     for scene in ("paper-fig2", "paper-fig3"):
         for planner in ("traditional", "paper"):
             wall, core = bench(scene, planner, args.repeat)
-            steps = apfplan.plan(apfplan.load(scene), planner).steps
+            steps = apfplan.plan(apfplan.load(scene), planner=planner).steps
             print(f"| {scene} | {planner} | {steps} | {wall * 1e6:.1f} µs | {core * 1e6:.1f} µs | {wall / core:.2f} |")
     moving_vs_frozen(args.repeat)
 
@@ -56,8 +56,8 @@ def moving_vs_frozen(repeat: int) -> None:
     frozen = apfplan.Scenario.from_text(json.dumps(d))
     per_step = []
     for s in (sc, frozen):
-        steps = apfplan.plan(s, "paper").steps
-        t = statistics.median(apfplan.plan(s, "paper").compute_time_s for _ in range(repeat))
+        steps = apfplan.plan(s, planner="paper").steps
+        t = statistics.median(apfplan.plan(s, planner="paper").compute_time_s for _ in range(repeat))
         per_step.append(t / steps)
     print(f"\npaper-fig4 (paper): {per_step[0] * 1e9:.0f} ns per step moving, {per_step[1] * 1e9:.0f} ns frozen: "
           f"{per_step[0] / per_step[1]:.2f}x")

@@ -21,7 +21,7 @@ def main() -> None:
         for _ in range(3):
             t = time.perf_counter()
             for p in presets:
-                apfplan.plan_many(scs, p, jobs=jobs)
+                apfplan.plan_many(scs, planner=p, jobs=jobs)
             best = min(best, time.perf_counter() - t)
         print(f"sweep of {len(scs) * len(presets)} plans with plan_many(jobs={jobs}): {best:.3f} s")
         if jobs == 1:

@@ -30,8 +30,8 @@ def placement_table(items) -> str:
     fams = sorted({it.family for it in items})
     for fam in fams:
         scs = [it.scenario for it in items if it.family == fam]
-        a = plan_many(scs, "paper")
-        b = plan_many(scs, "paper", escape={"placement": "lateral"})
+        a = plan_many(scs, planner="paper")
+        b = plan_many(scs, planner="paper", escape={"placement": "lateral"})
         med = lambda rs: sorted(len(r.escapes) for r in rs)[len(rs) // 2]
         lines.append(f"| {fam} | {sum(r.reached for r in a)}/{len(a)} | {sum(r.reached for r in b)}/{len(b)} | {med(a)} | {med(b)} |")
     return "\n".join(lines) + "\n"
@@ -82,9 +82,10 @@ def main() -> None:
     planners = bench.all_planners()
     items = bench.resolve_sets(FAMILIES + ["bundled"], args.count, args.seed)
     t = time.perf_counter()
-    rows = bench.sweep(items, planners, results, jobs=args.jobs)
+    result = bench.sweep(items, planners, results, jobs=args.jobs)
+    rows = result.rows
     wall = time.perf_counter() - t
-    skipped = getattr(bench.sweep, "skipped", [])
+    skipped = list(result.skipped)
     md = bench.report(results, "docs/benchmarks")
     placements = placement_table(items)
     summary = bench.summarize(rows)

@@ -7,7 +7,7 @@ import apfplan
 
 sc = apfplan.load("paper-fig3")
 for planner in ("traditional", "paper"):
-    r = apfplan.plan(sc, planner)
+    r = apfplan.plan(sc, planner=planner)
     print(f"{planner:12} {r.status:14} steps={r.steps:4d} length={r.path_length:7.1f} "
           f"min clearance={r.min_clearance:5.2f} escapes={len(r.escapes)}")
     for e in r.escapes:

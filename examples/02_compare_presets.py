@@ -13,7 +13,7 @@ out.mkdir(parents=True, exist_ok=True)
 presets = [name for name, _ in apfplan.presets()]
 for name in apfplan.bundled_names():
     sc = apfplan.load(name)
-    results = [apfplan.plan(sc, p) for p in presets]
+    results = [apfplan.plan(sc, planner=p) for p in presets]
     print(name.ljust(16), "  ".join(f"{r.planner}={r.status}" for r in results))
     save(plot_plans(sc, results), str(out / f"{name}-presets.png"))
 print(f"pictures in {out}/")

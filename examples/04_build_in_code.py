@@ -24,7 +24,7 @@ sc = Scenario(
 )
 Path("out").mkdir(exist_ok=True)
 Path("out/corridor.yaml").write_text(sc.to_yaml())
-results = [apfplan.plan(sc, "traditional"), apfplan.plan(sc, "paper"), apfplan.plan(sc, "paper", step=0.02)]
+results = [apfplan.plan(sc, planner="traditional"), apfplan.plan(sc, planner="paper"), apfplan.plan(sc, planner="paper", step=0.02)]
 results[2].planner = "paper, step 0.02"
 for r in results:
     print(r)

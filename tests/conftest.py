@@ -231,10 +231,10 @@ def check_result_invariants(sc: apfplan.Scenario, r: apfplan.PlanResult, planner
         assert not any(due(k) for k in range(e.step + 1, e.released_step))
     if r.status == "collision":
         assert r.collision is not None
-        assert r.collision["step"] == r.steps
-        assert np.array_equal(np.asarray(r.collision["point"]), r.path[-1])
-        if r.collision["obstacle"] != "workspace":
-            i = r.collision["obstacle"]
+        assert r.collision.step == r.steps
+        assert np.array_equal(np.asarray(r.collision.point), r.path[-1])
+        if r.collision.obstacle != "workspace":
+            i = r.collision.obstacle
             g = sc.obstacle_geometry()[i]
             d = segment_distance(g, r.path[-2:-1], r.path[-1:])[0] - sc.robot_radius
             assert d <= 1e-9
@@ -289,7 +289,7 @@ class _PlanCache:
     def __call__(self, name: str, planner: str | None = None) -> apfplan.PlanResult:
         key = (name, planner)
         if key not in self._cache:
-            self._cache[key] = apfplan.plan(self.scenarios[name], planner)
+            self._cache[key] = apfplan.plan(self.scenarios[name], planner=planner)
         return self._cache[key]
 
 

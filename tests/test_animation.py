@@ -50,7 +50,7 @@ def listing(d: Path) -> set[str]:
 @pytest.fixture(scope="module")
 def fig4():
     sc = apfplan.load("paper-fig4")
-    return sc, {p: apfplan.plan(sc, p) for p in ("paper", "traditional")}
+    return sc, {p: apfplan.plan(sc, planner=p) for p in ("paper", "traditional")}
 
 
 # --------------------------------------------------------------------------------------------

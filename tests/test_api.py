@@ -86,7 +86,7 @@ def test_load_file_and_json_equal_bundled(tmp_path, bundled):
         other = apfplan.load(p)
         assert other.to_dict() == sc.to_dict()
         assert other.source == str(p)
-    r1, r2 = apfplan.plan(sc, "paper"), apfplan.plan(apfplan.load(j), "paper")
+    r1, r2 = apfplan.plan(sc, planner="paper"), apfplan.plan(apfplan.load(j), planner="paper")
     assert np.array_equal(r1.path, r2.path)
 
 
@@ -334,16 +334,16 @@ def test_plan_invariants_property(problem, invariants):
         sc = Scenario(**kw)
     except ScenarioError:
         assume(False)
-    r = apfplan.plan(sc, planner, **overrides)
+    r = apfplan.plan(sc, planner=planner, **overrides)
     invariants(sc, r, planner, **overrides)
 
 
 def test_collision_result_invariants(invariants, geo):
     sc = _collision_scene()
-    r = apfplan.plan(sc, "traditional", step=5.0)
+    r = apfplan.plan(sc, planner="traditional", step=5.0)
     assert r.status == "collision" and not r.reached
     invariants(sc, r, "traditional", step=5.0)
-    assert r.collision["obstacle"] == 0
+    assert r.collision.obstacle == 0
     # the colliding end point is in the path
     assert geo.clearance(sc, r.path[-1:])[0] <= 0
 
@@ -368,7 +368,7 @@ def _wall_stall_scene() -> Scenario:
 )
 def test_min_clearance_includes_the_last_point(geo, scene, overrides, status):
     sc = scene()
-    r = apfplan.plan(sc, "traditional", **overrides)
+    r = apfplan.plan(sc, planner="traditional", **overrides)
     assert r.status == status
     assert np.isclose(r.min_clearance, geo.clearance(sc, r.path).min(), rtol=1e-12, atol=1e-12)
     if status == "collision":
@@ -379,16 +379,16 @@ def test_thin_wall_cannot_be_jumped(geo):
     """A step longer than a wall is thick still collides with it (swept test)."""
     sc = Scenario(bounds=[[0, 0], [100, 60]], start=[10, 30], goal=[90, 30],
                   obstacles=[Rectangle([50, 30], [0.5, 50])])
-    r = apfplan.plan(sc, "traditional", step=5.0, repulsive={"influence": 0.01})
+    r = apfplan.plan(sc, planner="traditional", step=5.0, repulsive={"influence": 0.01})
     assert r.status == "collision"
-    assert r.collision["obstacle"] == 0
+    assert r.collision.obstacle == 0
     assert np.all(r.path[:, 0] <= 50.25 + 5.0)
     assert geo.path_segment_clearance(sc, r.path)[-1] <= 0
 
 
 def test_max_steps_status():
     sc = apfplan.load("paper-fig3")
-    r = apfplan.plan(sc, "traditional", max_steps=3)
+    r = apfplan.plan(sc, planner="traditional", max_steps=3)
     assert r.status == "max_steps" and r.steps == 3 and len(r.path) == 4 and not r.reached
 
 
@@ -410,7 +410,7 @@ def test_within_tolerance_is_always_reached():
     sc = Scenario(bounds=[[0, 0], [100, 60]], start=[10, 30], goal=[18, 30])
     ov = dict(step=100.0, goal_tolerance=1.5, motion={"kind": "gradient", "alpha": 0.5},
               stall={"window": 1, "fraction": 0.018})
-    r = apfplan.plan(sc, "traditional", **ov)
+    r = apfplan.plan(sc, planner="traditional", **ov)
     tol = sc.planner_params("traditional", **ov)["goal_tolerance"]
     assert (r.final_goal_distance <= tol) == r.reached, (r.status, r.final_goal_distance, tol)
 
@@ -450,11 +450,11 @@ def test_step_override_changes_the_step(bundled):
     p = sc.planner_params("traditional", step=5.0)
     # a larger step keeps the default tolerance: the last step is clipped onto the goal
     assert p["step"] == 5.0 and p["goal_tolerance"] == sc.planner_params("traditional")["goal_tolerance"]
-    r = apfplan.plan(sc, "traditional", step=5.0)
+    r = apfplan.plan(sc, planner="traditional", step=5.0)
     seg = np.linalg.norm(np.diff(r.path, axis=0), axis=1)
     assert seg.max() <= 5.0 * (1 + 1e-12)
     assert np.isclose(seg[0], 5.0)  # step mode: full steps far from the goal
-    base = apfplan.plan(sc, "traditional")
+    base = apfplan.plan(sc, planner="traditional")
     assert np.isclose(np.linalg.norm(base.path[1] - base.path[0]), default)
 
 
@@ -476,9 +476,9 @@ def test_with_settings_override(bundled):
     # the original is unchanged
     assert sc.planner_params("traditional")["repulsive"]["gain"] != 1e5
     assert sc.planner == {"preset": "paper"}
-    a, b = apfplan.plan(sc, "traditional"), apfplan.plan(s2, "traditional")
+    a, b = apfplan.plan(sc, planner="traditional"), apfplan.plan(s2, planner="traditional")
     assert not (len(a.path) == len(b.path) and np.array_equal(a.path, b.path))
-    kw = apfplan.plan(sc, "traditional", repulsive={"gain": 1e5})
+    kw = apfplan.plan(sc, planner="traditional", repulsive={"gain": 1e5})
     assert np.array_equal(kw.path, b.path)
     s3 = sc.with_settings(["robot.goal=[400, 250]", "name=moved"])
     assert np.array_equal(s3.goal, [400, 250]) and s3.name == "moved"
@@ -503,13 +503,13 @@ def test_with_settings_errors(bundled, setting, message):
 def test_bad_overrides_raise(bundled):
     sc = bundled["gnron"]
     with pytest.raises(ScenarioError, match=r"planner.preset: unknown planner `papr` \(did you mean `paper`\?\)"):
-        apfplan.plan(sc, "papr")
+        apfplan.plan(sc, planner="papr")
     with pytest.raises(ScenarioError, match=r"planner.step: must be > 0"):
         apfplan.plan(sc, step=-1.0)
     with pytest.raises(ScenarioError, match=r"planner.bogus: unknown key `bogus`"):
         apfplan.plan(sc, bogus=1)
     with pytest.raises(ScenarioError):
-        apfplan.plan_many([sc], "nope")
+        apfplan.plan_many([sc], planner="nope")
 
 
 @pytest.mark.parametrize("value", [float("nan"), float("inf")])
@@ -521,16 +521,16 @@ def test_non_finite_keyword_override_names_the_field(bundled, value):
 def test_escape_budget_is_respected(bundled):
     sc = bundled["u-trap"]
     for n in (0, 1, 3):
-        r = apfplan.plan(sc, "paper", escape={"max_escapes": n})
+        r = apfplan.plan(sc, planner="paper", escape={"max_escapes": n})
         assert r.status == "local_minimum" and len(r.escapes) == n
-    r = apfplan.plan(sc, "paper", escape={"kind": "none"})
+    r = apfplan.plan(sc, planner="paper", escape={"kind": "none"})
     assert r.escapes == [] and r.status == "local_minimum"
 
 
 def test_lateral_escapes_alternate_sides(bundled):
     sc = bundled["u-trap"]
     ov = {"escape": {"placement": "lateral"}}
-    r = apfplan.plan(sc, "paper", **ov)
+    r = apfplan.plan(sc, planner="paper", **ov)
     lam = sc.planner_params("paper", **ov)["escape"]["lateral"]
     g = sc.goal
     sides = []
@@ -556,10 +556,10 @@ def _same(a: apfplan.PlanResult, b: apfplan.PlanResult) -> bool:
 @pytest.mark.parametrize("planner", ["traditional", "paper", None])
 def test_plan_many_equals_sequential_in_order(bundled, planner):
     scs = [bundled[n] for n in BUNDLED] + [bundled[n] for n in reversed(BUNDLED)]
-    many = apfplan.plan_many(scs, planner, jobs=2)
+    many = apfplan.plan_many(scs, planner=planner, jobs=2)
     assert len(many) == len(scs)
     for s, r in zip(scs, many):
-        assert _same(r, apfplan.plan(s, planner))
+        assert _same(r, apfplan.plan(s, planner=planner))
         assert np.array_equal(r.path[0], s.start)  # order kept
 
 
@@ -569,16 +569,16 @@ def test_plan_many_uses_each_scenarios_own_preset(bundled):
     many = apfplan.plan_many([trad, base, trad], jobs=2)
     assert [r.planner for r in many] == ["traditional", "paper", "traditional"]
     assert [r.status for r in many] == ["local_minimum", "reached", "local_minimum"]
-    assert _same(many[0], apfplan.plan(base, "traditional")) and _same(many[1], apfplan.plan(base, "paper"))
+    assert _same(many[0], apfplan.plan(base, planner="traditional")) and _same(many[1], apfplan.plan(base, planner="paper"))
 
 
 def test_plan_many_overrides_and_jobs(bundled):
     scs = [bundled[n] for n in BUNDLED]
-    a = apfplan.plan_many(scs, "traditional", jobs=2, step=3.0)
-    b = apfplan.plan_many(scs, "traditional", jobs=1, step=3.0)
-    c = apfplan.plan_many(scs, "traditional", step=3.0)
+    a = apfplan.plan_many(scs, planner="traditional", jobs=2, step=3.0)
+    b = apfplan.plan_many(scs, planner="traditional", jobs=1, step=3.0)
+    c = apfplan.plan_many(scs, planner="traditional", step=3.0)
     for s, x, y, z in zip(scs, a, b, c):
-        ref = apfplan.plan(s, "traditional", step=3.0)
+        ref = apfplan.plan(s, planner="traditional", step=3.0)
         assert _same(x, ref) and _same(y, ref) and _same(z, ref)
     assert apfplan.plan_many([], jobs=2) == []
 
@@ -587,6 +587,6 @@ def test_plans_are_deterministic(bundled):
     for name in BUNDLED:
         sc = bundled[name]
         for p in ("traditional", "paper"):
-            assert _same(apfplan.plan(sc, p), apfplan.plan(sc, p))
+            assert _same(apfplan.plan(sc, planner=p), apfplan.plan(sc, planner=p))
         again = apfplan.load(name)
-        assert _same(apfplan.plan(again, "paper"), apfplan.plan(sc, "paper"))
+        assert _same(apfplan.plan(again, planner="paper"), apfplan.plan(sc, planner="paper"))

@@ -182,8 +182,8 @@ def test_gnron_goal_within_influence_of_an_obstacle(geo):
         surface = min(float(geo.shape_distance(g, sc.goal)[0][0]) for g in sc.obstacle_geometry())
         assert surface < influence
         # and the core agrees: the traditional field at the goal has a repulsive part
-        u = apfplan.potential(sc, sc.goal, "traditional")[0]
-        u_out_of_reach = apfplan.potential(sc, sc.goal, "traditional", repulsive={"influence": c / 2})[0]
+        u = apfplan.potential(sc, sc.goal, planner="traditional")[0]
+        u_out_of_reach = apfplan.potential(sc, sc.goal, planner="traditional", repulsive={"influence": c / 2})[0]
         assert u > u_out_of_reach
 
 
@@ -297,7 +297,7 @@ def test_optimum_never_longer_than_a_found_path(family, sample):
                 assert _core.path_metrics(sc._core, path)["path_length"] >= lo - 1e-6, (sc.name, smooth)
                 checked += 1
     for preset, _ in apfplan.presets():
-        for sc, r in zip(sample[family], apfplan.plan_many(sample[family], preset, jobs=2)):
+        for sc, r in zip(sample[family], apfplan.plan_many(sample[family], planner=preset, jobs=2)):
             if not r.reached:
                 continue
             # a reached APF path ends within goal_tolerance of the goal; with the last leg to the
@@ -324,7 +324,7 @@ def test_optimum_never_longer_than_ompl_paths():
 
 def test_reached_length_ratio_is_at_least_one():
     items = bench.resolve_sets(["narrow-gap"], count=10, seed=3)
-    rows = bench.sweep(items, ["traditional"], None)
+    rows = bench.sweep(items, ["traditional"], None).rows
     ratios = [r["length_ratio"] for r in rows if r["reached"]]
     assert ratios
     assert min(ratios) >= 1 - 1e-9
@@ -407,8 +407,8 @@ def test_plan_many_equals_sequential_plans_in_order():
     scs = [sc for f in FAMILIES for sc in _gen(f, 6, 2)]
     assert len(scs) == 30
     for preset in ("traditional", "paper"):
-        seq = [apfplan.plan(sc, preset) for sc in scs]
-        par = apfplan.plan_many(scs, preset, jobs=2)
+        seq = [apfplan.plan(sc, planner=preset) for sc in scs]
+        par = apfplan.plan_many(scs, planner=preset, jobs=2)
         assert len(par) == len(seq)
         for sc, a, b in zip(scs, seq, par):
             assert b.planner == a.planner == preset
@@ -418,8 +418,8 @@ def test_plan_many_equals_sequential_plans_in_order():
             assert b.path_length == a.path_length and b.min_clearance == a.min_clearance
         # the results differ between scenarios, so equal lists mean the order is kept
         assert len({(r.steps, r.path_length) for r in par}) > 20
-    rev = apfplan.plan_many(scs[::-1], "paper", jobs=2)
-    assert [r.path_length for r in rev] == [r.path_length for r in apfplan.plan_many(scs, "paper", jobs=2)][::-1]
+    rev = apfplan.plan_many(scs[::-1], planner="paper", jobs=2)
+    assert [r.path_length for r in rev] == [r.path_length for r in apfplan.plan_many(scs, planner="paper", jobs=2)][::-1]
 
 
 # --------------------------------------------------------------------------------------------
@@ -433,7 +433,7 @@ def sweep_items() -> list[bench.Item]:
 @pytest.fixture(scope="module")
 def full_sweep(sweep_items, tmp_path_factory):
     out = tmp_path_factory.mktemp("sweep") / "full.csv"
-    rows = bench.sweep(sweep_items, SWEEP_PLANNERS, out, jobs=2, chunk=5)
+    rows = bench.sweep(sweep_items, SWEEP_PLANNERS, out, jobs=2, chunk=5).rows
     return out, rows
 
 
@@ -441,7 +441,7 @@ def _last_leg(it, planner):
     """Distance from a run's last path point to the goal (APF stops within the tolerance)."""
     if planner in bench.GRID_PLANNERS or planner in bench.OMPL_PLANNERS:
         return 0.0
-    return apfplan.plan(it.scenario, planner).final_goal_distance
+    return apfplan.plan(it.scenario, planner=planner).final_goal_distance
 
 
 def test_resolve_sets_items(sweep_items):
@@ -494,7 +494,7 @@ def test_sweep_rows_match_direct_plans(full_sweep, sweep_items):
     _, rows = full_sweep
     it = sweep_items[0]
     r = next(r for r in rows if r["scenario"] == it.id and r["planner"] == "paper")
-    p = apfplan.plan(it.scenario, "paper")
+    p = apfplan.plan(it.scenario, planner="paper")
     assert (r["status"], r["steps"], r["escapes"]) == (p.status, p.steps, len(p.escapes))
     assert r["path_length"] == pytest.approx(p.path_length, rel=1e-12)
     assert r["min_clearance"] == pytest.approx(p.min_clearance, rel=1e-12)
@@ -511,7 +511,7 @@ def test_sweep_interrupted_and_resumed_equals_uninterrupted(full_sweep, sweep_it
     assert len(bench.read_rows(out)) == 5  # the finished chunk is on disk
     seen: list = []
     rows = bench.sweep(sweep_items, SWEEP_PLANNERS, out, chunk=5, resume=True,
-                       progress=lambda d, n: seen.append((d, n)))
+                       progress=lambda d, n: seen.append((d, n))).rows
     assert seen and seen[-1] == (total - 5, total - 5)  # only the missing runs were run
     full = bench.read_rows(out_full)
     assert _key(bench.read_rows(out)) == _key(full)
@@ -519,7 +519,7 @@ def test_sweep_interrupted_and_resumed_equals_uninterrupted(full_sweep, sweep_it
     assert len(bench.read_rows(out)) == total
     # resuming a complete file runs nothing and changes nothing
     before = out.read_bytes()
-    again = bench.sweep(sweep_items, SWEEP_PLANNERS, out, resume=True, progress=lambda d, n: pytest.fail("ran"))
+    again = bench.sweep(sweep_items, SWEEP_PLANNERS, out, resume=True, progress=lambda d, n: pytest.fail("ran")).rows
     assert out.read_bytes() == before and _key(again) == _key(full)
 
 
@@ -551,7 +551,7 @@ def test_sweep_on_dask_equals_local(full_sweep, sweep_items, tmp_path):
     pytest.importorskip("dask.distributed")
     out_full, _ = full_sweep
     out = tmp_path / "dask.csv"
-    rows = bench.sweep(sweep_items, SWEEP_PLANNERS, out, chunk=5, dask="local:2")
+    rows = bench.sweep(sweep_items, SWEEP_PLANNERS, out, chunk=5, dask="local:2").rows
     full = bench.read_rows(out_full)
     assert _key(rows) == _key(full)
     assert _key(bench.read_rows(out)) == _key(full)
@@ -561,7 +561,7 @@ def test_sweep_parquet_round_trip(full_sweep, sweep_items, tmp_path):
     pytest.importorskip("pyarrow")
     out_full, _ = full_sweep
     out = tmp_path / "r.parquet"
-    rows = bench.sweep(sweep_items, SWEEP_PLANNERS, out, chunk=5)
+    rows = bench.sweep(sweep_items, SWEEP_PLANNERS, out, chunk=5).rows
     assert out.exists() and not (tmp_path / "r.parquet.partial.csv").exists()
     back = bench.read_rows(out)
     assert back == _as_strings(rows)  # timings included: the same run
@@ -596,8 +596,10 @@ def test_sweep_parquet_resume_after_hard_crash(full_sweep, sweep_items, tmp_path
 def test_sweep_with_ompl_baselines():
     pytest.importorskip("ompl")
     items = bench.resolve_sets(["narrow-gap"], count=2, seed=4)
-    rows = bench.sweep(items, list(bench.OMPL_PLANNERS), None)
-    assert len(rows) == 4 and bench.sweep.skipped == []
+    result = bench.sweep(items, list(bench.OMPL_PLANNERS), None)
+    rows = result.rows
+    assert result.skipped == ()
+    assert len(rows) == 4
     for r in rows:
         assert r["status"] in ("reached", "collision", "failed")
         assert r["reached"] is (r["status"] == "reached")
@@ -765,7 +767,7 @@ def test_wilson_contains_the_proportion_exactly():
 def test_report_with_full_success(tmp_path):
     items = bench.resolve_sets(["narrow-gap"], count=4, seed=0)
     results = tmp_path / "r.csv"
-    rows = bench.sweep(items, ["astar"], results)
+    rows = bench.sweep(items, ["astar"], results).rows
     assert [r["reached"] for r in rows] == [True] * 4  # the precondition: 4 of 4 reached
     md = bench.report(results, tmp_path / "rep")
     assert md.is_file() and (tmp_path / "rep" / "success.png").is_file()
@@ -777,7 +779,7 @@ def test_sweep_on_dask_reads_map_files(tmp_path):
     from apfplan.scenario import bundled_map_dir
 
     items = bench.resolve_sets([str(bundled_map_dir() / "office-map.yaml")], 1, 1)
-    local = bench.sweep(items, ["paper"], tmp_path / "local.csv")
-    remote = bench.sweep(items, ["paper"], tmp_path / "dask.csv", dask="local:1")
+    local = bench.sweep(items, ["paper"], tmp_path / "local.csv").rows
+    remote = bench.sweep(items, ["paper"], tmp_path / "dask.csv", dask="local:1").rows
     assert [r["status"] for r in remote] == [r["status"] for r in local] == ["reached"]
     assert remote[0]["path_length"] == local[0]["path_length"]

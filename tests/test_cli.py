@@ -49,7 +49,7 @@ def test_plan_json_paper_reaches(capsys, bundled):
     d = json.loads(out)
     assert isinstance(d, dict)
     assert REQUIRED_KEYS <= set(d)
-    r = apfplan.plan(bundled["paper-fig3"], "paper")
+    r = apfplan.plan(bundled["paper-fig3"], planner="paper")
     assert d["status"] == "reached" and d["reached"] is True
     assert d["steps"] == r.steps and d["path_length"] == r.path_length
     assert d["min_clearance"] == r.min_clearance
@@ -86,7 +86,7 @@ def test_plan_writes_csv(capsys, tmp_path, bundled):
     target = tmp_path / "path.csv"
     rc, out, err = run(capsys, "plan", "paper-fig3", "--planner", "paper", "-o", target)
     assert rc == 0 and err == ""
-    r = apfplan.plan(bundled["paper-fig3"], "paper")
+    r = apfplan.plan(bundled["paper-fig3"], planner="paper")
     with target.open(newline="") as fh:
         rows = list(csv.reader(fh))
     assert rows[0] == ["step", "t", "x", "y"]
@@ -103,7 +103,7 @@ def test_plan_writes_json(capsys, tmp_path, bundled):
     rc, out, err = run(capsys, "plan", "paper-fig3", "--planner", "traditional", "-o", target)
     assert rc == 1 and err == ""  # written although not reached
     d = json.loads(target.read_text())
-    r = apfplan.plan(bundled["paper-fig3"], "traditional")
+    r = apfplan.plan(bundled["paper-fig3"], planner="traditional")
     assert d["status"] == r.status == "local_minimum"
     assert d["steps"] == r.steps and d["path_length"] == r.path_length
     assert np.array_equal(np.array(d["path"]), r.path)
@@ -121,7 +121,7 @@ def test_plan_overwrites_existing_output(capsys, tmp_path):
 
 def test_plan_set_override(capsys, bundled):
     rc, out, _ = run(capsys, "plan", "paper-fig3", "-p", "traditional", "--set", "planner.step=5", "--json")
-    r = apfplan.plan(bundled["paper-fig3"], "traditional", step=5.0)
+    r = apfplan.plan(bundled["paper-fig3"], planner="traditional", step=5.0)
     d = json.loads(out)
     assert d["steps"] == r.steps and d["path_length"] == r.path_length
     rc2, out2, _ = run(capsys, "plan", "paper-fig3", "-p", "traditional", "--json")

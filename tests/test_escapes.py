@@ -24,7 +24,7 @@ def touching_circles() -> apfplan.Scenario:
 
 def test_boundary_following_results_carry_kinds_and_segments(bundled):
     sc = bundled["u-trap"]
-    r = apfplan.plan(sc, "paper+boundary")
+    r = apfplan.plan(sc, planner="paper+boundary")
     assert r.status == "reached"
     kinds = [e.kind for e in r.escapes]
     assert kinds[0] == "virtual-target" and "boundary-following" in kinds
@@ -43,7 +43,7 @@ def test_every_escape_kind_appears_with_its_own_preset():
     sc = touching_circles()
     for planner, kind in [("improved+boundary", "boundary-following"), ("improved+random-walk", "random-walk"),
                           ("improved+virtual-obstacle", "virtual-obstacle"), ("paper-lateral", "virtual-target")]:
-        r = apfplan.plan(sc, planner)
+        r = apfplan.plan(sc, planner=planner)
         assert r.escapes and {e.kind for e in r.escapes} == {kind}, planner
         assert r.status in apfplan.STATUSES
     assert apfplan.ESCAPE_KINDS == ("virtual-target", "boundary-following", "random-walk", "virtual-obstacle")
@@ -51,9 +51,9 @@ def test_every_escape_kind_appears_with_its_own_preset():
 
 def test_random_walks_are_reproducible_by_seed():
     sc = touching_circles()
-    a = apfplan.plan(sc, "improved+random-walk", escape={"seed": 11})
-    b = apfplan.plan(sc, "improved+random-walk", escape={"seed": 11})
-    c = apfplan.plan(sc, "improved+random-walk", escape={"seed": 12})
+    a = apfplan.plan(sc, planner="improved+random-walk", escape={"seed": 11})
+    b = apfplan.plan(sc, planner="improved+random-walk", escape={"seed": 11})
+    c = apfplan.plan(sc, planner="improved+random-walk", escape={"seed": 12})
     assert np.array_equal(a.path, b.path)
     assert not np.array_equal(a.path, c.path)
 
@@ -63,21 +63,21 @@ def test_no_path_is_unreachable_not_a_loop():
             apfplan.Rectangle((41, 30), (2, 20)), apfplan.Rectangle((59, 30), (2, 20))]
     sc = apfplan.Scenario(bounds=OPEN["bounds"], start=[10, 30], goal=[50, 30], robot_radius=1.0, obstacles=bars)
     for planner in ("improved+boundary", "paper+boundary", "guided"):
-        r = apfplan.plan(sc, planner)
+        r = apfplan.plan(sc, planner=planner)
         assert r.status == "unreachable", planner
         assert not r.reached and r.steps < 5000
 
 
 def test_guided_reports_its_global_path(bundled):
-    r = apfplan.plan(bundled["u-trap"], "guided")
+    r = apfplan.plan(bundled["u-trap"], planner="guided")
     assert r.reached and r.guide.shape[1] == 2 and len(r.guide) >= 3
     assert np.array_equal(r.guide[0], bundled["u-trap"].start) and np.array_equal(r.guide[-1], bundled["u-trap"].goal)
-    assert len(apfplan.plan(bundled["u-trap"], "paper").guide) == 0
+    assert len(apfplan.plan(bundled["u-trap"], planner="paper").guide) == 0
 
 
 def test_smoothed_paths_are_shorter_and_flagged(bundled):
     sc = bundled["u-trap"]
-    raw, smooth = apfplan.plan(sc, "paper+boundary"), apfplan.plan(sc, "paper+boundary+smooth")
+    raw, smooth = apfplan.plan(sc, planner="paper+boundary"), apfplan.plan(sc, planner="paper+boundary+smooth")
     assert smooth.smoothed and not raw.smoothed
     assert smooth.path_length < 0.8 * raw.path_length
     assert escape_segments(smooth) == []  # indices refer to the walk, not the smoothed path

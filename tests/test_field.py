@@ -100,13 +100,13 @@ def _fd_case(scene: str, planner: str, overrides: dict):
         inside = (pts[:, 0] > x0 + 2 * H) & (pts[:, 0] < x1 - 2 * H) & (pts[:, 1] > y0 + 2 * H) & (pts[:, 1] < y1 - 2 * H)
         pts = pts[inside & _fd_points_ok(sc, pts, d0)]
         assume(len(pts) > 0)
-        u = apfplan.potential(sc, pts, planner, **overrides)
-        f = apfplan.force(sc, pts, planner, **overrides)
+        u = apfplan.potential(sc, pts, planner=planner, **overrides)
+        f = apfplan.force(sc, pts, planner=planner, **overrides)
         assert f.shape == (len(pts), 2) and u.shape == (len(pts),)
         ex, ey = np.array([H, 0.0]), np.array([0.0, H])
         with np.errstate(invalid="ignore"):
-            gx = (apfplan.potential(sc, pts + ex, planner, **overrides) - apfplan.potential(sc, pts - ex, planner, **overrides)) / (2 * H)
-            gy = (apfplan.potential(sc, pts + ey, planner, **overrides) - apfplan.potential(sc, pts - ey, planner, **overrides)) / (2 * H)
+            gx = (apfplan.potential(sc, pts + ex, planner=planner, **overrides) - apfplan.potential(sc, pts - ex, planner=planner, **overrides)) / (2 * H)
+            gy = (apfplan.potential(sc, pts + ey, planner=planner, **overrides) - apfplan.potential(sc, pts - ey, planner=planner, **overrides)) / (2 * H)
         fd = -np.column_stack([gx, gy])
         keep = np.isfinite(u) & np.all(np.isfinite(fd), axis=1)
         assert keep.all(), pts[~keep]  # the filter leaves only free points
@@ -183,8 +183,8 @@ def test_field_matches_closed_form(planner, overrides, x, y):
     params = _DISC.planner_params(planner, **overrides)
     assume(rho > 1e-3 and abs(rho - params["repulsive"]["influence"]) > 1e-9)
     u, f = _analytic(p, params, _DISC.goal, np.array([50.0, 30.0]), 5.0, 1.0)
-    got_u = apfplan.potential(_DISC, p, planner, **overrides)[0]
-    got_f = apfplan.force(_DISC, p, planner, **overrides)[0]
+    got_u = apfplan.potential(_DISC, p, planner=planner, **overrides)[0]
+    got_f = apfplan.force(_DISC, p, planner=planner, **overrides)[0]
     assert math.isclose(got_u, u, rel_tol=1e-10, abs_tol=1e-10)
     assert np.allclose(got_f, f, rtol=1e-9, atol=1e-9 * (1 + np.linalg.norm(f)))
 
@@ -197,8 +197,8 @@ def test_far_from_obstacles_only_attraction(planner, bundled):
     pts = rng.uniform([0, 0], [450, 360], size=(400, 2))
     pts = pts[GEO.clearance(sc, pts) > d0 * 1.001]
     assert len(pts) > 50
-    u = apfplan.potential(sc, pts, planner)
-    f = apfplan.force(sc, pts, planner)
+    u = apfplan.potential(sc, pts, planner=planner)
+    f = apfplan.force(sc, pts, planner=planner)
     assert np.allclose(u, 0.5 * np.sum((pts - sc.goal) ** 2, axis=1), rtol=1e-12)
     assert np.allclose(f, -(pts - sc.goal), rtol=1e-12, atol=1e-12)
 
@@ -209,7 +209,7 @@ def test_potential_is_linear_in_the_repulsive_gain(bundled):
     pts = rng.uniform([0, 0], [450, 360], size=(300, 2))
     pts = pts[GEO.clearance(sc, pts) > 1.0]
     eta = sc.planner_params("paper")["repulsive"]["gain"]
-    u1, u2, u3 = (apfplan.potential(sc, pts, "paper", repulsive={"gain": m * eta}) for m in (1, 2, 3))
+    u1, u2, u3 = (apfplan.potential(sc, pts, planner="paper", repulsive={"gain": m * eta}) for m in (1, 2, 3))
     assert np.allclose(u3 - u1, 2 * (u2 - u1), rtol=1e-9, atol=1e-6)
     assert np.any(u2 > u1)  # some points are inside the influence
 
@@ -223,26 +223,26 @@ def test_goal_factor_removes_repulsion_at_goal(bundled, planner):
     # the goal is inside the block's influence
     d0 = sc.planner_params(planner)["repulsive"]["influence"]
     assert GEO.clearance(sc, sc.goal[None, :])[0] < d0
-    assert np.array_equal(apfplan.force(sc, sc.goal, planner), [[0.0, 0.0]])
-    assert apfplan.potential(sc, sc.goal, planner)[0] == 0.0
+    assert np.array_equal(apfplan.force(sc, sc.goal, planner=planner), [[0.0, 0.0]])
+    assert apfplan.potential(sc, sc.goal, planner=planner)[0] == 0.0
     # the goal is the global minimum
     rng = np.random.default_rng(11)
     pts = rng.uniform([0, 0], [100, 60], size=(500, 2))
     pts = pts[GEO.clearance(sc, pts) > 0]
-    assert np.all(apfplan.potential(sc, pts, planner) > 0)
+    assert np.all(apfplan.potential(sc, pts, planner=planner) > 0)
 
 
 def test_traditional_repulsion_at_goal_points_away_from_obstacle(bundled):
     sc = bundled["gnron"]
     params = sc.planner_params("traditional")
     eta, d0 = params["repulsive"]["gain"], params["repulsive"]["influence"]
-    f = apfplan.force(sc, sc.goal, "traditional")[0]
+    f = apfplan.force(sc, sc.goal, planner="traditional")[0]
     # the block's face is at x = 83, three units beyond the goal at x = 80
     rho = 83.0 - sc.goal[0]
     assert np.linalg.norm(f) > 0
     assert f[0] < 0 and abs(f[1]) <= 1e-12
     assert math.isclose(f[0], -eta / rho**3, rel_tol=1e-12)
-    u = apfplan.potential(sc, sc.goal, "traditional")[0]
+    u = apfplan.potential(sc, sc.goal, planner="traditional")[0]
     assert math.isclose(u, 0.5 * eta * (1 / rho**2 - 1 / d0**2), rel_tol=1e-12)
     # the force points away from the obstacle (from its nearest point toward the goal)
     assert np.dot(f, sc.goal - np.array([83.0, 30.0])) > 0
@@ -268,7 +268,7 @@ def test_potential_infinite_inside_obstacles(scene):
             pts = cand[GEO.shape_distance(g, cand)[0] < -1e-9]
         assert len(pts) > 0
         for planner in PRESETS:
-            assert np.all(np.isposinf(apfplan.potential(sc, pts, planner))), (scene, planner)
+            assert np.all(np.isposinf(apfplan.potential(sc, pts, planner=planner))), (scene, planner)
 
 
 def test_potential_infinite_within_robot_radius(bundled):
@@ -276,8 +276,8 @@ def test_potential_infinite_within_robot_radius(bundled):
     assert sc.robot_radius == 1.0
     touching = np.array([[50.0, 37 + 5 + 0.5], [50.0, 37 + 5 + 1.0], [50 - 5.9, 37.0]])
     for planner in PRESETS:
-        assert np.all(np.isposinf(apfplan.potential(sc, touching, planner)))
-        assert np.all(np.isfinite(apfplan.potential(sc, [[50.0, 37 + 5 + 1.01]], planner)))
+        assert np.all(np.isposinf(apfplan.potential(sc, touching, planner=planner)))
+        assert np.all(np.isfinite(apfplan.potential(sc, [[50.0, 37 + 5 + 1.01]], planner=planner)))
 
 
 @pytest.mark.parametrize("planner", PRESETS)
@@ -288,10 +288,10 @@ def test_potential_finite_and_nonnegative_in_free_space(bundled, planner):
         (x0, y0), (x1, y1) = sc.bounds
         pts = rng.uniform([x0, y0], [x1, y1], size=(300, 2))
         free = GEO.clearance(sc, pts) > 1e-6
-        u = apfplan.potential(sc, pts, planner)
+        u = apfplan.potential(sc, pts, planner=planner)
         assert np.all(np.isfinite(u[free])) and np.all(u[free] >= 0)
         assert np.all(np.isposinf(u[GEO.clearance(sc, pts) < -1e-6]))
-        assert np.all(np.isfinite(apfplan.force(sc, pts[free], planner)))
+        assert np.all(np.isfinite(apfplan.force(sc, pts[free], planner=planner)))
 
 
 def test_field_point_shapes(bundled):
@@ -316,8 +316,8 @@ def test_field_point_shapes(bundled):
 def test_field_overrides_and_planner_errors(bundled):
     sc = bundled["gnron"]
     with pytest.raises(apfplan.ScenarioError, match="did you mean `paper`"):
-        apfplan.potential(sc, [20.0, 30.0], "papr")
+        apfplan.potential(sc, [20.0, 30.0], planner="papr")
     p = np.array([[78.0, 30.0]])
-    a = apfplan.potential(sc, p, "traditional")
-    b = apfplan.potential(sc, p, "traditional", repulsive={"influence": 1.0})
+    a = apfplan.potential(sc, p, planner="traditional")
+    b = apfplan.potential(sc, p, planner="traditional", repulsive={"influence": 1.0})
     assert a[0] > b[0] == 0.5 * np.sum((p - sc.goal) ** 2)

@@ -58,7 +58,7 @@ def test_movingai_cells_and_coordinates(tmp_path):
     assert is_map_file(p)
     sc = map_scenario(p, (1.25, 1.25), (19.0, 13.0), resolution=0.5)
     info = sc.map_info
-    assert (info["width"], info["height"], info["resolution"], info["origin"]) == (41, 29, 0.5, (0.0, 0.0))
+    assert (info.width, info.height, info.resolution, info.origin) == (41, 29, 0.5, (0.0, 0.0))
     assert np.array_equal(sc.bounds, [[0, 0], [20.5, 14.5]])
     # the core's grid is bottom-up: row j = H - 1 - y of the file
     assert np.array_equal(sc.map_occupancy(), occ[::-1])
@@ -79,7 +79,7 @@ def test_ros_pgm_with_origin_and_negate(tmp_path, negate):
         px = 255 - px
     y = write_ros(tmp_path, "room", px, 0.1, (-1.0, 2.5, 0.0), negate)
     sc = map_scenario(y, (-0.8, 2.7), (1.1, 4.0))
-    assert sc.map_info["origin"] == (-1.0, 2.5)
+    assert sc.map_info.origin == (-1.0, 2.5)
     assert np.allclose(sc.bounds, [[-1.0, 2.5], [1.3, 4.2]])
     assert np.array_equal(sc.map_occupancy(), occ[::-1])
 
@@ -132,7 +132,7 @@ def test_map_distance_field_matches_exact_at_lattice(w, h, seed):
     occ = np.random.default_rng(seed).random((h, w)) < 0.3
     sc = apfplan.Scenario([[-1, -1], [w + 1, h + 1]], (-0.5, -0.5), (w + 0.5, h + 0.5), map=apfplan.GridMap(occ))
     d = sc.map_distance()
-    s = sc.map_info["subdivisions"]
+    s = sc.map_info.subdivisions
     assert d.shape == (s * h + 1, s * w + 1)
     cells = np.argwhere(occ)
     if len(cells) == 0:
@@ -160,7 +160,7 @@ def test_map_and_polygons_give_the_same_outcome(tmp_path, planner, start, goal):
     assert rc == 0, err
     poly = apfplan.load(tmp_path / "poly.yaml")
     assert not poly.has_map and len(poly.obstacles) == 1
-    a, b = apfplan.plan(on_map, planner), apfplan.plan(poly, planner)
+    a, b = apfplan.plan(on_map, planner=planner), apfplan.plan(poly, planner=planner)
     assert a.status == b.status
     if a.reached:
         assert abs(a.path_length - b.path_length) < 0.05 * b.path_length
@@ -172,9 +172,9 @@ def test_collision_with_the_map_is_reported(tmp_path):
     occ[:, 5] = True
     p = write_movingai(tmp_path / "wall.map", occ)
     sc = map_scenario(p, (2.0, 5.0), (8.0, 5.0), radius=0.2)
-    r = apfplan.plan(sc, "traditional", repulsive={"gain": 1e-12})
+    r = apfplan.plan(sc, planner="traditional", repulsive={"gain": 1e-12})
     assert r.status == "collision"
-    assert r.collision["obstacle"] == "map"
+    assert r.collision.obstacle == "map"
     assert r.path[-1][0] + 0.2 >= 5.0 - 1e-9 or r.path[-2][0] <= 5.0
 
 
@@ -307,7 +307,7 @@ def test_console_script_map_error_has_no_traceback(tmp_path, console_script):
 def test_bundled_maps():
     sc = apfplan.load("office-map")
     assert sc.has_map and sc.moving == [0]
-    assert apfplan.plan(sc, "paper").reached
+    assert apfplan.plan(sc, planner="paper").reached
     from apfplan.scenario import bundled_map_dir
 
     d = bundled_map_dir()

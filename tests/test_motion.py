@@ -283,14 +283,14 @@ def test_static_scene_has_no_moving_obstacles():
 @pytest.fixture(scope="module")
 def fig4():
     sc = apfplan.load("paper-fig4")
-    return sc, apfplan.plan(sc, "paper")
+    return sc, apfplan.plan(sc, planner="paper")
 
 
 def test_fig4_paper_reaches_with_positive_separation(fig4):
     sc, r = fig4
     assert r.status == "reached"
     assert r.collision is None
-    assert r.min_separation > 0
+    assert r.min_clearance > 0
     assert r.time_step == sc.time_step == 0.1
     assert np.linalg.norm(r.path[-1] - sc.goal) <= sc.planner_params("paper")["goal_tolerance"]
 
@@ -324,7 +324,7 @@ def test_fig4_frozen_obstacles_give_a_different_path(fig4):
     frozen = apfplan.Scenario.from_text(json.dumps(d))
     assert frozen.moving == []
     assert frozen.obstacles_at(5.0) == sc.obstacle_geometry()
-    rf = apfplan.plan(frozen, "paper")
+    rf = apfplan.plan(frozen, planner="paper")
     assert rf.status == "reached"
     assert rf.path.shape != r.path.shape or not np.allclose(rf.path, r.path)
 
@@ -332,17 +332,19 @@ def test_fig4_frozen_obstacles_give_a_different_path(fig4):
 @pytest.mark.parametrize("name", ["paper-fig4", "crossing", "head-on"])
 def test_times_and_min_separation_match_oracle(name, geo):
     sc = apfplan.load(name)
-    r = apfplan.plan(sc, "paper")
+    r = apfplan.plan(sc, planner="paper")
     n = len(r.path)
     assert r.time_step == sc.time_step
     assert np.array_equal(r.times, np.arange(n) * sc.time_step)
     assert r.times.shape == (n,)
     c = np.array([clearance_at(geo, sc, p, t)[0] for p, t in zip(r.path, r.times)])
-    assert r.min_separation == pytest.approx(c.min(), rel=1e-9, abs=1e-12)
-    assert r.min_clearance == r.min_separation
+    assert r.min_clearance == pytest.approx(c.min(), rel=1e-9, abs=1e-12)
+    with pytest.deprecated_call():
+        assert r.min_separation == r.min_clearance  # the deprecated alias: the same quantity
     d = r.to_dict()
     assert d["times"] == r.times.tolist() and d["time_step"] == sc.time_step
-    assert d["min_separation"] == r.min_separation
+    assert d["min_clearance"] == r.min_clearance and "min_separation" not in d
+    assert d["scenario"] == sc.name
 
 
 # --------------------------------------------------------------------------------------------
@@ -352,21 +354,21 @@ def test_times_and_min_separation_match_oracle(name, geo):
 def test_dynamic_scenes_paper_no_collision_and_deterministic(name, geo):
     sc = apfplan.load(name)
     assert sc.moving == [0]
-    a = apfplan.plan(sc, "paper")
-    b = apfplan.plan(sc, "paper")
+    a = apfplan.plan(sc, planner="paper")
+    b = apfplan.plan(sc, planner="paper")
     assert a.status != "collision" and a.collision is None
     assert a.status == "reached"
     assert np.array_equal(a.path, b.path)
-    assert a.status == b.status and a.min_separation == b.min_separation
+    assert a.status == b.status and a.min_clearance == b.min_clearance
     # every path point is clear of the obstacle in its pose at that time
     assert all(clearance_at(geo, sc, p, t)[0] > 0 for p, t in zip(a.path, a.times))
 
 
 def test_dynamic_plan_many_matches_plan():
     scs = [apfplan.load(n) for n in ("crossing", "head-on", "paper-fig4")]
-    many = apfplan.plan_many(scs, "paper", jobs=2)
+    many = apfplan.plan_many(scs, planner="paper", jobs=2)
     for sc, m in zip(scs, many):
-        one = apfplan.plan(sc, "paper")
+        one = apfplan.plan(sc, planner="paper")
         assert np.array_equal(m.path, one.path) and m.status == one.status
         assert m.time_step == sc.time_step
 
@@ -396,17 +398,17 @@ def fast_bar(cx: float, vx: float, start_x: float, motion: dict | None = None) -
 )
 def test_fast_thin_obstacle_between_steps_is_a_collision(cx, vx, start_x, motion, geo):
     sc = fast_bar(cx, vx, start_x, motion)
-    r = apfplan.plan(sc, "paper")
+    r = apfplan.plan(sc, planner="paper")
     assert r.status == "collision"
     c = r.collision
-    assert c is not None and c["obstacle"] == 0
-    k = c["step"]
+    assert c is not None and c.obstacle == 0
+    k = c.step
     assert k == r.steps == len(r.path) - 1 >= 1
-    assert np.array_equal(np.asarray(c["point"]), r.path[-1])
+    assert np.array_equal(np.asarray(c.point), r.path[-1])
     # the step from point k-1 (at t_{k-1}) to point k (at t_{k-1} + time_step)
     t0 = r.times[k - 1]
-    assert t0 < c["time"] <= t0 + sc.time_step
-    assert r.min_separation <= 0
+    assert t0 < c.time <= t0 + sc.time_step
+    assert r.min_clearance <= 0
     # a pointwise check at the step times would not have seen it: both ends are clear
     for p, t in zip(r.path, r.times):
         assert clearance_at(geo, sc, p, t)[0] > 1.0
@@ -414,24 +416,24 @@ def test_fast_thin_obstacle_between_steps_is_a_collision(cx, vx, start_x, motion
 
 def test_fast_thin_obstacle_collision_time_is_a_contact_time(geo):
     sc = fast_bar(1500, -300, 1000)
-    r = apfplan.plan(sc, "paper")
+    r = apfplan.plan(sc, planner="paper")
     c = r.collision
-    k = c["step"]
-    f = (c["time"] - r.times[k - 1]) / sc.time_step
+    k = c.step
+    f = (c.time - r.times[k - 1]) / sc.time_step
     p = r.path[k - 1] + f * (r.path[k] - r.path[k - 1])  # the robot at the reported time
     step = sc.planner_params("paper")["step"]
     # within one robot step (more than a 1/64 sub-step of the relative motion, 300/64 + step/64)
-    assert clearance_at(geo, sc, p, c["time"])[0] <= step
+    assert clearance_at(geo, sc, p, c.time)[0] <= step
 
 
 def test_bouncing_fast_obstacle_collision_time_is_near_contact(geo):
     sc = fast_bar(60, -300, 100)
-    r = apfplan.plan(sc, "paper")
+    r = apfplan.plan(sc, planner="paper")
     c = r.collision
-    k = c["step"]
-    f = (c["time"] - r.times[k - 1]) / sc.time_step
+    k = c.step
+    f = (c.time - r.times[k - 1]) / sc.time_step
     p = r.path[k - 1] + f * (r.path[k] - r.path[k - 1])
-    assert clearance_at(geo, sc, p, c["time"])[0] <= sc.planner_params("paper")["step"]
+    assert clearance_at(geo, sc, p, c.time)[0] <= sc.planner_params("paper")["step"]
 
 
 # --------------------------------------------------------------------------------------------
@@ -452,9 +454,9 @@ def test_velocity_gain_strengthens_repulsion_of_approaching_obstacle():
     assert_circle(g, (48, 30), 5)
     p = np.array([[40.0, 31.0]])  # in front of the approaching disc, within influence
     assert sc.planner_params("paper")["repulsive"]["influence"] > np.linalg.norm(p[0] - g[1]) - 5 - 1
-    f0 = apfplan.force(sc, p, "paper", t=t)[0]
-    f2 = apfplan.force(sc, p, "paper", t=t, repulsive={"velocity_gain": 2.0})[0]
-    f_att = apfplan.force(scene(**EMPTY), p, "paper", t=t)[0]
+    f0 = apfplan.force(sc, p, planner="paper", t=t)[0]
+    f2 = apfplan.force(sc, p, planner="paper", t=t, repulsive={"velocity_gain": 2.0})[0]
+    f_att = apfplan.force(scene(**EMPTY), p, planner="paper", t=t)[0]
     n = (p[0] - np.asarray(g[1])) / np.linalg.norm(p[0] - np.asarray(g[1]))  # from the disc to p
     rep0, rep2 = f0 - f_att, f2 - f_att
     assert np.dot(rep0, n) > 0  # repulsion points away from the disc
@@ -469,11 +471,11 @@ def test_velocity_gain_uses_pose_at_t():
     sc = _vg_scene([-10, 0])
     p = np.array([[40.0, 31.0]])
     # at t = 0 the disc (centre 50) is 2 farther: the repulsion is weaker than at t = 0.2
-    f_att = apfplan.force(scene(**EMPTY), p, "paper")[0]
-    r0 = np.linalg.norm(apfplan.force(sc, p, "paper", t=0.0)[0] - f_att)
-    r1 = np.linalg.norm(apfplan.force(sc, p, "paper", t=0.2)[0] - f_att)
+    f_att = apfplan.force(scene(**EMPTY), p, planner="paper")[0]
+    r0 = np.linalg.norm(apfplan.force(sc, p, planner="paper", t=0.0)[0] - f_att)
+    r1 = np.linalg.norm(apfplan.force(sc, p, planner="paper", t=0.2)[0] - f_att)
     assert r1 > r0 > 0
-    assert apfplan.potential(sc, p, "paper", t=0.2)[0] > apfplan.potential(sc, p, "paper", t=0.0)[0]
+    assert apfplan.potential(sc, p, planner="paper", t=0.2)[0] > apfplan.potential(sc, p, planner="paper", t=0.0)[0]
 
 
 @pytest.mark.parametrize("velocity, moving", [([10, 0], True), ([0, 0], True), (None, False)])
@@ -482,8 +484,8 @@ def test_velocity_gain_leaves_receding_and_static_obstacles(velocity, moving):
     t = 0.2
     g = sc.obstacles_at(t)[0]
     p = np.array([[g[1][0] - 8, 31.0]])
-    f0 = apfplan.force(sc, p, "paper", t=t)
-    f2 = apfplan.force(sc, p, "paper", t=t, repulsive={"velocity_gain": 2.0})
+    f0 = apfplan.force(sc, p, planner="paper", t=t)
+    f2 = apfplan.force(sc, p, planner="paper", t=t, repulsive={"velocity_gain": 2.0})
     np.testing.assert_allclose(f2, f0, rtol=1e-12)
 
 

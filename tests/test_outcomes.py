@@ -131,6 +131,6 @@ def test_narrow_gap_is_passable_by_all(planned):
 def test_escape_count_never_exceeds_budget(bundled, name):
     sc = bundled[name]
     for budget in (1, 2, 20):
-        r = apfplan.plan(sc, "paper", escape={"max_escapes": budget})
+        r = apfplan.plan(sc, planner="paper", escape={"max_escapes": budget})
         assert len(r.escapes) <= budget
         assert r.status in apfplan.STATUSES

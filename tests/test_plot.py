@@ -89,7 +89,7 @@ def test_failed_plot_leaves_output_untouched(capsys, tmp_path, write):
 
 def test_plot_plans_api(bundled):
     sc = bundled["paper-fig3"]
-    results = [apfplan.plan(sc, "traditional"), apfplan.plan(sc, "paper")]
+    results = [apfplan.plan(sc, planner="traditional"), apfplan.plan(sc, planner="paper")]
     fig = plot_plans(sc, results, size_px=(320, 240))
     try:
         w, h = fig.get_size_inches() * fig.dpi
@@ -117,7 +117,7 @@ def test_demo_writes_pictures_and_table(capsys, tmp_path):
     rc, so, se = run(capsys, "demo", "-o", out)
     assert rc == 0 and se == ""
     names = sorted(p.name for p in out.iterdir())
-    assert names == sorted([f"{n}.png" for n in apfplan.bundled_names()]
+    assert names == sorted([f"{n}.png" for n in apfplan.bundled_names(maps=False)]
                            + ["paper-fig3-field.png", "paper-fig4-triptych.png", "paper-fig4.gif", "office-map.png", "rooms-64-map.png",
                               "u-trap-escapes.png", "lattice-escapes.png"])
     for p in out.iterdir():

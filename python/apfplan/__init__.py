@@ -7,22 +7,52 @@ variants, with a Rust core::
     import apfplan
     sc = apfplan.load("paper-fig3")
     for name in ("traditional", "paper"):
-        r = apfplan.plan(sc, name)
+        r = apfplan.plan(sc, planner=name)
         print(name, r.status, r.steps, round(r.path_length, 1))
 """
 
 from ._core import __version__
-from .planning import ESCAPE_KINDS, STATUSES, Escape, PlanResult, force, plan, plan_many, planner_table, potential, presets
-from .scenario import Circle, GridMap, Polygon, Rectangle, Scenario, ScenarioError, Triangle, bundled_names, load
+from .planning import (
+    ESCAPE_KINDS,
+    STATUSES,
+    CollisionInfo,
+    Escape,
+    PlanResult,
+    force,
+    plan,
+    plan_many,
+    planner_table,
+    potential,
+    presets,
+    results_frame,
+)
+from .scenario import (
+    Circle,
+    CircleGeometry,
+    GridMap,
+    MapInfo,
+    Polygon,
+    PolygonGeometry,
+    Rectangle,
+    Scenario,
+    ScenarioError,
+    Triangle,
+    bundled_names,
+    load,
+)
 
 __all__ = [
     "STATUSES",
     "Circle",
+    "CircleGeometry",
+    "CollisionInfo",
     "ESCAPE_KINDS",
     "Escape",
     "GridMap",
+    "MapInfo",
     "PlanResult",
     "Polygon",
+    "PolygonGeometry",
     "Rectangle",
     "Scenario",
     "ScenarioError",
@@ -36,4 +66,5 @@ __all__ = [
     "planner_table",
     "potential",
     "presets",
+    "results_frame",
 ]

@@ -162,7 +162,7 @@ def animate(
             canvas.restore_region(background)
             update_patches(patches, scenario, t)
             if image is not None and grid is not None:
-                U = potential(scenario, grid[0], planner_for_field, t).reshape(grid[1])
+                U = potential(scenario, grid[0], planner=planner_for_field, t=t).reshape(grid[1])
                 finite = np.isfinite(U)
                 cap = np.percentile(U[finite], 95) if finite.any() else 1.0
                 Z = np.log1p(np.clip(np.where(finite, U, cap), 0, cap))

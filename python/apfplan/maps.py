@@ -10,12 +10,16 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Sequence
+from typing import TYPE_CHECKING, Any, Sequence
 
 import numpy as np
 
 from . import _core
-from .scenario import Scenario, ScenarioError
+from ._io import read_text
+from .scenario import Scenario, ScenarioError, bundled_map_dir, is_bundled_name
+
+if TYPE_CHECKING:
+    from .bench import SweepResult
 
 _ROS_IMAGE = re.compile(r"^image\s*:", re.M)
 _ROBOT = re.compile(r"^robot\s*:", re.M)
@@ -31,11 +35,58 @@ def is_map_file(path: str | Path) -> bool:
         return True
     if p.suffix.lower() in (".yaml", ".yml"):
         try:
-            text = p.read_text(encoding="utf-8", errors="replace")
-        except OSError:
+            text = read_text(p)
+        except (OSError, ValueError):
             return False
         return bool(_ROS_IMAGE.search(text)) and not _ROBOT.search(text)
     return False
+
+
+def find_map_file(path_or_name: str | Path) -> Path | None:
+    """A map file given as a path, or a bundled map by name (``office``, ``rooms-64``: the
+    files of ``apfplan examples``); None when it is neither."""
+    p = Path(path_or_name)
+    if p.exists():
+        return p
+    name = str(path_or_name)
+    if is_bundled_name(name):
+        for candidate in (name, f"{name}.yaml", f"{name}.map"):
+            f = bundled_map_dir() / candidate
+            if f.is_file():
+                return f
+    return None
+
+
+def find_scen_file(path_or_name: str | Path) -> Path:
+    """A ``.scen`` file given as a path, or a bundled one by name (``rooms-64``)."""
+    p = Path(path_or_name)
+    if p.exists():
+        return p
+    name = str(path_or_name)
+    if is_bundled_name(name):
+        for candidate in (name, f"{name}.scen", f"{name}.map.scen"):
+            f = bundled_map_dir() / candidate
+            if f.is_file():
+                return f
+    raise ScenarioError(f"{name}: no such .scen file or bundled problem set")
+
+
+_ROS_IMAGE_VALUE = re.compile(r"^image\s*:\s*['\"]?([^'\"#\n]*?)['\"]?\s*(#.*)?$", re.M)
+
+
+def map_inputs(path: str | Path) -> list[str]:
+    """The files a map consists of: the map file and, for a ROS map, the image it names."""
+    p = Path(path)
+    out = [str(p)]
+    if p.suffix.lower() in (".yaml", ".yml") and p.is_file():
+        try:
+            m = _ROS_IMAGE_VALUE.search(read_text(p))
+        except (OSError, ValueError):
+            m = None
+        if m and m.group(1).strip():
+            img = Path(m.group(1).strip())
+            out.append(str(img if img.is_absolute() else p.parent / img))
+    return out
 
 
 def load_grid(path: str | Path, resolution: float | None = None, unknown: str | None = None) -> Any:
@@ -97,10 +148,7 @@ class ScenProblem:
 def read_scen(path: str | Path) -> list[ScenProblem]:
     """The problems of a ``.scen`` file; errors name the file and the line."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as e:
-        raise ScenarioError(f"{p}: cannot read: {e}") from None
+    text = read_text(p)
     try:
         rows = _core.parse_scen(text)
     except ScenarioError as e:
@@ -121,26 +169,34 @@ def find_scen_map(scen: Path, name: str) -> Path:
     raise ScenarioError(f"{scen}: map `{name}` not found (looked for {', '.join(str(c) for c in candidates)})")
 
 
-def scen_scenarios(path: str | Path, problems: Sequence[ScenProblem], resolution: float = 1.0,
+def scen_scenarios(path: str | Path, problems: Sequence[ScenProblem], resolution: float | None = None,
                    radius: float | None = None) -> list[Scenario]:
-    """One scenario per problem: start and goal at the cell centres ((x + 0.5)·res,
-    (H − y − 0.5)·res); each map is read and transformed once."""
+    """One scenario per problem: start and goal at the cell centres (origin + ((x + 0.5)·res,
+    (H − y − 0.5)·res)); each map is read and transformed once. ``resolution`` is the cell
+    side of a MovingAI map (default 1); a ROS map has its own, and its origin."""
     scen = Path(path)
     base: dict[str, Scenario] = {}
+    frames: dict[str, tuple[float, tuple[float, float]]] = {}
     out = []
     for pr in problems:
-        s = _cell(pr, pr.start, resolution)
-        g = _cell(pr, pr.goal, resolution)
+        if pr.map not in frames:
+            mp = find_scen_map(scen, pr.map)
+            grid = load_grid(mp, resolution if mp.suffix.lower() == ".map" else None)
+            frames[pr.map] = (float(grid.resolution), (float(grid.origin[0]), float(grid.origin[1])))
+        res, origin = frames[pr.map]
+        s = _cell(pr, pr.start, res, origin)
+        g = _cell(pr, pr.goal, res, origin)
         if pr.map not in base:
             mp = find_scen_map(scen, pr.map)
             try:
-                sc = map_scenario(mp, s, g, radius, resolution)
+                sc = map_scenario(mp, s, g, radius, resolution if mp.suffix.lower() == ".map" else None)
             except ScenarioError as e:
                 # The first problem's start or goal builds the scenario: name its .scen line.
                 raise ScenarioError(f"{scen}:{pr.line}: {_scen_flag(str(e))}") from None
-            info = sc.map_info or {}
-            if (info.get("width"), info.get("height")) != (pr.width, pr.height):
-                raise ScenarioError(f"{scen}:{pr.line}: the map is {info.get('width')} x {info.get('height')}, the .scen says {pr.width} x {pr.height}")
+            info = sc.map_info
+            if info is None or (info.width, info.height) != (pr.width, pr.height):
+                size = "not a grid" if info is None else f"{info.width} x {info.height}"
+                raise ScenarioError(f"{scen}:{pr.line}: the map is {size}, the .scen says {pr.width} x {pr.height}")
             base[pr.map] = sc
         try:
             sc = base[pr.map].with_settings([f"robot.start=[{s[0]!r}, {s[1]!r}]", f"robot.goal=[{g[0]!r}, {g[1]!r}]"])
@@ -156,16 +212,16 @@ def _scen_flag(message: str) -> str:
     return _flag(message).replace("--start", "start").replace("--goal", "goal").replace("--radius", "radius")
 
 
-def _cell(pr: ScenProblem, cell: tuple[int, int], res: float) -> tuple[float, float]:
+def _cell(pr: ScenProblem, cell: tuple[int, int], res: float, origin: tuple[float, float] = (0.0, 0.0)) -> tuple[float, float]:
     x, y = cell
-    return ((x + 0.5) * res, (pr.height - y - 0.5) * res)
+    return (origin[0] + (x + 0.5) * res, origin[1] + (pr.height - y - 0.5) * res)
 
 
 def run_scen(path: str | Path, planners: Sequence[str], bucket: int | None = None, limit: int | None = None,
-             resolution: float = 1.0, radius: float | None = None, output: str | None = None, jobs: int = 0,
-             progress: Any = None) -> list[dict[str, Any]]:
+             resolution: float | None = None, radius: float | None = None, output: str | None = None, jobs: int = 0,
+             progress: Any = None) -> SweepResult:
     """Run the problems of a ``.scen`` file through the benchmark sweep (one family per
-    bucket); the optimum of each row is the ``.scen`` optimal length times the resolution."""
+    bucket); the optimum of each row is the ``.scen`` optimal length times the cell side."""
     from . import bench
 
     problems = read_scen(path)
@@ -176,9 +232,10 @@ def run_scen(path: str | Path, planners: Sequence[str], bucket: int | None = Non
     if not problems:
         raise ScenarioError(f"{path}: no problems" + (f" in bucket {bucket}" if bucket is not None else ""))
     scs = scen_scenarios(path, problems, resolution, radius)
+    cells = [(sc.map_info.resolution if sc.map_info else 1.0) for sc in scs]
     items = [bench.Item(f"{Path(path).name}:{p.line}", f"bucket {p.bucket:03d}", sc, None, i,
-                        p.optimal * resolution if p.optimal > 0 else None, None)
-             for i, (p, sc) in enumerate(zip(problems, scs))]
+                        p.optimal * cell if p.optimal > 0 else None, None)
+             for i, (p, sc, cell) in enumerate(zip(problems, scs, cells))]
     return bench.sweep(items, planners, output, jobs=jobs, progress=progress)
 
 

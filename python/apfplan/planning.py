@@ -3,13 +3,23 @@
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
-from typing import Any, Iterable, Mapping, Sequence
+import os
+import warnings
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Iterable, Sequence, Union
 
 import numpy as np
 
 from . import _core
-from .scenario import Scenario, _overrides_json
+from .scenario import Scenario, _overrides_json, load
+
+if TYPE_CHECKING:
+    import pandas
+
+#: What the planning functions accept as a scenario: a :class:`Scenario`, a file path or a
+#: bundled name.
+ScenarioLike = Union[Scenario, str, "os.PathLike[str]"]
 
 #: Every status a plan can end with. ``reached`` is reported only when the robot is within
 #: the goal tolerance.
@@ -37,15 +47,28 @@ class Escape:
     released_step: int | None
 
 
+@dataclass(frozen=True)
+class CollisionInfo:
+    """Where a plan collided: with obstacle ``obstacle`` (its index), or ``"workspace"`` (the
+    bounds with walls) or ``"map"``; at step ``step``, world time ``time``, at ``point``."""
+
+    obstacle: int | str
+    step: int
+    time: float
+    point: tuple[float, float]
+
+
 class PlanResult:
     """The outcome of one plan: a thin view of the core's result (nothing is copied until
-    asked for; ``path`` is converted once, on first access)."""
+    asked for; ``path`` is converted once, on first access). ``scenario`` is the name of the
+    scenario planned."""
 
-    __slots__ = ("_c", "planner", "_path")
+    __slots__ = ("_c", "planner", "scenario", "_path")
 
-    def __init__(self, core: Any, planner: str | None = None) -> None:
+    def __init__(self, core: Any, planner: str | None = None, scenario: str | None = None) -> None:
         self._c = core
         self.planner = planner
+        self.scenario = scenario
         self._path: np.ndarray | None = None
 
     @property
@@ -61,8 +84,9 @@ class PlanResult:
     def path(self) -> np.ndarray:
         """Every position from the start on, an N×2 float64 array (N = steps + 1)."""
         if self._path is None:
-            self._path = self._c.path()
-            self._path.setflags(write=False)
+            path = self._c.path()
+            path.setflags(write=False)
+            self._path = path
         return self._path
 
     @property
@@ -75,14 +99,17 @@ class PlanResult:
 
     @property
     def min_clearance(self) -> float:
-        """Least clearance (distance minus robot radius) over the path points."""
-        return self._c.min_clearance
+        """Least clearance over the run: the distance from the robot's centre to the nearest
+        obstacle, wall or occupied cell minus the robot radius, at every path point, each
+        obstacle (moving ones included) in its pose at that point's time; ≤ 0 on a
+        collision, +inf with nothing to be near."""
+        return float(self._c.min_clearance)
 
     @property
     def min_separation(self) -> float:
-        """Least distance minus robot radius to any obstacle over the whole run, each
-        obstacle (moving ones included) in its pose at that time; ≤ 0 on a collision."""
-        return self._c.min_clearance
+        """Deprecated alias of :attr:`min_clearance` (the same quantity)."""
+        warnings.warn("PlanResult.min_separation is min_clearance; use min_clearance", DeprecationWarning, stacklevel=2)
+        return self.min_clearance
 
     @property
     def time_step(self) -> float:
@@ -119,27 +146,28 @@ class PlanResult:
         return self._c.guide()
 
     @property
-    def collision(self) -> dict[str, Any] | None:
-        """``{"obstacle": index, "workspace" or "map", "step": k, "time": t, "point": (x, y)}`` or None."""
+    def collision(self) -> CollisionInfo | None:
+        """Where the plan collided, or None."""
         c = self._c.collision()
-        return None if c is None else {"obstacle": c[0], "step": c[1], "time": c[2], "point": c[3]}
+        return None if c is None else CollisionInfo(c[0], int(c[1]), float(c[2]), (float(c[3][0]), float(c[3][1])))
 
     def to_dict(self, include_path: bool = True) -> dict[str, Any]:
         """A JSON-ready summary (strict JSON: a clearance with no obstacle at all is null)."""
         clearance = self.min_clearance if np.isfinite(self.min_clearance) else None
+        collision = self.collision
         d: dict[str, Any] = {
+            "scenario": self.scenario,
             "planner": self.planner,
             "status": self.status,
             "reached": self.reached,
             "steps": self.steps,
             "path_length": self.path_length,
             "min_clearance": clearance,
-            "min_separation": clearance,
             "time_step": self.time_step,
             "final_goal_distance": self.final_goal_distance,
-            "escapes": [e.__dict__ for e in self.escapes],
+            "escapes": [asdict(e) for e in self.escapes],
             "smoothed": self.smoothed,
-            "collision": self.collision,
+            "collision": None if collision is None else asdict(collision),
             "compute_time_s": self.compute_time_s,
         }
         if include_path:
@@ -158,25 +186,87 @@ def _planner_name(scenario: Scenario, planner: str | None) -> str:
     return planner or scenario.planner.get("preset") or "paper"
 
 
-def plan(scenario: Scenario, planner: str | None = None, **overrides: Any) -> PlanResult:
-    """Plan ``scenario`` with a preset (default: the scenario's own, else ``paper``).
+def as_scenario(scenario: ScenarioLike) -> Scenario:
+    """A :class:`Scenario`, a scenario file or a bundled name → a :class:`Scenario`."""
+    if isinstance(scenario, Scenario):
+        return scenario
+    if isinstance(scenario, (str, os.PathLike)):
+        return load(Path(scenario) if isinstance(scenario, os.PathLike) else scenario)
+    raise TypeError(f"expected a Scenario, a scenario file or a bundled name, got {type(scenario).__name__}")
+
+
+def _planner_arg(planner: Any) -> str | None:
+    if planner is not None and not isinstance(planner, str):
+        raise TypeError(f"planner must be a preset name (str) or None, got {type(planner).__name__}")
+    return planner
+
+
+def plan(scenario: ScenarioLike, *, planner: str | None = None, **overrides: Any) -> PlanResult:
+    """Plan ``scenario`` (a :class:`Scenario`, a file or a bundled name) with a preset
+    (default: the scenario's own, else ``paper``).
 
     ``overrides`` are partial ``planner:`` sections, e.g. ``step=2.0`` or
     ``repulsive={"gain": 5e4}``; they win over the scenario file.
     """
-    c = _core.plan(scenario._core, planner, _overrides_json(overrides) if overrides else None)
-    return PlanResult(c, planner or _planner_name(scenario, planner))
+    sc = as_scenario(scenario)
+    c = _core.plan(sc._core, _planner_arg(planner), _overrides_json(overrides) if overrides else None)
+    return PlanResult(c, planner or _planner_name(sc, planner), sc.name)
 
 
 def plan_many(
-    scenarios: Sequence[Scenario], planner: str | None = None, jobs: int = 0, **overrides: Any
+    scenarios: Sequence[ScenarioLike], *, planner: str | None = None, jobs: int = 0, **overrides: Any
 ) -> list[PlanResult]:
     """Plan many scenarios in parallel in the core (``jobs=0``: all cores); input order kept.
 
     Each result carries its own ``compute_time_s`` (measured around that plan in the core).
     """
-    ds = _core.plan_many([s._core for s in scenarios], planner, _overrides_json(overrides), int(jobs))
-    return [PlanResult(d, _planner_name(s, planner)) for d, s in zip(ds, scenarios)]
+    if isinstance(scenarios, (str, os.PathLike, Scenario)):
+        raise TypeError("plan_many takes a sequence of scenarios; use plan() for one")
+    scs = [as_scenario(s) for s in scenarios]
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or not 0 <= jobs <= 1024:
+        raise ValueError(f"jobs must be a whole number from 0 (all cores) to 1024, got {jobs!r}")
+    ds = _core.plan_many([s._core for s in scs], _planner_arg(planner), _overrides_json(overrides), int(jobs))
+    return [PlanResult(d, _planner_name(s, planner), s.name) for d, s in zip(ds, scs)]
+
+
+#: The columns of :func:`results_frame`.
+FRAME_COLUMNS = ("scenario", "planner", "status", "reached", "steps", "path_length", "min_clearance",
+                 "final_goal_distance", "escapes", "smoothed", "collision_obstacle", "compute_time_s")
+
+
+def results_frame(plans: Iterable[PlanResult], names: Sequence[str] | None = None) -> pandas.DataFrame:
+    """Plans as a pandas DataFrame, one row each (:data:`FRAME_COLUMNS`); ``names`` replaces
+    the scenario names. Numbers are typed (int64, float64, bool); a clearance with nothing
+    to be near is NaN. Needs pandas."""
+    try:
+        import pandas as pd
+    except ImportError:
+        raise ImportError("results_frame needs pandas: pip install pandas") from None
+    plans = list(plans)
+    if names is not None:
+        names = list(names)
+        if len(names) != len(plans):
+            raise ValueError(f"names: {len(names)} names for {len(plans)} plans")
+    rows = []
+    for i, r in enumerate(plans):
+        c = r.collision
+        rows.append({
+            "scenario": names[i] if names is not None else r.scenario,
+            "planner": r.planner,
+            "status": r.status,
+            "reached": r.reached,
+            "steps": r.steps,
+            "path_length": r.path_length,
+            "min_clearance": r.min_clearance if np.isfinite(r.min_clearance) else np.nan,
+            "final_goal_distance": r.final_goal_distance,
+            "escapes": len(r.escapes),
+            "smoothed": r.smoothed,
+            "collision_obstacle": None if c is None else str(c.obstacle),
+            "compute_time_s": r.compute_time_s,
+        })
+    frame = pd.DataFrame(rows, columns=list(FRAME_COLUMNS))
+    return frame.astype({"reached": bool, "smoothed": bool, "steps": "int64", "escapes": "int64", "path_length": "float64",
+                         "min_clearance": "float64", "final_goal_distance": "float64", "compute_time_s": "float64"})
 
 
 def _points(points: Iterable[Sequence[float]] | np.ndarray) -> np.ndarray:
@@ -188,24 +278,22 @@ def _points(points: Iterable[Sequence[float]] | np.ndarray) -> np.ndarray:
     return a
 
 
-def potential(scenario: Scenario, points: Any, planner: str | None = None, t: float = 0.0, **overrides: Any) -> np.ndarray:
+def potential(scenario: ScenarioLike, points: Any, *, planner: str | None = None, t: float = 0.0, **overrides: Any) -> np.ndarray:
     """Total potential of ``planner``'s field at M points (+inf inside obstacles), with the
     obstacles in their poses at time ``t``."""
-    u, _ = _core.field(scenario._core, _points(points), planner, _overrides_json(overrides), float(t))
+    u, _ = _core.field(as_scenario(scenario)._core, _points(points), _planner_arg(planner), _overrides_json(overrides), float(t))
     return u
 
 
-def force(scenario: Scenario, points: Any, planner: str | None = None, t: float = 0.0, **overrides: Any) -> np.ndarray:
+def force(scenario: ScenarioLike, points: Any, *, planner: str | None = None, t: float = 0.0, **overrides: Any) -> np.ndarray:
     """Total force −∇U of ``planner``'s field at M points, as an M×2 array (obstacles at time ``t``)."""
-    _, f = _core.field(scenario._core, _points(points), planner, _overrides_json(overrides), float(t))
+    _, f = _core.field(as_scenario(scenario)._core, _points(points), _planner_arg(planner), _overrides_json(overrides), float(t))
     return f
 
 
-def planner_table(scenario: Scenario | None = None) -> list[dict[str, Any]]:
+def planner_table(scenario: ScenarioLike | None = None) -> list[dict[str, Any]]:
     """The presets with their resolved parameters for ``scenario`` (or the paper's workspace)."""
-    from .scenario import load
-
-    sc = scenario or load("paper-fig3")
+    sc = as_scenario(scenario) if scenario is not None else load("paper-fig3")
     return [
         {"name": n, "summary": s, "params": json.loads(sc._core.planner_params(n, None))} for n, s in presets()
     ]

@@ -91,8 +91,8 @@ def draw_map(ax: "Axes", scenario: Scenario, alpha: float = 0.85) -> Any:
     from matplotlib.transforms import Affine2D
 
     occ = scenario.map_occupancy()
-    res, (ox, oy), yaw = info["resolution"], info["origin"], info["yaw"]
-    extent = (ox, ox + info["width"] * res, oy, oy + info["height"] * res)
+    res, (ox, oy), yaw = info.resolution, info.origin, info.yaw
+    extent = (ox, ox + info.width * res, oy, oy + info.height * res)
     im = ax.imshow(occ.astype(np.uint8), origin="lower", extent=extent, cmap=MAP_CMAP, vmin=0, vmax=1.25,
                    interpolation="nearest", alpha=alpha, zorder=0.5, aspect="equal")
     if yaw:
@@ -133,7 +133,7 @@ def draw_field(ax: "Axes", scenario: Scenario, planner: str | None = None, resol
     ny = max(2, int(resolution * (y1 - y0) / (x1 - x0)))
     xs, ys = np.linspace(x0, x1, nx), np.linspace(y0, y1, ny)
     X, Y = np.meshgrid(xs, ys)
-    U = potential(scenario, np.column_stack([X.ravel(), Y.ravel()]), planner, t, **overrides).reshape(X.shape)
+    U = potential(scenario, np.column_stack([X.ravel(), Y.ravel()]), planner=planner, t=t, **overrides).reshape(X.shape)
     finite = np.isfinite(U)
     if finite.any():
         cap = np.percentile(U[finite], 95)
@@ -143,9 +143,9 @@ def draw_field(ax: "Axes", scenario: Scenario, planner: str | None = None, resol
     ax_, ay_ = np.linspace(x0, x1, arrows + 2)[1:-1], np.linspace(y0, y1, max(2, int(arrows * (y1 - y0) / (x1 - x0))) + 2)[1:-1]
     AX, AY = np.meshgrid(ax_, ay_)
     pts = np.column_stack([AX.ravel(), AY.ravel()])
-    F = force(scenario, pts, planner, t, **overrides)
+    F = force(scenario, pts, planner=planner, t=t, **overrides)
     n = np.linalg.norm(F, axis=1)
-    ok = (n > 0) & np.isfinite(n) & np.isfinite(potential(scenario, pts, planner, t, **overrides))
+    ok = (n > 0) & np.isfinite(n) & np.isfinite(potential(scenario, pts, planner=planner, t=t, **overrides))
     F[ok] /= n[ok, None]
     ax.quiver(pts[ok, 0], pts[ok, 1], F[ok, 0], F[ok, 1], color="0.25", alpha=0.6, width=0.002, zorder=1)
 

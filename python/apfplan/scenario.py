@@ -7,15 +7,17 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import re
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Sequence, Union
+from typing import Any, Iterable, Mapping, NamedTuple, Sequence, Union
 
 import numpy as np
 
 from . import _core
+from ._io import read_text
 
 ScenarioError = _core.ScenarioError
 
@@ -100,6 +102,44 @@ class GridMap:
         return {"rows": rows, "resolution": float(self.resolution), "origin": _point(self.origin)}
 
 
+@dataclass(frozen=True)
+class MapInfo:
+    """The grid of a scenario's map: ``width`` × ``height`` cells of side ``resolution``,
+    lower-left corner at ``origin``, rotated ``yaw`` radians, ``subdivisions`` lattice points
+    per cell side in the distance field."""
+
+    width: int
+    height: int
+    resolution: float
+    origin: tuple[float, float]
+    yaw: float
+    subdivisions: int
+
+
+class CircleGeometry(NamedTuple):
+    """A disc obstacle's exact geometry (a tuple: ``("circle", center, radius)``)."""
+
+    kind: str
+    center: tuple[float, float]
+    radius: float
+
+
+class PolygonGeometry(NamedTuple):
+    """A polygon obstacle's exact geometry, in its pose (a tuple: ``("polygon", vertices)``)."""
+
+    kind: str
+    vertices: list[tuple[float, float]]
+
+
+ObstacleGeometry = Union[CircleGeometry, PolygonGeometry]
+
+
+def _geometry(g: tuple[Any, ...]) -> ObstacleGeometry:
+    if g[0] == "circle":
+        return CircleGeometry(g[0], (float(g[1][0]), float(g[1][1])), float(g[2]))
+    return PolygonGeometry(g[0], [(float(x), float(y)) for x, y in g[1]])
+
+
 def _named(d: dict[str, Any], name: str | None) -> dict[str, Any]:
     if name is not None:
         d["name"] = name
@@ -143,6 +183,8 @@ class Scenario:
         """``bounds`` may be None with a ``map`` (its extent is then the workspace); a map is a
         :class:`GridMap` or a ``map:`` section such as ``{"file": "office.yaml"}`` (relative to
         ``base_dir``)."""
+        if bounds is not None:
+            _check_bounds(bounds)
         spec: dict[str, Any] = {
             "version": 1,
             "robot": {"start": _point(start), "goal": _point(goal), "radius": float(robot_radius)},
@@ -241,12 +283,15 @@ class Scenario:
         return self._core.map_info() is not None
 
     def input_files(self) -> list[str]:
-        """Absolute paths of the files this scenario reads besides its own (its map file)."""
+        """Absolute paths of the files this scenario reads besides its own: its map file and,
+        for a ROS map, the image that names."""
         spec = self.map_spec
         if not spec or not spec.get("file"):
             return []
+        from .maps import map_inputs
+
         f = Path(spec["file"])
-        return [str(f if f.is_absolute() else (Path(self.base_dir or ".") / f).resolve())]
+        return [str(Path(p).resolve()) for p in map_inputs(f if f.is_absolute() else Path(self.base_dir or ".") / f)]
 
     @property
     def map_spec(self) -> dict[str, Any] | None:
@@ -255,14 +300,13 @@ class Scenario:
         return dict(m) if m else None
 
     @property
-    def map_info(self) -> dict[str, Any] | None:
-        """``width``, ``height`` (cells), ``resolution``, ``origin`` (lower-left corner), ``yaw``
-        (radians) and ``subdivisions`` (lattice points per cell side) of the map, or None."""
+    def map_info(self) -> MapInfo | None:
+        """The map's grid (:class:`MapInfo`), or None without a map."""
         info = self._core.map_info()
         if info is None:
             return None
         w, h, res, origin, yaw, s = info
-        return {"width": w, "height": h, "resolution": res, "origin": origin, "yaw": yaw, "subdivisions": s}
+        return MapInfo(int(w), int(h), float(res), (float(origin[0]), float(origin[1])), float(yaw), int(s))
 
     def map_occupancy(self) -> np.ndarray | None:
         """The map's cells as a ``height × width`` bool array, row 0 at the bottom."""
@@ -273,14 +317,15 @@ class Scenario:
         row 0 at the bottom, ``s·height + 1`` rows of ``s·width + 1``."""
         return self._core.map_distance()
 
-    def obstacle_geometry(self) -> list[tuple]:
-        """Exact geometry of each obstacle at rest: ``("circle", (x, y), r)`` or ``("polygon", [(x, y), ...])``."""
-        return list(self._core.geometry(0.0))
+    def obstacle_geometry(self) -> list[ObstacleGeometry]:
+        """Exact geometry of each obstacle at rest: :class:`CircleGeometry` ``("circle", (x, y), r)``
+        or :class:`PolygonGeometry` ``("polygon", [(x, y), ...])``."""
+        return self.obstacles_at(0.0)
 
-    def obstacles_at(self, t: float) -> list[tuple]:
+    def obstacles_at(self, t: float) -> list[ObstacleGeometry]:
         """Every obstacle's exact geometry at time ``t`` (seconds), moving ones in their pose
         then — the one place motion is computed, shared by planning, plots and animations."""
-        return list(self._core.geometry(float(t)))
+        return [_geometry(g) for g in self._core.geometry(float(t))]
 
     def planner_params(self, planner: str | None = None, **overrides: Any) -> dict[str, Any]:
         """The fully resolved parameters a plan with ``planner`` would use."""
@@ -358,6 +403,21 @@ def _overrides_json(overrides: Mapping[str, Any]) -> str | None:
         raise ScenarioError(f"planner overrides: {e}") from None
 
 
+def _check_bounds(bounds: Any) -> None:
+    """``bounds`` must be two points; a flat ``[x0, y0, x1, y1]`` is a clear TypeError."""
+    try:
+        pair = list(bounds)
+    except TypeError:
+        raise TypeError(f"bounds must be [[x_min, y_min], [x_max, y_max]], got {bounds!r}") from None
+    if len(pair) != 2 or any(isinstance(b, (int, float, np.number)) or isinstance(b, (str, bytes)) for b in pair):
+        raise TypeError(f"bounds must be [[x_min, y_min], [x_max, y_max]] (two points), got {bounds!r}")
+
+
+def is_bundled_name(name: str) -> bool:
+    """Whether ``name`` can be a bundled name: no path separator, no ``..``, not hidden."""
+    return bool(name) and not any(c in name for c in "/\\\0") and ".." not in name and not name.startswith(".")
+
+
 def bundled_map_names() -> list[str]:
     """Names of the bundled scenarios that use an occupancy-grid map (in ``scenarios/maps/``)."""
     root = resources.files("apfplan") / "scenarios" / "maps"
@@ -369,30 +429,51 @@ def bundled_map_dir() -> Path:
     return Path(str(resources.files("apfplan") / "scenarios" / "maps"))
 
 
-def bundled_names() -> list[str]:
-    """Names of the scenarios shipped with the package."""
+def bundled_names(maps: bool = True) -> list[str]:
+    """Names of the scenarios shipped with the package (those on a map too, unless ``maps``
+    is false); each loads by name with :func:`load`."""
     root = resources.files("apfplan") / "scenarios"
-    return sorted(p.name[: -len(".yaml")] for p in root.iterdir() if p.name.endswith(".yaml"))
+    names = sorted(p.name[: -len(".yaml")] for p in root.iterdir() if p.name.endswith(".yaml"))
+    return sorted(names + bundled_map_names()) if maps else names
 
 
-def load(path_or_name: Union[str, Path]) -> Scenario:
+def bundled_files() -> list[tuple[str, str, Path]]:
+    """The bundled maps and problem sets: ``(name, kind, path)``, usable by name on the
+    command line (``apfplan plot office --start .. --goal ..``, ``apfplan scen rooms-64``)."""
+    out: list[tuple[str, str, Path]] = []
+    d = bundled_map_dir()
+    for p in sorted(d.iterdir()):
+        if p.name.endswith("-map.yaml"):
+            out.append((p.name[: -len(".yaml")], "scenario on a map", p))
+        elif p.name.endswith(".map.scen"):
+            out.append((p.name[: -len(".map.scen")], "MovingAI problem set (.scen)", p))
+        elif p.suffix == ".map":
+            out.append((p.stem, "MovingAI map", p))
+        elif p.suffix in (".yaml", ".yml"):
+            out.append((p.stem, "ROS map_server map", p))
+        elif p.suffix in (".pgm", ".png"):
+            out.append((p.name, "map image", p))
+    return out
+
+
+def load(path_or_name: Union[str, "os.PathLike[str]"]) -> Scenario:
     """Load a scenario file (YAML or JSON) or a bundled scenario by name."""
+    if not isinstance(path_or_name, (str, os.PathLike)):
+        raise TypeError(f"load takes a file path or a bundled name, got {type(path_or_name).__name__}")
     p = Path(path_or_name)
-    if p.is_file():
-        try:
-            text = p.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as e:
-            raise ScenarioError(f"{p}: cannot read: {e}") from None
-        return Scenario.from_text(text, str(p))
     if p.is_dir():
         raise ScenarioError(f"{p}: is a directory, not a scenario file")
+    if p.exists():
+        return Scenario.from_text(read_text(p), str(p))
     name = str(path_or_name)
+    if not is_bundled_name(name):
+        raise ScenarioError(f"{p}: no such file")
     root = resources.files("apfplan") / "scenarios"
     for folder in (root, root / "maps"):
         f = folder / f"{name}.yaml"
         if f.is_file():
             return Scenario.from_text(f.read_text(encoding="utf-8"), name, base_dir=str(folder))
-    if p.suffix or "/" in name or "\\" in name:
+    if p.suffix:
         raise ScenarioError(f"{p}: no such file")
     names = bundled_names()
     import difflib

@@ -1,0 +1,314 @@
+"""What every command shares: the parser class, argument types with bounds, exit codes, the
+one place that formats user-visible text and errors, and the output helpers."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import re
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Sequence
+
+if TYPE_CHECKING:
+    from ..planning import PlanResult
+    from ..scenario import Scenario
+
+EXIT_OK, EXIT_NOT_REACHED, EXIT_USAGE = 0, 1, 2
+#: Exit status after a closed pipe (``apfplan ... | head``), as a shell reports SIGPIPE.
+EXIT_PIPE = 141
+#: Most threads a sweep may ask for.
+MAX_JOBS = 256
+#: Most scenarios a generated family may have.
+MAX_COUNT = 10**6
+#: Latest time (seconds) a snapshot may be drawn at.
+MAX_TIME = 1e9
+#: Options that take a coordinate pair, which may be negative (``--start -0.5,-0.5``).
+COORDINATE_OPTIONS = ("--start", "--goal")
+
+
+class UsageError(Exception):
+    """Bad input: reported in one line with exit status 2."""
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> Any:  # one line, exit 2
+        raise UsageError(f"{message} (see `{self.prog} --help`)")
+
+
+_CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f\u2028\u2029]")
+
+
+def safe(text: object) -> str:
+    """``text`` with every control character escaped (``\\n``, ``\\x1b``): file names and
+    scenario names never cut a line or reach the terminal as control sequences."""
+    s = str(text)
+    return _CONTROL.sub(lambda m: repr(m.group(0))[1:-1], s)
+
+
+def error_line(message: str) -> str:
+    """The one line printed for an error: ``apfplan: error: MESSAGE`` with control characters
+    escaped (a newline in a file name does not cut the message)."""
+    text = safe(message.strip()) or "error"
+    return f"apfplan: error: {text}"
+
+
+def normalize_argv(argv: Sequence[str]) -> list[str]:
+    """``--start -0.5,-0.5`` → ``--start=-0.5,-0.5``: argparse would take a value that starts
+    with ``-`` for an option."""
+    out: list[str] = []
+    args = list(argv)
+    i = 0
+    while i < len(args):
+        a = args[i]
+        if a == "--":
+            out.extend(args[i:])
+            break
+        if a in COORDINATE_OPTIONS and i + 1 < len(args) and _NEGATIVE_PAIR.match(args[i + 1]):
+            out.append(f"{a}={args[i + 1]}")
+            i += 2
+            continue
+        out.append(a)
+        i += 1
+    return out
+
+
+_NEGATIVE_PAIR = re.compile(r"^\s*[\[(]?\s*-[0-9.]")
+
+
+# -- argument types ---------------------------------------------------------------------------
+
+def _int(text: str, what: str) -> int:
+    try:
+        return int(text.strip())
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{what} takes a whole number, got {text!r}") from None
+
+
+def bounded_int(what: str, lo: int, hi: int | None) -> Any:
+    """An argument type: a whole number from ``lo`` to ``hi`` (inclusive)."""
+
+    def parse(text: str) -> int:
+        v = _int(text, what)
+        if v < lo or (hi is not None and v > hi):
+            raise argparse.ArgumentTypeError(f"{what} must be from {lo} to {hi}, got {text}" if hi is not None
+                                             else f"{what} must be >= {lo}, got {text}")
+        return v
+
+    return parse
+
+
+jobs_type = bounded_int("--jobs", 0, MAX_JOBS)
+count_type = bounded_int("--count", 1, MAX_COUNT)
+max_vertices_type = bounded_int("--max-vertices", 4, 1_000_000)
+limit_type = bounded_int("--limit", 1, 10**9)
+bucket_type = bounded_int("--bucket", 0, 10**9)
+
+
+def size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--size must look like 1000x800, got {text!r}") from None
+    if not (16 <= w <= 20000 and 16 <= h <= 20000):
+        raise argparse.ArgumentTypeError(f"--size must be between 16 and 20000 pixels a side, got {text!r}")
+    return w, h
+
+
+def times(text: str) -> list[float]:
+    try:
+        ts = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--at takes times in seconds like 0,10,20, got {text!r}") from None
+    if not ts or any(not (0 <= t <= MAX_TIME) for t in ts):
+        raise argparse.ArgumentTypeError(f"--at takes times from 0 to {MAX_TIME:g} seconds, got {text!r}")
+    return ts
+
+
+def seed(text: str) -> int:
+    v = _int(text, "--seed")
+    if not 0 <= v < 2**64:
+        raise argparse.ArgumentTypeError(f"--seed must be from 0 to 2^64 - 1, got {v}")
+    return v
+
+
+def fps(text: str) -> int:
+    v = _int(text, "--fps")
+    if not 1 <= v <= 240:
+        raise argparse.ArgumentTypeError(f"--fps must be from 1 to 240, got {v}")
+    return v
+
+
+def seconds(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (0 < v <= 600):
+        raise argparse.ArgumentTypeError(f"expected a number of seconds in (0, 600], got {text!r}")
+    return v
+
+
+def xy(text: str) -> tuple[float, float]:
+    try:
+        x, y = (float(v) for v in text.replace(" ", "").strip("[]()").split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a point x,y, got {text!r}") from None
+    if not all(abs(v) < float("inf") for v in (x, y)):
+        raise argparse.ArgumentTypeError(f"expected finite coordinates, got {text!r}")
+    return x, y
+
+
+def length(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (0 <= v < float("inf")):
+        raise argparse.ArgumentTypeError(f"expected a finite number >= 0, got {text!r}")
+    return v
+
+
+def planners(text: str) -> list[str]:
+    names = [p.strip() for p in text.split(",") if p.strip()]
+    if not names:
+        raise argparse.ArgumentTypeError("expected a comma-separated list of planners")
+    return names
+
+
+def dask_address(text: str) -> str:
+    """A scheduler address, or ``local:N`` with 1 <= N <= MAX_JOBS workers."""
+    if text.startswith("local:"):
+        n = text.split(":", 1)[1] or "2"
+        try:
+            workers = int(n)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"--dask local:N takes a number of workers, got {text!r}") from None
+        if not 1 <= workers <= MAX_JOBS:
+            raise argparse.ArgumentTypeError(f"--dask local:N takes 1 to {MAX_JOBS} workers, got {text!r}")
+    elif not text.strip():
+        raise argparse.ArgumentTypeError("--dask takes a scheduler address or local:N")
+    return text
+
+
+# -- arguments shared by several commands ---------------------------------------------------------
+
+def map_args(q: argparse.ArgumentParser, robot: bool = True) -> None:
+    if robot:
+        q.add_argument("--start", type=xy, metavar="X,Y", help="robot start (required with a map file)")
+        q.add_argument("--goal", type=xy, metavar="X,Y", help="robot goal (required with a map file)")
+    q.add_argument("--radius", type=length, metavar="R", help="robot radius (map files: default a quarter of a cell)")
+    q.add_argument("--resolution", type=length, metavar="RES", help="cell side of a MovingAI map (default 1)")
+    q.add_argument("--unknown", choices=("occupied", "free"), help="unknown cells of a ROS map (default occupied)")
+
+
+def scenario_args(q: argparse.ArgumentParser) -> None:
+    q.add_argument("scenario", metavar="FILE|NAME",
+                   help="a scenario file (YAML/JSON), a bundled name (see `apfplan examples`), or a map "
+                        "(ROS map_server YAML or MovingAI .map) with --start and --goal")
+    q.add_argument("--set", dest="settings", action="append", default=[], metavar="KEY.PATH=VALUE",
+                   help="override a scenario field, e.g. planner.repulsive.gain=1e5 (repeatable)")
+    map_args(q)
+
+
+def preset_names() -> list[str]:
+    from ..planning import presets
+
+    return [n for n, _ in presets()]
+
+
+# -- loading and outputs ------------------------------------------------------------------------
+
+def load_scenario(args: argparse.Namespace) -> Scenario:
+    """The scenario of a command: a file, a bundled name, or a map with --start and --goal,
+    with the robot flags and ``--set`` applied."""
+    from ..maps import _flag, find_map_file, is_map_file, map_scenario
+    from ..scenario import ScenarioError, load
+
+    start, goal, radius = getattr(args, "start", None), getattr(args, "goal", None), getattr(args, "radius", None)
+    map_file = find_map_file(args.scenario)
+    if map_file is not None and is_map_file(map_file):
+        if start is None or goal is None:
+            raise UsageError(f"{args.scenario} is a map: give the robot's --start X,Y and --goal X,Y")
+        sc = map_scenario(map_file, start, goal, radius, getattr(args, "resolution", None), getattr(args, "unknown", None))
+    else:
+        sc = load(args.scenario)
+        robot = [f"robot.{k}=[{v[0]!r}, {v[1]!r}]" for k, v in (("start", start), ("goal", goal)) if v is not None]
+        if radius is not None:
+            robot.append(f"robot.radius={radius!r}")
+        if robot:
+            try:
+                sc = sc.with_settings(robot)
+            except ScenarioError as e:
+                raise ScenarioError(f"{sc.source or sc.name}: {_flag(str(e))}") from None
+    settings = getattr(args, "settings", [])
+    if settings:
+        try:
+            sc = sc.with_settings(settings)
+        except ScenarioError as e:
+            raise ScenarioError(f"--set {e}") from None
+    return sc
+
+
+def refuse_inputs(target: str | Path, inputs: Sequence[str | Path]) -> None:
+    """Outputs never replace what the run reads (a scenario file, a map file, a map's image):
+    compared as resolved paths and by inode."""
+    import os
+
+    t = Path(target)
+    try:
+        t_real = Path(os.path.realpath(t))
+    except OSError:
+        return
+    for p in inputs:
+        if not p:
+            continue
+        q = Path(p)
+        same = Path(os.path.realpath(q)) == t_real
+        if not same and t.exists() and q.exists():
+            try:
+                same = os.path.samefile(t, q)
+            except OSError:
+                same = False
+        if same:
+            raise UsageError(f"-o {target}: is an input of this run ({q}); choose another output")
+
+
+def scenario_inputs(sc: Scenario) -> list[str]:
+    """The files a scenario was read from: its own file and its map files."""
+    own: list[str] = []
+    if sc.source:
+        own.append(sc.source)
+        # A bundled scene's source is its name; its file is NAME.yaml in its directory.
+        own.append(str(Path(sc.base_dir or ".") / f"{sc.source}.yaml"))
+    return [*own, *sc.input_files()]
+
+
+def write_path(path: str, r: PlanResult) -> None:
+    from .._io import write_text
+
+    suffix = Path(path).suffix.lower()
+    if suffix == ".json":
+        write_text(path, json.dumps(r.to_dict(), indent=1, allow_nan=False) + "\n")
+    elif suffix == ".csv":
+        buf = io.StringIO()
+        w = csv.writer(buf)
+        w.writerow(["step", "t", "x", "y"])
+        for i, ((x, y), t) in enumerate(zip(r.path, r.times)):
+            w.writerow([i, repr(float(t)), repr(float(x)), repr(float(y))])
+        write_text(path, buf.getvalue())
+    else:
+        raise UsageError(f"-o {path}: the path can be written as .json or .csv")
+
+
+def check_image_suffix(path: str) -> None:
+    if Path(path).suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise UsageError(f"-o {path}: pictures can be written as .png, .svg or .pdf")
+
+
+def console(**kw: Any) -> Any:
+    """A rich console on stdout (soft wrap: a long line is the terminal's to wrap)."""
+    from rich.console import Console
+
+    return Console(**kw)

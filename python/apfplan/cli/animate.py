@@ -1,0 +1,53 @@
+"""``apfplan animate``: an animation of one or more plans (moving obstacles, virtual targets, clock)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from ._common import EXIT_OK, UsageError, fps, load_scenario, planners, refuse_inputs, safe, scenario_args, scenario_inputs, seconds, size
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    q = sub.add_parser("animate", help="an animation of one or more plans (moving obstacles, virtual targets, clock)")
+    scenario_args(q)
+    q.add_argument("--planner", "-p", action="append", default=[], help="preset to plan and animate (repeatable)")
+    q.add_argument("--compare", type=planners, default=[], metavar="P1,P2", help="several presets in one animation")
+    q.add_argument("--field", action="store_true", help="the first planner's potential under the scene, frame by frame")
+    q.add_argument("--fps", type=fps, default=20, help="frames per second (default 20)")
+    q.add_argument("--duration", type=seconds, default=10.0, metavar="SECONDS",
+                   help="longest animation; longer runs are subsampled (default 10)")
+    q.add_argument("--size", type=size, default=(800, 640), metavar="WxH", help="frame size in pixels (default 800x640)")
+    q.add_argument("-o", "--output", required=True, help="out.gif or out.mp4")
+    q.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..animation import WriterUnavailable, animate
+    from ..planning import plan
+
+    if Path(args.output).suffix.lower() not in (".gif", ".mp4"):
+        raise UsageError(f"-o {args.output}: animations can be written as .gif or .mp4")
+    sc = load_scenario(args)
+    refuse_inputs(args.output, scenario_inputs(sc))
+    names = list(dict.fromkeys(args.planner + args.compare)) or [None]
+    results = [plan(sc, planner=n) for n in names]
+    from rich.console import Console
+    from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+    # The progress bar goes to stderr, and only to a terminal: stdout stays the one result line.
+    err = Console(stderr=True)
+    try:
+        with Progress(TextColumn("rendering {task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total} frames"),
+                      TimeRemainingColumn(), transient=True, console=err, disable=not err.is_terminal) as bar:
+            task = bar.add_task(safe(Path(args.output).name), total=None)
+
+            def progress(i: int, n: int) -> None:
+                bar.update(task, completed=i + 1, total=n)
+
+            n = animate(sc, results, args.output, fps=args.fps, max_seconds=args.duration, show_field=args.field,
+                        size_px=args.size, progress=progress)
+    except WriterUnavailable as e:
+        raise UsageError(str(e)) from None
+    print(f"wrote {safe(args.output)} ({n} frames at {args.fps} fps)")
+    return EXIT_OK
