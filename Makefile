@@ -9,7 +9,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.apfplan-installed
 SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name '*.pyi' -o -name '*.yaml' -o -name 'Cargo.toml' 2>/dev/null) pyproject.toml Cargo.toml
 
-.PHONY: demo test test-rust test-python wasm-check bench install clean
+.PHONY: demo test test-rust test-python lint-python wasm-check bench install wheel clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -26,7 +26,7 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(VENV)/bin/apfplan demo -o out
 
-test: test-rust wasm-check test-python
+test: test-rust wasm-check lint-python test-python
 
 test-rust:
 	cargo test -p apfplan
@@ -40,6 +40,17 @@ wasm-check:
 
 test-python: $(STAMP)
 	$(PY) -m pytest
+
+# The Python gates: ruff (rules and line length in pyproject.toml), mypy on the package, and
+# stubtest of python/apfplan/_core.pyi against the built extension.
+lint-python: $(STAMP)
+	$(VENV)/bin/ruff check python tests examples benchmarks
+	$(PY) -m mypy
+	$(PY) -m mypy.stubtest apfplan._core
+
+# An abi3 wheel (one for every Python >= 3.9) in dist/.
+wheel: $(STAMP)
+	$(VENV)/bin/maturin build --release -q -o dist
 
 # The benchmark: criterion (core), the Python call, the sweep timings, and the planner
 # comparison on the generated families (200 scenarios each) with the baselines, which

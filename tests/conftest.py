@@ -223,7 +223,7 @@ def check_result_invariants(sc: apfplan.Scenario, r: apfplan.PlanResult, planner
         # farther than `release_distance` from the stall point, or when the next stall replaces it
         vt = esc
 
-        def due(k: int) -> bool:
+        def due(k: int, e=e, vt=vt) -> bool:
             return k - e.step >= vt["hold_steps"] or np.linalg.norm(r.path[k] - e.stall_point) > vt["release_distance"]
 
         replaced = i + 1 < len(r.escapes) and e.released_step == r.escapes[i + 1].step

@@ -19,8 +19,8 @@ from PIL import Image
 import apfplan
 from apfplan import animation
 from apfplan.animation import animate, frame_times
-from apfplan.cli import main
-from conftest import assert_usage_error as usage_error, run
+from conftest import assert_usage_error as usage_error
+from conftest import run
 
 HAVE_FFMPEG = importlib.util.find_spec("imageio_ffmpeg") is not None
 

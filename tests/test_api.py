@@ -12,7 +12,6 @@ from hypothesis import strategies as st
 
 import apfplan
 from apfplan import Circle, Polygon, Rectangle, Scenario, ScenarioError, Triangle
-
 from conftest import BUNDLED, PRESETS
 
 

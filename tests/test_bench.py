@@ -12,14 +12,12 @@ import csv
 import math
 import shutil
 import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 import apfplan
 from apfplan import Circle, Rectangle, Scenario, ScenarioError, _core, bench
-from apfplan.cli import main
 from conftest import assert_usage_error, run
 
 FAMILIES = tuple(_core.families())

@@ -17,9 +17,7 @@ import pytest
 
 import apfplan
 from apfplan.cli import main
-
-from conftest import BUNDLED, GOOD_YAML, PRESETS
-from conftest import assert_usage_error, run
+from conftest import BUNDLED, GOOD_YAML, PRESETS, assert_usage_error, run
 
 REQUIRED_KEYS = {"status", "reached", "steps", "path_length", "min_clearance", "escapes", "compute_time_s"}
 

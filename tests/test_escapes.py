@@ -12,7 +12,6 @@ import pytest
 
 import apfplan
 from apfplan.plotting import escape_segments
-
 from conftest import PRESETS, assert_usage_error, clearance, run
 
 OPEN = {"bounds": [[0, 0], [100, 60]], "start": [10, 30], "goal": [90, 30], "robot_radius": 1.0}

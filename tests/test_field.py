@@ -11,8 +11,7 @@ from hypothesis import strategies as st
 
 import apfplan
 from apfplan import Circle, Polygon, Rectangle, Scenario, Triangle
-
-from conftest import BUNDLED, PRESETS, GEO
+from conftest import BUNDLED, GEO, PRESETS
 
 H = 1e-5
 OVERRIDES = [

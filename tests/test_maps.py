@@ -10,11 +10,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 
 import apfplan
 from apfplan.maps import is_map_file, map_scenario, read_scen
-
 from conftest import assert_usage_error, run
 
 
@@ -217,7 +217,7 @@ def test_cli_map_needs_start_and_goal(tmp_path):
 
 
 def test_cli_scen(tmp_path):
-    p = write_movingai(tmp_path / "block.map", block_world())
+    write_movingai(tmp_path / "block.map", block_world())
     scen = tmp_path / "block.map.scen"
     scen.write_text("version 1\n0\tmaps/block.map\t41\t29\t2\t14\t38\t14\t37.5\n1\tblock.map\t41\t29\t2\t2\t38\t26\t42.0\n"
                     "1\tblock.map\t41\t29\t3\t3\t6\t6\t4.24264069\n", encoding="utf-8")

@@ -629,7 +629,8 @@ def test_bad_motion_through_console_script(console_script, write):
 
 
 def test_good_motion_file_validates(capsys, write):
-    p = write("ok.yaml", HEAD + "time_step: 0.25\nobstacles:\n  - {shape: circle, center: [50, 10], radius: 3, motion: {kind: orbit, center: [50, 20], angular_speed: 10}}\n")
+    p = write("ok.yaml", HEAD + "time_step: 0.25\nobstacles:\n"
+              "  - {shape: circle, center: [50, 10], radius: 3, motion: {kind: orbit, center: [50, 20], angular_speed: 10}}\n")
     assert main(["validate", str(p)]) == 0
     out, err = capsys.readouterr()
     assert out.startswith("ok: probe") and err == ""

@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 
 import apfplan
-
 from conftest import PRESETS
 
 
@@ -90,7 +89,6 @@ def test_u_trap_defeats_every_field_only_preset(bundled, planned, planner):
 
 @pytest.mark.parametrize("planner", ["improved+boundary", "paper+boundary", "paper+boundary+smooth", "guided"])
 def test_u_trap_is_escaped_by_boundary_following_and_the_guided_planner(bundled, planned, planner):
-    sc = bundled["u-trap"]
     r = planned("u-trap", planner)
     assert r.status == "reached", planner
     kinds = {e.kind for e in r.escapes}

@@ -9,9 +9,7 @@ import pytest
 from PIL import Image
 
 import apfplan
-from apfplan.cli import main
 from apfplan.plotting import PLANNER_COLORS, plot_plans
-
 from test_cli import assert_usage_error, run
 
 

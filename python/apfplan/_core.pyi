@@ -1,14 +1,34 @@
 """Type stubs of the private Rust extension module (crates/apfplan-py)."""
 
-from typing import Any
+from typing import Any, final
 
 import numpy as np
 import numpy.typing as npt
+
+__all__ = [
+    "CoreScenario",
+    "CorePlan",
+    "CoreGrid",
+    "parse_scen",
+    "plan",
+    "plan_many",
+    "field",
+    "presets",
+    "families",
+    "generate",
+    "shortest_path",
+    "grid_astar",
+    "path_metrics",
+    "is_free",
+    "ScenarioError",
+    "__version__",
+]
 
 __version__: str
 
 class ScenarioError(ValueError): ...
 
+@final
 class CoreScenario:
     @staticmethod
     def from_text(text: str, base_dir: str | None = None) -> CoreScenario: ...
@@ -34,6 +54,7 @@ class CoreScenario:
     def geometry(self, t: float = 0.0) -> list[tuple[Any, ...]]: ...
     def planner_params(self, planner: str | None = None, overrides: str | None = None) -> str: ...
 
+@final
 class CorePlan:
     status: str
     steps: int
@@ -61,6 +82,7 @@ def field(
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
 def presets() -> list[tuple[str, str]]: ...
 
+@final
 class CoreGrid:
     @staticmethod
     def load(file: str, base_dir: str | None = None, resolution: float | None = None,

@@ -4,8 +4,9 @@ imageio-ffmpeg package bundles). matplotlib, Pillow and imageio-ffmpeg are impor
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any, Callable
 
 import numpy as np
 
@@ -37,21 +38,64 @@ def frame_times(results: Sequence[PlanResult], fps: int, max_seconds: float) -> 
 
 
 class _GifSink:
-    """Frames to an animated GIF with Pillow (one adaptive palette per frame)."""
+    """Frames to an animated GIF, written as they come (memory does not grow with the number
+    of frames): Pillow encodes each frame (one adaptive palette per frame) as a one-frame GIF,
+    whose image block is appended to the file with its palette as the local colour table."""
 
     def __init__(self, path: Path, fps: int) -> None:
         try:
             from PIL import Image
         except ImportError:
             raise WriterUnavailable("writing a GIF needs Pillow: pip install pillow") from None
-        self._image, self._path, self._fps, self._frames = Image, path, fps, []
+        self._image = Image
+        self._delay = max(1, round(100 / fps))  # GIF delays are in hundredths of a second
+        self._file = open(path, "wb")
+        self._started = False
 
     def add(self, rgb: np.ndarray) -> None:
-        self._frames.append(self._image.fromarray(rgb).quantize(colors=255, method=self._image.Quantize.FASTOCTREE))
+        import io
+
+        frame = self._image.fromarray(rgb).quantize(colors=255, method=self._image.Quantize.FASTOCTREE)
+        buf = io.BytesIO()
+        frame.save(buf, format="GIF")
+        data = buf.getvalue()
+        if not self._started:
+            # Header and logical screen (no global colour table), then loop forever.
+            self._file.write(b"GIF89a" + data[6:10] + bytes([data[10] & 0x70, 0, 0]))
+            self._file.write(b"\x21\xff\x0bNETSCAPE2.0\x03\x01\x00\x00\x00")
+            self._started = True
+        self._file.write(_gif_frame(data, self._delay))
 
     def close(self) -> None:
-        first, *rest = self._frames
-        first.save(self._path, format="GIF", save_all=True, append_images=rest, duration=round(1000 / self._fps), loop=0)
+        self._file.write(b"\x3b")
+        self._file.close()
+
+
+def _gif_frame(data: bytes, delay: int) -> bytes:
+    """The image of a one-frame GIF as a frame of an animation: a graphic control extension
+    with ``delay``, the image descriptor with the global colour table made local, the data."""
+    packed = data[10]
+    pos = 13
+    table = b""
+    if packed & 0x80:
+        size = 3 << ((packed & 0x07) + 1)
+        table, pos = data[pos:pos + size], pos + size
+    while data[pos] == 0x21:  # skip extensions: label, then sub-blocks up to a 0 length
+        pos += 2
+        while data[pos]:
+            pos += data[pos] + 1
+        pos += 1
+    if data[pos] != 0x2C:
+        raise ValueError("unexpected GIF block from Pillow")
+    descriptor = bytearray(data[pos:pos + 10])
+    rest = data[pos + 10:]
+    if table and not descriptor[9] & 0x80:
+        descriptor[9] = (descriptor[9] & 0x40) | 0x80 | (packed & 0x07)
+        rest = table + rest
+    if rest.endswith(b"\x3b"):
+        rest = rest[:-1]
+    control = b"\x21\xf9\x04" + bytes([0x04]) + delay.to_bytes(2, "little") + b"\x00\x00"
+    return control + bytes(descriptor) + rest
 
 
 class _Mp4Sink:
@@ -73,7 +117,7 @@ class _Mp4Sink:
         self._gen.close()
 
 
-def _sink(path: str, tmp: Path, fps: int, size: tuple[int, int]):
+def _sink(path: str, tmp: Path, fps: int, size: tuple[int, int]) -> _GifSink | _Mp4Sink:
     suffix = Path(path).suffix.lower()
     if suffix == ".gif":
         return _GifSink(tmp, fps)
@@ -149,7 +193,7 @@ def animate(
     fig.tight_layout()
     for a in dynamic:
         a.set_animated(True)
-    canvas = fig.canvas
+    canvas: Any = fig.canvas  # Agg: copy_from_bbox, restore_region, buffer_rgba
     canvas.draw()
     background = canvas.copy_from_bbox(fig.bbox)
     width, height = canvas.get_width_height()

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Sequence
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from .planning import PlanResult, force, potential
-from .scenario import Scenario
+from .scenario import CircleGeometry, Scenario
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
@@ -51,11 +52,11 @@ def obstacle_patches(scenario: Scenario, t: float = 0.0) -> list:
     from matplotlib.patches import Polygon as PolygonPatch
 
     moving = set(scenario.moving)
-    out = []
+    out: list[Any] = []
     for i, g in enumerate(scenario.obstacles_at(t)):
-        style = dict(fc=MOVING_FACE if i in moving else "0.55", ec="0.15", lw=0.8, zorder=3 if i in moving else 2)
-        if g[0] == "circle":
-            out.append(CirclePatch(g[1], g[2], **style))
+        style: dict[str, Any] = dict(fc=MOVING_FACE if i in moving else "0.55", ec="0.15", lw=0.8, zorder=3 if i in moving else 2)
+        if isinstance(g, CircleGeometry):
+            out.append(CirclePatch(g.center, g.radius, **style))
         else:
             out.append(PolygonPatch(np.asarray(g[1]), closed=True, **style))
     return out
@@ -82,7 +83,7 @@ def reference_track(scenario: Scenario, index: int, times: np.ndarray) -> np.nda
 MAP_CMAP = "Greys"
 
 
-def draw_map(ax: "Axes", scenario: Scenario, alpha: float = 0.85) -> Any:
+def draw_map(ax: Axes, scenario: Scenario, alpha: float = 0.85) -> Any:
     """The occupancy-grid map as a grey image under everything else (occupied dark), placed
     at its origin and rotated by its yaw; None without a map."""
     info = scenario.map_info
@@ -91,6 +92,7 @@ def draw_map(ax: "Axes", scenario: Scenario, alpha: float = 0.85) -> Any:
     from matplotlib.transforms import Affine2D
 
     occ = scenario.map_occupancy()
+    assert occ is not None
     res, (ox, oy), yaw = info.resolution, info.origin, info.yaw
     extent = (ox, ox + info.width * res, oy, oy + info.height * res)
     im = ax.imshow(occ.astype(np.uint8), origin="lower", extent=extent, cmap=MAP_CMAP, vmin=0, vmax=1.25,
@@ -100,7 +102,7 @@ def draw_map(ax: "Axes", scenario: Scenario, alpha: float = 0.85) -> Any:
     return im
 
 
-def draw_scenario(ax: "Axes", scenario: Scenario, t: float = 0.0) -> list:
+def draw_scenario(ax: Axes, scenario: Scenario, t: float = 0.0) -> list:
     """Workspace, the map (if any), filled obstacles (at time ``t``), start and goal; returns
     the obstacle patches."""
     from matplotlib.patches import Circle as CirclePatch
@@ -116,7 +118,7 @@ def draw_scenario(ax: "Axes", scenario: Scenario, t: float = 0.0) -> list:
     ax.plot(*s, marker="o", ms=8, color="0.1", zorder=5, ls="none", label="start")
     ax.plot(*g, marker="*", ms=15, color="gold", mec="0.1", zorder=5, ls="none", label="goal")
     if r > 0:
-        ax.add_patch(CirclePatch(s, r, fill=False, ec="0.1", lw=0.8, zorder=5))
+        ax.add_patch(CirclePatch((float(s[0]), float(s[1])), r, fill=False, ec="0.1", lw=0.8, zorder=5))
     pad = 0.02 * max(x1 - x0, y1 - y0)
     ax.set_xlim(x0 - pad, x1 + pad)
     ax.set_ylim(y0 - pad, y1 + pad)
@@ -126,7 +128,7 @@ def draw_scenario(ax: "Axes", scenario: Scenario, t: float = 0.0) -> list:
     return patches
 
 
-def draw_field(ax: "Axes", scenario: Scenario, planner: str | None = None, resolution: int = 160, arrows: int = 24, t: float = 0.0, **overrides: Any) -> None:
+def draw_field(ax: Axes, scenario: Scenario, planner: str | None = None, resolution: int = 160, arrows: int = 24, t: float = 0.0, **overrides: Any) -> None:
     """Potential contours (log-scaled, clipped) and normalized force arrows."""
     (x0, y0), (x1, y1) = scenario.bounds
     nx = resolution
@@ -172,7 +174,7 @@ def escape_segments(result: PlanResult) -> list[tuple[str, np.ndarray]]:
     return out
 
 
-def draw_result(ax: "Axes", result: PlanResult, color: str, label: str | None = None, index: int = 0) -> None:
+def draw_result(ax: Axes, result: PlanResult, color: str, label: str | None = None, index: int = 0) -> None:
     """The path, its end state and the escapes (each kind its own marker; boundary
     following dotted and random walks dash-dotted, in black over the path); later paths are
     drawn thinner and dashed on top so that overlapping paths stay visible. The ``guided``
@@ -197,7 +199,7 @@ def draw_result(ax: "Axes", result: PlanResult, color: str, label: str | None = 
         ax.plot(*e.stall_point, marker="s", ms=5, mfc="none", mec=color, zorder=6, ls="none")
 
 
-def figure(size_px: tuple[int, int] = (1000, 800), dpi: int = 100, ncols: int = 1) -> tuple["Figure", list["Axes"]]:
+def figure(size_px: tuple[int, int] = (1000, 800), dpi: int = 100, ncols: int = 1) -> tuple[Figure, list[Axes]]:
     plt = _pyplot()
     fig, axes = plt.subplots(1, ncols, figsize=(size_px[0] / dpi, size_px[1] / dpi), dpi=dpi, squeeze=False)
     return fig, list(axes[0])
@@ -211,7 +213,7 @@ def plot_plans(
     size_px: tuple[int, int] = (1000, 800),
     dpi: int = 100,
     title: str | None = None,
-) -> "Figure":
+) -> Figure:
     """One picture: the scenario, every result's path, optionally one planner's field."""
     fig, (ax,) = figure(size_px, dpi)
     if show_field:
@@ -225,7 +227,7 @@ def plot_plans(
     return fig
 
 
-def save(fig: "Figure", path: str, dpi: int = 100) -> None:
+def save(fig: Figure, path: str, dpi: int = 100) -> None:
     """Write atomically; the format comes from the suffix (png, svg, pdf)."""
     from ._io import atomic_path
 
@@ -240,7 +242,7 @@ def plot_snapshots(
     times: Sequence[float],
     size_px: tuple[int, int] = (1500, 520),
     dpi: int = 100,
-) -> "Figure":
+) -> Figure:
     """Side-by-side snapshots at the given times, like the paper's Fig. 4 (a), (b), (c):
     obstacles in their poses then, the moving obstacles' tracks so far, and each robot's path
     up to that time."""

@@ -9,10 +9,11 @@ import json
 import math
 import os
 import re
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any, Iterable, Mapping, NamedTuple, Sequence, Union
+from typing import Any, NamedTuple, Union
 
 import numpy as np
 
@@ -55,7 +56,7 @@ class Rectangle:
     name: str | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        d = {"shape": "rectangle", "center": _point(self.center), "size": _point(self.size)}
+        d: dict[str, Any] = {"shape": "rectangle", "center": _point(self.center), "size": _point(self.size)}
         if self.angle:
             d["angle"] = float(self.angle)
         return _named(d, self.name)
@@ -210,13 +211,13 @@ class Scenario:
         self._spec: dict[str, Any] = json.loads(core.to_json())
 
     @classmethod
-    def _from_core(cls, core: Any, source: str | None = None, base_dir: str | None = None) -> "Scenario":
+    def _from_core(cls, core: Any, source: str | None = None, base_dir: str | None = None) -> Scenario:
         self = cls.__new__(cls)
         self._init(core, source, base_dir)
         return self
 
     @classmethod
-    def from_text(cls, text: str, source: str | None = None, base_dir: str | None = None) -> "Scenario":
+    def from_text(cls, text: str, source: str | None = None, base_dir: str | None = None) -> Scenario:
         """Parse YAML or JSON text; errors name ``source`` and the line (or the map file and
         its line). A ``map: {file: ...}`` is read relative to ``base_dir`` (default: the
         directory of ``source``)."""
@@ -351,7 +352,7 @@ class Scenario:
     def to_dict(self) -> dict[str, Any]:
         return json.loads(self._core.to_json())
 
-    def with_settings(self, settings: Iterable[str]) -> "Scenario":
+    def with_settings(self, settings: Iterable[str]) -> Scenario:
         """A copy with ``key.path=value`` overrides (``planner.repulsive.gain=1e5``)."""
         settings = list(settings)
         if not settings:
@@ -456,7 +457,7 @@ def bundled_files() -> list[tuple[str, str, Path]]:
     return out
 
 
-def load(path_or_name: Union[str, "os.PathLike[str]"]) -> Scenario:
+def load(path_or_name: str | os.PathLike[str]) -> Scenario:
     """Load a scenario file (YAML or JSON) or a bundled scenario by name."""
     if not isinstance(path_or_name, (str, os.PathLike)):
         raise TypeError(f"load takes a file path or a bundled name, got {type(path_or_name).__name__}")

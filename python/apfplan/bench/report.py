@@ -29,7 +29,9 @@ def report(results: str | os.PathLike[str], outdir: str | os.PathLike[str]) -> P
     width = 0.8 / max(1, len(planners))
     fig, ax = plt.subplots(figsize=(max(8, 1.6 * len(fams) + 3), 4.5), dpi=100)
     for j, p in enumerate(planners):
-        xs, ys, err = [], [], [[], []]
+        xs: list[float] = []
+        ys: list[float] = []
+        err: list[list[float]] = [[], []]
         for i, f in enumerate(fams):
             s = next((s for s in summary if s["planner"] == p and s["family"] == f), None)
             if s:

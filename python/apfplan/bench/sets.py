@@ -4,9 +4,9 @@ item with its optimum; the planner names."""
 from __future__ import annotations
 
 import json
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterator, Sequence
 
 from .. import _core
 from ..planning import presets

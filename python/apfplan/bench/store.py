@@ -7,8 +7,9 @@ import csv
 import io
 import math
 import os
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 from .._io import decode, read_bytes
 from ..scenario import ScenarioError

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import math
 import statistics
-from typing import Any, Iterable
+from collections.abc import Iterable
+from typing import Any
 
 from .sets import all_planners
 
@@ -44,7 +45,8 @@ def summarize(rows: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
         n = len(rs)
         ok = sum(str(r["reached"]) in ("True", "true", "1") for r in rs)
         lo, hi = wilson(ok, n)
-        med = lambda key, only_ok=False: _median([_f(r[key]) for r in rs if not only_ok or str(r["reached"]) in ("True", "true", "1")])
+        def med(key: str, only_ok: bool = False, rs: list[dict[str, Any]] = rs) -> float | None:
+            return _median([_f(r[key]) for r in rs if not only_ok or str(r["reached"]) in TRUE])
         out.append(dict(planner=planner, family=family, runs=n, reached=ok, success=ok / n if n else 0.0,
                         ci_low=lo, ci_high=hi, collisions=sum(str(r["collision"]) in ("True", "true", "1") for r in rs),
                         median_length_ratio=med("length_ratio", True), median_min_clearance=med("min_clearance", True),

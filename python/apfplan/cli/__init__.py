@@ -13,7 +13,8 @@ import os
 import signal
 import sys
 import threading
-from typing import Any, Iterator, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 from . import animate, bench, demo, examples, generate, plan, plot, scen, validate
 from . import map as map_command

@@ -85,17 +85,17 @@ def rooms(seed: int = 7) -> None:
     free = [(x, y) for y in range(n) for x in range(n) if g[y][x] == "."]
     lines = ["version 1"]
     tries = 0
-    problems = []
+    problems: list[tuple[int, tuple[int, int], tuple[int, int], float]] = []
     while len(problems) < 24 and tries < 10_000:
         tries += 1
-        s, t = rng.choice(free), rng.choice(free)
-        d = octile_distance(g, s, t)
-        if d is None or d < 4:
+        p0, p1 = rng.choice(free), rng.choice(free)
+        dist = octile_distance(g, p0, p1)
+        if dist is None or dist < 4:
             continue
-        problems.append((int(d // 4), s, t, d))
+        problems.append((int(dist // 4), p0, p1, dist))
     problems.sort(key=lambda p: p[3])
-    for b, s, t, d in problems:
-        lines.append(f"{b}\trooms-64.map\t{n}\t{n}\t{s[0]}\t{s[1]}\t{t[0]}\t{t[1]}\t{d:.8f}")
+    for b, p0, p1, dist in problems:
+        lines.append(f"{b}\trooms-64.map\t{n}\t{n}\t{p0[0]}\t{p0[1]}\t{p1[0]}\t{p1[1]}\t{dist:.8f}")
     (HERE / "rooms-64.map.scen").write_text("\n".join(lines) + "\n", encoding="utf-8")
 
 
