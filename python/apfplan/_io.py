@@ -60,10 +60,13 @@ def write_text(target: str | os.PathLike[str], text: str) -> None:
         tmp.write_text(text, encoding="utf-8")
 
 
-def read_bytes(path: str | os.PathLike[str], limit: int = MAX_INPUT_BYTES) -> bytes:
-    """The bytes of ``path``, which must be a regular file of at most ``limit`` bytes (a FIFO,
-    a device or ``/dev/zero`` is refused before anything is read)."""
+def read_bytes(path: str | os.PathLike[str], limit: int | None = None) -> bytes:
+    """The bytes of ``path``, which must be a regular file of at most ``limit`` bytes (default
+    :data:`MAX_INPUT_BYTES`; a FIFO, a device or ``/dev/zero`` is refused before anything is
+    read)."""
     p = str(path)
+    if limit is None:
+        limit = MAX_INPUT_BYTES
     try:
         fd = os.open(p, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
     except OSError as e:
@@ -80,15 +83,16 @@ def read_bytes(path: str | os.PathLike[str], limit: int = MAX_INPUT_BYTES) -> by
     return data
 
 
-def decode(data: bytes, path: str | os.PathLike[str]) -> str:
-    """UTF-8 text, or an error naming the file and the line of the first bad byte."""
+def decode(data: bytes, path: str | os.PathLike[str], first_line: int = 1) -> str:
+    """UTF-8 text, or an error naming the file and the line of the first bad byte (``data``
+    starting at line ``first_line`` of the file)."""
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as e:
-        line = data.count(b"\n", 0, e.start) + 1
+        line = data.count(b"\n", 0, e.start) + first_line
         raise ScenarioError(f"{path}:{line}: cannot read: not UTF-8 text (byte {e.start} is 0x{data[e.start]:02x})") from None
 
 
-def read_text(path: str | os.PathLike[str], limit: int = MAX_INPUT_BYTES) -> str:
+def read_text(path: str | os.PathLike[str], limit: int | None = None) -> str:
     """:func:`read_bytes` decoded as UTF-8."""
     return decode(read_bytes(path, limit), path)

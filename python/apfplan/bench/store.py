@@ -75,7 +75,7 @@ class ResultsStore:
     def _prepare(self) -> list[dict[str, Any]]:
         data = read_bytes(self.csv_path)
         if not data and self.parquet and self.target.exists():
-            rows = read_rows(self.target)
+            rows = _read_parquet(self.target)
             self.f.write(_csv_bytes(rows, header=True))
             self.f.flush()
             return rows
@@ -163,7 +163,7 @@ def parse_results(data: bytes, path: str | os.PathLike[str]) -> tuple[list[dict[
             if start == 0 and not _HEADER.startswith(data.rstrip(b"\r")):
                 raise ScenarioError(f"{path}:1: not an apfplan results file (the header differs)")
             break
-        text = decode(data[start:pos], path)
+        text = decode(data[start:pos], path, start_line)
         fields = next(csv.reader(io.StringIO(text, newline="")), [])
         if start == 0:
             if fields != COLUMNS:
@@ -231,15 +231,19 @@ def read_rows(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
         partial = partial_path(path)
         if partial.exists():
             return read_rows(partial)
-        import pyarrow as pa
-        import pyarrow.parquet as pq
-
-        data = read_bytes(path)
-        try:
-            table = pq.read_table(pa.py_buffer(data))
-        except (pa.ArrowException, OSError, ValueError) as e:
-            raise ScenarioError(f"{path}: not a Parquet file ({e})") from None
-        if table.column_names != COLUMNS and set(table.column_names) != set(COLUMNS):
-            raise ScenarioError(f"{path}: not an apfplan results file (columns differ)")
-        return [{k: _text(r.get(k)) for k in COLUMNS} for r in table.to_pylist()]
+        return _read_parquet(path)
     return parse_results(read_bytes(path), path)[0]
+
+
+def _read_parquet(path: Path) -> list[dict[str, Any]]:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    data = read_bytes(path)
+    try:
+        table = pq.read_table(pa.py_buffer(data))
+    except (pa.ArrowException, OSError, ValueError) as e:
+        raise ScenarioError(f"{path}: not a Parquet file ({e})") from None
+    if set(table.column_names) != set(COLUMNS):
+        raise ScenarioError(f"{path}: not an apfplan results file (columns differ)")
+    return [{k: _text(r.get(k)) for k in COLUMNS} for r in table.to_pylist()]

@@ -3,7 +3,16 @@
 from __future__ import annotations
 
 import argparse
+import math
+from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+from ..scenario import ScenarioError
+
+if TYPE_CHECKING:
+    from ..planning import PlanResult
+    from ..scenario import Scenario
 
 from ._common import EXIT_OK, UsageError, fps, load_scenario, planners, refuse_inputs, safe, scenario_args, scenario_inputs, seconds, size
 
@@ -22,6 +31,16 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     q.set_defaults(run=run)
 
 
+def check_duration(sc: Scenario, results: Sequence[PlanResult]) -> None:
+    """The run's world time must be a finite number of seconds (a huge ``time_step`` times the
+    steps overflows): frame times are computed from it."""
+    for r in results:
+        end = (len(r.path) - 1) * r.time_step
+        if not math.isfinite(end):
+            raise ScenarioError(f"{sc.source or sc.name}: time_step: {r.steps} steps of {r.time_step:g} s do not make a finite "
+                                "duration; give a smaller time_step")
+
+
 def run(args: argparse.Namespace) -> int:
     from ..animation import WriterUnavailable, animate
     from ..planning import plan
@@ -32,6 +51,7 @@ def run(args: argparse.Namespace) -> int:
     refuse_inputs(args.output, scenario_inputs(sc))
     names = list(dict.fromkeys(args.planner + args.compare)) or [None]
     results = [plan(sc, planner=n) for n in names]
+    check_duration(sc, results)
     from rich.console import Console
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 
