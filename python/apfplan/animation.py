@@ -39,8 +39,9 @@ def frame_times(results: Sequence[PlanResult], fps: int, max_seconds: float) -> 
 
 class _GifSink:
     """Frames to an animated GIF, written as they come (memory does not grow with the number
-    of frames): Pillow encodes each frame (one adaptive palette per frame) as a one-frame GIF,
-    whose image block is appended to the file with its palette as the local colour table."""
+    of frames): Pillow encodes the part of each frame that changed (one adaptive palette per
+    frame) as a one-frame GIF, whose image block is appended to the file at its offset, with
+    its palette as the local colour table."""
 
     def __init__(self, path: Path, fps: int) -> None:
         try:
@@ -51,11 +52,22 @@ class _GifSink:
         self._delay = max(1, round(100 / fps))  # GIF delays are in hundredths of a second
         self._file = open(path, "wb")
         self._started = False
+        self._previous: np.ndarray | None = None
 
     def add(self, rgb: np.ndarray) -> None:
         import io
 
-        frame = self._image.fromarray(rgb).quantize(colors=255, method=self._image.Quantize.FASTOCTREE)
+        x0 = y0 = 0
+        part = rgb
+        if self._previous is not None:
+            changed = np.any(rgb != self._previous, axis=2)
+            rows, cols = np.flatnonzero(changed.any(axis=1)), np.flatnonzero(changed.any(axis=0))
+            if len(rows) == 0:  # nothing moved: one unchanged pixel keeps the frame's delay
+                rows, cols = np.array([0]), np.array([0])
+            y0, x0 = int(rows[0]), int(cols[0])
+            part = rgb[y0:int(rows[-1]) + 1, x0:int(cols[-1]) + 1]
+        self._previous = np.array(rgb, copy=True)
+        frame = self._image.fromarray(np.ascontiguousarray(part)).quantize(colors=255, method=self._image.Quantize.FASTOCTREE)
         buf = io.BytesIO()
         frame.save(buf, format="GIF")
         data = buf.getvalue()
@@ -64,16 +76,17 @@ class _GifSink:
             self._file.write(b"GIF89a" + data[6:10] + bytes([data[10] & 0x70, 0, 0]))
             self._file.write(b"\x21\xff\x0bNETSCAPE2.0\x03\x01\x00\x00\x00")
             self._started = True
-        self._file.write(_gif_frame(data, self._delay))
+        self._file.write(_gif_frame(data, self._delay, (x0, y0)))
 
     def close(self) -> None:
         self._file.write(b"\x3b")
         self._file.close()
 
 
-def _gif_frame(data: bytes, delay: int) -> bytes:
+def _gif_frame(data: bytes, delay: int, offset: tuple[int, int] = (0, 0)) -> bytes:
     """The image of a one-frame GIF as a frame of an animation: a graphic control extension
-    with ``delay``, the image descriptor with the global colour table made local, the data."""
+    with ``delay`` (the frame stays under the next one), the image descriptor placed at
+    ``offset`` with the global colour table made local, the data."""
     packed = data[10]
     pos = 13
     table = b""
@@ -88,6 +101,7 @@ def _gif_frame(data: bytes, delay: int) -> bytes:
     if data[pos] != 0x2C:
         raise ValueError("unexpected GIF block from Pillow")
     descriptor = bytearray(data[pos:pos + 10])
+    descriptor[1:5] = offset[0].to_bytes(2, "little") + offset[1].to_bytes(2, "little")
     rest = data[pos + 10:]
     if table and not descriptor[9] & 0x80:
         descriptor[9] = (descriptor[9] & 0x40) | 0x80 | (packed & 0x07)
