@@ -80,7 +80,7 @@ def main() -> None:
     if results.exists():
         results.unlink()
     planners = bench.all_planners()
-    items = bench.resolve_sets(FAMILIES + ["bundled"], args.count, args.seed)
+    items = bench.resolve_sets(FAMILIES + ["bundled"], count=args.count, seed=args.seed)
     t = time.perf_counter()
     result = bench.sweep(items, planners, results, jobs=args.jobs)
     rows = result.rows

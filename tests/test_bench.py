@@ -776,7 +776,7 @@ def test_sweep_on_dask_reads_map_files(tmp_path):
     pytest.importorskip("dask.distributed")
     from apfplan.scenario import bundled_map_dir
 
-    items = bench.resolve_sets([str(bundled_map_dir() / "office-map.yaml")], 1, 1)
+    items = bench.resolve_sets([str(bundled_map_dir() / "office-map.yaml")], count=1, seed=1)
     local = bench.sweep(items, ["paper"], tmp_path / "local.csv").rows
     remote = bench.sweep(items, ["paper"], tmp_path / "dask.csv", dask="local:1").rows
     assert [r["status"] for r in remote] == [r["status"] for r in local] == ["reached"]

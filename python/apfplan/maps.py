@@ -90,7 +90,7 @@ def map_inputs(path: str | Path) -> list[str]:
     return out
 
 
-def load_grid(path: str | Path, resolution: float | None = None, unknown: str | None = None) -> Any:
+def load_grid(path: str | Path, *, resolution: float | None = None, unknown: str | None = None) -> Any:
     """The core's grid of a map file (``resolution`` for MovingAI maps; ``unknown`` =
     ``"occupied"`` or ``"free"`` for ROS maps)."""
     p = Path(path)
@@ -111,12 +111,12 @@ def _flag(message: str) -> str:
     return message
 
 
-def map_scenario(path: str | Path, start: Sequence[float], goal: Sequence[float], radius: float | None = None,
+def map_scenario(path: str | Path, start: Sequence[float], goal: Sequence[float], *, radius: float | None = None,
                  resolution: float | None = None, unknown: str | None = None, planner: dict[str, Any] | None = None) -> Scenario:
     """A map-only scenario: the map's extent is the workspace; the robot radius defaults to a
     quarter of a cell."""
     p = Path(path)
-    grid = load_grid(p, resolution, unknown)
+    grid = load_grid(p, resolution=resolution, unknown=unknown)
     r = 0.25 * grid.resolution if radius is None else float(radius)
     spec: dict[str, Any] = {"file": p.name}
     if resolution is not None:
@@ -170,7 +170,7 @@ def find_scen_map(scen: Path, name: str) -> Path:
     raise ScenarioError(f"{scen}: map `{name}` not found (looked for {', '.join(str(c) for c in candidates)})")
 
 
-def scen_scenarios(path: str | Path, problems: Sequence[ScenProblem], resolution: float | None = None,
+def scen_scenarios(path: str | Path, problems: Sequence[ScenProblem], *, resolution: float | None = None,
                    radius: float | None = None) -> list[Scenario]:
     """One scenario per problem: start and goal at the cell centres (origin + ((x + 0.5)·res,
     (H − y − 0.5)·res)); each map is read and transformed once. ``resolution`` is the cell
@@ -182,7 +182,7 @@ def scen_scenarios(path: str | Path, problems: Sequence[ScenProblem], resolution
     for pr in problems:
         if pr.map not in frames:
             mp = find_scen_map(scen, pr.map)
-            grid = load_grid(mp, resolution if mp.suffix.lower() == ".map" else None)
+            grid = load_grid(mp, resolution=resolution if mp.suffix.lower() == ".map" else None)
             frames[pr.map] = (float(grid.resolution), (float(grid.origin[0]), float(grid.origin[1])))
         res, origin = frames[pr.map]
         s = _cell(pr, pr.start, res, origin)
@@ -190,7 +190,7 @@ def scen_scenarios(path: str | Path, problems: Sequence[ScenProblem], resolution
         if pr.map not in base:
             mp = find_scen_map(scen, pr.map)
             try:
-                sc = map_scenario(mp, s, g, radius, resolution if mp.suffix.lower() == ".map" else None)
+                sc = map_scenario(mp, s, g, radius=radius, resolution=resolution if mp.suffix.lower() == ".map" else None)
             except ScenarioError as e:
                 # The first problem's start or goal builds the scenario: name its .scen line.
                 raise ScenarioError(f"{scen}:{pr.line}: {_scen_flag(str(e))}") from None
@@ -218,7 +218,7 @@ def _cell(pr: ScenProblem, cell: tuple[int, int], res: float, origin: tuple[floa
     return (origin[0] + (x + 0.5) * res, origin[1] + (pr.height - y - 0.5) * res)
 
 
-def run_scen(path: str | Path, planners: Sequence[str], bucket: int | None = None, limit: int | None = None,
+def run_scen(path: str | Path, planners: Sequence[str], *, bucket: int | None = None, limit: int | None = None,
              resolution: float | None = None, radius: float | None = None, output: str | None = None, jobs: int = 0,
              progress: Any = None) -> SweepResult:
     """Run the problems of a ``.scen`` file through the benchmark sweep (one family per
@@ -232,7 +232,7 @@ def run_scen(path: str | Path, planners: Sequence[str], bucket: int | None = Non
         problems = problems[:limit]
     if not problems:
         raise ScenarioError(f"{path}: no problems" + (f" in bucket {bucket}" if bucket is not None else ""))
-    scs = scen_scenarios(path, problems, resolution, radius)
+    scs = scen_scenarios(path, problems, resolution=resolution, radius=radius)
     cells = [(sc.map_info.resolution if sc.map_info else 1.0) for sc in scs]
     items = [bench.Item(f"{Path(path).name}:{p.line}", f"bucket {p.bucket:03d}", sc, None, i,
                         p.optimal * cell if p.optimal > 0 else None, None)
@@ -262,7 +262,7 @@ def free_corners(occupied: np.ndarray) -> tuple[tuple[int, int], tuple[int, int]
     return (int(a[1]), int(a[0])), (int(b[1]), int(b[0]))
 
 
-def polygons_scenario(path: str | Path, tolerance: float | None = None, resolution: float | None = None,
+def polygons_scenario(path: str | Path, *, tolerance: float | None = None, resolution: float | None = None,
                       unknown: str | None = None, start: Sequence[float] | None = None,
                       goal: Sequence[float] | None = None, radius: float | None = None,
                       max_vertices: int = 256) -> Scenario:
@@ -272,7 +272,7 @@ def polygons_scenario(path: str | Path, tolerance: float | None = None, resoluti
     from .scenario import Polygon
 
     p = Path(path)
-    grid = load_grid(p, resolution, unknown)
+    grid = load_grid(p, resolution=resolution, unknown=unknown)
     res = grid.resolution
     tol = 0.5 * res if tolerance is None else float(tolerance)
     polys = grid.polygons(tol, int(max_vertices))

@@ -48,7 +48,7 @@ class Item:
     params: str = "{}"
 
 
-def make_item(id: str, family: str, sc: Scenario, seed: int | None = None, index: int | None = None) -> Item:
+def make_item(id: str, family: str, sc: Scenario, *, seed: int | None = None, index: int | None = None) -> Item:
     """An item with the optimum of the scenario (from its `benchmark:` section, else computed
     by the visibility graph; none for scenes with moving obstacles)."""
     b = sc.to_dict().get("benchmark") or {}
@@ -86,7 +86,7 @@ def iter_generate(family: str, count: int, seed: int) -> Iterator[Scenario]:
         yield Scenario._from_core(cores.pop())
 
 
-def resolve_sets(sets: Sequence[str], count: int = 200, seed: int = 0) -> list[Item]:
+def resolve_sets(sets: Sequence[str], *, count: int = 200, seed: int = 0) -> list[Item]:
     """The scenarios of every SET, in order."""
     items: list[Item] = []
     fams = families()
@@ -105,7 +105,7 @@ def resolve_sets(sets: Sequence[str], count: int = 200, seed: int = 0) -> list[I
         elif s in fams:
             for sc in iter_generate(s, count, seed):
                 b = sc.to_dict()["benchmark"]
-                items.append(make_item(sc.name, s, sc, b["seed"], b["index"]))
+                items.append(make_item(sc.name, s, sc, seed=b["seed"], index=b["index"]))
         elif s == "bundled":
             items.extend(make_item(n, "bundled", load(n)) for n in bundled)
         elif s.startswith("bundled:") or s in bundled_names():
@@ -124,7 +124,7 @@ def resolve_sets(sets: Sequence[str], count: int = 200, seed: int = 0) -> list[I
 def _file_item(p: Path) -> Item:
     sc = load(p)
     b = sc.to_dict().get("benchmark") or {}
-    return make_item(str(p), b.get("family", "file"), sc, b.get("seed"), b.get("index"))
+    return make_item(str(p), b.get("family", "file"), sc, seed=b.get("seed"), index=b.get("index"))
 
 
 def check_planners(names: Sequence[str]) -> list[str]:

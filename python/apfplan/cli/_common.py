@@ -232,7 +232,8 @@ def load_scenario(args: argparse.Namespace) -> Scenario:
     if map_file is not None and is_map_file(map_file):
         if start is None or goal is None:
             raise UsageError(f"{args.scenario} is a map: give the robot's --start X,Y and --goal X,Y")
-        sc = map_scenario(map_file, start, goal, radius, getattr(args, "resolution", None), getattr(args, "unknown", None))
+        sc = map_scenario(map_file, start, goal, radius=radius, resolution=getattr(args, "resolution", None),
+                          unknown=getattr(args, "unknown", None))
     else:
         sc = load(args.scenario)
         robot = [f"robot.{k}=[{v[0]!r}, {v[1]!r}]" for k, v in (("start", start), ("goal", goal)) if v is not None]

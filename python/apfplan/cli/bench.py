@@ -39,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
     if args.output and Path(args.output).suffix.lower() not in (".csv", ".parquet"):
         raise UsageError(f"-o {args.output}: results are written as .csv or .parquet")
     planners_ = harness.check_planners(args.planner)
-    items = harness.resolve_sets(args.sets, args.count, args.seed)
+    items = harness.resolve_sets(args.sets, count=args.count, seed=args.seed)
     if not harness.ompl_available() and any(p in harness.OMPL_PLANNERS for p in planners_):
         print("note: OMPL is not installed (pip install 'apfplan[baselines]'): rrtconnect and rrtstar are skipped", file=sys.stderr)
     from rich.console import Console

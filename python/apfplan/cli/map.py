@@ -31,8 +31,8 @@ def run(args: argparse.Namespace) -> int:
     if map_file is None:
         raise ScenarioError(f"{args.map_file}: no such map file or bundled map")
     refuse_inputs(args.output, map_inputs(map_file))
-    sc = polygons_scenario(map_file, args.tolerance, args.resolution, args.unknown, args.start, args.goal,
-                           args.radius, args.max_vertices)
+    sc = polygons_scenario(map_file, tolerance=args.tolerance, resolution=args.resolution, unknown=args.unknown,
+                           start=args.start, goal=args.goal, radius=args.radius, max_vertices=args.max_vertices)
     text = json.dumps(sc.to_dict(), indent=1, allow_nan=False) + "\n" if Path(args.output).suffix.lower() == ".json" else sc.to_yaml()
     write_text(args.output, text)
     print(f"wrote {safe(args.output)}: {len(sc.obstacles)} simple polygons from {safe(args.map_file)}")

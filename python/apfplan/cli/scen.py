@@ -29,7 +29,8 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(f"-o {args.output}: results are written as .csv or .parquet")
     planners_ = bench.check_planners(args.planner)
     scen = find_scen_file(args.scen)
-    result = run_scen(scen, planners_, args.bucket, args.limit, args.resolution, args.radius, args.output, args.jobs)
+    result = run_scen(scen, planners_, bucket=args.bucket, limit=args.limit, resolution=args.resolution, radius=args.radius,
+                      output=args.output, jobs=args.jobs)
     bench.print_summary(bench.summarize(result.rows))
     print("length / opt: path length over the .scen optimal (octile, 8-connected) length; an any-angle path can be shorter than 1")
     if args.output:

@@ -19,7 +19,7 @@ def run(args: argparse.Namespace) -> int:
 
     map_file = find_map_file(args.scenario)
     if map_file is not None and is_map_file(map_file) and (args.start is None or args.goal is None):
-        g = load_grid(map_file, args.resolution, args.unknown)
+        g = load_grid(map_file, resolution=args.resolution, unknown=args.unknown)
         occ = g.occupancy()
         (x0, y0), (x1, y1) = g.extent()
         print(f"ok: {safe(args.scenario)}: map of {g.width} x {g.height} cells of {g.resolution:g}, {int(occ.sum())} occupied, "
