@@ -63,8 +63,8 @@ def target_table(summary) -> str:
             continue
         speed = f"{rc['median_time_s'] / a['median_time_s']:.1f}×" if rc and a["median_time_s"] else "–"
         lines.append(f"| {f} | {100 * a['success']:.1f} % ({100 * a['ci_low']:.1f}–{100 * a['ci_high']:.1f}) | {a['collisions']} | "
-                     f"{bench._fmt(a['median_length_ratio'], '.3f')} | {bench._time(a['median_time_s'])} | "
-                     f"{bench._time(rc['median_time_s']) if rc else '– (OMPL not installed)'} | {speed} |")
+                     f"{bench.format_value(a['median_length_ratio'], '.3f')} | {bench.format_time(a['median_time_s'])} | "
+                     f"{bench.format_time(rc['median_time_s']) if rc else '– (OMPL not installed)'} | {speed} |")
     return "\n".join(lines) + "\n"
 
 

@@ -30,7 +30,7 @@ from .sets import (
     resolve_sets,
 )
 from .store import COLUMNS, TIMING_COLUMNS, ResultsStore, parse_results, read_rows, write_parquet
-from .summary import print_summary, summarize, summary_markdown, wilson
+from .summary import format_time, format_value, print_summary, summarize, summary_markdown, wilson
 
 __all__ = [
     "COLUMNS",
@@ -45,6 +45,8 @@ __all__ = [
     "check_planners",
     "dask_workers",
     "families",
+    "format_time",
+    "format_value",
     "generate",
     "iter_generate",
     "make_item",

@@ -59,11 +59,13 @@ def _median(xs: list[float | None]) -> float | None:
     return statistics.median(v) if v else None
 
 
-def _fmt(x: float | None, spec: str) -> str:
+def format_value(x: float | None, spec: str) -> str:
+    """``x`` formatted with ``spec``, or a dash for a missing value."""
     return "–" if x is None else format(x, spec)
 
 
-def _time(x: float | None) -> str:
+def format_time(x: float | None) -> str:
+    """Seconds in µs, ms or s."""
     if x is None:
         return "–"
     return f"{x * 1e6:.0f} µs" if x < 1e-3 else f"{x * 1e3:.2f} ms" if x < 1 else f"{x:.2f} s"
@@ -75,7 +77,8 @@ def summary_markdown(summary: list[dict[str, Any]]) -> str:
     for s in summary:
         lines.append(f"| {s['family']} | {s['planner']} | {s['runs']} | {100 * s['success']:.1f} % "
                      f"({100 * s['ci_low']:.1f}–{100 * s['ci_high']:.1f}) | {s['collisions']} | "
-                     f"{_fmt(s['median_length_ratio'], '.3f')} | {_fmt(s['median_min_clearance'], '.3f')} | {_time(s['median_time_s'])} |")
+                     f"{format_value(s['median_length_ratio'], '.3f')} | {format_value(s['median_min_clearance'], '.3f')} | "
+                     f"{format_time(s['median_time_s'])} |")
     return "\n".join(lines) + "\n"
 
 
@@ -89,5 +92,5 @@ def print_summary(summary: list[dict[str, Any]]) -> None:
     for s in summary:
         t.add_row(s["family"], s["planner"], str(s["runs"]), f"{100 * s['success']:.1f} %",
                   f"{100 * s['ci_low']:.1f}–{100 * s['ci_high']:.1f}", str(s["collisions"]),
-                  _fmt(s["median_length_ratio"], ".3f"), _fmt(s["median_min_clearance"], ".3f"), _time(s["median_time_s"]))
+                  format_value(s["median_length_ratio"], ".3f"), format_value(s["median_min_clearance"], ".3f"), format_time(s["median_time_s"]))
     Console(width=140).print(t)
