@@ -30,8 +30,8 @@ def placement_table(items) -> str:
     fams = sorted({it.family for it in items})
     for fam in fams:
         scs = [it.scenario for it in items if it.family == fam]
-        a = plan_many(scs, "paper")
-        b = plan_many(scs, "paper", escape={"placement": "lateral"})
+        a = plan_many(scs, planner="paper")
+        b = plan_many(scs, planner="paper", escape={"placement": "lateral"})
         med = lambda rs: sorted(len(r.escapes) for r in rs)[len(rs) // 2]
         lines.append(f"| {fam} | {sum(r.reached for r in a)}/{len(a)} | {sum(r.reached for r in b)}/{len(b)} | {med(a)} | {med(b)} |")
     return "\n".join(lines) + "\n"
@@ -63,8 +63,8 @@ def target_table(summary) -> str:
             continue
         speed = f"{rc['median_time_s'] / a['median_time_s']:.1f}×" if rc and a["median_time_s"] else "–"
         lines.append(f"| {f} | {100 * a['success']:.1f} % ({100 * a['ci_low']:.1f}–{100 * a['ci_high']:.1f}) | {a['collisions']} | "
-                     f"{bench._fmt(a['median_length_ratio'], '.3f')} | {bench._time(a['median_time_s'])} | "
-                     f"{bench._time(rc['median_time_s']) if rc else '– (OMPL not installed)'} | {speed} |")
+                     f"{bench.format_value(a['median_length_ratio'], '.3f')} | {bench.format_time(a['median_time_s'])} | "
+                     f"{bench.format_time(rc['median_time_s']) if rc else '– (OMPL not installed)'} | {speed} |")
     return "\n".join(lines) + "\n"
 
 
@@ -80,17 +80,18 @@ def main() -> None:
     if results.exists():
         results.unlink()
     planners = bench.all_planners()
-    items = bench.resolve_sets(FAMILIES + ["bundled"], args.count, args.seed)
+    items = bench.resolve_sets(FAMILIES + ["bundled"], count=args.count, seed=args.seed)
     t = time.perf_counter()
-    rows = bench.sweep(items, planners, results, jobs=args.jobs)
+    result = bench.sweep(items, planners, results, jobs=args.jobs)
+    rows = result.rows
     wall = time.perf_counter() - t
-    skipped = getattr(bench.sweep, "skipped", [])
+    skipped = list(result.skipped)
     md = bench.report(results, "docs/benchmarks")
     placements = placement_table(items)
     summary = bench.summarize(rows)
     targets = target_table(summary)
     try:
-        cpu = next(l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name"))
+        cpu = next(line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name"))
     except (OSError, StopIteration):
         cpu = platform.processor() or platform.machine()
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()

@@ -19,8 +19,8 @@ from PIL import Image
 import apfplan
 from apfplan import animation
 from apfplan.animation import animate, frame_times
-from apfplan.cli import main
-from conftest import assert_usage_error as usage_error, run
+from conftest import assert_usage_error as usage_error
+from conftest import run
 
 HAVE_FFMPEG = importlib.util.find_spec("imageio_ffmpeg") is not None
 
@@ -50,7 +50,7 @@ def listing(d: Path) -> set[str]:
 @pytest.fixture(scope="module")
 def fig4():
     sc = apfplan.load("paper-fig4")
-    return sc, {p: apfplan.plan(sc, p) for p in ("paper", "traditional")}
+    return sc, {p: apfplan.plan(sc, planner=p) for p in ("paper", "traditional")}
 
 
 # --------------------------------------------------------------------------------------------

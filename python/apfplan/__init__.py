@@ -7,15 +7,41 @@ variants, with a Rust core::
     import apfplan
     sc = apfplan.load("paper-fig3")
     for name in ("traditional", "paper"):
-        r = apfplan.plan(sc, name)
+        r = apfplan.plan(sc, planner=name)
         print(name, r.status, r.steps, round(r.path_length, 1))
 """
 
 from ._core import __version__
 from .catalogue import DEFAULT_PRESET, FAMILIES, PRESETS
 from .errors import ApfplanError, MapError
-from .planning import ESCAPE_KINDS, STATUSES, Escape, PlanResult, force, plan, plan_many, planner_table, potential, presets
-from .scenario import Circle, GridMap, Polygon, Rectangle, Scenario, ScenarioError, Triangle, bundled_names, load
+from .planning import (
+    ESCAPE_KINDS,
+    STATUSES,
+    CollisionInfo,
+    Escape,
+    PlanResult,
+    force,
+    plan,
+    plan_many,
+    planner_table,
+    potential,
+    presets,
+    results_frame,
+)
+from .scenario import (
+    Circle,
+    CircleGeometry,
+    GridMap,
+    MapInfo,
+    Polygon,
+    PolygonGeometry,
+    Rectangle,
+    Scenario,
+    ScenarioError,
+    Triangle,
+    bundled_names,
+    load,
+)
 
 __all__ = [
     "DEFAULT_PRESET",
@@ -25,11 +51,15 @@ __all__ = [
     "ApfplanError",
     "MapError",
     "Circle",
+    "CircleGeometry",
+    "CollisionInfo",
     "ESCAPE_KINDS",
     "Escape",
     "GridMap",
+    "MapInfo",
     "PlanResult",
     "Polygon",
+    "PolygonGeometry",
     "Rectangle",
     "Scenario",
     "ScenarioError",
@@ -43,4 +73,5 @@ __all__ = [
     "planner_table",
     "potential",
     "presets",
+    "results_frame",
 ]

@@ -1,12 +1,32 @@
 """Type stubs of the private Rust extension module (crates/apfplan-py)."""
 
-from typing import Any
+from typing import Any, final
 
 import numpy as np
 import numpy.typing as npt
 
+__all__ = [
+    "CoreScenario",
+    "CorePlan",
+    "CoreGrid",
+    "parse_scen",
+    "plan",
+    "plan_many",
+    "field",
+    "presets",
+    "families",
+    "generate",
+    "shortest_path",
+    "grid_astar",
+    "path_metrics",
+    "is_free",
+    "catalogue",
+    "__version__",
+]
+
 __version__: str
 
+@final
 class CoreScenario:
     @staticmethod
     def from_text(text: str, base_dir: str | None = None) -> CoreScenario: ...
@@ -32,6 +52,7 @@ class CoreScenario:
     def geometry(self, t: float = 0.0) -> list[tuple[Any, ...]]: ...
     def planner_params(self, planner: str | None = None, overrides: str | None = None) -> str: ...
 
+@final
 class CorePlan:
     status: str
     steps: int
@@ -62,6 +83,7 @@ def field(
 def presets() -> list[tuple[str, str]]: ...
 def catalogue() -> str: ...
 
+@final
 class CoreGrid:
     @staticmethod
     def load(file: str, base_dir: str | None = None, resolution: float | None = None,
