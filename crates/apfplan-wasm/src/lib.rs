@@ -1,0 +1,508 @@
+//! The apfplan core for the browser (`web/`), as a minimal C ABI over linear memory.
+//!
+//! Glue only: every answer comes from the core (`apfplan`), exactly as the Python bindings
+//! get it. The protocol (see `web/apfplan.js`):
+//!
+//! * `apf_alloc(len) -> ptr` / `apf_free(ptr, len)`: the caller writes a UTF-8 JSON request
+//!   into memory it allocated here, calls a function with `(ptr, len)` and frees it.
+//! * each `apf_*` function returns 0 on success or 1 on an error; the answer (a JSON value
+//!   on success, `{"error": "line 7: obstacles[1].vertices: ..."}` on an error) is read from
+//!   `apf_out_ptr()` / `apf_out_len()` until the next call.
+//! * `apf_field` also leaves its numbers as f64 in `apf_field_ptr()` (`3·nx·ny` of them:
+//!   potential, force x, force y per cell, row-major from the bottom row), so a heat map of
+//!   32 000 cells costs no JSON.
+//!
+//! The loaded scenario is kept between calls (`apf_load`), so a re-plan, a field or the
+//! obstacles at time t do not parse it again.
+
+use apfplan::field::evaluate_field_at;
+use apfplan::geometry::Shape;
+use apfplan::planner::{plan_in, EscapeKind, LeaveRule, Motion, Placement, PlannerParams, Preset, Status, TurnSide};
+use apfplan::scenario::{parse_preset, PlannerSpec};
+use apfplan::{Scenario, ScenarioError, Vec2};
+use serde_json::{json, Value};
+use std::cell::RefCell;
+
+include!(concat!(env!("OUT_DIR"), "/scenes.rs"));
+
+thread_local! {
+    static OUT: RefCell<Vec<u8>> = const { RefCell::new(Vec::new()) };
+    static FIELD: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+    static SCENARIO: RefCell<Option<Scenario>> = const { RefCell::new(None) };
+}
+
+/// Every status the planner can report, in the order of `Status`'s declaration.
+pub const STATUSES: [Status; 5] = [Status::Reached, Status::Collision, Status::LocalMinimum, Status::Unreachable, Status::MaxSteps];
+
+// --- memory -----------------------------------------------------------------------------
+
+/// Allocate `len` bytes for a request (never null; `len` 0 gives a dangling, valid pointer).
+#[no_mangle]
+pub extern "C" fn apf_alloc(len: usize) -> *mut u8 {
+    let mut v = Vec::<u8>::with_capacity(len.max(1));
+    let p = v.as_mut_ptr();
+    std::mem::forget(v);
+    p
+}
+
+/// Free what `apf_alloc(len)` gave.
+///
+/// # Safety
+/// `ptr` must come from `apf_alloc(len)` with the same `len`, and be freed once.
+#[no_mangle]
+pub unsafe extern "C" fn apf_free(ptr: *mut u8, len: usize) {
+    drop(Vec::from_raw_parts(ptr, 0, len.max(1)));
+}
+
+#[no_mangle]
+pub extern "C" fn apf_out_ptr() -> *const u8 {
+    OUT.with(|o| o.borrow().as_ptr())
+}
+
+#[no_mangle]
+pub extern "C" fn apf_out_len() -> usize {
+    OUT.with(|o| o.borrow().len())
+}
+
+#[no_mangle]
+pub extern "C" fn apf_field_ptr() -> *const f64 {
+    FIELD.with(|f| f.borrow().as_ptr())
+}
+
+/// Run `f` on the request at `(ptr, len)` and store its answer.
+///
+/// # Safety
+/// `(ptr, len)` must be readable memory of this module.
+unsafe fn call(ptr: *const u8, len: usize, f: impl FnOnce(Value) -> Result<Value, String>) -> u32 {
+    let bytes = if len == 0 { &[][..] } else { std::slice::from_raw_parts(ptr, len) };
+    let result = match std::str::from_utf8(bytes) {
+        Err(e) => Err(format!("request is not UTF-8: {e}")),
+        Ok("") => f(Value::Null),
+        Ok(text) => serde_json::from_str(text).map_err(|e| format!("request is not JSON: {e}")).and_then(f),
+    };
+    let (code, answer) = match result {
+        Ok(v) => (0, v),
+        Err(e) => (1, json!({ "error": e })),
+    };
+    OUT.with(|o| *o.borrow_mut() = serde_json::to_vec(&answer).unwrap_or_default());
+    code
+}
+
+/// The pure functions, callable from Rust (tests) as from JS.
+pub mod api {
+    use super::*;
+
+    fn msg(e: ScenarioError) -> String {
+        e.to_string()
+    }
+
+    fn pair(v: Vec2) -> Value {
+        json!([v.x, v.y])
+    }
+
+    fn num(x: f64) -> Value {
+        // JSON has no infinity: a clearance with no obstacle at all is `null`.
+        if x.is_finite() {
+            json!(x)
+        } else {
+            Value::Null
+        }
+    }
+
+    fn str_field<'a>(req: &'a Value, key: &str) -> Result<Option<&'a str>, String> {
+        match req.get(key) {
+            None | Some(Value::Null) => Ok(None),
+            Some(Value::String(s)) => Ok(Some(s)),
+            Some(v) => Err(format!("{key}: expected a string, got {v}")),
+        }
+    }
+
+    fn f64_field(req: &Value, key: &str, default: f64) -> Result<f64, String> {
+        match req.get(key) {
+            None | Some(Value::Null) => Ok(default),
+            Some(v) => v.as_f64().ok_or_else(|| format!("{key}: expected a number, got {v}")),
+        }
+    }
+
+    /// The catalogues: presets with summaries, statuses, escape kinds, bundled scene names.
+    pub fn catalog() -> Value {
+        json!({
+            "version": env!("CARGO_PKG_VERSION"),
+            "presets": Preset::ALL.iter().map(|p| json!({"name": p.name(), "summary": p.summary(), "pure_apf": p.is_pure_apf()})).collect::<Vec<_>>(),
+            "statuses": STATUSES.iter().map(|s| s.as_str()).collect::<Vec<_>>(),
+            "escape_kinds": EscapeKind::ALL.iter().map(|k| k.name()).collect::<Vec<_>>(),
+            "scenes": SCENES.iter().map(|(n, _)| *n).collect::<Vec<_>>(),
+        })
+    }
+
+    /// `{"name"}` → `{"name", "text"}`: a bundled scenario's YAML.
+    pub fn scene(req: &Value) -> Result<Value, String> {
+        let name = str_field(req, "name")?.ok_or("name: missing")?;
+        match SCENES.iter().find(|(n, _)| *n == name) {
+            Some((n, text)) => Ok(json!({"name": n, "text": text})),
+            None => {
+                let hint = apfplan::scenario::did_you_mean(name, SCENES.iter().map(|(n, _)| *n))
+                    .map_or_else(|| format!("; bundled scenarios: {}", SCENES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")), |s| format!(" (did you mean `{s}`?)"));
+                Err(format!("{name}: no such bundled scenario{hint}"))
+            }
+        }
+    }
+
+    /// Parse and validate `text` (YAML or JSON) with the core's parser, apply `settings`
+    /// (`key.path=value`, as `--set`), keep it as the current scenario, and describe it.
+    pub fn load_scenario(text: &str, settings: &[String]) -> Result<Scenario, String> {
+        let sc = Scenario::from_text(text).map_err(msg)?;
+        if settings.is_empty() {
+            Ok(sc)
+        } else {
+            with_settings(&sc, settings).map_err(|e| format!("--set {e}"))
+        }
+    }
+
+    /// Re-parse a JSON value with the core's YAML parser (JSON is YAML), reporting the
+    /// field path without the line of the generated text, as `from_json_value` would.
+    fn reparse<T: serde::de::DeserializeOwned>(value: &Value, context: &str) -> Result<T, ScenarioError> {
+        apfplan::scenario::from_yaml_str(&value.to_string()).map_err(|e| {
+            let path = match (context.is_empty(), e.path.is_empty()) {
+                (true, _) => e.path,
+                (false, true) => context.to_string(),
+                (false, false) => format!("{context}.{}", e.path),
+            };
+            ScenarioError::new(path, e.message)
+        })
+    }
+
+    /// `Scenario::with_settings` (`key.path=value`, values read as YAML), with the result
+    /// parsed by the core's YAML parser rather than its serde_json path: the same scenario,
+    /// and the .wasm holds one deserializer per schema type instead of two (half the size).
+    pub fn with_settings(sc: &Scenario, settings: &[String]) -> Result<Scenario, ScenarioError> {
+        let mut root = sc.to_json();
+        for s in settings {
+            let (key, raw) = s.split_once('=').ok_or_else(|| ScenarioError::new(s.as_str(), "an override must look like key.path=value"))?;
+            let key = key.trim();
+            let value: Value = apfplan::scenario::from_yaml_str(raw.trim()).map_err(|e| ScenarioError::new(key, format!("bad value `{raw}`: {}", e.message)))?;
+            let parts: Vec<&str> = key.split('.').collect();
+            let mut node = &mut root;
+            for (i, part) in parts.iter().enumerate() {
+                let Value::Object(obj) = node else { return Err(ScenarioError::new(key, format!("`{}` is not a section", parts[..i].join(".")))) };
+                if i + 1 == parts.len() {
+                    obj.insert(part.to_string(), value.clone());
+                    break;
+                }
+                node = obj.entry(part.to_string()).or_insert_with(|| Value::Object(Default::default()));
+            }
+        }
+        let spec: apfplan::scenario::ScenarioSpec = reparse(&root, "")?;
+        Scenario::from_spec(spec)
+    }
+
+    fn deep_merge(into: &mut Value, from: Value) {
+        match (into, from) {
+            (Value::Object(a), Value::Object(b)) => {
+                for (k, v) in b {
+                    deep_merge(a.entry(k).or_insert(Value::Null), v);
+                }
+            }
+            (slot, v) => *slot = v,
+        }
+    }
+
+    /// `Scenario::planner_params`: `preset` replaces the file's preset, the file's
+    /// `planner:` fields and then `overrides` (a partial `planner:` section) override it.
+    pub fn planner_params(sc: &Scenario, preset: Option<Preset>, overrides: Option<&Value>) -> Result<PlannerParams, ScenarioError> {
+        let mut spec = sc.spec.planner.clone().unwrap_or_default();
+        if let Some(p) = preset {
+            spec.preset = Some(p.name().to_string());
+        }
+        if let Some(o) = overrides {
+            // Checked on its own first, so an error names the override's own field.
+            let _: PlannerSpec = reparse(o, "planner")?;
+            let mut merged = serde_json::to_value(&spec).unwrap_or_default();
+            deep_merge(&mut merged, o.clone());
+            spec = reparse(&merged, "planner")?;
+        }
+        spec.resolve(sc.world.diagonal())
+    }
+
+    fn settings_of(req: &Value) -> Result<Vec<String>, String> {
+        match req.get("settings") {
+            None | Some(Value::Null) => Ok(Vec::new()),
+            Some(Value::Array(a)) => a.iter().map(|v| v.as_str().map(str::to_string).ok_or_else(|| format!("settings: expected strings, got {v}"))).collect(),
+            Some(v) => Err(format!("settings: expected a list of key.path=value, got {v}")),
+        }
+    }
+
+    /// `{"text", "settings"?}` → the scenario's description (see [`describe`]).
+    pub fn load(req: &Value) -> Result<Value, String> {
+        let text = str_field(req, "text")?.ok_or("text: missing")?;
+        let sc = load_scenario(text, &settings_of(req)?)?;
+        let d = describe(&sc);
+        SCENARIO.with(|s| *s.borrow_mut() = Some(sc));
+        Ok(d)
+    }
+
+    fn shapes_json(sc: &Scenario, t: f64) -> Value {
+        sc.world
+            .shapes_at(t)
+            .iter()
+            .map(|s| match s {
+                Shape::Circle(c) => json!({"kind": "circle", "center": pair(c.center), "radius": c.radius}),
+                Shape::Polygon(p) => json!({"kind": "polygon", "vertices": p.vertices().iter().map(|&q| pair(q)).collect::<Vec<_>>()}),
+            })
+            .collect()
+    }
+
+    /// The validated scenario: its spec as JSON (the file's schema, for editing and saving),
+    /// bounds, start, goal, radius, time step, moving obstacles, shapes at t = 0, the map grid.
+    pub fn describe(sc: &Scenario) -> Value {
+        let w = &sc.world;
+        let map = w.map.as_ref().map(|m| {
+            let g = m.grid();
+            let cells: String = g.cells().iter().map(|&c| if c { '1' } else { '0' }).collect();
+            json!({"width": g.width(), "height": g.height(), "resolution": g.resolution(), "origin": pair(g.origin()), "yaw": g.yaw(), "cells": cells})
+        });
+        json!({
+            "spec": sc.to_json(),
+            "bounds": [pair(w.lo), pair(w.hi)],
+            "walls": w.walls,
+            "start": pair(sc.start),
+            "goal": pair(sc.goal),
+            "radius": sc.radius,
+            "time_step": w.time_step,
+            "moving": (0..w.obstacles.len()).filter(|&i| w.motion(i).is_some()).collect::<Vec<_>>(),
+            "shapes": shapes_json(sc, 0.0),
+            "map": map,
+        })
+    }
+
+    fn with_current<T>(f: impl FnOnce(&Scenario) -> Result<T, String>) -> Result<T, String> {
+        SCENARIO.with(|s| match s.borrow().as_ref() {
+            Some(sc) => f(sc),
+            None => Err("no scenario loaded".to_string()),
+        })
+    }
+
+    /// `preset` (a name) and `overrides` (a partial `planner:` section, as JSON) → parameters.
+    pub fn params(sc: &Scenario, req: &Value) -> Result<(Option<Preset>, PlannerParams), String> {
+        let preset = str_field(req, "preset")?.map(parse_preset).transpose().map_err(msg)?;
+        let overrides = req.get("overrides").filter(|v| !v.is_null());
+        Ok((preset, planner_params(sc, preset, overrides).map_err(msg)?))
+    }
+
+    /// The name the CLI prints for the planner: the given preset, the file's, or `paper`.
+    fn planner_name(sc: &Scenario, preset: Option<Preset>) -> String {
+        preset.map(|p| p.name().to_string()).or_else(|| sc.spec.planner.as_ref().and_then(|p| p.preset.clone())).unwrap_or_else(|| "paper".to_string())
+    }
+
+    /// `{"preset"?, "overrides"?}` → the plan on the current scenario (see [`plan_on`]).
+    pub fn plan(req: &Value) -> Result<Value, String> {
+        with_current(|sc| plan_on(sc, req))
+    }
+
+    /// Plan `sc`: status, steps, length, clearance, the path, escapes, collision, guide, and
+    /// the resolved parameters (for the sliders).
+    pub fn plan_on(sc: &Scenario, req: &Value) -> Result<Value, String> {
+        let (preset, p) = params(sc, req)?;
+        let r = plan_in(&sc.world, sc.start, sc.goal, sc.radius, &p);
+        let collision = r.collision.as_ref().map(|c| {
+            let who = match c.contact {
+                apfplan::world::Contact::Obstacle(i) => json!(i),
+                apfplan::world::Contact::Workspace => json!("workspace"),
+                apfplan::world::Contact::Map => json!("map"),
+            };
+            json!({"obstacle": who, "step": c.step, "time": c.time, "point": pair(c.point)})
+        });
+        Ok(json!({
+            "planner": planner_name(sc, preset),
+            "status": r.status.as_str(),
+            "reached": r.reached(),
+            "steps": r.steps,
+            "path_length": r.path_length,
+            "min_clearance": num(r.min_clearance),
+            "final_goal_distance": r.final_goal_distance,
+            "time_step": r.time_step,
+            "smoothed": r.smoothed,
+            "path": r.path.iter().map(|&q| pair(q)).collect::<Vec<_>>(),
+            "escapes": r.escapes.iter().map(|e| json!({
+                "kind": e.kind.name(), "step": e.step, "stall_point": pair(e.stall_point),
+                "target": pair(e.target), "released_step": e.released_step,
+            })).collect::<Vec<_>>(),
+            "collision": collision,
+            "guide": r.guide.iter().map(|&q| pair(q)).collect::<Vec<_>>(),
+            "params": params_json(&p),
+        }))
+    }
+
+    /// `{"preset"?, "overrides"?, "repeat"}`: plan the current scenario `repeat` times with
+    /// no output (the caller times it; the module has no clock) → `{"steps"}`.
+    pub fn time_plan(req: &Value) -> Result<Value, String> {
+        let repeat = req.get("repeat").and_then(Value::as_u64).unwrap_or(1).clamp(1, 10_000);
+        with_current(|sc| {
+            let (_, p) = params(sc, req)?;
+            let mut steps = 0;
+            for _ in 0..repeat {
+                steps = plan_in(&sc.world, sc.start, sc.goal, sc.radius, &p).steps;
+            }
+            Ok(json!({"steps": steps}))
+        })
+    }
+
+    /// `{"preset"?, "overrides"?}` → the resolved parameters only.
+    pub fn resolved(req: &Value) -> Result<Value, String> {
+        with_current(|sc| Ok(json!({"planner": planner_name(sc, params(sc, req)?.0), "params": params_json(&params(sc, req)?.1)})))
+    }
+
+    /// `{"t"}` → the obstacles' shapes at time t.
+    pub fn shapes(req: &Value) -> Result<Value, String> {
+        let t = f64_field(req, "t", 0.0)?;
+        with_current(|sc| Ok(shapes_json(sc, t)))
+    }
+
+    /// `{"preset"?, "overrides"?, "nx", "ny", "t"?}`: potential and force at the centres of an
+    /// nx × ny grid over the workspace, written to `out` (3 per cell); → `{nx, ny, lo, hi,
+    /// potential_min, potential_max}` (the range over the finite values).
+    pub fn field_into(sc: &Scenario, req: &Value, out: &mut Vec<f64>) -> Result<Value, String> {
+        let (_, p) = params(sc, req)?;
+        let dim = |k: &str| req.get(k).and_then(Value::as_u64).filter(|&n| (1..=4096).contains(&n)).map(|n| n as usize).ok_or(format!("{k}: expected an integer in 1..=4096"));
+        let (nx, ny) = (dim("nx")?, dim("ny")?);
+        let t = f64_field(req, "t", 0.0)?;
+        let (lo, hi) = (sc.world.lo, sc.world.hi);
+        let (dx, dy) = ((hi.x - lo.x) / nx as f64, (hi.y - lo.y) / ny as f64);
+        out.clear();
+        out.reserve(3 * nx * ny);
+        let mut poses = apfplan::world::PoseCache::at(&sc.world, t);
+        let (mut umin, mut umax) = (f64::INFINITY, f64::NEG_INFINITY);
+        for j in 0..ny {
+            for i in 0..nx {
+                let q = Vec2::new(lo.x + (i as f64 + 0.5) * dx, lo.y + (j as f64 + 0.5) * dy);
+                let s = evaluate_field_at(&p.field, &sc.world, &mut poses, t, sc.radius, sc.goal, q, None);
+                if s.potential.is_finite() {
+                    umin = umin.min(s.potential);
+                    umax = umax.max(s.potential);
+                }
+                out.extend([s.potential, -s.gradient.x, -s.gradient.y]);
+            }
+        }
+        Ok(json!({"nx": nx, "ny": ny, "lo": pair(lo), "hi": pair(hi), "potential_min": num(umin), "potential_max": num(umax)}))
+    }
+
+    pub fn field(req: &Value) -> Result<Value, String> {
+        with_current(|sc| FIELD.with(|f| field_into(sc, req, &mut f.borrow_mut())))
+    }
+
+    /// The current scenario as YAML (the same schema; points in flow style) and JSON.
+    pub fn export() -> Result<Value, String> {
+        with_current(|sc| Ok(json!({"yaml": sc.to_yaml(), "json": sc.to_json()})))
+    }
+
+    /// `{"text"?}` (or the current scenario) → `{"yaml"}`: a spec round-tripped through the
+    /// core, for saving an edited scene.
+    pub fn to_yaml(req: &Value) -> Result<Value, String> {
+        match str_field(req, "text")? {
+            Some(text) => Ok(json!({"yaml": load_scenario(text, &settings_of(req)?)?.to_yaml()})),
+            None => export(),
+        }
+    }
+
+    /// The resolved parameters in the scenario schema's own shape (as the Python bindings'
+    /// `planner_params`), so the page's sliders start at the preset's values.
+    pub fn params_json(p: &PlannerParams) -> Value {
+        let f = &p.field;
+        let attractive = match f.attractive.kind {
+            apfplan::field::AttractiveKind::Quadratic => json!({"kind": "quadratic", "gain": f.attractive.gain}),
+            apfplan::field::AttractiveKind::Conic { switch_distance } => json!({"kind": "conic", "gain": f.attractive.gain, "switch_distance": switch_distance}),
+        };
+        let repulsive = json!({
+            "kind": match f.repulsive.kind { apfplan::field::RepulsiveKind::Paper => "paper", apfplan::field::RepulsiveKind::Khatib => "khatib" },
+            "gain": f.repulsive.gain, "influence": f.repulsive.influence, "velocity_gain": f.repulsive.velocity_gain,
+        });
+        let goal_factor = match f.goal_factor {
+            apfplan::field::GoalFactor::None => json!({"kind": "none"}),
+            apfplan::field::GoalFactor::Exponential { scale } => json!({"kind": "exponential", "scale": scale}),
+            apfplan::field::GoalFactor::Power { scale, exponent } => json!({"kind": "power", "scale": scale, "exponent": exponent}),
+        };
+        let e = &p.escape;
+        let vt = &e.virtual_target;
+        let bf = &e.boundary;
+        let chain: Vec<&str> = e.chain().map(EscapeKind::name).collect();
+        let escape = json!({
+            "kind": match chain.len() { 0 => json!("none"), 1 => json!(chain[0]), _ => json!(chain) },
+            "max_escapes": e.max_escapes,
+            "placement": match vt.placement { Placement::GoalOffset => "goal-offset", Placement::Lateral => "lateral" },
+            "offset": vt.offset, "lateral": vt.lateral, "gain": vt.gain,
+            "hold_steps": vt.hold_steps, "release_distance": vt.release_distance,
+            "clearance": bf.clearance, "lookahead": bf.lookahead,
+            "leave": match bf.leave { LeaveRule::Distance => "distance", LeaveRule::Bug2 => "bug2" },
+            "side": match bf.side { TurnSide::Auto => "auto", TurnSide::Left => "left", TurnSide::Right => "right" },
+            "walk_steps": e.random_walk.steps, "walk_growth": e.random_walk.growth, "seed": e.random_walk.seed,
+            "obstacle_radius": e.virtual_obstacle.radius, "obstacle_gain": e.virtual_obstacle.gain,
+        });
+        let motion = match p.motion {
+            Motion::Step => json!({"kind": "step"}),
+            Motion::Gradient { alpha } => json!({"kind": "gradient", "alpha": alpha}),
+        };
+        let mut out = json!({
+            "step": p.step, "max_steps": p.max_steps, "goal_tolerance": p.goal_tolerance, "motion": motion,
+            "attractive": attractive, "repulsive": repulsive, "goal_factor": goal_factor, "escape": escape,
+            "smooth": match p.smooth { None => json!(false), Some(m) => json!(m) },
+            "stall": {"force_threshold": p.stall.force_threshold, "window": p.stall.window, "fraction": p.stall.fraction},
+        });
+        if let Some(g) = p.guide {
+            out["guide"] = json!({"lookahead": g.lookahead});
+        }
+        out
+    }
+}
+
+macro_rules! export {
+    ($($name:ident => $f:expr;)*) => {$(
+        /// # Safety
+        /// `(ptr, len)` must be a request written into memory from `apf_alloc`.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(ptr: *const u8, len: usize) -> u32 {
+            call(ptr, len, $f)
+        }
+    )*};
+}
+
+export! {
+    apf_catalog => |_| Ok(api::catalog());
+    apf_scene => |r| api::scene(&r);
+    apf_load => |r| api::load(&r);
+    apf_plan => |r| api::plan(&r);
+    apf_params => |r| api::resolved(&r);
+    apf_time_plan => |r| api::time_plan(&r);
+    apf_shapes => |r| api::shapes(&r);
+    apf_field => |r| api::field(&r);
+    apf_to_yaml => |r| api::to_yaml(&r);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_bundled_scene_loads_and_plans() {
+        assert!(!SCENES.is_empty());
+        for (name, text) in SCENES {
+            api::load(&json!({"text": text})).unwrap_or_else(|e| panic!("{name}: {e}"));
+            let r = api::plan(&json!({"preset": "paper"})).unwrap();
+            assert!(r["steps"].as_u64().unwrap() > 0, "{name}");
+        }
+    }
+
+    #[test]
+    fn errors_are_the_cores_lines() {
+        let e = api::load(&json!({"text": "version: 1\nrobot: {start: [0, 0], goal: [1, 1]}\nobstacles:\n  - {shape: polygon, vertices: [[0, 0], [1, 1]]}\n"})).unwrap_err();
+        assert!(e.starts_with("line 4: obstacles[0]"), "{e}");
+    }
+
+    #[test]
+    fn field_has_three_numbers_per_cell() {
+        api::load(&json!({"text": SCENES[0].1})).unwrap();
+        let mut out = Vec::new();
+        let h = SCENARIO.with(|s| api::field_into(s.borrow().as_ref().unwrap(), &json!({"nx": 20, "ny": 10}), &mut out)).unwrap();
+        assert_eq!(out.len(), 600);
+        assert_eq!(h["nx"], 20);
+    }
+}
