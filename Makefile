@@ -9,7 +9,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.apfplan-installed
 SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name '*.pyi' -o -name '*.yaml' -o -name 'Cargo.toml' 2>/dev/null) pyproject.toml Cargo.toml
 
-.PHONY: demo test test-rust test-python wasm-check bench install clean
+.PHONY: demo test test-rust test-python test-browser wasm-check wasm playground chromium bench install clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -26,7 +26,7 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(VENV)/bin/apfplan demo -o out
 
-test: test-rust wasm-check test-python
+test: test-rust wasm-check test-python test-browser
 
 test-rust:
 	cargo test -p apfplan
@@ -40,6 +40,33 @@ wasm-check:
 
 test-python: $(STAMP)
 	$(PY) -m pytest
+
+# The browser playground (web/): the core built for wasm32 (crates/apfplan-wasm, profile
+# `wasm`: opt-level z, fat LTO) and copied into web/ (git-ignored); the bundled scenes are
+# embedded in it (include_str!). Cargo does nothing when nothing changed.
+WASM_BIN := target/wasm32-unknown-unknown/wasm/apfplan_wasm.wasm
+wasm:
+	@rustup target list --installed 2>/dev/null | grep -q wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown
+	cargo build -q -p apfplan-wasm --target wasm32-unknown-unknown --profile wasm
+	@cp $(WASM_BIN) web/apfplan.wasm
+	@echo "web/apfplan.wasm: $$(wc -c < web/apfplan.wasm) bytes ($$(gzip -9 -c web/apfplan.wasm | wc -c) gzipped)"
+
+# Serve the playground on http://127.0.0.1:8000/ (PORT=...).
+PORT ?= 8000
+playground: $(STAMP) wasm
+	$(PY) -c 'from apfplan.playground import serve; serve($(PORT))'
+
+# Debian's chromium for the browser tests (Playwright's own download is not used).
+chromium:
+	@command -v chromium >/dev/null 2>&1 || [ -x /usr/bin/chromium ] || \
+		{ echo "installing chromium (apt)"; (apt-get update -qq && apt-get install -y -qq chromium) >/dev/null 2>&1 || \
+		  sudo -n sh -c 'apt-get update -qq && apt-get install -y -qq chromium' >/dev/null 2>&1 || \
+		  echo "chromium could not be installed: the browser tests will be skipped"; }
+
+# The playground in headless Chromium (Playwright): loads, plans as the Python package does,
+# edits, errors, share links, a screenshot for docs/img/playground.png.
+test-browser: $(STAMP) chromium wasm
+	$(PY) -m pytest tests/test_playground.py -rs
 
 # The benchmark: criterion (core), the Python call, the sweep timings, and the planner
 # comparison on the generated families (200 scenarios each) with the baselines, which

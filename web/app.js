@@ -124,6 +124,7 @@ function replan() {
   S.plan = S.apf.plan(S.preset, overridesOrNull());
   S.tEnd = S.plan.steps * S.plan.time_step;
   S.planMs = null;
+  setTimeUi();
   scheduleTiming();
 }
 
@@ -288,7 +289,12 @@ function draw() {
   if (S.desc.map) drawMap(S.desc.map);
 
   // force arrows on a coarse lattice of the field's grid
-  if (S.show.arrows && S.field) drawArrows(S.field);
+  if (S.show.arrows && S.field) {
+    ctx.save();
+    ctx.beginPath(); ctx.rect(X(lo[0]), Y(hi[1]), ww, wh); ctx.clip();
+    drawArrows(S.field);
+    ctx.restore();
+  }
 
   // obstacles (in their poses at t)
   const moving = new Set(S.desc.moving);
@@ -591,7 +597,8 @@ function select(what) {
   $("size").value = 1; $("size-out").textContent = "×1.00";
 }
 
-function addObstacle(kind, [x, y], vertices = null) {
+function addObstacle(kind, p, vertices = null) {
+  const [x, y] = p || [0, 0];
   const [lo, hi] = S.desc.bounds;
   const d = 0.04 * Math.hypot(hi[0] - lo[0], hi[1] - lo[1]);
   const r3 = (q) => +q.toFixed(3);
@@ -729,6 +736,7 @@ function tick(now) {
 
 function setTimeUi() {
   $("time").max = Math.max(S.tEnd, 1).toFixed(2);
+  $("time").step = 0.01;
   $("time").value = S.t;
   $("time-out").textContent = `${S.t.toFixed(1)} s`;
 }
