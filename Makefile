@@ -1,6 +1,7 @@
 # apfplan — the two commands of the README do all of their own set-up:
 #   make demo   pictures of traditional vs paper on the bundled scenes, written to out/
-#   make test   Rust core tests, a wasm32 build check, and the Python test suite
+#   make test   Rust core tests, a wasm32 build check, the Python test suite and the
+#               browser playground's tests (headless Chromium; chromium installed with apt)
 # Both create .venv and build the Rust extension into it on first use.
 
 PYTHON ?= python3

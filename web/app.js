@@ -101,6 +101,7 @@ function loadText(text, source, { preset = null, overrides = {}, t = 0 } = {}) {
   S.t = t;
   S.playing = false;
   $("preset").value = S.preset;
+  $("scene").value = S.catalog.scenes.includes(S.name) ? S.name : "";
   $("scene-desc").textContent = d.spec.description || "";
   rebuildSliders();
   refreshTools();
@@ -110,7 +111,6 @@ function loadText(text, source, { preset = null, overrides = {}, t = 0 } = {}) {
 }
 
 function loadScene(name) {
-  $("scene").value = name;
   return loadText(S.apf.scene(name), name);
 }
 
@@ -524,11 +524,12 @@ function schedule(what) {
   });
 }
 
-function editSpec(fn, opts) {
+function editSpec(fn, { field = true, ...opts } = {}) {
   const spec = clone(S.spec);
   fn(spec);
   if (applySpec(spec, opts)) {
-    schedule({ plan: true, field: true });
+    // (the field does not depend on the start: dragging it only re-plans)
+    schedule({ plan: true, field });
     return true;
   }
   draw();
@@ -670,11 +671,14 @@ canvas.addEventListener("pointermove", (ev) => {
   const ok = editSpec((s) => {
     if (d.what === "start" || d.what === "goal") s.robot[d.what] = s.robot[d.what].map((q, i) => +(q + [dx, dy][i]).toFixed(3));
     else translateObstacle(s.obstacles[d.what], dx, dy);
-  });
+  }, { field: d.what !== "start" });
   if (ok) d.last = p;
 });
 
-const endDrag = () => { S.drag = null; };
+const endDrag = () => {
+  if (S.drag && typeof S.drag.what === "number") select(S.drag.what); // the moved shape is the new base
+  S.drag = null;
+};
 canvas.addEventListener("pointerup", endDrag);
 canvas.addEventListener("pointercancel", endDrag);
 canvas.addEventListener("dblclick", () => {
@@ -693,8 +697,8 @@ canvas.addEventListener("wheel", (ev) => {
   if (typeof S.selected !== "number" || S.spec.obstacles[S.selected].shape === "circle") return;
   ev.preventDefault();
   const i = S.selected;
-  editSpec((s) => rotateObstacle(s.obstacles[i], ev.deltaY > 0 ? 5 : -5));
-  S.selBase = clone(S.spec.obstacles[i]);
+  editSpec((s) => rotateObstacle(s.obstacles[i], ev.deltaY > 0 ? -5 : 5));
+  select(i);
 }, { passive: false });
 
 document.addEventListener("keydown", (ev) => {
@@ -706,7 +710,7 @@ document.addEventListener("keydown", (ev) => {
   else if ((k === "[" || k === "]") && typeof S.selected === "number") {
     const i = S.selected;
     editSpec((s) => rotateObstacle(s.obstacles[i], k === "]" ? -5 : 5));
-    S.selBase = clone(S.spec.obstacles[i]);
+    select(i);
   } else if (k === " ") { ev.preventDefault(); togglePlay(); }
   else if ("vcrp".includes(k.toLowerCase()) && k.length === 1) setTool({ v: "select", c: "circle", r: "rectangle", p: "polygon" }[k.toLowerCase()]);
 });
@@ -810,6 +814,9 @@ async function main() {
   const t0 = performance.now();
   S.apf = await Apf.load();
   S.catalog = S.apf.catalog();
+  const custom = new Option("— your scene —", "");
+  custom.disabled = true;
+  $("scene").add(custom);
   for (const n of S.catalog.scenes) $("scene").add(new Option(n, n));
   for (const p of S.catalog.presets) $("preset").add(new Option(p.name, p.name));
 
@@ -839,16 +846,20 @@ async function main() {
   $("png").addEventListener("click", exportPng);
   for (const b of $("tools").querySelectorAll("button")) b.addEventListener("click", () => setTool(b.dataset.tool));
   $("delete").addEventListener("click", deleteSelected);
-  $("rotate").addEventListener("input", () => {
-    const i = S.selected, deg = +$("rotate").value;
+  // rotate and resize the selection from its state when selected (both sliders at once)
+  const transform = () => {
+    const i = S.selected, deg = +$("rotate").value, k = +$("size").value;
     $("rotate-out").textContent = `${deg}°`;
-    editSpec((s) => rotateObstacle(s.obstacles[i], -deg, S.selBase));
-  });
-  $("size").addEventListener("input", () => {
-    const i = S.selected, k = +$("size").value;
     $("size-out").textContent = `×${k.toFixed(2)}`;
-    editSpec((s) => scaleObstacle(s.obstacles[i], k, S.selBase));
-  });
+    editSpec((s) => {
+      const o = clone(S.selBase);
+      scaleObstacle(o, k, S.selBase);
+      rotateObstacle(o, deg, clone(o));
+      s.obstacles[i] = o;
+    });
+  };
+  $("rotate").addEventListener("input", transform);
+  $("size").addEventListener("input", transform);
   $("radius").addEventListener("input", () => {
     const r = +(+$("radius").value).toPrecision(4);
     $("radius-out").textContent = fmtNum(r);

@@ -493,8 +493,52 @@ mod tests {
 
     #[test]
     fn errors_are_the_cores_lines() {
-        let e = api::load(&json!({"text": "version: 1\nrobot: {start: [0, 0], goal: [1, 1]}\nobstacles:\n  - {shape: polygon, vertices: [[0, 0], [1, 1]]}\n"})).unwrap_err();
-        assert!(e.starts_with("line 4: obstacles[0]"), "{e}");
+        let text = "version: 1\nworkspace: {bounds: [[0, 0], [10, 10]]}\nrobot: {start: [1, 1], goal: [9, 9]}\nobstacles:\n  - {shape: polygon, vertices: [[2, 2], [3, 3]]}\n";
+        let e = api::load(&json!({"text": text})).unwrap_err();
+        assert_eq!(e, Scenario::from_text(text).unwrap_err().to_string());
+        assert!(e.starts_with("line 5: obstacles[0].vertices: "), "{e}");
+    }
+
+    fn scene(name: &str) -> Scenario {
+        Scenario::from_text(SCENES.iter().find(|(n, _)| *n == name).unwrap().1).unwrap()
+    }
+
+    #[test]
+    fn settings_are_the_cores() {
+        let sc = scene("paper-fig3");
+        let settings = ["planner.repulsive.gain=5e4", "robot.goal=[390, 290]", "obstacles.0.name=x"].map(String::from);
+        for s in [&settings[..2], &settings[2..]] {
+            match (api::with_settings(&sc, s), sc.with_settings(s)) {
+                (Ok(a), Ok(b)) => assert_eq!(a.to_json(), b.to_json()),
+                (Err(a), Err(b)) => assert_eq!(a.path, b.path, "{a} vs {b}"),
+                (a, b) => panic!("{s:?}: {:?} vs {:?}", a.map(|x| x.to_json()), b.map(|x| x.to_json())),
+            }
+        }
+    }
+
+    #[test]
+    fn overrides_are_the_cores() {
+        let sc = scene("paper-fig3");
+        let cases = [
+            json!({"step": 2.5, "repulsive": {"gain": 1e5, "influence": 30.0}, "goal_factor": {"scale": 20.0}}),
+            json!({"escape": {"max_escapes": 3, "offset": 2.0, "hold_steps": 40}, "attractive": {"gain": 0.5}}),
+            json!({"escape": {"kind": ["virtual-target", "boundary-following"], "clearance": 3.0}}),
+        ];
+        for preset in [None, Some(Preset::Traditional), Some(Preset::Paper), Some(Preset::Guided)] {
+            for o in &cases {
+                let spec: PlannerSpec = apfplan::scenario::from_json_value(o.clone(), "planner").unwrap();
+                let core = sc.planner_params(preset, Some(&spec)).unwrap();
+                let ours = api::planner_params(&sc, preset, Some(o)).unwrap();
+                assert_eq!(format!("{ours:?}"), format!("{core:?}"), "{preset:?} {o}");
+            }
+        }
+        for bad in [json!({"stepp": 1}), json!({"repulsive": {"gain": "x"}}), json!({"escape": {"kind": "nope"}})] {
+            let core = apfplan::scenario::from_json_value::<PlannerSpec>(bad.clone(), "planner").and_then(|o| sc.planner_params(None, Some(&o))).unwrap_err();
+            let ours = api::planner_params(&sc, None, Some(&bad)).unwrap_err();
+            assert_eq!(ours.path, core.path, "{ours} vs {core}");
+            eprintln!("override error: ours `{ours}`, core `{core}`");
+            assert!(ours.line.is_none(), "{ours}");
+        }
     }
 
     #[test]
