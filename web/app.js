@@ -143,7 +143,7 @@ function scheduleTiming() {
   timingHandle = setTimeout(() => {
     try {
       let s = S.apf.timePlan(S.preset, overridesOrNull(), 1);
-      if (s < 2e-3) s = S.apf.timePlan(S.preset, overridesOrNull(), Math.min(200, Math.ceil(4e-3 / Math.max(s, 2e-5))));
+      if (s < 2e-3) s = S.apf.timePlan(S.preset, overridesOrNull(), Math.min(200, Math.max(20, Math.ceil(4e-3 / Math.max(s, 2e-5)))));
       S.planMs = s * 1e3;
       renderStatus();
     } catch (e) {
@@ -176,28 +176,37 @@ const LUT = (() => {
   return lut;
 })();
 
+const LUT32 = (() => {
+  const out = new Uint32Array(256), b = new Uint8Array(out.buffer);
+  for (let i = 0; i < 256; i++) b.set([LUT[3 * i], LUT[3 * i + 1], LUT[3 * i + 2], 255], 4 * i);
+  return out;
+})();
+
 function heatImage(f) {
   // Colour by rank (histogram equalisation over a sample): the quadratic attraction spans
   // orders of magnitude more than the repulsion's halos, which a linear or log scale hides.
   const { nx, ny, data } = f;
   const n = nx * ny;
-  const sample = [];
-  for (let i = 0; i < n; i += 5) if (Number.isFinite(data[3 * i])) sample.push(data[3 * i]);
-  const sorted = Float64Array.from(sample).sort();
-  const m = sorted.length;
-  const rank = (u) => {
-    if (!Number.isFinite(u)) return 255;
-    let a = 0, b = m;
-    while (a < b) { const c = (a + b) >> 1; if (sorted[c] < u) a = c + 1; else b = c; }
-    return m ? Math.min(255, Math.round((255 * a) / m)) : 0;
-  };
+  const sample = new Float64Array(Math.ceil(n / 5));
+  let m = 0;
+  for (let i = 0; i < n; i += 5) if (Number.isFinite(data[3 * i])) sample[m++] = data[3 * i];
+  const sorted = sample.subarray(0, m).sort();
+  // 255 thresholds: the colour of u is the number of thresholds below it (8 comparisons).
+  const thr = new Float64Array(256).fill(Infinity);
+  for (let q = 1; q < 256; q++) thr[q - 1] = m ? sorted[Math.min(m - 1, Math.floor((q * m) / 256))] : Infinity;
   const img = new ImageData(nx, ny);
-  const px = img.data;
+  const px = new Uint32Array(img.data.buffer);
   for (let j = 0; j < ny; j++) {
-    const row = 4 * (ny - 1 - j) * nx; // row 0 of the grid is the bottom
+    const row = (ny - 1 - j) * nx, src = j * nx; // row 0 of the grid is the bottom
     for (let i = 0; i < nx; i++) {
-      const q = 3 * rank(data[3 * (j * nx + i)]), o = row + 4 * i;
-      px[o] = LUT[q]; px[o + 1] = LUT[q + 1]; px[o + 2] = LUT[q + 2]; px[o + 3] = 255;
+      const u = data[3 * (src + i)];
+      let q = 255;
+      if (u === u) {
+        let a = 0;
+        for (let s = 128; s >= 1; s >>= 1) if (thr[a + s - 1] < u) a += s;
+        q = a;
+      }
+      px[row + i] = LUT32[q];
     }
   }
   const c = new OffscreenCanvas(nx, ny);
@@ -813,6 +822,7 @@ function exportPng() {
 async function main() {
   const t0 = performance.now();
   S.apf = await Apf.load();
+  S.timing = { main_start: t0, wasm_ready: performance.now() };
   S.catalog = S.apf.catalog();
   const custom = new Option("— your scene —", "");
   custom.disabled = true;
@@ -880,12 +890,14 @@ async function main() {
   if (!fromHash()) loadScene(S.catalog.scenes.includes("paper-fig3") ? "paper-fig3" : S.catalog.scenes[0]);
   setTimeUi();
   S.loadMs = performance.now() - t0;
+  S.timing.first_frame = performance.now();
   document.body.dataset.ready = "1";
 }
 
 // For the browser tests and the console.
 window.apfPlayground = {
   state: S,
+  heatImage, draw,
   loadScene, loadText, shareLink, saveYaml, specForSave, update,
   setPreset(name) { $("preset").value = name; $("preset").dispatchEvent(new Event("change")); },
   toScreen: (x, y) => { const r = canvas.getBoundingClientRect(); return [r.left + X(x), r.top + Y(y)]; },

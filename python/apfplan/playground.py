@@ -107,6 +107,9 @@ def make_server(port: int = 8000, web: Path | None = None, verbose: bool = False
     httpd = http.server.ThreadingHTTPServer(("127.0.0.1", port), handler)
     httpd.verbose = verbose  # type: ignore[attr-defined]
     httpd.daemon_threads = True
+    wasm = web / WASM
+    if wasm.is_file():  # compress it now, not on the first page load
+        threading.Thread(target=_Handler._gzipped, args=(wasm,), daemon=True).start()
     return httpd
 
 
