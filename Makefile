@@ -27,7 +27,9 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(VENV)/bin/apfplan demo -o out
 
-test: test-rust wasm-check test-python test-browser
+test: test-rust wasm-check test-browser test-python
+# (test-browser has run tests/test_playground.py already: the Python suite skips it here)
+test: PYTEST_ARGS = --ignore=tests/test_playground.py
 
 test-rust:
 	cargo test -p apfplan
@@ -40,7 +42,7 @@ wasm-check:
 	else echo "wasm32-unknown-unknown: target not installable here, check skipped"; fi
 
 test-python: $(STAMP)
-	$(PY) -m pytest
+	$(PY) -m pytest $(PYTEST_ARGS)
 
 # The browser playground (web/): the core built for wasm32 (crates/apfplan-wasm, profile
 # `wasm`: opt-level z, fat LTO) and copied into web/ (git-ignored); the bundled scenes are
