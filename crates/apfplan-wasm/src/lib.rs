@@ -141,8 +141,10 @@ pub mod api {
         match SCENES.iter().find(|(n, _)| *n == name) {
             Some((n, text)) => Ok(json!({"name": n, "text": text})),
             None => {
-                let hint = apfplan::scenario::did_you_mean(name, SCENES.iter().map(|(n, _)| *n))
-                    .map_or_else(|| format!("; bundled scenarios: {}", SCENES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")), |s| format!(" (did you mean `{s}`?)"));
+                let hint = apfplan::scenario::did_you_mean(name, SCENES.iter().map(|(n, _)| *n)).map_or_else(
+                    || format!("; bundled scenarios: {}", SCENES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")),
+                    |s| format!(" (did you mean `{s}`?)"),
+                );
                 Err(format!("{name}: no such bundled scenario{hint}"))
             }
         }
@@ -180,7 +182,8 @@ pub mod api {
         for s in settings {
             let (key, raw) = s.split_once('=').ok_or_else(|| ScenarioError::new(s.as_str(), "an override must look like key.path=value"))?;
             let key = key.trim();
-            let value: Value = apfplan::scenario::from_yaml_str(raw.trim()).map_err(|e| ScenarioError::new(key, format!("bad value `{raw}`: {}", e.message)))?;
+            let value: Value =
+                apfplan::scenario::from_yaml_str(raw.trim()).map_err(|e| ScenarioError::new(key, format!("bad value `{raw}`: {}", e.message)))?;
             let parts: Vec<&str> = key.split('.').collect();
             let mut node = &mut root;
             for (i, part) in parts.iter().enumerate() {
@@ -363,7 +366,9 @@ pub mod api {
     /// potential_min, potential_max}` (the range over the finite values).
     pub fn field_into(sc: &Scenario, req: &Value, out: &mut Vec<f64>) -> Result<Value, String> {
         let (_, p) = params(sc, req)?;
-        let dim = |k: &str| req.get(k).and_then(Value::as_u64).filter(|&n| (1..=4096).contains(&n)).map(|n| n as usize).ok_or(format!("{k}: expected an integer in 1..=4096"));
+        let dim = |k: &str| {
+            req.get(k).and_then(Value::as_u64).filter(|&n| (1..=4096).contains(&n)).map(|n| n as usize).ok_or(format!("{k}: expected an integer in 1..=4096"))
+        };
         let (nx, ny) = (dim("nx")?, dim("ny")?);
         let t = f64_field(req, "t", 0.0)?;
         let (lo, hi) = (sc.world.lo, sc.world.hi);
@@ -410,7 +415,9 @@ pub mod api {
         let f = &p.field;
         let attractive = match f.attractive.kind {
             apfplan::field::AttractiveKind::Quadratic => json!({"kind": "quadratic", "gain": f.attractive.gain}),
-            apfplan::field::AttractiveKind::Conic { switch_distance } => json!({"kind": "conic", "gain": f.attractive.gain, "switch_distance": switch_distance}),
+            apfplan::field::AttractiveKind::Conic { switch_distance } => {
+                json!({"kind": "conic", "gain": f.attractive.gain, "switch_distance": switch_distance})
+            }
         };
         let repulsive = json!({
             "kind": match f.repulsive.kind { apfplan::field::RepulsiveKind::Paper => "paper", apfplan::field::RepulsiveKind::Khatib => "khatib" },
