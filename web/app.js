@@ -72,7 +72,7 @@ function applySpec(spec, { keepError = false } = {}) {
     return true;
   } catch (e) {
     if (!(e instanceof ApfError)) throw e;
-    showError(e.message);
+    showError(e.message.replace(/^line \d+: /, "")); // (a line of the page's JSON, not of a file)
     if (S.desc) S.apf.loadScenario(JSON.stringify(S.spec));
     return false;
   }
@@ -294,9 +294,6 @@ function draw() {
     ctx.fillRect(X(lo[0]), Y(hi[1]), ww, wh);
   }
 
-  // the map, if any
-  if (S.desc.map) drawMap(S.desc.map);
-
   // force arrows on a coarse lattice of the field's grid
   if (S.show.arrows && S.field) {
     ctx.save();
@@ -304,6 +301,9 @@ function draw() {
     drawArrows(S.field);
     ctx.restore();
   }
+
+  // the map, if any
+  if (S.desc.map) drawMap(S.desc.map);
 
   // obstacles (in their poses at t)
   const moving = new Set(S.desc.moving);
@@ -551,11 +551,12 @@ function centroid(vs) {
 }
 
 function translateObstacle(o, dx, dy) {
-  if (o.center) o.center = [o.center[0] + dx, o.center[1] + dy];
-  if (o.vertices) o.vertices = o.vertices.map(([x, y]) => [x + dx, y + dy]);
+  const mv = ([x, y]) => [+(x + dx).toFixed(3), +(y + dy).toFixed(3)];
+  if (o.center) o.center = mv(o.center);
+  if (o.vertices) o.vertices = o.vertices.map(mv);
   const m = o.motion;
-  if (m?.points) m.points = m.points.map(([x, y]) => [x + dx, y + dy]);
-  if (m?.center) m.center = [m.center[0] + dx, m.center[1] + dy];
+  if (m?.points) m.points = m.points.map(mv);
+  if (m?.center) m.center = mv(m.center);
 }
 
 function rotateObstacle(o, deg, base = null) {
@@ -712,6 +713,7 @@ canvas.addEventListener("wheel", (ev) => {
 
 document.addEventListener("keydown", (ev) => {
   if (ev.target instanceof HTMLInputElement || ev.target instanceof HTMLSelectElement) return;
+  if (ev.target instanceof HTMLButtonElement && (ev.key === " " || ev.key === "Enter")) return; // the button's own click
   const k = ev.key;
   if (k === "Delete" || k === "Backspace") deleteSelected();
   else if (k === "Enter" && S.tool === "polygon") closeDraft();
