@@ -202,3 +202,42 @@ def test_browser_and_python_plans_are_identical_on_every_static_scene(page):
             status, steps, path = web[f"{n}/{p}"]
             assert (status, steps) == (py.status, py.steps), f"{n} with {p}"
             np.testing.assert_allclose(np.array(path), py.path, rtol=0, atol=1e-9, err_msg=f"{n} with {p}")
+
+
+def test_browser_and_python_plans_are_identical_on_the_moving_scenes_too(page):
+    names = [n for n in apfplan.scenario.bundled_names() if apfplan.load(n).moving and n in page.js("() => window.apfPlayground.state.catalog.scenes")]
+    assert names
+    web = page.js(
+        """(names) => { const a = window.apfPlayground.state.apf, out = {};
+            for (const n of names) { a.loadScenario(a.scene(n));
+              for (const p of ["traditional", "paper", "paper+boundary"]) out[n + "/" + p] = a.plan(p); }
+            return out; }""",
+        names,
+    )
+    for key, r in web.items():
+        n, p = key.split("/", 1)
+        py = apfplan.plan(apfplan.load(n), p)
+        assert (r["status"], r["steps"], len(r["escapes"])) == (py.status, py.steps, len(py.escapes)), key
+        np.testing.assert_allclose(np.array(r["path"]), py.path, rtol=0, atol=1e-9, err_msg=key)
+        assert r["path_length"] == pytest.approx(py.path_length, abs=1e-9) and r["min_clearance"] == pytest.approx(py.min_clearance, abs=1e-9)
+
+
+@pytest.mark.parametrize("name,t", [("paper-fig3", 0.0), ("paper-fig4", 12.5)])
+def test_browser_field_is_the_python_field(page, name, t):
+    nx, ny = 40, 32
+    h = page.js(
+        """([n, nx, ny, t]) => { const a = window.apfPlayground.state.apf; a.loadScenario(a.scene(n));
+            const f = a.field(nx, ny, t, "paper", {repulsive: {gain: 9e4}}); return {lo: f.lo, hi: f.hi, data: Array.from(f.data)}; }""",
+        [name, nx, ny, t],
+    )
+    (x0, y0), (x1, y1) = h["lo"], h["hi"]
+    xs = x0 + (np.arange(nx) + 0.5) * (x1 - x0) / nx
+    ys = y0 + (np.arange(ny) + 0.5) * (y1 - y0) / ny
+    pts = np.array([[x, y] for y in ys for x in xs])
+    sc = apfplan.load(name)
+    u = apfplan.potential(sc, pts, "paper", t=t, repulsive={"gain": 9e4})
+    f = apfplan.force(sc, pts, "paper", t=t, repulsive={"gain": 9e4})
+    data = np.array(h["data"], dtype=float).reshape(-1, 3)
+    finite = np.isfinite(u)
+    np.testing.assert_allclose(data[finite, 0], u[finite], rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(data[finite, 1:], f[finite], rtol=1e-12, atol=1e-9)
