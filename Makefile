@@ -32,7 +32,7 @@ test: test-rust wasm-check test-browser test-python
 test: PYTEST_ARGS = --ignore=tests/test_playground.py
 
 test-rust:
-	cargo test -p apfplan
+	cargo test -p apfplan -p apfplan-wasm
 
 # The core must stay buildable for the browser; skipped (with a note) where the target
 # cannot be installed.
