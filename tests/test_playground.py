@@ -241,3 +241,12 @@ def test_browser_field_is_the_python_field(page, name, t):
     finite = np.isfinite(u)
     np.testing.assert_allclose(data[finite, 0], u[finite], rtol=1e-12, atol=1e-9)
     np.testing.assert_allclose(data[finite, 1:], f[finite], rtol=1e-12, atol=1e-9)
+
+
+def test_a_broken_share_link_says_so_over_the_default_scene(browser, url):
+    p = Page(browser, url, "#s=not-base64-json")
+    try:
+        assert p.page.inner_text("#error").startswith("apfplan: error: share link: cannot read the scene")
+        assert p.plan()["status"] == "reached"  # paper-fig3 with paper
+    finally:
+        p.close()

@@ -889,7 +889,11 @@ async function main() {
   window.addEventListener("resize", () => S.desc && draw());
   window.addEventListener("hashchange", fromHash);
 
-  if (!fromHash()) loadScene(S.catalog.scenes.includes("paper-fig3") ? "paper-fig3" : S.catalog.scenes[0]);
+  if (!fromHash()) {
+    const err = S.error; // a share link that cannot be read: say so over the default scene
+    loadScene(S.catalog.scenes.includes("paper-fig3") ? "paper-fig3" : S.catalog.scenes[0]);
+    if (err) showError(err);
+  }
   setTimeUi();
   S.loadMs = performance.now() - t0;
   S.timing.first_frame = performance.now();
