@@ -1,6 +1,7 @@
 # apfplan — the two commands of the README do all of their own set-up:
 #   make demo   pictures of traditional vs paper on the bundled scenes, written to out/
-#   make test   Rust core tests, a wasm32 build check, and the Python test suite
+#   make test   Rust core tests, a wasm32 build check, the Python test suite and the
+#               browser playground's tests (headless Chromium; chromium installed with apt)
 # Both create .venv and build the Rust extension into it on first use.
 
 PYTHON ?= python3
@@ -9,7 +10,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.apfplan-installed
 SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name '*.pyi' -o -name '*.yaml' -o -name 'Cargo.toml' 2>/dev/null) pyproject.toml Cargo.toml
 
-.PHONY: demo test test-rust test-python lint-rust lint-python wasm-check bench install wheel clean
+.PHONY: demo test test-rust test-python test-browser lint-rust lint-python wasm-check wasm playground chromium bench install wheel clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -26,7 +27,9 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(VENV)/bin/apfplan demo -o out
 
-test: lint-rust test-rust wasm-check lint-python test-python
+test: lint-rust test-rust wasm-check lint-python test-browser test-python
+# (test-browser has run tests/test_playground.py already: the Python suite skips it here)
+test: PYTEST_ARGS = --ignore=tests/test_playground.py
 
 # Gates: formatting and clippy with warnings as errors over every target of both crates.
 lint-rust: $(PY)
@@ -35,7 +38,7 @@ lint-rust: $(PY)
 	PYO3_PYTHON=$(abspath $(PY)) cargo clippy --workspace --all-targets -- -D warnings
 
 test-rust:
-	cargo test -p apfplan
+	cargo test -p apfplan -p apfplan-wasm
 
 # The core must stay buildable for the browser; skipped (with a note) where the target
 # cannot be installed.
@@ -45,7 +48,34 @@ wasm-check:
 	else echo "wasm32-unknown-unknown: target not installable here, check skipped"; fi
 
 test-python: $(STAMP)
-	$(PY) -m pytest
+	$(PY) -m pytest $(PYTEST_ARGS)
+
+# The browser playground (web/): the core built for wasm32 (crates/apfplan-wasm, profile
+# `wasm`: opt-level z, fat LTO) and copied into web/ (git-ignored); the bundled scenes are
+# embedded in it (include_str!). Cargo does nothing when nothing changed.
+WASM_BIN := target/wasm32-unknown-unknown/wasm/apfplan_wasm.wasm
+wasm:
+	@rustup target list --installed 2>/dev/null | grep -q wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown
+	cargo build -q -p apfplan-wasm --target wasm32-unknown-unknown --profile wasm
+	@cp $(WASM_BIN) web/apfplan.wasm
+	@echo "web/apfplan.wasm: $$(wc -c < web/apfplan.wasm) bytes ($$(gzip -9 -c web/apfplan.wasm | wc -c) gzipped)"
+
+# Serve the playground on http://127.0.0.1:8000/ (PORT=...).
+PORT ?= 8000
+playground: $(STAMP) wasm
+	$(PY) -c 'from apfplan.playground import serve; serve($(PORT))'
+
+# Debian's chromium for the browser tests (Playwright's own download is not used).
+chromium:
+	@command -v chromium >/dev/null 2>&1 || [ -x /usr/bin/chromium ] || \
+		{ echo "installing chromium (apt)"; (apt-get update -qq && apt-get install -y -qq chromium) >/dev/null 2>&1 || \
+		  sudo -n sh -c 'apt-get update -qq && apt-get install -y -qq chromium' >/dev/null 2>&1 || \
+		  echo "chromium could not be installed: the browser tests will be skipped"; }
+
+# The playground in headless Chromium (Playwright): loads, plans as the Python package does,
+# edits, errors, share links, a screenshot for docs/img/playground.png.
+test-browser: $(STAMP) chromium wasm
+	$(PY) -m pytest tests/test_playground.py -rs
 
 # The Python gates: ruff (rules and line length in pyproject.toml), mypy on the package, and
 # stubtest of python/apfplan/_core.pyi against the built extension.
