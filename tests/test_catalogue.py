@@ -40,7 +40,10 @@ def test_every_preset_has_its_own_colour_and_every_escape_its_marker():
 
 def test_scenario_errors_are_structured_from_the_core(tmp_path):
     f = tmp_path / "bad.yaml"
-    f.write_text("version: 1\nrobot: {start: [1, 1], goal: [9, 9]}\nworkspace: {bounds: [[0, 0], [10, 10]]}\nobstacles:\n  - {shape: circle, center: [5, 5], radius: -1}\n")
+    f.write_text(
+        "version: 1\nrobot: {start: [1, 1], goal: [9, 9]}\nworkspace: {bounds: [[0, 0], [10, 10]]}\n"
+        "obstacles:\n  - {shape: circle, center: [5, 5], radius: -1}\n"
+    )
     with pytest.raises(ScenarioError) as info:
         apfplan.load(str(f))
     e = info.value

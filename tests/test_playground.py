@@ -8,7 +8,6 @@ missing or APFPLAN_DOCS_SCREENSHOT=1.
 
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import threading

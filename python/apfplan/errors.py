@@ -7,6 +7,10 @@ one line a user sees: ``file:line: path: message``.
 
 from __future__ import annotations
 
+from typing import TypeVar
+
+_E = TypeVar("_E", bound="ApfplanError")
+
 
 class ApfplanError(ValueError):
     """Base of apfplan's errors (a ``ValueError``)."""
@@ -29,13 +33,13 @@ class ApfplanError(ValueError):
         field = f"{self.path}: " if self.path else ""
         return f"{where}{field}{self.message}"
 
-    def located(self, file: str | None) -> ApfplanError:
+    def located(self: _E, file: str | None) -> _E:
         """The same error in ``file`` (kept when it already names a file)."""
         if file is None or self.file is not None:
             return self
         return type(self)(self.message, file=file, line=self.line, path=self.path)
 
-    def renamed(self, old: str, new: str) -> ApfplanError:
+    def renamed(self: _E, old: str, new: str) -> _E:
         """The same error with field path ``old`` shown as ``new`` (e.g. ``robot.start`` as
         ``--start``); an error about another field is kept."""
         if self.path is None or not (self.path == old or self.path.startswith(old + ".") or self.path.startswith(old + "[")):

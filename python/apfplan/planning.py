@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Any, Union
 import numpy as np
 
 from . import _core
+from .catalogue import DEFAULT_PRESET, ESCAPE_KINDS, PRESET_SUMMARIES, STATUSES
 from .scenario import Scenario, _overrides_json, load
 
 if TYPE_CHECKING:
@@ -22,7 +23,6 @@ if TYPE_CHECKING:
 #: bundled name.
 ScenarioLike = Union[Scenario, str, "os.PathLike[str]"]
 
-from .catalogue import DEFAULT_PRESET, ESCAPE_KINDS, PRESET_SUMMARIES, STATUSES
 
 __all__ = ["ESCAPE_KINDS", "STATUSES", "Escape", "PlanResult", "force", "plan", "plan_many", "planner_table", "potential", "presets"]
 

@@ -7,10 +7,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .catalogue import PRESETS
 from .planning import PlanResult, force, potential
 from .scenario import CircleGeometry, Scenario
-
-from .catalogue import PRESETS
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes

@@ -8,7 +8,6 @@ from __future__ import annotations
 import json
 import math
 import os
-
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
@@ -19,7 +18,6 @@ import numpy as np
 
 from . import _core
 from ._io import read_text
-
 from .errors import ApfplanError, MapError, ScenarioError
 
 __all__ = ["ApfplanError", "MapError", "ScenarioError"]
