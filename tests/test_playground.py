@@ -98,7 +98,7 @@ def test_page_loads_without_console_errors(page):
 def test_paper_fig3_same_numbers_as_python(page, preset, status):
     page.js("(p) => window.apfPlayground.setPreset(p)", preset)
     r = page.plan()
-    py = apfplan.plan(apfplan.load("paper-fig3"), preset)
+    py = apfplan.plan(apfplan.load("paper-fig3"), planner=preset)
     assert r["status"] == py.status == status
     assert r["steps"] == py.steps
     assert r["path_length"] == pytest.approx(py.path_length, abs=1e-9)
@@ -197,7 +197,7 @@ def test_browser_and_python_plans_are_identical_on_every_static_scene(page):
     for n in names:
         sc = apfplan.load(n)
         for p in presets:
-            py = apfplan.plan(sc, p)
+            py = apfplan.plan(sc, planner=p)
             status, steps, path = web[f"{n}/{p}"]
             assert (status, steps) == (py.status, py.steps), f"{n} with {p}"
             np.testing.assert_allclose(np.array(path), py.path, rtol=0, atol=1e-9, err_msg=f"{n} with {p}")
@@ -215,7 +215,7 @@ def test_browser_and_python_plans_are_identical_on_the_moving_scenes_too(page):
     )
     for key, r in web.items():
         n, p = key.split("/", 1)
-        py = apfplan.plan(apfplan.load(n), p)
+        py = apfplan.plan(apfplan.load(n), planner=p)
         assert (r["status"], r["steps"], len(r["escapes"])) == (py.status, py.steps, len(py.escapes)), key
         np.testing.assert_allclose(np.array(r["path"]), py.path, rtol=0, atol=1e-9, err_msg=key)
         assert r["path_length"] == pytest.approx(py.path_length, abs=1e-9) and r["min_clearance"] == pytest.approx(py.min_clearance, abs=1e-9)
@@ -234,8 +234,8 @@ def test_browser_field_is_the_python_field(page, name, t):
     ys = y0 + (np.arange(ny) + 0.5) * (y1 - y0) / ny
     pts = np.array([[x, y] for y in ys for x in xs])
     sc = apfplan.load(name)
-    u = apfplan.potential(sc, pts, "paper", t=t, repulsive={"gain": 9e4})
-    f = apfplan.force(sc, pts, "paper", t=t, repulsive={"gain": 9e4})
+    u = apfplan.potential(sc, pts, planner="paper", t=t, repulsive={"gain": 9e4})
+    f = apfplan.force(sc, pts, planner="paper", t=t, repulsive={"gain": 9e4})
     data = np.array(h["data"], dtype=float).reshape(-1, 3)
     finite = np.isfinite(u)
     np.testing.assert_allclose(data[finite, 0], u[finite], rtol=1e-12, atol=1e-9)

@@ -189,6 +189,12 @@ pub fn shortest_path(world: &World, start: Vec2, goal: Vec2, radius: f64, bound:
             c1 * c2 >= -1e-12 * scale * scale
         }
     };
+    lazy_dijkstra(&nodes, |u, w| tangent(nodes[w], u) && tangent(nodes[u], w) && visible(nodes[u], nodes[w]))
+}
+
+/// Dijkstra from node 0 to node 1 of a complete graph with Euclidean edge lengths whose
+/// edges are checked (`edge_ok`, the expensive part) only when they would improve a distance.
+fn lazy_dijkstra(nodes: &[Vec2], edge_ok: impl Fn(usize, usize) -> bool) -> Option<ShortestPath> {
     let n = nodes.len();
     let mut dist = vec![f64::INFINITY; n];
     let mut prev = vec![usize::MAX; n];
@@ -213,7 +219,7 @@ pub fn shortest_path(world: &World, start: Vec2, goal: Vec2, radius: f64, bound:
             if nd >= dist[w] {
                 continue;
             }
-            if !tangent(nodes[w], u) || !tangent(pu, w) || !visible(pu, nodes[w]) {
+            if !edge_ok(u, w) {
                 continue;
             }
             dist[w] = nd;
