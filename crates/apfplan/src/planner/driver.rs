@@ -106,29 +106,14 @@ impl<'a> Run<'a> {
             if stepping && self.steps >= self.params.max_steps {
                 return Status::MaxSteps;
             }
-            let (force, steps_left) = (sample.force(), self.params.max_steps.saturating_sub(self.steps));
-            let poses = self.poses.all_exact(self.world, t);
-            let (world, radius, goal, p, step, steps) = (self.world, self.radius, self.goal, self.p, self.params.step, self.steps);
-            let ctx = Ctx { world, poses, radius, goal, p, t, step, steps, steps_left, field: &self.field, force };
-            let next = if stepping {
-                match self.chain.step(&ctx) {
-                    EscapeStep::Move(q) => q,
-                    EscapeStep::HandBack => {
-                        self.stall.reset();
-                        continue;
-                    }
-                    EscapeStep::Closed if provably_disconnected(world, p, goal, radius) => return Status::Unreachable,
-                    EscapeStep::Closed | EscapeStep::Stalled { .. } => {
-                        self.stalled = true;
-                        continue;
-                    }
+            let force = sample.force();
+            let stalled = !stepping && (std::mem::take(&mut self.stalled) || self.stall.force_vanishes(force.norm()));
+            let next = if stepping || stalled {
+                match self.escape_turn(stepping, t, force) {
+                    Ok(Some(q)) => q,
+                    Ok(None) => continue,
+                    Err(status) => return status,
                 }
-            } else if std::mem::take(&mut self.stalled) || self.stall.force_vanishes(force.norm()) {
-                if !self.chain.on_stall(&ctx, &mut self.terms) {
-                    return Status::LocalMinimum;
-                }
-                self.stall.reset();
-                continue;
             } else if self.steps >= self.params.max_steps {
                 return Status::MaxSteps;
             } else {
@@ -142,6 +127,34 @@ impl<'a> Run<'a> {
             };
             if self.advance(next, sample.clearance, t) {
                 return Status::Collision;
+            }
+        }
+    }
+
+    /// A turn of the escapes: the move of the strategy in charge (`stepping`), or a new stall
+    /// handed to the chain. `Ok(None)`: evaluate the field again; `Err`: the plan ends.
+    fn escape_turn(&mut self, stepping: bool, t: f64, force: Vec2) -> Result<Option<Vec2>, Status> {
+        let steps_left = self.params.max_steps.saturating_sub(self.steps);
+        let poses = self.poses.all_exact(self.world, t);
+        let (world, radius, goal, p, step, steps) = (self.world, self.radius, self.goal, self.p, self.params.step, self.steps);
+        let ctx = Ctx { world, poses, radius, goal, p, t, step, steps, steps_left, field: &self.field, force };
+        if !stepping {
+            if !self.chain.on_stall(&ctx, &mut self.terms) {
+                return Err(Status::LocalMinimum);
+            }
+            self.stall.reset();
+            return Ok(None);
+        }
+        match self.chain.step(&ctx) {
+            EscapeStep::Move(q) => Ok(Some(q)),
+            EscapeStep::HandBack => {
+                self.stall.reset();
+                Ok(None)
+            }
+            EscapeStep::Closed if provably_disconnected(world, p, goal, radius) => Err(Status::Unreachable),
+            EscapeStep::Closed | EscapeStep::Stalled { .. } => {
+                self.stalled = true;
+                Ok(None)
             }
         }
     }
