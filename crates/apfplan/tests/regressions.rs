@@ -64,3 +64,24 @@ fn a_closed_boundary_loop_is_unreachable_only_when_the_connectivity_check_proves
     let result = plan_in(&w, s, g, r, &Preset::ImprovedBoundary.params(w.diagonal()));
     assert_eq!(result.status, Status::Unreachable);
 }
+
+#[test]
+fn huge_numbers_are_refused_with_their_range_and_never_reach_a_plan_as_nan() {
+    let base = "version: 1\nrobot: {start: [10, 10], goal: [90, 90]}\nworkspace: {bounds: [[0, 0], [100, 100]]}\n";
+    for (extra, field) in [
+        ("time_step: 1e308\n", "time_step"),
+        ("planner: {attractive: {gain: 1e308}}\n", "planner.attractive.gain"),
+        ("planner: {motion: {kind: gradient, alpha: 1e308}}\n", "planner.motion.alpha"),
+        ("planner: {escape: {offset: 1e308}}\n", "planner.escape.offset"),
+        ("planner: {repulsive: {velocity_gain: 1e308}}\n", "planner.repulsive.velocity_gain"),
+        ("planner: {goal_tolerance: 1e9}\n", "planner.goal_tolerance"),
+        ("obstacles:\n  - {shape: circle, center: [50, 50], radius: 2, motion: {kind: waypoints, points: [[50, 50], [60, 60]], speed: 1e300}}\n", "speed"),
+    ] {
+        let e = apfplan::Scenario::from_text(&format!("{base}{extra}")).and_then(|s| s.problem(None, None).map(|_| ())).unwrap_err();
+        assert!(e.to_string().contains(field), "{extra}: {e}");
+    }
+    // At the largest accepted values the plan stays finite.
+    let text = format!("{base}planner: {{motion: {{kind: gradient, alpha: 1e9}}, attractive: {{gain: 1e9}}}}\n");
+    let r = plan(&apfplan::Scenario::from_text(&text).unwrap().problem(None, None).unwrap());
+    assert!(r.path.iter().all(|q| q.x.is_finite() && q.y.is_finite()) && r.path_length.is_finite(), "{:?}", r.status);
+}

@@ -21,6 +21,10 @@ pub fn show(v: f64) -> String {
 /// enough from f64's range that squared distances cannot overflow.
 pub const COORDINATE_LIMIT: f64 = 1e12;
 
+/// Largest `time_step` (seconds of world time per step): with at most 10⁷ steps, every time and
+/// every moving obstacle's displacement (speeds within ±1e12) stays finite.
+pub const MAX_TIME_STEP: f64 = 1e6;
+
 fn coordinate(path: &str, v: f64) -> Result<f64, ScenarioError> {
     if finite(path, v)?.abs() > COORDINATE_LIMIT {
         return Err(ScenarioError::new(path, format!("must be within ±{COORDINATE_LIMIT:e}, got {v:e}")));
@@ -142,7 +146,7 @@ pub fn obstacle_motion(path: &str, m: &MotionModelSpec, shape: &Shape, world: &W
         }
     }
     let need = |field: &str| ScenarioError::new(format!("{path}.{field}"), format!("`{kind}` motion needs `{field}`"));
-    let angular_velocity = finite(&format!("{path}.angular_velocity"), m.angular_velocity.unwrap_or(0.0))?.to_radians();
+    let angular_velocity = coordinate(&format!("{path}.angular_velocity"), m.angular_velocity.unwrap_or(0.0))?.to_radians();
     if m.kind == MotionModelKind::Spin && m.angular_velocity.is_none() {
         return Err(need("angular_velocity"));
     }
@@ -177,12 +181,12 @@ pub fn obstacle_motion(path: &str, m: &MotionModelSpec, shape: &Shape, world: &W
             if pts.windows(2).any(|w| w[0] == w[1]) {
                 return Err(ScenarioError::new(format!("{path}.points"), "consecutive waypoints must differ"));
             }
-            let speed = positive(&format!("{path}.speed"), m.speed.ok_or_else(|| need("speed"))?)?;
+            let speed = length(&format!("{path}.speed"), m.speed.ok_or_else(|| need("speed"))?)?;
             Path::waypoints(pts, speed, m.mode.unwrap_or(WaypointMode::Loop) == WaypointMode::Pingpong)
         }
         MotionModelKind::Orbit => {
             let center = point(&format!("{path}.center"), m.center.ok_or_else(|| need("center"))?)?;
-            let w = finite(&format!("{path}.angular_speed"), m.angular_speed.ok_or_else(|| need("angular_speed"))?)?;
+            let w = coordinate(&format!("{path}.angular_speed"), m.angular_speed.ok_or_else(|| need("angular_speed"))?)?;
             Path::Orbit { center, angular_speed: w.to_radians() }
         }
         MotionModelKind::Spin => Path::Linear { velocity: Vec2::ZERO, bounce: false },
@@ -228,7 +232,11 @@ pub fn build_world(spec: &ScenarioSpec, files: &dyn FileSource, reuse: Option<Ar
     let mut world = World::new(lo, hi, walls, obstacles);
     world.map = map;
     if let Some(dt) = &spec.time_step {
-        world.time_step = positive("time_step", dt.value).map_err(|e| e.at_line(dt.referenced.line()))?;
+        let v = positive("time_step", dt.value).map_err(|e| e.at_line(dt.referenced.line()))?;
+        if v > MAX_TIME_STEP {
+            return Err(ScenarioError::new("time_step", format!("must be at most {MAX_TIME_STEP:e} s, got {}", show(v))).at_line(dt.referenced.line()));
+        }
+        world.time_step = v;
     }
     if spec.obstacles.iter().any(|o| o.value.motion.is_some()) {
         let mut motions = Vec::with_capacity(spec.obstacles.len());
