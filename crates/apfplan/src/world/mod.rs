@@ -4,12 +4,14 @@
 mod motion;
 mod pose;
 mod pose_cache;
+mod swept;
 
 pub use motion::{ObstacleMotion, Path};
 pub use pose::Pose;
 pub use pose_cache::PoseCache;
+pub use swept::{MAX_EVALUATIONS, TOLERANCE};
 
-use crate::geometry::{distance_segment_shape, Shape, Vec2};
+use crate::geometry::{Shape, Vec2};
 use crate::map::DistanceMap;
 use std::sync::Arc;
 
@@ -31,25 +33,6 @@ pub struct World {
     /// A static occupancy-grid map beside the shapes (outside its grid is free); it acts as
     /// one obstacle through its nearest occupied point.
     pub map: Option<Arc<DistanceMap>>,
-}
-
-/// The earliest fraction τ of the segment `a`–`b` at which a disc of radius `r` moving along
-/// it touches `shape` (bisection on the prefix test, which is monotone in τ); the segment
-/// must touch it somewhere.
-fn first_contact(a: Vec2, b: Vec2, shape: &Shape, r: f64) -> f64 {
-    let (mut lo, mut hi) = (0.0, 1.0);
-    if distance_segment_shape(a, a, shape) <= r {
-        return 0.0;
-    }
-    for _ in 0..40 {
-        let mid = 0.5 * (lo + hi);
-        if distance_segment_shape(a, a + (b - a) * mid, shape) <= r {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    hi
 }
 
 /// A contact found by the swept test.
@@ -182,85 +165,5 @@ impl World {
             }
         }
         best
-    }
-
-    /// Something a disc of radius `r` sweeping from `a` to `b` touches, if any: an exact
-    /// segment–shape test, so a step cannot jump over a thin obstacle. Obstacles at rest.
-    pub fn swept_contact(&self, a: Vec2, b: Vec2, r: f64) -> Option<Contact> {
-        let mut poses = PoseCache::at(self, 0.0);
-        self.swept_contact_during(a, b, r, f64::NEG_INFINITY, &mut poses, 0.0, 0.0).map(|h| h.contact)
-    }
-
-    /// Something a disc of radius `r` touches while it moves from `a` (at time `t0`) to `b`
-    /// (at `t0 + dt`) and the obstacles move too, with the time of contact. `poses` caches the
-    /// obstacles' poses (evaluated at `t0` where needed).
-    ///
-    /// Static obstacles: the exact segment–shape test. Moving ones: a translation at constant
-    /// velocity through the step is tested exactly in the obstacle's own frame, where the
-    /// relative motion is a segment; bounces, waypoint corners, orbits and spins are cut into
-    /// sub-steps in which neither the robot nor the obstacle moves more than a quarter of the
-    /// robot's step length (at most 64), each tested the same way (chord approximation).
-    /// `clearance_at_a`, the clearance at `a` at `t0` (a lower bound will do), skips every
-    /// obstacle that cannot close that gap within the step.
-    #[allow(clippy::too_many_arguments)]
-    pub fn swept_contact_during(&self, a: Vec2, b: Vec2, r: f64, clearance_at_a: f64, poses: &mut PoseCache, t0: f64, dt: f64) -> Option<Hit> {
-        if !self.contains_disc(b, r) {
-            let margin = [b.x - self.lo.x, self.hi.x - b.x, b.y - self.lo.y, self.hi.y - b.y].into_iter().fold(f64::INFINITY, f64::min);
-            return Some(Hit { contact: Contact::Workspace, time: t0 + dt, clearance: margin - r });
-        }
-        let len = a.distance(b);
-        let reach = len + r;
-        if let Some(map) = &self.map {
-            if clearance_at_a <= len {
-                if let Some((clearance, tau)) = map.swept_contact(a, b, r) {
-                    return Some(Hit { contact: Contact::Map, time: t0 + dt * tau, clearance });
-                }
-            }
-        }
-        for (i, ob) in self.obstacles.iter().enumerate() {
-            match self.motion(i) {
-                None => {
-                    if clearance_at_a > len || ob.distance_lower_bound(a) > reach {
-                        continue;
-                    }
-                    let d = distance_segment_shape(a, b, ob);
-                    if d <= r {
-                        let tau = first_contact(a, b, ob, r);
-                        return Some(Hit { contact: Contact::Obstacle(i), time: t0 + dt * tau, clearance: d - r });
-                    }
-                }
-                Some(m) => {
-                    // How far the obstacle's material can move in this step, at most.
-                    let shift = m.max_point_speed * dt.abs();
-                    if clearance_at_a > len + shift {
-                        continue;
-                    }
-                    let p0 = poses.exact(self, i, t0);
-                    if ob.distance_lower_bound(p0.to_local(a)) > reach + shift {
-                        continue;
-                    }
-                    // One exact piece when the obstacle translates at constant velocity through
-                    // the whole step (no bounce, corner or wrap in between).
-                    let straight = poses.straight_through(self, i, t0, t0 + dt)
-                        || (m.angular_velocity == 0.0 && !matches!(m.path, Path::Orbit { .. }) && m.piece(t0) == m.piece(t0 + dt));
-                    let quarter = 0.25 * len.max(r).max(1e-9);
-                    let k = if straight { 1 } else { ((shift.max(len) / quarter).ceil() as usize).clamp(1, 64) };
-                    let mut la = p0.to_local(a);
-                    for j in 1..=k {
-                        let f = j as f64 / k as f64;
-                        let tb = t0 + dt * f;
-                        let lb = m.pose(tb).to_local(a + (b - a) * f);
-                        let d = distance_segment_shape(la, lb, ob);
-                        if d <= r {
-                            let tau = first_contact(la, lb, ob, r);
-                            let time = t0 + dt * ((j - 1) as f64 + tau) / k as f64;
-                            return Some(Hit { contact: Contact::Obstacle(i), time, clearance: d - r });
-                        }
-                        la = lb;
-                    }
-                }
-            }
-        }
-        None
     }
 }

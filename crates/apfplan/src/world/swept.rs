@@ -1,0 +1,195 @@
+//! The swept collision test of one robot step: does a disc of radius `r` moving from `a` (at
+//! `t0`) to `b` (at `t0 + dt`) touch anything while the obstacles move too, and when first.
+//!
+//! * Static obstacles, and obstacles translating at one constant velocity through the whole
+//!   step: exact, as a segment–shape test in the obstacle's own frame (where the relative
+//!   motion is a segment), with the first contact found by bisection on the prefix.
+//! * Anything else (bounces, waypoint corners, orbits, spins, any mix): an adaptive test that
+//!   is conservative by construction. Every material point of the obstacle moves at most
+//!   `V = max_point_speed` ([`ObstacleMotion::max_point_speed`]), so over a sub-interval of
+//!   half-length `h` (in time, `h·dt`) around its midpoint `m` the distance from the robot's
+//!   swept segment to the obstacle is at least its distance to the obstacle frozen in its
+//!   pose at `m`, less `V·h·dt`. A sub-interval is *proved clear* when
+//!   `distance(robot segment over it, obstacle at m) − V·h·dt > r`; the robot's own motion
+//!   is exact (a segment), only the obstacle's is bounded. Sub-intervals that are not proved
+//!   are halved, earliest first, until either the robot's disc overlaps the obstacle at a
+//!   sampled instant (a true contact: distance ≤ r at that actual time) or the sub-interval
+//!   is so short that `(robot travel + V·dt)·h` is below [`TOLERANCE`] of the scale (then the
+//!   separation there is within that tolerance of `r`, reported as a contact), or the
+//!   evaluation budget ([`MAX_EVALUATIONS`]) runs out, which is reported as a contact too: the
+//!   test never answers "clear" for a sub-interval it did not prove clear.
+//!
+//! After a true contact the earlier part of the step is searched again, so the reported time
+//! is the earliest instant found where the separation is ≤ r (no earlier instant is
+//! unproved, to the tolerance).
+
+use super::{Contact, Hit, ObstacleMotion, Path, PoseCache, World};
+use crate::geometry::{distance_segment_shape, Shape, Vec2};
+
+/// Distance evaluations per moving obstacle and step before the adaptive test gives up and
+/// reports a (conservative) contact. A typical step needs one; an obstacle moving 10⁵ times
+/// its distance per step needs about 10⁵.
+pub const MAX_EVALUATIONS: usize = 1 << 17;
+
+/// Relative distance tolerance of the adaptive test: a sub-interval whose bound cannot get
+/// tighter than `TOLERANCE · (r + obstacle radius)` counts as touching.
+pub const TOLERANCE: f64 = 1e-9;
+
+/// The earliest fraction τ of the segment `a`–`b` at which a disc of radius `r` moving along
+/// it touches `shape` (bisection on the prefix test, which is monotone in τ); the segment
+/// must touch it somewhere.
+pub(super) fn first_contact(a: Vec2, b: Vec2, shape: &Shape, r: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0, 1.0);
+    if distance_segment_shape(a, a, shape) <= r {
+        return 0.0;
+    }
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if distance_segment_shape(a, a + (b - a) * mid, shape) <= r {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
+}
+
+/// The adaptive test of one moving obstacle over one step (see the module doc): the time of
+/// the first contact found and the clearance there (distance − r; ≤ 0 for a true contact, 0
+/// for a contact reported because the test could not prove the sub-interval clear).
+pub(super) fn moving_contact(ob: &Shape, m: &ObstacleMotion, a: Vec2, b: Vec2, r: f64, t0: f64, dt: f64) -> Option<(f64, f64)> {
+    let at = |f: f64| a + (b - a) * f;
+    // Distance swept by the obstacle's material (shift) and by the robot over the step.
+    let shift = m.max_point_speed * dt.abs();
+    let travel = a.distance(b);
+    let tol = TOLERANCE * (r + ob.bound_radius()).max(f64::MIN_POSITIVE);
+    // The robot at the start of the step.
+    let d0 = ob.distance(m.pose(t0).to_local(a)).0;
+    if d0 <= r {
+        return Some((t0, d0 - r));
+    }
+    // Depth-first, earliest sub-interval first: every interval on the stack lies after the
+    // one being looked at, so the first contact found is preceded only by proved ones.
+    let mut stack = [(0.0f64, 1.0f64); 64];
+    let mut n = 1;
+    let mut evaluations = 0usize;
+    let mut best: Option<(f64, f64)> = None;
+    while n > 0 {
+        n -= 1;
+        let (f0, f1) = stack[n];
+        let fm = 0.5 * (f0 + f1);
+        let h = 0.5 * (f1 - f0);
+        let pose = m.pose(t0 + dt * fm);
+        let lm = pose.to_local(at(fm));
+        evaluations += 1;
+        // The obstacle's material moves at most `slack` away from its pose at fm within the
+        // sub-interval, the robot at most `travel·h` away from at(fm).
+        let slack = shift * h;
+        if ob.distance_lower_bound(lm) - slack - travel * h > r {
+            continue; // proved clear, cheaply
+        }
+        let dm = ob.distance(lm).0;
+        if dm <= r {
+            // A true contact at an actual time; look for an earlier one in [f0, fm].
+            best = Some((t0 + dt * fm, dm - r));
+            n = 0;
+            if (travel + shift) * h > tol && h > 1e-15 {
+                stack[0] = (f0, fm);
+                n = 1;
+            }
+            continue;
+        }
+        if distance_segment_shape(pose.to_local(at(f0)), pose.to_local(at(f1)), ob) - slack > r {
+            continue; // proved clear
+        }
+        // Not proved either way: at this size the separation is within `tol` of r, or the
+        // budget is spent; a true contact found later in the step is kept, else this one
+        // is reported (never "clear" through an unproved sub-interval).
+        if (travel + shift) * h <= tol || h <= 1e-15 || evaluations >= MAX_EVALUATIONS || n + 2 > stack.len() {
+            return best.or(Some((t0 + dt * fm, (dm - r).min(0.0))));
+        }
+        stack[n] = (fm, f1);
+        stack[n + 1] = (f0, fm);
+        n += 2;
+    }
+    best
+}
+
+impl World {
+    /// Something a disc of radius `r` sweeping from `a` to `b` touches, if any: an exact
+    /// segment–shape test, so a step cannot jump over a thin obstacle. Obstacles at rest.
+    pub fn swept_contact(&self, a: Vec2, b: Vec2, r: f64) -> Option<Contact> {
+        let mut poses = PoseCache::at(self, 0.0);
+        self.swept_contact_during(a, b, r, f64::NEG_INFINITY, &mut poses, 0.0, 0.0).map(|h| h.contact)
+    }
+
+    /// Something a disc of radius `r` touches while it moves from `a` (at time `t0`) to `b`
+    /// (at `t0 + dt`) and the obstacles move too, with the time of contact. `poses` caches the
+    /// obstacles' poses (evaluated at `t0` where needed).
+    ///
+    /// Static obstacles: the exact segment–shape test. Moving ones: a translation at constant
+    /// velocity through the step is tested exactly in the obstacle's own frame, where the
+    /// relative motion is a segment; bounces, waypoint corners, orbits and spins go through
+    /// the adaptive test of this module's doc, which is conservative by construction (it
+    /// never misses an overlap) and reports only contacts at actual times.
+    /// `clearance_at_a`, the clearance at `a` at `t0` (a lower bound will do), skips every
+    /// obstacle that cannot close that gap within the step.
+    #[allow(clippy::too_many_arguments)]
+    pub fn swept_contact_during(&self, a: Vec2, b: Vec2, r: f64, clearance_at_a: f64, poses: &mut PoseCache, t0: f64, dt: f64) -> Option<Hit> {
+        if !self.contains_disc(b, r) {
+            let margin = [b.x - self.lo.x, self.hi.x - b.x, b.y - self.lo.y, self.hi.y - b.y].into_iter().fold(f64::INFINITY, f64::min);
+            return Some(Hit { contact: Contact::Workspace, time: t0 + dt, clearance: margin - r });
+        }
+        let len = a.distance(b);
+        let reach = len + r;
+        if let Some(map) = &self.map {
+            if clearance_at_a <= len {
+                if let Some((clearance, tau)) = map.swept_contact(a, b, r) {
+                    return Some(Hit { contact: Contact::Map, time: t0 + dt * tau, clearance });
+                }
+            }
+        }
+        for (i, ob) in self.obstacles.iter().enumerate() {
+            match self.motion(i) {
+                None => {
+                    if clearance_at_a > len || ob.distance_lower_bound(a) > reach {
+                        continue;
+                    }
+                    let d = distance_segment_shape(a, b, ob);
+                    if d <= r {
+                        let tau = first_contact(a, b, ob, r);
+                        return Some(Hit { contact: Contact::Obstacle(i), time: t0 + dt * tau, clearance: d - r });
+                    }
+                }
+                Some(m) => {
+                    // How far the obstacle's material can move in this step, at most.
+                    let shift = m.max_point_speed * dt.abs();
+                    if clearance_at_a > len + shift {
+                        continue;
+                    }
+                    let p0 = poses.exact(self, i, t0);
+                    if ob.distance_lower_bound(p0.to_local(a)) > reach + shift {
+                        continue;
+                    }
+                    // One exact piece when the obstacle translates at constant velocity through
+                    // the whole step (no bounce, corner or wrap in between), or stands still.
+                    let straight = shift == 0.0
+                        || poses.straight_through(self, i, t0, t0 + dt)
+                        || (m.angular_velocity == 0.0 && !matches!(m.path, Path::Orbit { .. }) && m.piece(t0) == m.piece(t0 + dt));
+                    if straight {
+                        let la = p0.to_local(a);
+                        let lb = if shift == 0.0 { p0.to_local(b) } else { m.pose(t0 + dt).to_local(b) };
+                        let d = distance_segment_shape(la, lb, ob);
+                        if d <= r {
+                            let tau = first_contact(la, lb, ob, r);
+                            return Some(Hit { contact: Contact::Obstacle(i), time: t0 + dt * tau, clearance: d - r });
+                        }
+                    } else if let Some((time, clearance)) = moving_contact(ob, m, a, b, r, t0, dt) {
+                        return Some(Hit { contact: Contact::Obstacle(i), time, clearance });
+                    }
+                }
+            }
+        }
+        None
+    }
+}
