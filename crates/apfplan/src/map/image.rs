@@ -37,16 +37,44 @@ fn check_size(width: usize, height: usize) -> Result<(), String> {
     Ok(())
 }
 
+/// A PNG decoding error in one human line (the `png` crate's format errors show a chunk's
+/// type as a Debug struct).
+fn png_message(e: png::DecodingError) -> String {
+    use png::DecodingError as E;
+    match e {
+        E::IoError(e) if e.kind() == std::io::ErrorKind::UnexpectedEof => "bad PNG: the file is truncated".to_string(),
+        E::IoError(e) => format!("bad PNG: {e}"),
+        E::LimitsExceeded => "the PNG is too large".to_string(),
+        E::Parameter(p) => format!("bad PNG: {p}"),
+        E::Format(f) => {
+            // The chunk type shows as `ChunkType { type: IDAT, critical: true, … }`: keep `IDAT`.
+            let mut text = f.to_string();
+            while let Some(i) = text.find("ChunkType { type: ") {
+                let rest = &text[i + "ChunkType { type: ".len()..];
+                let name = rest.split([',', ' ', '}']).next().unwrap_or("").to_string();
+                let end = text[i..].find('}').map_or(text.len(), |j| i + j + 1);
+                text.replace_range(i..end, &name);
+            }
+            format!("bad PNG: {}", text.trim_end_matches('.'))
+        }
+    }
+}
+
 fn decode_png(bytes: &[u8]) -> Result<DecodedImage, String> {
     use png::{ColorType, Transformations};
     let mut decoder = png::Decoder::new_with_limits(std::io::Cursor::new(bytes), png::Limits { bytes: 4 * MAX_CELLS + (1 << 20) });
     decoder.set_transformations(Transformations::EXPAND | Transformations::STRIP_16);
-    let mut reader = decoder.read_info().map_err(|e| format!("bad PNG: {e}"))?;
+    let mut reader = decoder.read_info().map_err(png_message)?;
     let (w, h) = reader.info().size();
     check_size(w as usize, h as usize)?;
     let size = reader.output_buffer_size().ok_or("the PNG is too large")?;
+    // Deflate expands at most about 1032:1, so a header declaring more pixels than the file
+    // can hold is refused before its buffer is allocated.
+    if size / 1032 > bytes.len() + 1024 {
+        return Err(format!("bad PNG: the header declares {w} x {h} pixels, more than its {} bytes can hold", bytes.len()));
+    }
     let mut buf = vec![0u8; size];
-    let info = reader.next_frame(&mut buf).map_err(|e| format!("bad PNG: {e}"))?;
+    let info = reader.next_frame(&mut buf).map_err(png_message)?;
     let (channels, has_alpha) = match info.color_type {
         ColorType::Grayscale => (1, false),
         ColorType::GrayscaleAlpha => (2, true),
@@ -97,6 +125,16 @@ fn decode_pgm(bytes: &[u8]) -> Result<DecodedImage, String> {
     let (w, h) = (usize::try_from(w).unwrap_or(usize::MAX), usize::try_from(h).unwrap_or(usize::MAX));
     check_size(w, h)?;
     let n = w * h;
+    let bpp = if maxval < 256 { 1 } else { 2 };
+    // Enough pixel data for the declared size, checked before allocating for it: P5 has
+    // `bpp` bytes a sample, P2 at least two (a digit and a separator, but the last).
+    let available = bytes.len().saturating_sub(pos + 1);
+    if !ascii && available < n * bpp {
+        return Err(format!("the PGM is truncated: expected {} bytes of pixels, got {available}", n * bpp));
+    }
+    if ascii && available < 2 * n - 1 {
+        return Err(format!("the PGM has fewer than {n} samples"));
+    }
     let scale = |v: u64| -> Result<u8, String> {
         if v > maxval {
             return Err(format!("a PGM sample ({v}) exceeds maxval {maxval}"));
@@ -114,7 +152,6 @@ fn decode_pgm(bytes: &[u8]) -> Result<DecodedImage, String> {
     } else {
         // exactly one whitespace byte after maxval
         pos += 1;
-        let bpp = if maxval < 256 { 1 } else { 2 };
         let body = bytes
             .get(pos..pos + n * bpp)
             .ok_or_else(|| format!("the PGM is truncated: expected {} bytes of pixels, got {}", n * bpp, bytes.len().saturating_sub(pos)))?;

@@ -47,7 +47,8 @@ pub fn parse_movingai_map(text: &str, resolution: f64, origin: Vec2) -> Result<O
         return Err(MapError::new(0, "", format!("the map is too large ({width} x {height} cells)")));
     }
     header("map")?;
-    let mut cells = Vec::with_capacity(width * height);
+    // Rows are checked as they come; allocate no more than the text can fill.
+    let mut cells = Vec::with_capacity((width * height).min(text.len()));
     let mut rows = 0;
     for (n, l) in lines {
         if rows == height {

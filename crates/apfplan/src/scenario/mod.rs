@@ -11,7 +11,7 @@ mod validate;
 
 pub use error::{did_you_mean, humanize_serde_message, ScenarioError};
 pub use map_source::{join_relative, load_grid, map_format, FileSource, MapFormat, MemoryFiles, NoFiles};
-pub use parse::{from_json_value, from_yaml_str};
+pub use parse::{from_json_value, from_yaml_str, MAX_ALIASES, MAX_DEPTH, MAX_NODES, MAX_REPLAYED_EVENTS, MAX_TEXT_BYTES};
 pub use resolve::parse_preset;
 pub use schema::{MapSpec, ObstacleSpec, PlannerSpec, ScenarioSpec, ShapeKind, UnknownCells};
 pub use validate::obstacle_shape;
@@ -55,6 +55,15 @@ impl Scenario {
                     let section = p.referenced.line();
                     let line = locate::key_line(text, &e.path, section).unwrap_or(section);
                     return e.at_line(line);
+                }
+            }
+            // Top-level keys checked after parsing (`version: 2`): the key's own line.
+            if e.line.is_none() && e.path == "version" {
+                let last = text.lines().count() as u64;
+                if let Some(line) = locate::key_line(text, "version", last) {
+                    if text.lines().nth(line as usize - 1).is_some_and(|l| l.contains("version")) {
+                        return e.at_line(line);
+                    }
                 }
             }
             e
