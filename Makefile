@@ -9,7 +9,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.apfplan-installed
 SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name '*.pyi' -o -name '*.yaml' -o -name 'Cargo.toml' 2>/dev/null) pyproject.toml Cargo.toml
 
-.PHONY: demo test test-rust test-python wasm-check bench install clean
+.PHONY: demo test test-rust fuzz fuzz-smoke test-python wasm-check bench install clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -26,10 +26,24 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(VENV)/bin/apfplan demo -o out
 
-test: test-rust wasm-check test-python
+test: test-rust fuzz-smoke wasm-check test-python
 
 test-rust:
 	cargo test -p apfplan
+
+# The fuzz harness (crates/apfplan/tests/fuzz.rs, stable Rust): scenario text and map files,
+# both targets side by side for FUZZ_SECONDS each, optimized. `make fuzz` is the long run
+# (failing inputs are kept in target/fuzz-findings/; replay one with
+# FUZZ_REPLAY=path cargo test --release -p apfplan --test fuzz); `fuzz-smoke`, part of
+# `make test`, runs 25 seconds.
+FUZZ_SECONDS ?= 600
+FUZZ_SEED ?= 1
+
+fuzz:
+	FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_SEED=$(FUZZ_SEED) cargo test --release -p apfplan --test fuzz -- --nocapture
+
+fuzz-smoke:
+	FUZZ_SECONDS=25 cargo test --release -q -p apfplan --test fuzz -- --nocapture
 
 # The core must stay buildable for the browser; skipped (with a note) where the target
 # cannot be installed.

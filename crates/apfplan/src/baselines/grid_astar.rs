@@ -8,7 +8,8 @@ use std::collections::BinaryHeap;
 /// Grid A* parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GridAstarParams {
-    /// Cell size; 0 picks the workspace diagonal / 400.
+    /// Cell size; 0 picks the workspace diagonal / 400. Coarsened to keep the grid within
+    /// [`MAX_GRID_CELLS`].
     pub cell: f64,
 }
 
@@ -26,13 +27,25 @@ impl Ord for Node {
     }
 }
 
+/// Most cells of the grid: a finer cell asked for on a larger workspace is coarsened.
+pub const MAX_GRID_CELLS: usize = 1 << 21;
+
 /// A path from `start` to `goal` for a disc of `radius` (obstacles at rest), through the
 /// centres of free cells, or `None`. A cell is free when the clearance at its centre exceeds
 /// half its diagonal, so every move between neighbouring free cells is collision-free.
 pub fn grid_astar(world: &World, start: Vec2, goal: Vec2, radius: f64, params: GridAstarParams) -> Option<Vec<Vec2>> {
-    let cell = if params.cell > 0.0 { params.cell } else { world.diagonal() / 400.0 };
+    let mut cell = if params.cell > 0.0 { params.cell } else { world.diagonal() / 400.0 };
     let size = world.hi - world.lo;
-    let (nx, ny) = ((size.x / cell).ceil() as usize, (size.y / cell).ceil() as usize);
+    // Bounded memory (17 bytes a cell) and time: on a workspace too large for the cell size
+    // (a fine map in wide bounds), coarser cells, at most MAX_GRID_CELLS of them.
+    let least = (size.x * size.y / MAX_GRID_CELLS as f64).sqrt();
+    if cell < least {
+        cell = least;
+    }
+    if !(cell.is_finite() && cell > 0.0) {
+        return None;
+    }
+    let (nx, ny) = (((size.x / cell).ceil() as usize).max(1), ((size.y / cell).ceil() as usize).max(1));
     let centre = |i: usize| world.lo + Vec2::new((i % nx) as f64 + 0.5, (i / nx) as f64 + 0.5) * cell;
     let margin = cell * std::f64::consts::FRAC_1_SQRT_2;
     let free: Vec<bool> = (0..nx * ny)

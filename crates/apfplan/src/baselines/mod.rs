@@ -4,5 +4,5 @@
 mod grid_astar;
 mod shortcut;
 
-pub use grid_astar::{grid_astar, GridAstarParams};
+pub use grid_astar::{grid_astar, GridAstarParams, MAX_GRID_CELLS};
 pub use shortcut::{resample, shortcut};
