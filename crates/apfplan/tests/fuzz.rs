@@ -237,11 +237,14 @@ fn run(target: &'static str, generate: impl Fn(&mut ChaCha8Rng) -> Vec<u8>, chec
         panic!("fuzz {target}: {} after {executions} executions: {}\n  input kept in {}", failure.0, failure.1, path.display());
     }
     let secs = start.elapsed().as_secs_f64();
+    let known = match target {
+        "scenarios" => format!("; known (not fixed here): {} guided plans with min_clearance inf", KNOWN_GUIDED_UNREACHABLE_INF.load(Ordering::Relaxed)),
+        _ => String::new(),
+    };
     eprintln!(
-        "fuzz {target}: {executions} executions in {secs:.1} s ({:.0}/s), slowest input {:.3} s, seed {seed}; known (not fixed here): {} guided plans with min_clearance inf",
+        "fuzz {target}: {executions} executions in {secs:.1} s ({:.0}/s), slowest input {:.3} s, seed {seed}{known}",
         executions as f64 / secs,
-        slowest.as_secs_f64(),
-        KNOWN_GUIDED_UNREACHABLE_INF.load(Ordering::Relaxed)
+        slowest.as_secs_f64()
     );
 }
 
