@@ -27,7 +27,11 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
     let (guide, carrot) = match params.guide.map(|g| (g, global_guide(world, start, goal, radius))) {
         None | Some((_, Guide::None)) => (Vec::new(), None),
         Some((g, Guide::Path(points))) => (points.clone(), Some(Carrot::new(points, g.lookahead))),
-        Some((_, Guide::Unreachable)) => return Run::new(world, start, goal, radius, params, None).finish(Status::Unreachable, Vec::new()),
+        Some((_, Guide::Unreachable)) => {
+            let mut result = Run::new(world, start, goal, radius, params, None).finish(Status::Unreachable, Vec::new());
+            result.min_clearance = world.reported_clearance(start, radius);
+            return result;
+        }
     };
     let mut run = Run::new(world, start, goal, radius, params, carrot);
     let status = run.drive();

@@ -24,7 +24,8 @@ pub struct CollisionInfo {
     /// Index of the step that collided (its end point is the last path point).
     pub step: usize,
     /// World time of the first contact within the step (exact for static obstacles and for
-    /// obstacles translating at constant velocity; within a sub-step's chord otherwise).
+    /// obstacles translating at constant velocity; otherwise a sampled time at which the
+    /// separation is at most the robot radius, found by the adaptive swept test).
     pub time: f64,
     pub point: Vec2,
 }
