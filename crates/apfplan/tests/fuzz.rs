@@ -35,7 +35,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -237,12 +237,8 @@ fn run(target: &'static str, generate: impl Fn(&mut ChaCha8Rng) -> Vec<u8>, chec
         panic!("fuzz {target}: {} after {executions} executions: {}\n  input kept in {}", failure.0, failure.1, path.display());
     }
     let secs = start.elapsed().as_secs_f64();
-    let known = match target {
-        "scenarios" => format!("; known (not fixed here): {} guided plans with min_clearance inf", KNOWN_GUIDED_UNREACHABLE_INF.load(Ordering::Relaxed)),
-        _ => String::new(),
-    };
     eprintln!(
-        "fuzz {target}: {executions} executions in {secs:.1} s ({:.0}/s), slowest input {:.3} s, seed {seed}{known}",
+        "fuzz {target}: {executions} executions in {secs:.1} s ({:.0}/s), slowest input {:.3} s, seed {seed}",
         executions as f64 / secs,
         slowest.as_secs_f64()
     );
@@ -477,10 +473,6 @@ fn finite_point(p: Vec2) -> bool {
     p.x.is_finite() && p.y.is_finite()
 }
 
-/// Outputs that are wrong but belong to code this harness does not fix (see
-/// docs/reliability.md): counted and printed, not failures.
-static KNOWN_GUIDED_UNREACHABLE_INF: AtomicU64 = AtomicU64::new(0);
-
 /// Every output of a plan finite, and its status one of the catalogue.
 fn check_plan(sc: &Scenario, r: &PlanResult, preset: Preset) -> Result<(), String> {
     let bad = |what: &str| Err(format!("{preset:?}: {what} (status {})", r.status));
@@ -498,12 +490,6 @@ fn check_plan(sc: &Scenario, r: &PlanResult, preset: Preset) -> Result<(), Strin
     }
     // Nothing to be near: the clearance is +inf (and only then).
     let empty = sc.world.obstacles.is_empty() && sc.world.map.is_none() && !sc.world.walls;
-    // Known (planner/plan.rs): the guided planner without a global path ends at step 0 with
-    // the clearance never sampled.
-    if preset == Preset::Guided && r.status == Status::Unreachable && r.steps == 0 && r.min_clearance == f64::INFINITY {
-        KNOWN_GUIDED_UNREACHABLE_INF.fetch_add(1, Ordering::Relaxed);
-        return Ok(());
-    }
     if r.min_clearance.is_nan() || (r.min_clearance.is_infinite() && !(empty && r.min_clearance > 0.0)) {
         return bad(&format!("min_clearance is {}", r.min_clearance));
     }
