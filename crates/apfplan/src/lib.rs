@@ -58,6 +58,7 @@ pub mod planner;
 pub mod scenario;
 pub mod shortest_path;
 pub mod world;
+pub mod yaml;
 
 pub use geometry::Vec2;
 pub use planner::{plan, PlanResult, PlannerParams, Preset, Problem, Status};

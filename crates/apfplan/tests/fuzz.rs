@@ -686,7 +686,7 @@ fn check_map(input: &[u8]) -> Result<(), String> {
                     check_message(&e.to_string())?;
                 }
             }
-            Err(e) => check_message(&e)?,
+            Err(e) => check_message(&e.to_string())?,
         },
         2 => {
             if let Ok(meta) = parse_ros_yaml(&text) {

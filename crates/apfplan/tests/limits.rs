@@ -113,7 +113,7 @@ fn a_corrupt_png_gives_a_one_line_message() {
     let mut header = good.clone();
     header[16..20].copy_from_slice(&0u32.to_be_bytes()); // width 0
     for bytes in [crc, good[..good.len() - 15].to_vec(), good[..30].to_vec(), header] {
-        let msg = decode_image(&bytes).expect_err("corrupt");
+        let msg = decode_image(&bytes).expect_err("corrupt").message;
         assert!(msg.starts_with("bad PNG: ") || msg.contains("PNG"), "{msg}");
         assert_human(&msg);
     }
@@ -123,19 +123,19 @@ fn a_corrupt_png_gives_a_one_line_message() {
 fn an_image_declaring_a_huge_size_is_refused_before_allocating() {
     // The header says 11000 x 11000 (within the cell limit) but there are no pixels.
     let pgm = b"P5 11000 11000 255\n\x00\x01".to_vec();
-    let msg = decode_image(&pgm).expect_err("truncated");
+    let msg = decode_image(&pgm).expect_err("truncated").message;
     assert!(msg.contains("truncated"), "{msg}");
     let pgm = b"P2 11000 11000 255\n0 1 2".to_vec();
-    let msg = decode_image(&pgm).expect_err("truncated");
+    let msg = decode_image(&pgm).expect_err("truncated").message;
     assert!(msg.contains("fewer than"), "{msg}");
     // A PNG whose header declares far more pixels than its data can hold.
     let mut big = png_bytes(1, 1, &[0]);
     big[16..20].copy_from_slice(&11000u32.to_be_bytes());
     big[20..24].copy_from_slice(&11000u32.to_be_bytes());
-    let msg = decode_image(&big).expect_err("too large for its data");
+    let msg = decode_image(&big).expect_err("too large for its data").message;
     assert_human(&msg);
     // Above the cell limit: refused with the limit.
-    let msg = decode_image(b"P5 40000 40000 255\n").expect_err("too large");
+    let msg = decode_image(b"P5 40000 40000 255\n").expect_err("too large").message;
     assert!(msg.contains("too large") && msg.contains("at most"), "{msg}");
 }
 

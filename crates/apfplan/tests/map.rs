@@ -318,8 +318,8 @@ fn image_decoding() {
     assert_eq!(decode_image(p2).unwrap().data, vec![0, 255, 119, 255, 0, 17]);
     let p5_16 = [b"P5 2 1 65535\n".as_slice(), &[0xff, 0xff, 0, 0]].concat();
     assert_eq!(decode_image(&p5_16).unwrap().data, vec![255, 0]);
-    assert!(decode_image(b"P5\n3 2\n255\n\x00\x01").unwrap_err().contains("truncated"));
-    assert!(decode_image(b"P5\n3\n").unwrap_err().contains("height"));
+    assert!(decode_image(b"P5\n3 2\n255\n\x00\x01").unwrap_err().message.contains("truncated"));
+    assert!(decode_image(b"P5\n3\n").unwrap_err().message.contains("height"));
     assert!(decode_image(b"GIF89a").is_err());
     // PNG: grey, grey + alpha, RGBA, palette
     let g = decode_image(&png_bytes(2, 1, png::ColorType::Grayscale, &[0, 255], None)).unwrap();

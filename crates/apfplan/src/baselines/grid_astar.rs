@@ -82,6 +82,18 @@ pub fn grid_astar(world: &World, start: Vec2, goal: Vec2, radius: f64, params: G
         best.map(|(_, i)| i)
     };
     let (s, g) = (attach(start)?, attach(goal)?);
+    let cells = astar_cells(&free, nx, s, g, cell)?;
+    let mut path = vec![start];
+    path.extend(cells.iter().rev().map(|&i| centre(i)));
+    path.push(goal);
+    path.dedup();
+    Some(path)
+}
+
+/// Octile A* from cell `s` to cell `g` over the free cells of a grid `nx` cells wide: the
+/// cells of the path from `g` back to `s`.
+fn astar_cells(free: &[bool], nx: usize, s: usize, g: usize, cell: f64) -> Option<Vec<usize>> {
+    let ny = free.len() / nx;
     let h = |i: usize| {
         let (dx, dy) = (((i % nx) as f64 - (g % nx) as f64).abs(), ((i / nx) as f64 - (g / nx) as f64).abs());
         cell * (dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy))
@@ -121,9 +133,5 @@ pub fn grid_astar(world: &World, start: Vec2, goal: Vec2, radius: f64, params: G
     while *cells.last().unwrap() != s {
         cells.push(prev[*cells.last().unwrap()]);
     }
-    let mut path = vec![start];
-    path.extend(cells.iter().rev().map(|&i| centre(i)));
-    path.push(goal);
-    path.dedup();
-    Some(path)
+    Some(cells)
 }

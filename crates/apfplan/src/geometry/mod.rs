@@ -24,3 +24,7 @@ pub use shape::{Circle, Polygon, Shape};
 pub use simple_polygon::{check_simple, PolygonDefect};
 pub use triangulate::triangulate;
 pub use vec2::Vec2;
+
+/// Largest coordinate or length accepted in a scene or a map: far beyond any robot's world, and
+/// far enough from f64's range that squared distances cannot overflow.
+pub const COORDINATE_LIMIT: f64 = 1e12;

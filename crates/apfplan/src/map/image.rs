@@ -3,6 +3,7 @@
 //! has 8 bits per channel, rows top first (image order).
 
 use super::occupancy_grid::MAX_CELLS;
+use super::MapError;
 
 /// An 8-bit image with 1 (grey), 2 (grey, alpha), 3 (RGB) or 4 (RGBA) channels.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -17,7 +18,11 @@ pub struct DecodedImage {
 }
 
 /// Decode a PGM or PNG image (told apart by their signatures).
-pub fn decode_image(bytes: &[u8]) -> Result<DecodedImage, String> {
+pub fn decode_image(bytes: &[u8]) -> Result<DecodedImage, MapError> {
+    decode(bytes).map_err(|message| MapError::new(0, "", message))
+}
+
+fn decode(bytes: &[u8]) -> Result<DecodedImage, String> {
     if bytes.starts_with(b"\x89PNG") {
         decode_png(bytes)
     } else if bytes.starts_with(b"P5") || bytes.starts_with(b"P2") {

@@ -79,7 +79,7 @@ pub fn parse_movingai_map(text: &str, resolution: f64, origin: Vec2) -> Result<O
     if rows < height {
         return Err(MapError::new(0, "", format!("the map has {rows} rows, expected {height}")));
     }
-    OccupancyGrid::from_top_down(width, height, resolution, origin, 0.0, &cells).map_err(|e| MapError::new(0, "", e))
+    OccupancyGrid::from_top_down(width, height, resolution, origin, 0.0, &cells)
 }
 
 /// One problem of a `.scen` file (cells counted as in the `.map`: x right, y DOWN from the top).

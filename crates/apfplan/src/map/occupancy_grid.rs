@@ -3,7 +3,9 @@
 //! `[i·res, (i+1)·res] × [j·res, (j+1)·res]`; the map frame is the world frame rotated by
 //! `yaw` about `origin` (the lower-left corner of the grid) — ROS map_server's convention.
 
+use super::{MapError, MAX_RESOLUTION};
 use crate::geometry::Vec2;
+use crate::geometry::COORDINATE_LIMIT;
 
 /// Largest number of cells on a side.
 pub const MAX_SIDE: usize = 32_768;
@@ -43,7 +45,11 @@ impl core::fmt::Debug for OccupancyGrid {
 impl OccupancyGrid {
     /// A grid from its cells (row-major, row 0 at the bottom). Errors on an empty or
     /// oversized grid, a cell count that does not match, or a bad resolution or placement.
-    pub fn new(width: usize, height: usize, resolution: f64, origin: Vec2, yaw: f64, occupied: Vec<bool>) -> Result<Self, String> {
+    pub fn new(width: usize, height: usize, resolution: f64, origin: Vec2, yaw: f64, occupied: Vec<bool>) -> Result<Self, MapError> {
+        Self::checked(width, height, resolution, origin, yaw, occupied).map_err(|message| MapError::new(0, "", message))
+    }
+
+    fn checked(width: usize, height: usize, resolution: f64, origin: Vec2, yaw: f64, occupied: Vec<bool>) -> Result<Self, String> {
         if width == 0 || height == 0 {
             return Err(format!("the grid is empty ({width} x {height} cells)"));
         }
@@ -53,11 +59,11 @@ impl OccupancyGrid {
         if occupied.len() != width * height {
             return Err(format!("{} cells given for a {width} x {height} grid", occupied.len()));
         }
-        if !(resolution.is_finite() && resolution > 0.0 && resolution <= 1e9) {
+        if !(resolution.is_finite() && resolution > 0.0 && resolution <= MAX_RESOLUTION) {
             return Err(format!("resolution must be a finite number > 0, got {resolution}"));
         }
-        if !(origin.is_finite() && origin.x.abs() <= 1e12 && origin.y.abs() <= 1e12) {
-            return Err("origin must be finite (within ±1e12)".to_string());
+        if !(origin.is_finite() && origin.x.abs() <= COORDINATE_LIMIT && origin.y.abs() <= COORDINATE_LIMIT) {
+            return Err(format!("origin must be finite (within ±{COORDINATE_LIMIT:e})"));
         }
         if !yaw.is_finite() {
             return Err(format!("yaw must be finite, got {yaw}"));
@@ -67,9 +73,9 @@ impl OccupancyGrid {
     }
 
     /// A grid from rows written top row first (image order), as in image and MovingAI files.
-    pub fn from_top_down(width: usize, height: usize, resolution: f64, origin: Vec2, yaw: f64, top_down: &[bool]) -> Result<Self, String> {
+    pub fn from_top_down(width: usize, height: usize, resolution: f64, origin: Vec2, yaw: f64, top_down: &[bool]) -> Result<Self, MapError> {
         if top_down.len() != width.saturating_mul(height) {
-            return Err(format!("{} cells given for a {width} x {height} grid", top_down.len()));
+            return Err(MapError::new(0, "", format!("{} cells given for a {width} x {height} grid", top_down.len())));
         }
         let mut cells = Vec::with_capacity(top_down.len());
         for j in 0..height {

@@ -14,7 +14,7 @@
 
 use super::{DecodedImage, MapError};
 use crate::geometry::Vec2;
-use crate::scenario::from_yaml_str;
+use crate::yaml::from_yaml_str;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 
@@ -77,7 +77,7 @@ pub fn parse_ros_yaml(text: &str) -> Result<RosMapMeta, MapError> {
         return Err(MapError::new(
             line(&y.resolution),
             "resolution",
-            format!("must be in [{MIN_RESOLUTION:e}, {MAX_RESOLUTION:e}] (metres per cell), got {}", crate::scenario::show_number(res)),
+            format!("must be in [{MIN_RESOLUTION:e}, {MAX_RESOLUTION:e}] (metres per cell), got {}", crate::yaml::show_number(res)),
         ));
     }
     let o = &y.origin.value;

@@ -147,7 +147,7 @@ pub fn load_grid(spec: &MapSpec, line: u64, files: &dyn FileSource) -> Result<Oc
                     let img = decode_image(&img_bytes).map_err(|e| img_err(format!("{image_shown}: {e}")))?;
                     let cells = ros_occupancy(&meta, &img, unknown_free);
                     OccupancyGrid::from_top_down(img.width, img.height, meta.resolution, meta.origin, meta.yaw, &cells)
-                        .map_err(|e| ScenarioError::new("", e).in_file(shown.clone()))
+                        .map_err(|e| ScenarioError::new("", e.message).in_file(shown.clone()))
                 }
             }
         }

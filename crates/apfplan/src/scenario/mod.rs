@@ -10,7 +10,8 @@ pub mod schema;
 mod spec_of;
 mod validate;
 
-pub use error::{did_you_mean, humanize_serde_message, ScenarioError};
+pub use crate::yaml::{did_you_mean, humanize_serde_message};
+pub use error::ScenarioError;
 pub use map_source::{join_relative, load_grid, map_format, FileSource, MapFormat, MemoryFiles, NoFiles};
 pub use parse::{from_json_value, from_yaml_str, MAX_ALIASES, MAX_DEPTH, MAX_NODES, MAX_REPLAYED_EVENTS, MAX_TEXT_BYTES};
 pub use resolve::{parse_preset, GAIN_FACTOR_LIMIT, MAX_ESCAPES_LIMIT, MAX_STEPS_LIMIT, STALL_WINDOW_LIMIT};

@@ -8,18 +8,9 @@ use crate::map::DistanceMap;
 use crate::world::{ObstacleMotion, Path, World};
 use std::sync::Arc;
 
-/// A number for a message: plain when short, scientific when huge or tiny.
-pub fn show(v: f64) -> String {
-    if v.is_finite() && v != 0.0 && !(1e-4..1e7).contains(&v.abs()) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
-}
+pub use crate::yaml::show_number as show;
 
-/// Largest coordinate or length accepted in a scene: far beyond any robot's world, and far
-/// enough from f64's range that squared distances cannot overflow.
-pub const COORDINATE_LIMIT: f64 = 1e12;
+pub use crate::geometry::COORDINATE_LIMIT;
 
 /// Largest `time_step` (seconds of world time per step): with at most 10⁷ steps, every time and
 /// every moving obstacle's displacement (speeds within ±1e12) stays finite.
