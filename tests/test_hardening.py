@@ -451,3 +451,15 @@ def test_json_outputs_are_strict(capsys, tmp_path, write):
     rc, out, err = run(capsys, "plan", empty, "-o", tmp_path / "p.json")
     json.loads((tmp_path / "p.json").read_text(), parse_constant=lambda c: pytest.fail(c))
     assert all(math.isfinite(x) for row in json.loads((tmp_path / "p.json").read_text())["path"] for x in row)
+
+
+def test_generated_series_are_made_in_chunks_and_equal_the_whole_series():
+    from apfplan import _core
+    from apfplan.bench import sets
+
+    whole = [apfplan.Scenario._from_core(c).to_yaml() for c in _core.generate("gnron", 11, sets._CHUNK + 5)]
+    chunked = [s.to_yaml() for s in sets.iter_generate("gnron", sets._CHUNK + 5, 11)]
+    assert chunked == whole
+    # A chunk from the middle is the same scenarios as those indices of the whole series.
+    middle = [apfplan.Scenario._from_core(c).to_yaml() for c in _core.generate("gnron", 11, 3, sets._CHUNK)]
+    assert middle == whole[sets._CHUNK : sets._CHUNK + 3]

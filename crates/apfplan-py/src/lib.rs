@@ -216,7 +216,8 @@ fn problem(sc: &Scenario, planner: Option<&str>, overrides: Option<&str>) -> PyR
     sc.problem(preset, spec.as_ref()).map_err(err)
 }
 
-/// The result of one plan; the Python `PlanResult` wraps it without copying.
+/// The result of one plan; the Python `PlanResult` wraps it (scalars are read from it; `path()` copies
+/// the points into a new array).
 #[pyclass(name = "CorePlan", module = "apfplan._core", frozen)]
 struct CorePlan {
     r: PlanResult,
@@ -284,7 +285,7 @@ impl CorePlan {
     }
 }
 
-/// Plan one scenario with the GIL released; returns a dict of the result.
+/// Plan one scenario with the GIL released; returns the core result (`CorePlan`).
 #[pyfunction]
 #[pyo3(signature = (scenario, planner=None, overrides=None))]
 fn plan(py: Python<'_>, scenario: &CoreScenario, planner: Option<&str>, overrides: Option<&str>) -> PyResult<CorePlan> {
@@ -316,14 +317,19 @@ fn plan_many<'py>(
         let r = plan_in(&sc.world, sc.start, sc.goal, sc.radius, p);
         CorePlan { r, secs: t.elapsed().as_secs_f64() }
     };
-    let out = py.detach(|| {
-        if jobs == 1 {
-            return Ok(items.iter().map(run).collect());
-        }
-        rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map(|pool| pool.install(|| items.par_iter().map(run).collect::<Vec<_>>()))
-    });
-    out.map_err(|e| PyValueError::new_err(format!("cannot start {jobs} threads: {e}")))
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(|e| PyValueError::new_err(format!("cannot start {jobs} threads: {e}")))?;
+    // In chunks, with a look at Ctrl-C between them: a long batch stays interruptible.
+    let mut out = Vec::with_capacity(items.len());
+    for chunk in items.chunks(PLAN_CHUNK) {
+        let done: Vec<CorePlan> = py.detach(|| if jobs == 1 { chunk.iter().map(run).collect() } else { pool.install(|| chunk.par_iter().map(run).collect()) });
+        out.extend(done);
+        py.check_signals()?;
+    }
+    Ok(out)
 }
+
+/// Plans per chunk of `plan_many` between two checks for Ctrl-C.
+const PLAN_CHUNK: usize = 64;
 
 /// Potential (M) and force (M×2).
 type PotentialAndForce<'py> = (Bound<'py, numpy::PyArray1<f64>>, Bound<'py, numpy::PyArray2<f64>>);
@@ -389,14 +395,15 @@ fn families() -> Vec<&'static str> {
 
 /// `count` scenarios of `family` with `seed` (generated in parallel, in order).
 #[pyfunction]
-fn generate(py: Python<'_>, family: &str, seed: u64, count: u64) -> PyResult<Vec<CoreScenario>> {
+#[pyo3(signature = (family, seed, count, start=0))]
+fn generate(py: Python<'_>, family: &str, seed: u64, count: u64, start: u64) -> PyResult<Vec<CoreScenario>> {
     let fam = apfplan::generate::Family::from_name(family).ok_or_else(|| {
         let names = families();
         let hint = apfplan::scenario::did_you_mean(family, names.iter().copied())
             .map_or_else(|| format!("; families: {}", names.join(", ")), |s| format!(" (did you mean `{s}`?)"));
         bad(format!("unknown family `{family}`{hint}"))
     })?;
-    let out = py.detach(|| apfplan::generate::generate_many(fam, seed, count)).map_err(err)?;
+    let out = py.detach(|| apfplan::generate::generate_range(fam, seed, start, count)).map_err(err)?;
     Ok(out.into_iter().map(|inner| CoreScenario { inner }).collect())
 }
 

@@ -85,3 +85,23 @@ fn huge_numbers_are_refused_with_their_range_and_never_reach_a_plan_as_nan() {
     let r = plan(&apfplan::Scenario::from_text(&text).unwrap().problem(None, None).unwrap());
     assert!(r.path.iter().all(|q| q.x.is_finite() && q.y.is_finite()) && r.path_length.is_finite(), "{:?}", r.status);
 }
+
+#[test]
+fn escapes_that_never_move_the_robot_end_the_plan_within_a_bounded_count() {
+    // A goal walled in by a closed ring, the virtual-obstacle escape and a large escape budget:
+    // the bumps piled up at the stall point without a step (quadratic work, 1e5 escapes took
+    // 34 s); now at most a few escapes a step, and the plan ends quickly and honestly.
+    let (w, s, g) = ring_with_gap(0.0);
+    let mut p = Preset::ImprovedVirtualObstacle.params(w.diagonal());
+    p.escape.max_escapes = 10_000;
+    let started = std::time::Instant::now();
+    let r = plan_in(&w, s, g, 0.5, &p);
+    assert_ne!(r.status, Status::Reached);
+    assert!(r.escapes.len() <= 10_000);
+    let per_step = r.escapes.iter().fold(std::collections::BTreeMap::<usize, usize>::new(), |mut m, e| {
+        *m.entry(e.step).or_default() += 1;
+        m
+    });
+    assert!(per_step.values().all(|&n| n <= apfplan::planner::escape::MAX_ESCAPES_PER_STEP), "{per_step:?}");
+    assert!(started.elapsed().as_secs() < 60);
+}

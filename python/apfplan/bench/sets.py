@@ -72,6 +72,10 @@ def _check_count(count: int, seed: int) -> None:
         raise ScenarioError(f"--seed must be a whole number from 0 to 2^64 - 1, got {seed}")
 
 
+#: Scenarios generated at a time by :func:`iter_generate`.
+_CHUNK = 256
+
+
 def generate(family: str, count: int, seed: int) -> list[Scenario]:
     """``count`` scenarios of ``family`` from ``seed`` (deterministic, solvable, with optimum)."""
     return list(iter_generate(family, count, seed))
@@ -80,10 +84,10 @@ def generate(family: str, count: int, seed: int) -> list[Scenario]:
 def iter_generate(family: str, count: int, seed: int) -> Iterator[Scenario]:
     """The scenarios of :func:`generate`, one at a time (each converted when it is asked for)."""
     _check_count(count, seed)
-    cores = _core.generate(family, int(seed), int(count))
-    cores.reverse()
-    while cores:
-        yield Scenario._from_core(cores.pop())
+    # In chunks: a long series is made in bounded memory, each scenario as it is asked for.
+    for start in range(0, int(count), _CHUNK):
+        for core in _core.generate(family, int(seed), min(_CHUNK, int(count) - start), start):
+            yield Scenario._from_core(core)
 
 
 def resolve_sets(sets: Sequence[str], *, count: int = 200, seed: int = 0) -> list[Item]:

@@ -41,14 +41,22 @@ pub fn generate(family: Family, seed: u64, index: u64) -> Result<Scenario, Scena
 
 /// `count` scenarios of a family, in order (in parallel with the `parallel` feature).
 pub fn generate_many(family: Family, seed: u64, count: u64) -> Result<Vec<Scenario>, ScenarioError> {
+    generate_range(family, seed, 0, count)
+}
+
+/// Scenarios `start .. start + count` of a family, in order: the same scenarios as those
+/// indices of [`generate_many`], so a long series can be made in bounded memory, a chunk at a
+/// time.
+pub fn generate_range(family: Family, seed: u64, start: u64, count: u64) -> Result<Vec<Scenario>, ScenarioError> {
+    let end = start.saturating_add(count);
     #[cfg(feature = "parallel")]
     {
         use rayon::prelude::*;
-        (0..count).into_par_iter().map(|i| generate(family, seed, i)).collect()
+        (start..end).into_par_iter().map(|i| generate(family, seed, i)).collect()
     }
     #[cfg(not(feature = "parallel"))]
     {
-        (0..count).map(|i| generate(family, seed, i)).collect()
+        (start..end).map(|i| generate(family, seed, i)).collect()
     }
 }
 

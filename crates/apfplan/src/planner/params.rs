@@ -315,7 +315,7 @@ impl Preset {
             Preset::PaperBoundarySmooth => "paper+boundary, then the reached path shortcut (exact swept test, static worlds)",
             Preset::ImprovedRandomWalk => "improved + seeded random walks of growing length on stalls (Barraquand-Latombe)",
             Preset::ImprovedVirtualObstacle => "improved + a permanent repulsive virtual obstacle at each stall point",
-            Preset::Guided => "NOT pure APF: visibility-graph shortest path tracked by the improved field through a carrot",
+            Preset::Guided => "NOT pure APF: the global shortest path (visibility graph, or A* on a map) tracked by the improved field via a carrot",
         }
     }
 

@@ -99,6 +99,9 @@ pub trait Escape {
     fn interrupt(&mut self, _terms: &mut FieldTerms) {}
 }
 
+/// Most escapes at one step: more means the strategies do not free the robot there.
+pub const MAX_ESCAPES_PER_STEP: usize = 16;
+
 /// The strategies of a plan, the escapes so far, and the strategy in charge.
 pub struct EscapeChain {
     strategies: Vec<Box<dyn Escape>>,
@@ -143,7 +146,10 @@ impl EscapeChain {
         let fresh = !repeated || std::mem::take(&mut self.same_place);
         self.level = if repeated { self.level + 1 } else { 0 };
         let Some(&i) = self.order.get(self.level.min(self.order.len().max(1) - 1)) else { return false };
-        if self.events.len() >= self.max_escapes {
+        // A strategy that reshapes the field without the robot moving (a virtual obstacle that
+        // does not free it) could pile up escapes at one step: at most a few per step.
+        let at_this_step = self.events.iter().rev().take_while(|e| e.step == ctx.steps).count();
+        if self.events.len() >= self.max_escapes || at_this_step >= MAX_ESCAPES_PER_STEP {
             return false;
         }
         self.end(ctx.steps, None);
