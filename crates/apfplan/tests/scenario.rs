@@ -134,6 +134,8 @@ fn planner_errors_point_at_the_fields_line() {
         ("planner:\n  preset: improved\n  escape: {kind: random-walk, walk_growth: 1000}\n", "planner.escape.walk_growth", 7),
         ("planner:\n  preset: improved\n  smooth: -1\n", "planner.smooth", 7),
         ("planner:\n  escape:\n    kind: [virtual-target, none]\n", "planner.escape.kind", 7),
+        // An element of a list: its own line, from the YAML spans.
+        ("planner:\n  escape:\n    kind:\n      - virtual-target\n      - none\n", "planner.escape.kind[1]", 9),
     ] {
         let e = Scenario::from_text(&format!("{head}{planner}")).unwrap_err();
         assert!(e.path.starts_with(path), "{e}");

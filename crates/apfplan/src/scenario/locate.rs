@@ -1,68 +1,120 @@
 //! The line of a key path in the scenario text, for errors found after parsing (planner
-//! fields are checked after the merge with the preset, where serde's spans are gone).
+//! fields are checked after the merge with the preset, `version` after the schema): read from
+//! the YAML library's own spans, not by searching the text.
 //!
-//! A text search that follows the path one key at a time, each inside the block of its
-//! parent (by indentation) or on the parent's own line (flow style); YAML block and flow
-//! mappings and JSON are covered. `None` when a key is not found.
+//! The text is read once more into a tree of spanned nodes (keys and positions only; every
+//! scalar is skipped), and the path is followed through it.
 
-fn indent(line: &str) -> usize {
-    line.len() - line.trim_start().len()
+use serde::de::{self, Deserialize, Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
+use serde_saphyr::Spanned;
+
+/// A YAML node with the spans of its children.
+enum Node {
+    Map(Vec<(String, Spanned<Node>)>),
+    Seq(Vec<Spanned<Node>>),
+    Leaf,
 }
 
-/// Whether `line` has the mapping key `key` at byte offset ≥ `from`, as `key:` or `"key":`.
-fn has_key(line: &str, key: &str, from: usize) -> bool {
-    let bytes = line.as_bytes();
-    let mut start = from.min(line.len());
-    while let Some(k) = line[start..].find(key) {
-        let i = start + k;
-        let before = if i == 0 { b' ' } else { bytes[i - 1] };
-        let mut j = i + key.len();
-        let quoted = before == b'"' || before == b'\'';
-        if quoted && j < bytes.len() && bytes[j] == before {
-            j += 1;
+/// A mapping key as text (scalars of any type).
+struct Key(String);
+
+impl<'de> Deserialize<'de> for Key {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct KeyVisitor;
+        impl Visitor<'_> for KeyVisitor {
+            type Value = Key;
+            fn expecting(&self, f: &mut core::fmt::Formatter) -> core::fmt::Result {
+                f.write_str("a mapping key")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Key, E> {
+                Ok(Key(v.to_string()))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Key, E> {
+                Ok(Key(v.to_string()))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Key, E> {
+                Ok(Key(v.to_string()))
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<Key, E> {
+                Ok(Key(v.to_string()))
+            }
+            fn visit_bool<E: de::Error>(self, v: bool) -> Result<Key, E> {
+                Ok(Key(v.to_string()))
+            }
         }
-        let before_ok = matches!(before, b' ' | b'{' | b',' | b'\t' | b'-') || i == 0 || quoted;
-        let rest = line[j..].trim_start();
-        if before_ok && rest.starts_with(':') {
-            return true;
-        }
-        start = i + key.len();
+        d.deserialize_any(KeyVisitor)
     }
-    false
 }
 
-/// 1-based line of the last key of `path` (`planner.escape.clearance`; indices such as
-/// `kind[1]` are ignored), searching from the 1-based line `from` of its first key (or of
-/// that key's value: the key is then found on or before it).
-pub fn key_line(text: &str, path: &str, from: u64) -> Option<u64> {
-    let lines: Vec<&str> = text.lines().collect();
-    let mut at = usize::try_from(from).ok()?.checked_sub(1)?;
-    lines.get(at)?;
-    // A span may start at the section's value (its first key): go back to the section's key.
-    let first = path.split('.').next()?;
-    if let Some(k) = (0..=at).rev().find(|&k| has_key(lines[k], first, 0)) {
-        at = k;
-    }
-    for key in path.split('.').skip(1) {
-        let key = key.split('[').next().unwrap_or(key);
-        if key.is_empty() {
-            return None;
-        }
-        let parent = indent(lines[at]);
-        let mut found = None;
-        for (j, line) in lines.iter().enumerate().skip(at) {
-            let t = line.trim_start();
-            if j > at && !t.is_empty() && !t.starts_with('#') && indent(line) <= parent && !t.starts_with('}') {
-                break; // left the parent's block
+impl<'de> Deserialize<'de> for Node {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct NodeVisitor;
+        impl<'de> Visitor<'de> for NodeVisitor {
+            type Value = Node;
+            fn expecting(&self, f: &mut core::fmt::Formatter) -> core::fmt::Result {
+                f.write_str("any YAML node")
             }
-            // On the parent's own line only after the parent's key (flow style).
-            let from_col = if j == at { line.find(':').map_or(line.len(), |c| c + 1) } else { 0 };
-            if has_key(line, key, from_col) {
-                found = Some(j);
-                break;
+            fn visit_map<A: MapAccess<'de>>(self, mut a: A) -> Result<Node, A::Error> {
+                let mut out = Vec::new();
+                while let Some(Key(k)) = a.next_key()? {
+                    out.push((k, a.next_value()?));
+                }
+                Ok(Node::Map(out))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut a: A) -> Result<Node, A::Error> {
+                let mut out = Vec::new();
+                while let Some(v) = a.next_element()? {
+                    out.push(v);
+                }
+                Ok(Node::Seq(out))
+            }
+            fn visit_bool<E: de::Error>(self, _: bool) -> Result<Node, E> {
+                Ok(Node::Leaf)
+            }
+            fn visit_i64<E: de::Error>(self, _: i64) -> Result<Node, E> {
+                Ok(Node::Leaf)
+            }
+            fn visit_u64<E: de::Error>(self, _: u64) -> Result<Node, E> {
+                Ok(Node::Leaf)
+            }
+            fn visit_f64<E: de::Error>(self, _: f64) -> Result<Node, E> {
+                Ok(Node::Leaf)
+            }
+            fn visit_str<E: de::Error>(self, _: &str) -> Result<Node, E> {
+                Ok(Node::Leaf)
+            }
+            fn visit_unit<E: de::Error>(self) -> Result<Node, E> {
+                Ok(Node::Leaf)
+            }
+            fn visit_none<E: de::Error>(self) -> Result<Node, E> {
+                Ok(Node::Leaf)
+            }
+            fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Node, D::Error> {
+                IgnoredAny::deserialize(d).map(|_| Node::Leaf)
             }
         }
-        at = found?;
+        d.deserialize_any(NodeVisitor)
     }
-    u64::try_from(at + 1).ok()
+}
+
+/// 1-based line of the deepest key of `path` (`planner.escape.clearance`, `obstacles[3].radius`,
+/// `planner.escape.kind[1]`) that the text has; `None` when not even its first key is there.
+pub fn key_line(text: &str, path: &str) -> Option<u64> {
+    let root: Spanned<Node> = crate::yaml::from_yaml_str(text).ok()?;
+    let mut node = &root;
+    let mut line = None;
+    for part in path.split('.') {
+        let (name, indices) = part.split_once('[').map_or((part, ""), |(n, rest)| (n, rest));
+        let Node::Map(entries) = &node.value else { break };
+        let Some((_, child)) = entries.iter().find(|(k, _)| k == name) else { break };
+        node = child;
+        line = Some(child.referenced.line());
+        for index in indices.split('[').filter_map(|s| s.trim_end_matches(']').parse::<usize>().ok()) {
+            let Node::Seq(items) = &node.value else { return line };
+            let Some(item) = items.get(index) else { return line };
+            node = item;
+            line = Some(item.referenced.line());
+        }
+    }
+    line.filter(|&l| l > 0)
 }

@@ -46,27 +46,11 @@ impl Scenario {
     /// Parse and validate YAML or JSON text, reading the map files it refers to from `files`.
     pub fn from_text_with(text: &str, files: &dyn FileSource) -> Result<Scenario, ScenarioError> {
         Scenario::from_spec_with(from_yaml_str(text)?, files, None).map_err(|e| {
-            // Planner errors are found after the merge with the preset; point at the section.
-            if e.line.is_none() && e.path.starts_with("planner") {
-                #[derive(serde::Deserialize)]
-                struct Sections {
-                    #[serde(default)]
-                    planner: Option<serde_saphyr::Spanned<serde::de::IgnoredAny>>,
-                }
-                if let Ok(Sections { planner: Some(p) }) = from_yaml_str::<Sections>(text) {
-                    // The field's own line when the text shows it, else the section's.
-                    let section = p.referenced.line();
-                    let line = locate::key_line(text, &e.path, section).unwrap_or(section);
+            // Errors found after parsing (planner fields after the merge with the preset,
+            // `version`): the line of the field itself, from the text's spans.
+            if e.line.is_none() && (e.path.starts_with("planner") || e.path == "version") {
+                if let Some(line) = locate::key_line(text, &e.path) {
                     return e.at_line(line);
-                }
-            }
-            // Top-level keys checked after parsing (`version: 2`): the key's own line.
-            if e.line.is_none() && e.path == "version" {
-                let last = text.lines().count() as u64;
-                if let Some(line) = locate::key_line(text, "version", last) {
-                    if text.lines().nth(line as usize - 1).is_some_and(|l| l.contains("version")) {
-                        return e.at_line(line);
-                    }
                 }
             }
             e
