@@ -43,33 +43,32 @@ def is_map_file(path: str | Path) -> bool:
     return False
 
 
-def find_map_file(path_or_name: str | Path) -> Path | None:
-    """A map file given as a path, or a bundled map by name (``office``, ``rooms-64``: the
-    files of ``apfplan examples``); None when it is neither."""
+def _find(path_or_name: str | Path, suffixes: tuple[str, ...]) -> Path | None:
+    """An existing path as given, or the bundled file ``name + suffix`` for a bundled name."""
     p = Path(path_or_name)
     if p.exists():
         return p
     name = str(path_or_name)
     if is_bundled_name(name):
-        for candidate in (name, f"{name}.yaml", f"{name}.map"):
-            f = bundled_map_dir() / candidate
+        for suffix in suffixes:
+            f = bundled_map_dir() / f"{name}{suffix}"
             if f.is_file():
                 return f
     return None
 
 
+def find_map_file(path_or_name: str | Path) -> Path | None:
+    """A map file given as a path, or a bundled map by name (``office``, ``rooms-64``: the
+    files of ``apfplan examples``); None when it is neither."""
+    return _find(path_or_name, ("", ".yaml", ".map"))
+
+
 def find_scen_file(path_or_name: str | Path) -> Path:
     """A ``.scen`` file given as a path, or a bundled one by name (``rooms-64``)."""
-    p = Path(path_or_name)
-    if p.exists():
-        return p
-    name = str(path_or_name)
-    if is_bundled_name(name):
-        for candidate in (name, f"{name}.scen", f"{name}.map.scen"):
-            f = bundled_map_dir() / candidate
-            if f.is_file():
-                return f
-    raise ScenarioError(f"{name}: no such .scen file or bundled problem set")
+    found = _find(path_or_name, ("", ".scen", ".map.scen"))
+    if found is None:
+        raise ScenarioError(f"{path_or_name}: no such .scen file or bundled problem set")
+    return found
 
 
 _ROS_IMAGE_VALUE = re.compile(r"^image\s*:\s*['\"]?([^'\"#\n]*?)['\"]?\s*(#.*)?$", re.M)

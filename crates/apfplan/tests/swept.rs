@@ -114,24 +114,16 @@ fn a_disc_bouncing_at_a_resonant_speed_is_a_collision() {
 }
 
 #[test]
-fn an_orbit_at_64_turns_per_step_is_a_collision() {
-    let sc = scene(ORBIT_64);
-    let r = plan_paper(&sc);
-    assert_eq!(r.status, Status::Collision, "min clearance {}", r.min_clearance);
-    assert_eq!(r.collision.unwrap().contact, Contact::Obstacle(0));
-    // Dense sampling of the path up to the contact finds no earlier overlap.
-    let k = r.collision.unwrap().step;
-    assert!(dense_separation(&sc, &r.path[..k], 20_000) > -1e-6);
-}
-
-#[test]
-fn a_spin_at_64_turns_per_step_is_a_collision() {
-    let sc = scene(SPIN_64);
-    let r = plan_paper(&sc);
-    assert_eq!(r.status, Status::Collision, "min clearance {}", r.min_clearance);
-    assert_eq!(r.collision.unwrap().contact, Contact::Obstacle(0));
-    let k = r.collision.unwrap().step;
-    assert!(dense_separation(&sc, &r.path[..k], 20_000) > -1e-6);
+fn an_orbit_or_a_spin_at_64_turns_per_step_is_a_collision() {
+    for text in [ORBIT_64, SPIN_64] {
+        let sc = scene(text);
+        let r = plan_paper(&sc);
+        assert_eq!(r.status, Status::Collision, "min clearance {}", r.min_clearance);
+        assert_eq!(r.collision.unwrap().contact, Contact::Obstacle(0));
+        // Dense sampling of the path up to the contact finds no earlier overlap.
+        let k = r.collision.unwrap().step;
+        assert!(dense_separation(&sc, &r.path[..k], 20_000) > -1e-6);
+    }
 }
 
 #[test]
