@@ -133,7 +133,7 @@ impl Shape {
     }
 
     /// The shape moved by `pose`.
-    pub fn posed(&self, pose: &crate::world::Pose) -> Shape {
+    pub fn posed(&self, pose: &super::Pose) -> Shape {
         match self {
             Shape::Circle(c) => Shape::Circle(Circle { center: pose.to_world(c.center), radius: c.radius }),
             Shape::Polygon(p) => Shape::Polygon(Polygon::new(p.vertices.iter().map(|&v| pose.to_world(v)).collect())),

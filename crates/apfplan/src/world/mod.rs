@@ -2,13 +2,12 @@
 //! obstacles, some of which may move, and optionally a static occupancy-grid map.
 
 mod motion;
-mod pose;
 mod pose_cache;
 mod queries;
 mod swept;
 
+pub use crate::geometry::Pose;
 pub use motion::{ObstacleMotion, Path};
-pub use pose::Pose;
 pub use pose_cache::PoseCache;
 pub use queries::Nearest;
 pub use swept::{MAX_EVALUATIONS, TOLERANCE};

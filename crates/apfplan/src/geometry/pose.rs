@@ -1,8 +1,8 @@
-//! A rigid pose of an obstacle: rotation about a pivot, then translation. Distance queries
+//! A rigid pose (of an obstacle): rotation about a pivot, then translation. Distance queries
 //! against a posed shape run in the shape's own frame, so moving an obstacle costs O(1) per
 //! query, whatever its number of edges.
 
-use crate::geometry::Vec2;
+use super::Vec2;
 
 /// world = pivot + R(θ)·(local − pivot) + translation.
 #[derive(Clone, Copy, Debug, PartialEq)]
