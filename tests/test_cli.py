@@ -626,3 +626,32 @@ def test_repro_file_reruns_the_exact_plan(capsys, tmp_path, planner):
     assert rc2 == rc
     for k in ("status", "steps", "path_length", "min_clearance", "escapes"):
         assert first[k] == second[k], k
+
+
+def test_playground_serves_the_page_on_localhost_and_refuses_a_bad_port(capsys):
+    import time
+    import urllib.request
+
+    rc, _, err = run(capsys, "playground", "--port", "99999")
+    assert rc == 2 and err.count("\n") == 1 and "65535" in err
+    web = Path(__file__).resolve().parents[1] / "web"
+    if not (web / "apfplan.wasm").exists():
+        pytest.skip("the wasm core is not built (make wasm)")
+    p = subprocess.Popen([sys.executable, "-m", "apfplan", "playground", "--port", "0"], stdout=subprocess.PIPE, text=True)
+    try:
+        line = p.stdout.readline() if p.stdout else ""
+        url = line.split()[2]
+        assert url.startswith("http://127.0.0.1:")
+        deadline = time.time() + 10
+        while True:
+            try:
+                with urllib.request.urlopen(url, timeout=2) as r:
+                    assert r.status == 200 and b"<canvas" in r.read()
+                break
+            except OSError:
+                if time.time() > deadline:
+                    raise
+                time.sleep(0.2)
+    finally:
+        p.terminate()
+        p.wait(timeout=10)
