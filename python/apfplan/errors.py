@@ -44,7 +44,7 @@ class ApfplanError(ValueError):
         ``--start``); an error about another field is kept."""
         if self.path is None or not (self.path == old or self.path.startswith(old + ".") or self.path.startswith(old + "[")):
             return self
-        return type(self)(self.message, file=self.file, line=None, path=new + self.path[len(old):])
+        return type(self)(self.message, file=self.file, line=self.line, path=new + self.path[len(old):])
 
 
 class ScenarioError(ApfplanError):

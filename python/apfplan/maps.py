@@ -100,22 +100,18 @@ def load_grid(path: str | Path, *, resolution: float | None = None, unknown: str
 
 
 _FLAGS = (("robot.start", "--start"), ("robot.goal", "--goal"), ("robot.radius", "--radius"))
+_SCEN = (("robot.start", "start"), ("robot.goal", "goal"), ("robot.radius", "radius"), ("--start", "start"), ("--goal", "goal"),
+         ("--radius", "radius"))
 
 
-def _flag(error: ScenarioError | str) -> str:
-    """A core error about the robot → one about the command-line flags (no line: the values
-    came from the command line)."""
-    if isinstance(error, str):  # an already formatted message (kept for older callers)
-        head, _, rest = error.partition(": ")
-        if head.startswith("line ") and head[5:].isdigit():
-            error = rest
-        for key, flag in _FLAGS:
-            error = error.replace(key, flag)
-        return error
-    e = ScenarioError(error.message, file=error.file, line=error.line if error.file else None, path=error.path)
-    for key, flag in _FLAGS:
+def _flag(error: ScenarioError, names: tuple[tuple[str, str], ...] = _FLAGS, *, file: str | None = None,
+          line: int | None = None) -> ScenarioError:
+    """A core error about the robot → one about the command-line flags (``names``), at ``file``
+    and ``line`` when given; without them no line (the values came from the command line)."""
+    e = ScenarioError(error.message, file=file or error.file, line=line if file else (error.line if error.file else None), path=error.path)
+    for key, flag in names:
         e = e.renamed(key, flag)
-    return str(e)
+    return e
 
 
 def map_scenario(path: str | Path, start: Sequence[float], goal: Sequence[float], *, radius: float | None = None,
@@ -133,7 +129,7 @@ def map_scenario(path: str | Path, start: Sequence[float], goal: Sequence[float]
     try:
         sc = Scenario(None, start, goal, robot_radius=r, map=spec, name=p.stem, base_dir=str(p.parent), planner=planner)
     except ScenarioError as e:
-        raise ScenarioError(_flag(e)) from None
+        raise _flag(e) from None
     sc.source = str(p)
     return sc
 
@@ -199,7 +195,7 @@ def scen_scenarios(path: str | Path, problems: Sequence[ScenProblem], *, resolut
                 sc = map_scenario(mp, s, g, radius=radius, resolution=resolution if mp.suffix.lower() == ".map" else None)
             except ScenarioError as e:
                 # The first problem's start or goal builds the scenario: name its .scen line.
-                raise ScenarioError(f"{scen}:{pr.line}: {_scen_flag(str(e))}") from None
+                raise _flag(e, _SCEN, file=str(scen), line=pr.line) from None
             info = sc.map_info
             if info is None or (info.width, info.height) != (pr.width, pr.height):
                 size = "not a grid" if info is None else f"{info.width} x {info.height}"
@@ -208,15 +204,11 @@ def scen_scenarios(path: str | Path, problems: Sequence[ScenProblem], *, resolut
         try:
             sc = base[pr.map].with_settings([f"robot.start=[{s[0]!r}, {s[1]!r}]", f"robot.goal=[{g[0]!r}, {g[1]!r}]"])
         except ScenarioError as e:
-            raise ScenarioError(f"{scen}:{pr.line}: {_scen_flag(str(e))}") from None
+            raise _flag(e, _SCEN, file=str(scen), line=pr.line) from None
         sc.source = f"{scen.name}:{pr.line}"
         out.append(sc)
     return out
 
-
-def _scen_flag(message: str) -> str:
-    """A message about the robot, for a .scen problem: its start or goal, not a flag."""
-    return _flag(message).replace("--start", "start").replace("--goal", "goal").replace("--radius", "radius")
 
 
 def _cell(pr: ScenProblem, cell: tuple[int, int], res: float, origin: tuple[float, float] = (0.0, 0.0)) -> tuple[float, float]:
@@ -293,4 +285,4 @@ def polygons_scenario(path: str | Path, *, tolerance: float | None = None, resol
         return Scenario([lo, hi], s, g, obstacles, robot_radius=r, name=f"{p.stem}-polygons",
                         description=f"{p.name} traced into {len(polys)} simple polygons (tolerance {tol:g})")
     except ScenarioError as e:
-        raise ScenarioError(_flag(e)) from None
+        raise _flag(e) from None

@@ -243,7 +243,7 @@ def load_scenario(args: argparse.Namespace) -> Scenario:
             try:
                 sc = sc.with_settings(robot)
             except ScenarioError as e:
-                raise ScenarioError(f"{sc.source or sc.name}: {_flag(str(e))}") from None
+                raise _flag(e, file=sc.source or sc.name) from None
     settings = getattr(args, "settings", [])
     if settings:
         try:
