@@ -9,7 +9,7 @@ import pytest
 from PIL import Image
 
 import apfplan
-from apfplan.plotting import PLANNER_COLORS, plot_plans
+from apfplan.plotting import PLANNER_COLORS, PLANNER_STYLES, plot_plans
 from test_cli import assert_usage_error, run
 
 
@@ -42,7 +42,7 @@ def test_plot_default_size_and_planner(capsys, tmp_path):
     rc, _, _ = run(capsys, "plot", "gnron", "-o", out)
     assert rc == 0
     with Image.open(out) as img:
-        assert img.size == (1000, 800)
+        assert img.size == (1250, 800)  # the map and the legend to its right
         assert _has_colour(img, PLANNER_COLORS["paper"])  # the default planner
         assert not _has_colour(img, PLANNER_COLORS["traditional"], tol=4)
 
@@ -139,4 +139,192 @@ def test_plot_name_with_dollar_signs(capsys, tmp_path, write):
     rc, _, err = run(capsys, "plot", p, "-o", out)
     assert rc == 0, err
     with Image.open(out) as img:
-        assert img.size == (1000, 800)
+        assert img.size == (1250, 800)
+
+
+# --------------------------------------------------------------------------------------------
+# what the pictures say: styles, legend, field, marks, moving obstacles
+# --------------------------------------------------------------------------------------------
+def _close(fig):
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+
+
+def _path_lines(ax):
+    return {ln.get_label().split(":")[0]: ln for ln in ax.get_lines() if " steps)" in ln.get_label()}
+
+
+def test_every_preset_its_own_colour_and_style():
+    from matplotlib.colors import to_hex
+
+    pairs = {(PLANNER_COLORS[n], PLANNER_STYLES[n]) for n in apfplan.catalogue.PRESETS}
+    assert len(pairs) == len(apfplan.catalogue.PRESETS)
+    assert len(set(PLANNER_COLORS.values())) == len(PLANNER_COLORS)
+    sc = apfplan.load("paper-fig3")
+    names = ["traditional", "paper", *[n for n in apfplan.catalogue.PRESETS if PLANNER_STYLES[n] != "-"][:2]]
+    results = [apfplan.plan(sc, planner=n) for n in names]
+    fig = plot_plans(sc, results, size_px=(600, 400))
+    try:
+        lines = _path_lines(fig.axes[0])
+        assert set(lines) == set(names)
+        for n in names:
+            assert to_hex(lines[n].get_color()) == PLANNER_COLORS[n]
+            assert lines[n].get_linestyle() == PLANNER_STYLES[n]
+        assert {lines[n].get_linestyle() for n in names} == {"-", *(PLANNER_STYLES[n] for n in names[2:])}
+    finally:
+        _close(fig)
+
+
+def test_legend_is_outside_the_map(bundled):
+    sc = bundled["u-trap"]
+    fig = plot_plans(sc, [apfplan.plan(sc, planner=p) for p in ("traditional", "paper", "paper+boundary")])
+    try:
+        fig.canvas.draw()
+        ax = fig.axes[0]
+        legend = ax.get_legend()
+        box, leg = ax.get_window_extent(), legend.get_window_extent()
+        assert leg.x0 >= box.x1  # right of the map, covering none of it
+        assert leg.x1 <= fig.bbox.x1 + 1  # and inside the picture
+        assert box.width > 0.6 * fig.bbox.width  # the map keeps most of the width
+    finally:
+        _close(fig)
+
+
+def test_field_has_colourbar_naming_the_planner(capsys, tmp_path):
+    sc = apfplan.load("paper-fig3")
+    fig = plot_plans(sc, [apfplan.plan(sc, planner="traditional"), apfplan.plan(sc, planner="paper")], show_field=True,
+                     field_planner="paper")
+    try:
+        ax, cax = fig.axes
+        assert "potential of paper" in cax.get_xlabel()
+        assert "field: paper" in ax.get_title()
+        assert len(ax.collections) > 0
+    finally:
+        _close(fig)
+    # the command line: the field of the first planner, and a colourbar's gradient in the image
+    out = tmp_path / "f.png"
+    assert run(capsys, "plot", "paper-fig3", "--compare", "traditional,paper", "--field", "-o", out)[0] == 0
+    from matplotlib import colormaps
+
+    with Image.open(out) as img:
+        rgb = np.asarray(img.convert("RGB"), dtype=int)
+    bottom, top = rgb[int(0.85 * rgb.shape[0]):], rgb[: int(0.85 * rgb.shape[0])]
+    # the colourbar lies under the map: both ends of viridis, at the field's alpha over white
+    for x in (0.0, 1.0):
+        c = 0.45 * np.array(colormaps["viridis"](x)[:3]) * 255 + 0.55 * 255
+        assert np.any(np.all(np.abs(bottom - c) <= 16, axis=2)), x
+    assert not np.any(np.all(np.abs(bottom - np.array([0x1f, 0x77, 0xb4])) <= 4, axis=2))  # no path down there
+    assert np.any(np.all(np.abs(top - np.array([0x1f, 0x77, 0xb4])) <= 4, axis=2))
+
+
+def test_stall_escape_and_collision_marks_in_legend(bundled):
+    sc = bundled["paper-fig3"]
+    trad, paper = apfplan.plan(sc, planner="traditional"), apfplan.plan(sc, planner="paper")
+    assert trad.status == "local_minimum" and paper.escapes
+    fig = plot_plans(sc, [trad, paper])
+    try:
+        ax = fig.axes[0]
+        labels = ax.get_legend_handles_labels()[1]
+        assert labels.count("stall point") == 1 and labels.count("virtual target") == 1
+        stall = [ln for ln in ax.get_lines() if ln.get_label() == "stall point"][0]
+        # the first stall drawn is the end of the traditional path
+        assert np.allclose(np.column_stack(stall.get_data())[0], trad.path[-1])
+        legend_texts = [t.get_text() for t in ax.get_legend().get_texts()]
+        assert "stall point" in legend_texts
+    finally:
+        _close(fig)
+
+
+def test_collision_with_the_workspace_is_named():
+    # a generated scene without walls where the traditional field pushes the robot out
+    from apfplan.bench import generate
+    from apfplan.plotting import collision_text
+
+    sc = list(generate("lattice", 19, 1))[18]
+    hit = apfplan.plan(sc, planner="traditional")
+    assert hit.status == "collision" and hit.collision.obstacle == "workspace"
+    (x0, y0), (x1, y1) = sc.bounds
+    assert collision_text(hit, sc) == f"the workspace bounds [{x0:g}, {y0:g}] to [{x1:g}, {y1:g}]"
+    fig = plot_plans(sc, [hit])
+    try:
+        ax = fig.axes[0]
+        (mark,) = [ln for ln in ax.get_lines() if ln.get_label().startswith("collision of traditional with the workspace bounds [")]
+        assert np.allclose(np.column_stack(mark.get_data())[0], hit.collision.point)
+        assert mark.get_marker() == "X"
+    finally:
+        _close(fig)
+
+
+def test_static_plot_draws_moving_tracks_and_end_pose(bundled):
+    from apfplan.plotting import plan_end_time, reference_track
+
+    sc = bundled["paper-fig4"]
+    r = apfplan.plan(sc, planner="paper")
+    end = plan_end_time([r])
+    fig = plot_plans(sc, [r])
+    try:
+        ax = fig.axes[0]
+        (track,) = [ln for ln in ax.get_lines() if ln.get_label() == "moving obstacle track"]
+        assert track.get_linestyle() == ":"
+        xy = np.column_stack(track.get_data())
+        want = reference_track(sc, sc.moving[0], np.array([0.0, end]))
+        assert np.allclose(xy[0], want[0]) and np.allclose(xy[-1], want[1])
+        ends = [p for p in ax.patches if str(p.get_label()).startswith("moving obstacle at t = ")]
+        assert len(ends) == 1 and not ends[0].get_fill()
+        g = sc.obstacles_at(end)[sc.moving[0]]
+        centre = g[1] if g[0] == "circle" else np.mean(np.asarray(g[1]), axis=0)
+        assert g[0] == "circle" and np.allclose(ends[0].get_center(), centre)  # the pose at the end of the plan
+        assert not np.allclose(centre, sc.obstacles_at(0.0)[sc.moving[0]][1])
+        speed = float(sc.planner_params("paper")["step"]) / sc.time_step
+        assert f"robot speed {speed:.3g} units/s" in ax.get_title()
+    finally:
+        _close(fig)
+
+
+def test_static_scene_title_has_no_speed(bundled):
+    sc = bundled["gnron"]
+    fig = plot_plans(sc, [apfplan.plan(sc)])
+    try:
+        assert fig.axes[0].get_title() == "gnron"
+        assert not any("moving" in lab for lab in fig.axes[0].get_legend_handles_labels()[1])
+    finally:
+        _close(fig)
+
+
+def test_plot_plans_into_your_own_axes(bundled):
+    import matplotlib.pyplot as plt
+
+    sc = bundled["paper-fig3"]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(8, 3))
+    try:
+        got = plot_plans(sc, [apfplan.plan(sc, planner="paper")], ax=b)
+        assert got is fig and len(fig.axes) == 2
+        assert a.get_lines() == [] and "paper" in _path_lines(b)
+        assert b.get_title() == "paper-fig3"
+    finally:
+        plt.close(fig)
+
+
+def test_animation_paths_use_preset_styles(monkeypatch, tmp_path, bundled):
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import to_hex
+
+    from apfplan.animation import animate
+
+    sc = bundled["paper-fig4"]
+    dashed = next(n for n in apfplan.catalogue.PRESETS if PLANNER_STYLES[n] == "--")
+    results = [apfplan.plan(sc, planner=n) for n in ("paper", dashed)]
+    figs = []
+    real_close = plt.close
+    monkeypatch.setattr(plt, "close", lambda fig=None: figs.append(fig))
+    try:
+        animate(sc, results, str(tmp_path / "a.gif"), fps=2, max_seconds=1.0, size_px=(400, 320))
+        (fig,) = figs
+        lines = {ln.get_label().split(":")[0]: ln for ln in fig.axes[0].get_lines() if ": " in str(ln.get_label())}
+        for n in ("paper", dashed):
+            assert lines[n].get_linestyle() == PLANNER_STYLES[n]
+            assert to_hex(lines[n].get_color()) == PLANNER_COLORS[n]
+    finally:
+        for f in figs:
+            real_close(f)

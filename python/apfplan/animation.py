@@ -17,6 +17,7 @@ from .plotting import (
     figure,
     plain_text,
     planner_color,
+    planner_style,
     reference_track,
     update_patches,
 )
@@ -188,7 +189,7 @@ def animate(
     robots = []
     for j, r in enumerate(results):
         col = planner_color(r.planner, j)
-        line = ax.plot([], [], "-" if j == 0 else "--", color=col, lw=max(1.4, 3.0 - 1.0 * j), zorder=4,
+        line = ax.plot([], [], planner_style(r.planner, j), color=col, lw=max(1.4, 3.0 - 1.0 * j), zorder=4,
                        label=plain_text(f"{r.planner}: {r.status}"))[0]
         dot = ax.plot([], [], marker="o", ms=8, color=col, mec="k", zorder=6, ls="none")[0]
         vt = ax.plot([], [], marker="P", ms=10, color=col, mec="k", zorder=6, ls="none")[0]

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .catalogue import PRESETS
+from .catalogue import DEFAULT_PRESET, PRESETS
 from .planning import PlanResult, force, potential
 from .scenario import CircleGeometry, Scenario
 
@@ -39,7 +39,41 @@ def plain_text(text: str) -> str:
 
 
 def planner_color(name: str | None, i: int = 0) -> str:
+    """The colour of preset ``name`` (:data:`PLANNER_COLORS`); a planner outside the catalogue
+    gets the ``i``-th fallback colour."""
     return PLANNER_COLORS.get(name or "", _FALLBACK[i % len(_FALLBACK)])
+
+
+def planner_style(name: str | None, i: int = 0) -> str:
+    """The line style of preset ``name`` (:data:`PLANNER_STYLES`); a planner outside the
+    catalogue is solid when drawn first (``i == 0``) and dashed after."""
+    return PLANNER_STYLES.get(name or "", "-" if i == 0 else "--")
+
+
+def robot_speed(scenario: Scenario, planner: str | None = None) -> float:
+    """The robot's speed in world units per second: its step (a length per planner step) over
+    the scenario's ``time_step`` (seconds per step, default 1) — what matters among moving
+    obstacles."""
+    return float(scenario.planner_params(planner)["step"]) / scenario.time_step
+
+
+def speed_note(scenario: Scenario, planners: Sequence[str | None]) -> str:
+    """``"robot speed 1.5 units/s (step 1.5 / time_step 1 s)"`` for a scene with moving
+    obstacles (one entry per distinct speed of ``planners``), ``""`` for a static one."""
+    if not scenario.moving:
+        return ""
+    dt = scenario.time_step
+    texts = []
+    for name in dict.fromkeys(planners or [None]):
+        step = float(scenario.planner_params(name)["step"])
+        texts.append(f"{step / dt:.3g} units/s (step {step:.3g} / time_step {dt:g} s)")
+    return "robot speed " + "; ".join(dict.fromkeys(texts))
+
+
+def workspace_text(scenario: Scenario) -> str:
+    """``"the workspace bounds [x0, y0] to [x1, y1]"``."""
+    (x0, y0), (x1, y1) = scenario.bounds
+    return f"the workspace bounds [{x0:g}, {y0:g}] to [{x1:g}, {y1:g}]"
 
 
 MOVING_FACE = "#4a7fd6"
@@ -127,8 +161,12 @@ def draw_scenario(ax: Axes, scenario: Scenario, t: float = 0.0) -> list:
     return patches
 
 
-def draw_field(ax: Axes, scenario: Scenario, planner: str | None = None, resolution: int = 160, arrows: int = 24, t: float = 0.0, **overrides: Any) -> None:
-    """Potential contours (log-scaled, clipped) and normalized force arrows."""
+def draw_field(ax: Axes, scenario: Scenario, planner: str | None = None, resolution: int = 160, arrows: int = 24, t: float = 0.0,
+               **overrides: Any) -> Any:
+    """Potential contours of ``planner`` (at time ``t``, with ``overrides`` of its
+    parameters) and normalized force arrows. The contours show ``log(1 + U)`` with ``U``
+    clipped at its 95th percentile; returns the filled contour set (for a colourbar: see
+    :func:`field_colorbar`), or None where the potential is nowhere finite."""
     (x0, y0), (x1, y1) = scenario.bounds
     nx = resolution
     ny = max(2, int(resolution * (y1 - y0) / (x1 - x0)))
@@ -136,10 +174,11 @@ def draw_field(ax: Axes, scenario: Scenario, planner: str | None = None, resolut
     X, Y = np.meshgrid(xs, ys)
     U = potential(scenario, np.column_stack([X.ravel(), Y.ravel()]), planner=planner, t=t, **overrides).reshape(X.shape)
     finite = np.isfinite(U)
+    filled = None
     if finite.any():
         cap = np.percentile(U[finite], 95)
         Z = np.log1p(np.clip(np.where(finite, U, cap), 0, cap))
-        ax.contourf(X, Y, Z, levels=24, cmap="viridis", alpha=0.45, zorder=0)
+        filled = ax.contourf(X, Y, Z, levels=24, cmap="viridis", alpha=0.45, zorder=0)
         ax.contour(X, Y, Z, levels=24, colors="k", linewidths=0.25, alpha=0.35, zorder=1)
     ax_, ay_ = np.linspace(x0, x1, arrows + 2)[1:-1], np.linspace(y0, y1, max(2, int(arrows * (y1 - y0) / (x1 - x0))) + 2)[1:-1]
     AX, AY = np.meshgrid(ax_, ay_)
@@ -149,6 +188,50 @@ def draw_field(ax: Axes, scenario: Scenario, planner: str | None = None, resolut
     ok = (n > 0) & np.isfinite(n) & np.isfinite(potential(scenario, pts, planner=planner, t=t, **overrides))
     F[ok] /= n[ok, None]
     ax.quiver(pts[ok, 0], pts[ok, 1], F[ok, 0], F[ok, 1], color="0.25", alpha=0.6, width=0.002, zorder=1)
+    return filled
+
+
+def field_label(scenario: Scenario, planner: str | None = None) -> str:
+    """The colourbar label of :func:`draw_field`: what is shown and whose field it is."""
+    name = planner or scenario.planner.get("preset") or DEFAULT_PRESET
+    return plain_text(f"potential of {name}: log(1 + U), U clipped at its 95th percentile")
+
+
+def field_colorbar(ax: Axes, filled: Any, scenario: Scenario, planner: str | None = None) -> Any:
+    """A horizontal colourbar under ``ax`` for the contour set :func:`draw_field` returned,
+    labelled with the planner whose field it is; None when ``filled`` is None."""
+    if filled is None:
+        return None
+    cb = ax.figure.colorbar(filled, ax=ax, orientation="horizontal", fraction=0.05, pad=0.08, aspect=40)
+    cb.set_label(field_label(scenario, planner), fontsize=8)
+    cb.ax.tick_params(labelsize=7)
+    return cb
+
+
+def plan_end_time(results: Sequence[PlanResult]) -> float:
+    """World time (seconds) of the last point of the longest of ``results``."""
+    return max(((len(r.path) - 1) * r.time_step for r in results), default=0.0)
+
+
+def draw_moving(ax: Axes, scenario: Scenario, end: float, samples: int = 200) -> list:
+    """The moving obstacles' tracks from ``t = 0`` to ``end`` (their reference point — a
+    disc's or rectangle's centre, a polygon's vertex centroid — as a thin dotted blue line)
+    and their pose at ``end`` (outlined and hatched, over the filled pose at ``t = 0`` that
+    :func:`draw_scenario` draws); returns the end-pose patches. Nothing for a static scene."""
+    moving = scenario.moving
+    if not moving:
+        return []
+    times = np.linspace(0.0, max(end, 0.0), max(2, samples))
+    for n, i in enumerate(moving):
+        tr = reference_track(scenario, i, times)
+        ax.plot(tr[:, 0], tr[:, 1], ":", color=MOVING_FACE, lw=1.2, zorder=2.5, label="moving obstacle track" if n == 0 else None)
+    out = []
+    for n, patch in enumerate(p for i, p in enumerate(obstacle_patches(scenario, end)) if i in set(moving)):
+        patch.set(fill=False, ec=MOVING_FACE, lw=1.4, ls="--", hatch="//", zorder=3.5,
+                  label=plain_text(f"moving obstacle at t = {end:.3g} s") if n == 0 else None)
+        ax.add_patch(patch)
+        out.append(patch)
+    return out
 
 
 #: Marker of each escape's point and the line style of the steps an escape took over.
@@ -173,29 +256,65 @@ def escape_segments(result: PlanResult) -> list[tuple[str, np.ndarray]]:
     return out
 
 
-def draw_result(ax: Axes, result: PlanResult, color: str, label: str | None = None, index: int = 0) -> None:
-    """The path, its end state and the escapes (each kind its own marker; boundary
-    following dotted and random walks dash-dotted, in black over the path); later paths are
-    drawn thinner and dashed on top so that overlapping paths stay visible. The ``guided``
-    planner's global path is drawn thin and grey."""
+def _once(ax: Axes, label: str) -> str | None:
+    """``label`` the first time it is asked for on ``ax``, None after: one legend entry per
+    kind of mark on the whole picture."""
+    seen: set[str] = ax.__dict__.setdefault("_apfplan_labels", set())
+    if label in seen:
+        return None
+    seen.add(label)
+    return label
+
+
+def collision_text(result: PlanResult, scenario: Scenario | None = None) -> str:
+    """What the plan collided with: ``"obstacle 2"``, ``"the map"`` or the workspace bounds
+    (with their corners when ``scenario`` is given)."""
+    c = result.collision
+    if c is None:
+        return ""
+    if c.obstacle == "map":
+        return "the map"
+    if c.obstacle == "workspace":
+        return workspace_text(scenario) if scenario is not None else "the workspace bounds"
+    return f"obstacle {c.obstacle}"
+
+
+def draw_result(ax: Axes, result: PlanResult, color: str, label: str | None = None, index: int = 0, style: str | None = None,
+                scenario: Scenario | None = None) -> Any:
+    """One plan on ``ax``: the path in ``color`` and line style ``style`` (default the
+    preset's own, :func:`planner_style`), labelled ``"<label or planner>: <status> (<n>
+    steps)"``; later paths (``index`` > 0) are drawn thinner and on top so that overlapping
+    paths stay visible. Then its marks, each kind once in the legend:
+
+    - the escapes, each kind its own marker at its point (virtual target, virtual obstacle,
+      where boundary following left the boundary, where a random walk ended), and the steps
+      that boundary following (dotted) and random walks (dash-dotted) took over, in black;
+    - ``stall point``: an open square where each escape was triggered, and at the end of a
+      path that ended in ``local_minimum``;
+    - ``collision``: a red cross at the contact, labelled with what was hit (the workspace
+      bounds with their corners when ``scenario`` is given);
+    - the ``guided`` planner's global path, thin and grey.
+
+    Returns the path's line."""
     p = result.path
     text = label or result.planner or "plan"
     if len(result.guide):
-        ax.plot(result.guide[:, 0], result.guide[:, 1], "-", color="0.45", lw=0.9, zorder=3, label="global path (guided)")
-    ax.plot(p[:, 0], p[:, 1], "-" if index == 0 else "--", color=color, lw=max(1.4, 3.4 - 1.2 * index), zorder=4 + 0.1 * index,
-            label=plain_text(f"{text}: {result.status} ({result.steps} steps)"))
-    # One legend entry per kind of escape on the whole picture.
-    seen: set[str] = ax.__dict__.setdefault("_apfplan_escape_labels", set())
+        ax.plot(result.guide[:, 0], result.guide[:, 1], "-", color="0.45", lw=0.9, zorder=3, label=_once(ax, "global path (guided)"))
+    (line,) = ax.plot(p[:, 0], p[:, 1], style or planner_style(result.planner, index), color=color, lw=max(1.4, 3.4 - 1.2 * index),
+                      zorder=4 + 0.1 * index, label=plain_text(f"{text}: {result.status} ({result.steps} steps)"))
     for kind, seg in escape_segments(result):
-        ax.plot(seg[:, 0], seg[:, 1], ":" if kind == "boundary-following" else "-.", color="k", lw=1.6, zorder=5,
-                label=kind if kind not in seen else None)
-        seen.add(kind)
-    shown = seen
+        ax.plot(seg[:, 0], seg[:, 1], ":" if kind == "boundary-following" else "-.", color="k", lw=1.6, zorder=5, label=_once(ax, kind))
     for e in result.escapes:
         marker, name = ESCAPE_STYLE.get(e.kind, ("P", e.kind))
-        ax.plot(*e.target, marker=marker, ms=8, color=color, mec="k", zorder=6, ls="none", label=name if name not in shown else None)
-        shown.add(name)
-        ax.plot(*e.stall_point, marker="s", ms=5, mfc="none", mec=color, zorder=6, ls="none")
+        ax.plot(*e.target, marker=marker, ms=8, color=color, mec="k", zorder=6, ls="none", label=_once(ax, name))
+        ax.plot(*e.stall_point, marker="s", ms=6, mfc="none", mec=color, mew=1.4, zorder=6, ls="none", label=_once(ax, "stall point"))
+    if result.status == "local_minimum" and len(p):
+        ax.plot(*p[-1], marker="s", ms=9, mfc="none", mec=color, mew=1.8, zorder=6, ls="none", label=_once(ax, "stall point"))
+    c = result.collision
+    if c is not None:
+        ax.plot(*c.point, marker="X", ms=11, color="#e41a1c", mec="k", zorder=7, ls="none",
+                label=plain_text(f"collision of {text} with {collision_text(result, scenario)} (t = {c.time:.3g} s)"))
+    return line
 
 
 def figure(size_px: tuple[int, int] = (1000, 800), dpi: int = 100, ncols: int = 1) -> tuple[Figure, list[Axes]]:
@@ -204,25 +323,54 @@ def figure(size_px: tuple[int, int] = (1000, 800), dpi: int = 100, ncols: int = 
     return fig, list(axes[0])
 
 
+#: Where :func:`plot_plans` puts the legend: outside the map, to its right.
+LEGEND_OUTSIDE: dict[str, Any] = dict(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, fontsize=8, framealpha=0.9)
+
+
 def plot_plans(
     scenario: Scenario,
     results: Sequence[PlanResult],
     field_planner: str | None = None,
     show_field: bool = False,
-    size_px: tuple[int, int] = (1000, 800),
+    size_px: tuple[int, int] | None = None,
     dpi: int = 100,
     title: str | None = None,
+    ax: Axes | None = None,
 ) -> Figure:
-    """One picture: the scenario, every result's path, optionally one planner's field."""
-    fig, (ax,) = figure(size_px, dpi)
-    if show_field:
-        draw_field(ax, scenario, field_planner or (results[0].planner if results else None))
+    """One picture: the scenario, every result's path (its preset's colour and line style,
+    :func:`draw_result`), optionally one planner's field with a colourbar naming it
+    (``field_planner``, default the first result's), and for a scene with moving obstacles
+    their tracks over the plans' time and their pose at its end (:func:`draw_moving`) with the
+    robot's speed in the title. The legend is outside the map, to its right.
+
+    ``size_px`` is the image size in pixels (default 1250 × 800: a 1000 × 800 map and room for
+    the legend); with ``ax`` the picture is drawn into that axes of your own figure (``size_px``
+    and ``dpi`` are then unused) and its figure is returned."""
+    if ax is None:
+        fig, (ax,) = figure(size_px or (1250, 800), dpi)
+        own = True
+    else:
+        fig, own = ax.get_figure(root=True), False  # type: ignore[assignment]
+    planner = field_planner or (results[0].planner if results else None)
+    filled = draw_field(ax, scenario, planner) if show_field else None  # under the scene
     draw_scenario(ax, scenario)
+    draw_moving(ax, scenario, plan_end_time(results))
     for i, r in enumerate(results):
-        draw_result(ax, r, planner_color(r.planner, i), index=i)
-    ax.set_title(plain_text(title or scenario.name))
-    ax.legend(loc="best", fontsize=8, framealpha=0.85)
-    fig.tight_layout()
+        draw_result(ax, r, planner_color(r.planner, i), index=i, scenario=scenario)
+    lines = [title or scenario.name]
+    extra = [x for x in (speed_note(scenario, [r.planner for r in results]), f"field: {planner or DEFAULT_PRESET}" if show_field else "") if x]
+    if extra:
+        lines.append(", ".join(extra))
+    ax.set_title(plain_text("\n".join(lines)), fontsize=10 if len(lines) > 1 else None)
+    if show_field:
+        field_colorbar(ax, filled, scenario, planner)
+    ax.legend(**LEGEND_OUTSIDE)
+    if own:
+        import warnings
+
+        with warnings.catch_warnings():  # a picture too small for map and legend: best effort
+            warnings.filterwarnings("ignore", "Tight layout not applied", UserWarning)
+            fig.tight_layout()
     return fig
 
 
@@ -256,7 +404,7 @@ def plot_snapshots(
         for j, r in enumerate(results):
             k = min(len(r.path) - 1, int(round(t / r.time_step)))
             col = planner_color(r.planner, j)
-            ax.plot(r.path[: k + 1, 0], r.path[: k + 1, 1], "-" if j == 0 else "--", color=col, lw=max(1.4, 3.0 - 1.0 * j), zorder=4 + 0.1 * j,
+            ax.plot(r.path[: k + 1, 0], r.path[: k + 1, 1], planner_style(r.planner, j), color=col, lw=max(1.4, 3.0 - 1.0 * j), zorder=4 + 0.1 * j,
                     label=plain_text(f"{r.planner}: {r.status}") if ax is axes[0] else None)
             ax.plot(*r.path[k], marker="o", ms=7, color=col, mec="k", zorder=6, ls="none")
         ax.set_title(plain_text(f"({letter}) t = {t:g} s"))

@@ -12,8 +12,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     scenario_args(q)
     q.add_argument("--planner", "-p", action="append", default=[], help="preset to plan and draw (repeatable)")
     q.add_argument("--compare", type=planners, default=[], metavar="P1,P2", help="several presets on one picture")
-    q.add_argument("--field", action="store_true", help="potential contours and force arrows of the first planner")
-    q.add_argument("--size", type=size, default=None, metavar="WxH", help="image size in pixels (default 1000x800; 1500x520 with --at)")
+    q.add_argument("--field", action="store_true", help="potential contours and force arrows of the first planner, with a colourbar naming it")
+    q.add_argument("--size", type=size, default=None, metavar="WxH",
+                   help="image size in pixels (default 1250x800: the map and the legend to its right; 1500x520 with --at)")
     q.add_argument("--at", type=times, default=None, metavar="T1,T2,...", help="snapshots at these times (seconds), side by side")
     q.add_argument("-o", "--output", required=True, help="out.png, out.svg or out.pdf")
     q.set_defaults(run=run)
@@ -33,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
 
         fig = plot_snapshots(sc, results, args.at, size_px=args.size or (1500, 520))
     else:
-        fig = plot_plans(sc, results, show_field=args.field, size_px=args.size or (1000, 800))
+        fig = plot_plans(sc, results, show_field=args.field, size_px=args.size)
     save(fig, args.output)
     print(f"wrote {safe(args.output)}")
     return EXIT_OK
