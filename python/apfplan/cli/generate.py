@@ -9,7 +9,11 @@ from ._common import EXIT_OK, count_type, safe, seed
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    q = sub.add_parser("generate", help="write a generated benchmark family as scenario files")
+    q = sub.add_parser("generate", help="write a generated benchmark family as scenario files",
+                       description="Write a generated benchmark family as scenario files. The scenes have no walls "
+                                   "(workspace walls: false, the default): a plan pushed out of the workspace ends in "
+                                   "`collision` with the workspace bounds. Add walls: true to a file's workspace to make "
+                                   "the bounds repel.")
     q.add_argument("family", help="random, gnron, u-trap, narrow-gap or lattice")
     q.add_argument("--count", type=count_type, default=20, help="scenarios to write (1 to 10^6)")
     q.add_argument("--seed", type=seed, default=0)

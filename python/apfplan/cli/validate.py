@@ -31,4 +31,11 @@ def run(args: argparse.Namespace) -> int:
     if m:
         extra = f", a map of {m.width} x {m.height} cells of {m.resolution:g}"
     print(f"ok: {safe(sc.name)}: {len(sc.obstacles)} obstacles{extra}, start {sc.start.tolist()}, goal {sc.goal.tolist()}")
+    if sc.moving:
+        from ..plotting import speed_note
+
+        # The robot's step is a length per planner step and time_step (default 1) the seconds
+        # per step, so among moving obstacles the step is also a speed: say which.
+        print(f"  {len(sc.moving)} moving; {speed_note(sc, [None])} of the scenario's planner; "
+              "set time_step or planner.step to change it")
     return EXIT_OK
