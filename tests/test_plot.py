@@ -328,3 +328,26 @@ def test_animation_paths_use_preset_styles(monkeypatch, tmp_path, bundled):
     finally:
         for f in figs:
             real_close(f)
+
+
+def test_readme_own_figures_example_runs(tmp_path, monkeypatch):
+    from pathlib import Path
+
+    import matplotlib.pyplot as plt
+
+    text = (Path(__file__).parents[1] / "README.md").read_text(encoding="utf-8")
+    section = text[text.index("### Your own figures"):]
+    code = section[section.index("```python\n") + 10:]
+    code = code[:code.index("```")]
+    monkeypatch.chdir(tmp_path)
+    ns: dict = {}
+    exec(compile(code, "README.md", "exec"), ns)
+    try:
+        fig = ns["fig"]
+        left, right, cbar = fig.axes
+        assert "potential of paper" in cbar.get_xlabel()
+        assert right.get_title() == "the paper's field" and left.get_legend() is not None
+        with Image.open(tmp_path / "two-panels.png") as img:
+            assert _has_colour(img, PLANNER_COLORS["traditional"]) and _has_colour(img, PLANNER_COLORS["paper"])
+    finally:
+        plt.close("all")

@@ -202,7 +202,7 @@ def field_colorbar(ax: Axes, filled: Any, scenario: Scenario, planner: str | Non
     labelled with the planner whose field it is; None when ``filled`` is None."""
     if filled is None:
         return None
-    cb = ax.figure.colorbar(filled, ax=ax, orientation="horizontal", fraction=0.05, pad=0.08, aspect=40)
+    cb = ax.figure.colorbar(filled, ax=ax, orientation="horizontal", fraction=0.05, pad=0.1, aspect=40)
     cb.set_label(field_label(scenario, planner), fontsize=8)
     cb.ax.tick_params(labelsize=7)
     return cb
