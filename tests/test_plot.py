@@ -351,3 +351,21 @@ def test_readme_own_figures_example_runs(tmp_path, monkeypatch):
             assert _has_colour(img, PLANNER_COLORS["traditional"]) and _has_colour(img, PLANNER_COLORS["paper"])
     finally:
         plt.close("all")
+
+
+def test_snapshots_legend_under_the_panels_and_speed_in_title(bundled):
+    from apfplan.plotting import plot_snapshots
+
+    sc = bundled["paper-fig4"]
+    results = [apfplan.plan(sc, planner=p) for p in ("traditional", "paper")]
+    fig = plot_snapshots(sc, results, [0.0, 10.0, 20.0])
+    try:
+        fig.canvas.draw()
+        (legend,) = fig.legends
+        assert [t.get_text() for t in legend.get_texts()][-2:] == ["traditional: reached", "paper: reached"]
+        assert legend.get_window_extent().y1 <= min(ax.get_window_extent().y0 for ax in fig.axes)
+        assert all(ax.get_legend() is None for ax in fig.axes)
+        step = float(sc.planner_params("paper")["step"])
+        assert fig.get_suptitle() == f"paper-fig4: robot speed {step / sc.time_step:.3g} units/s (step {step:.3g} / time_step {sc.time_step:g} s)"
+    finally:
+        _close(fig)

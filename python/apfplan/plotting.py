@@ -392,7 +392,8 @@ def plot_snapshots(
 ) -> Figure:
     """Side-by-side snapshots at the given times, like the paper's Fig. 4 (a), (b), (c):
     obstacles in their poses then, the moving obstacles' tracks so far, and each robot's path
-    up to that time."""
+    up to that time (its preset's colour and line style). One legend under the panels; the
+    robot's speed (step / time_step) in the title of a scene with moving obstacles."""
     fig, axes = figure(size_px, dpi, ncols=len(times))
     moving = scenario.moving
     for ax, t, letter in zip(axes, times, "abcdefghijklmnopqrstuvwxyz"):
@@ -408,7 +409,18 @@ def plot_snapshots(
                     label=plain_text(f"{r.planner}: {r.status}") if ax is axes[0] else None)
             ax.plot(*r.path[k], marker="o", ms=7, color=col, mec="k", zorder=6, ls="none")
         ax.set_title(plain_text(f"({letter}) t = {t:g} s"))
-    axes[0].legend(loc="lower right", fontsize=8, framealpha=0.85)
-    fig.suptitle(plain_text(scenario.name))
-    fig.tight_layout()
+    # One legend for all panels, under them, where it covers no map.
+    handles, labels = axes[0].get_legend_handles_labels()
+    bottom = 0.0
+    if handles:
+        ncol = min(len(handles), 4)
+        fig.legend(handles, labels, loc="lower center", ncol=ncol, fontsize=8, frameon=False)
+        bottom = min(0.4, (-(-len(handles) // ncol) * 16 + 8) / size_px[1])
+    note = speed_note(scenario, [r.planner for r in results])
+    fig.suptitle(plain_text(scenario.name + (f": {note}" if note else "")))
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", "Tight layout not applied", UserWarning)
+        fig.tight_layout(rect=(0.0, bottom, 1.0, 1.0))
     return fig
