@@ -1,4 +1,4 @@
-"""Sweep speed: 1,000 generated scenarios x the five APF presets, and plan_many scaling.
+"""Sweep speed: 1,000 generated scenarios x every preset of the catalogue, and plan_many scaling.
 
     .venv/bin/python benchmarks/bench_sweep.py
 """
