@@ -325,6 +325,8 @@ def test_animation_paths_use_preset_styles(monkeypatch, tmp_path, bundled):
         for n in ("paper", dashed):
             assert lines[n].get_linestyle() == PLANNER_STYLES[n]
             assert to_hex(lines[n].get_color()) == PLANNER_COLORS[n]
+        step = float(sc.planner_params("paper")["step"])
+        assert fig.axes[0].get_title() == f"paper-fig4\nrobot speed {step / sc.time_step:.3g} units/s (step {step:.3g} / time_step {sc.time_step:g} s)"
     finally:
         for f in figs:
             real_close(f)

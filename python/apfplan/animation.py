@@ -19,6 +19,7 @@ from .plotting import (
     planner_color,
     planner_style,
     reference_track,
+    speed_note,
     update_patches,
 )
 from .scenario import Scenario
@@ -204,7 +205,8 @@ def animate(
                     family="monospace", bbox=dict(fc="white", ec="0.7", alpha=0.85))
     dynamic.append(clock)
     ax.legend(loc="lower right", fontsize=8, framealpha=0.85)
-    ax.set_title(plain_text(scenario.name))
+    note = speed_note(scenario, [r.planner for r in results])  # the step is a speed here: say which
+    ax.set_title(plain_text(scenario.name + (f"\n{note}" if note else "")), fontsize=10 if note else None)
     fig.tight_layout()
     for a in dynamic:
         a.set_animated(True)
