@@ -17,7 +17,9 @@ from .plotting import (
     figure,
     plain_text,
     planner_color,
+    planner_style,
     reference_track,
+    speed_note,
     update_patches,
 )
 from .scenario import Scenario
@@ -188,7 +190,7 @@ def animate(
     robots = []
     for j, r in enumerate(results):
         col = planner_color(r.planner, j)
-        line = ax.plot([], [], "-" if j == 0 else "--", color=col, lw=max(1.4, 3.0 - 1.0 * j), zorder=4,
+        line = ax.plot([], [], planner_style(r.planner, j), color=col, lw=max(1.4, 3.0 - 1.0 * j), zorder=4,
                        label=plain_text(f"{r.planner}: {r.status}"))[0]
         dot = ax.plot([], [], marker="o", ms=8, color=col, mec="k", zorder=6, ls="none")[0]
         vt = ax.plot([], [], marker="P", ms=10, color=col, mec="k", zorder=6, ls="none")[0]
@@ -203,7 +205,8 @@ def animate(
                     family="monospace", bbox=dict(fc="white", ec="0.7", alpha=0.85))
     dynamic.append(clock)
     ax.legend(loc="lower right", fontsize=8, framealpha=0.85)
-    ax.set_title(plain_text(scenario.name))
+    note = speed_note(scenario, [r.planner for r in results])  # the step is a speed here: say which
+    ax.set_title(plain_text(scenario.name + (f"\n{note}" if note else "")), fontsize=10 if note else None)
     fig.tight_layout()
     for a in dynamic:
         a.set_animated(True)
