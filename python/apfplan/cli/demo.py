@@ -42,7 +42,7 @@ def run(args: argparse.Namespace) -> int:
             colour = "green" if r.reached else "red"
             t.add_row(name, r.planner, f"[{colour}]{r.status}[/{colour}]", str(r.steps), f"{r.path_length:.1f}",
                       f"{r.min_clearance:.2f}", str(len(r.escapes)), f"{r.compute_time_s * 1e3:.3f} ms")
-        save(plot_plans(sc, results, size_px=(900, 740)), str(out / f"{name}.png"))
+        save(plot_plans(sc, results, size_px=(1150, 740)), str(out / f"{name}.png"))
     sc = load("paper-fig3")
     save(plot_plans(sc, [plan(sc, planner="traditional"), plan(sc, planner="paper")], show_field=True, field_planner="paper",
                     title="paper-fig3: traditional vs paper, with the paper's field"), str(out / "paper-fig3-field.png"))
@@ -64,21 +64,21 @@ def run(args: argparse.Namespace) -> int:
 
     office = load("office-map")
     office_results = [plan(office, planner=p) for p in args.planners]
-    save(plot_plans(office, office_results, size_px=(900, 700), title="office-map: a ROS map_server map"), str(out / "office-map.png"))
+    save(plot_plans(office, office_results, size_px=(1150, 700), title="office-map: a ROS map_server map"), str(out / "office-map.png"))
     scen = bundled_map_dir() / "rooms-64.map.scen"
     problem = [p for p in read_scen(scen) if p.line == DEMO_SCEN_LINE]
     rooms = scen_scenarios(scen, problem)[0]
-    save(plot_plans(rooms, [plan(rooms, planner=p) for p in args.planners], size_px=(820, 820),
+    save(plot_plans(rooms, [plan(rooms, planner=p) for p in args.planners], size_px=(1070, 820),
                     title=f"rooms-64.map (MovingAI), .scen line {DEMO_SCEN_LINE}"), str(out / "rooms-64-map.png"))
     # Escapes beyond the paper: a U-trap and a cluttered lattice, with the escape steps drawn.
     from ..bench import generate
 
     utrap = load("u-trap")
-    save(plot_plans(utrap, [plan(utrap, planner=p) for p in ESCAPE_DEMO], size_px=(900, 740),
+    save(plot_plans(utrap, [plan(utrap, planner=p) for p in ESCAPE_DEMO], size_px=(1150, 740),
                     title="u-trap: the paper's method stalls; boundary following and the guided planner get out"),
          str(out / "u-trap-escapes.png"))
     lattice = generate("lattice", 1, 1)[0]
-    save(plot_plans(lattice, [plan(lattice, planner=p) for p in ("paper", "paper+boundary", "paper+boundary+smooth")], size_px=(1000, 720),
+    save(plot_plans(lattice, [plan(lattice, planner=p) for p in ("paper", "paper+boundary", "paper+boundary+smooth")], size_px=(1250, 720),
                     title="lattice: paper vs paper+boundary (and smoothed)"), str(out / "lattice-escapes.png"))
     Console(width=140).print(t)
     print(f"pictures written to {safe(out)}/ (paper-fig4.gif is the animation of the moving-obstacle scene; "
