@@ -48,7 +48,9 @@ def report(results: str | os.PathLike[str], outdir: str | os.PathLike[str]) -> P
     save(fig, str(out / "success.png"))
     for key, fname, ylabel, log in (("length_ratio", "length_ratio.png", "path length / optimum (reached runs)", False),
                                     ("compute_time_s", "compute_time.png", "compute time (s)", True)):
-        fig, axes = plt.subplots(1, len(fams), figsize=(max(8, 3 * len(fams)), 4.2), dpi=100, squeeze=False)
+        # Room for every planner's label under every box (vertical, 7 pt: about 0.16 in each).
+        per_family = max(3.0, 0.22 * len(planners) + 0.8)
+        fig, axes = plt.subplots(1, len(fams), figsize=(max(8, per_family * len(fams)), 5.2), dpi=100, squeeze=False)
         for ax, f in zip(axes[0], fams):
             data, labels = [], []
             for p in planners:
@@ -60,7 +62,7 @@ def report(results: str | os.PathLike[str], outdir: str | os.PathLike[str]) -> P
                     labels.append(p)
             if data:
                 ax.boxplot(data, showfliers=False)
-                ax.set_xticks(range(1, len(labels) + 1), labels, rotation=60, fontsize=7)
+                ax.set_xticks(range(1, len(labels) + 1), labels, rotation=90, fontsize=7)
             if log:
                 ax.set_yscale("log")
             ax.set_title(f)
