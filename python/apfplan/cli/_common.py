@@ -213,6 +213,13 @@ def scenario_args(q: argparse.ArgumentParser) -> None:
     map_args(q)
 
 
+def planner_args(q: argparse.ArgumentParser, verb: str, together: str) -> None:
+    """``--planner`` (repeatable) and ``--compare P1,P2``: the presets a command plans and
+    ``verb``s (draw, animate), several ``together`` (on one picture, in one animation)."""
+    q.add_argument("--planner", "-p", action="append", default=[], help=f"preset to plan and {verb} (repeatable)")
+    q.add_argument("--compare", type=planners, default=[], metavar="P1,P2", help=f"several presets {together}")
+
+
 def preset_names() -> list[str]:
     from ..planning import presets
 

@@ -14,14 +14,13 @@ if TYPE_CHECKING:
     from ..planning import PlanResult
     from ..scenario import Scenario
 
-from ._common import EXIT_OK, UsageError, fps, load_scenario, planners, refuse_inputs, safe, scenario_args, scenario_inputs, seconds, size
+from ._common import EXIT_OK, UsageError, fps, load_scenario, planner_args, refuse_inputs, safe, scenario_args, scenario_inputs, seconds, size
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     q = sub.add_parser("animate", help="an animation of one or more plans (moving obstacles, virtual targets, clock)")
     scenario_args(q)
-    q.add_argument("--planner", "-p", action="append", default=[], help="preset to plan and animate (repeatable)")
-    q.add_argument("--compare", type=planners, default=[], metavar="P1,P2", help="several presets in one animation")
+    planner_args(q, "animate", "in one animation")
     q.add_argument("--field", action="store_true", help="the first planner's potential under the scene, frame by frame")
     q.add_argument("--fps", type=fps, default=20, help="frames per second (default 20)")
     q.add_argument("--duration", type=seconds, default=10.0, metavar="SECONDS",

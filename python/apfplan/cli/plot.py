@@ -4,14 +4,13 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import EXIT_OK, check_image_suffix, load_scenario, planners, refuse_inputs, safe, scenario_args, scenario_inputs, size, times
+from ._common import EXIT_OK, check_image_suffix, load_scenario, planner_args, refuse_inputs, safe, scenario_args, scenario_inputs, size, times
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     q = sub.add_parser("plot", help="draw a scenario with one or more plans")
     scenario_args(q)
-    q.add_argument("--planner", "-p", action="append", default=[], help="preset to plan and draw (repeatable)")
-    q.add_argument("--compare", type=planners, default=[], metavar="P1,P2", help="several presets on one picture")
+    planner_args(q, "draw", "on one picture")
     q.add_argument("--field", action="store_true", help="potential contours and force arrows of the first planner, with a colourbar naming it")
     q.add_argument("--size", type=size, default=None, metavar="WxH",
                    help="image size in pixels (default 1250x800: the map and the legend to its right; 1500x520 with --at)")
