@@ -116,6 +116,22 @@ pub(super) fn moving_contact(ob: &Shape, m: &ObstacleMotion, a: Vec2, b: Vec2, r
 }
 
 impl World {
+    /// The swept test against the obstacles of a world where none moves (the common case,
+    /// kept a tight loop).
+    fn static_contact(&self, a: Vec2, b: Vec2, r: f64, reach: f64, t0: f64, dt: f64) -> Option<Hit> {
+        for (i, ob) in self.obstacles.iter().enumerate() {
+            if ob.distance_lower_bound(a) > reach {
+                continue;
+            }
+            let d = distance_segment_shape(a, b, ob);
+            if d <= r {
+                let tau = first_contact(a, b, ob, r);
+                return Some(Hit { contact: Contact::Obstacle(i), time: t0 + dt * tau, clearance: d - r });
+            }
+        }
+        None
+    }
+
     /// Something a disc of radius `r` sweeping from `a` to `b` touches, if any: an exact
     /// segment–shape test, so a step cannot jump over a thin obstacle. Obstacles at rest.
     pub fn swept_contact(&self, a: Vec2, b: Vec2, r: f64) -> Option<Contact> {
@@ -149,10 +165,16 @@ impl World {
                 }
             }
         }
+        // No static obstacle can be reached within the step when the clearance at `a` exceeds
+        // the step's length (loop-invariant: decided once).
+        let statics_clear = clearance_at_a > len;
+        if self.motions.is_empty() {
+            return if statics_clear { None } else { self.static_contact(a, b, r, reach, t0, dt) };
+        }
         for (i, ob) in self.obstacles.iter().enumerate() {
             match self.motion(i) {
                 None => {
-                    if clearance_at_a > len || ob.distance_lower_bound(a) > reach {
+                    if statics_clear || ob.distance_lower_bound(a) > reach {
                         continue;
                     }
                     let d = distance_segment_shape(a, b, ob);
