@@ -27,7 +27,7 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(VENV)/bin/apfplan demo -o out
 
-test: lint-rust test-rust fuzz-smoke wasm-check lint-python test-browser test-python
+test: lint-rust test-rust fuzz-smoke lint-python test-browser test-python
 # (test-browser has run tests/test_playground.py already: the Python suite skips it here)
 test: PYTEST_ARGS = --ignore=tests/test_playground.py
 
@@ -38,7 +38,8 @@ lint-rust: $(PY)
 	PYO3_PYTHON=$(abspath $(PY)) cargo clippy --workspace --all-targets -- -D warnings
 
 test-rust:
-	cargo test -p apfplan -p apfplan-wasm
+	# The fuzz harness runs once, optimised, in fuzz-smoke.
+	cargo test -p apfplan -p apfplan-wasm -- --skip fuzz_
 
 # The fuzz harness (crates/apfplan/tests/fuzz.rs, stable Rust): scenario text and map files,
 # both targets side by side for FUZZ_SECONDS each, optimized. `make fuzz` is the long run

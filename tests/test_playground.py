@@ -86,10 +86,10 @@ def page(browser, url):
 def test_page_loads_without_console_errors(page):
     assert page.errors == []
     cat = page.js("() => window.apfPlayground.state.catalog")
-    assert [p["name"] for p, _ in zip(cat["presets"], range(99))] == [n for n, _ in apfplan.presets()]
     assert set(cat["scenes"]) >= {"paper-fig3", "paper-fig4", "u-trap"}
-    assert cat["statuses"] == ["reached", "collision", "local_minimum", "unreachable", "max_steps"]
-    assert "virtual-target" in cat["escape_kinds"]
+    # The core's own catalogue, the same as the Python package's.
+    assert cat["statuses"] == apfplan.catalogue.CATALOGUE["statuses"]
+    assert cat["presets"] == apfplan.catalogue.CATALOGUE["presets"] and cat["default_preset"] == apfplan.DEFAULT_PRESET
     assert "paper-fig3 with paper: reached" in page.page.inner_text("#status")
     assert page.page.is_hidden("#error")
 

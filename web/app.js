@@ -95,7 +95,7 @@ function loadText(text, source, { preset = null, overrides = {}, t = 0 } = {}) {
   S.spec = d.spec;
   S.source = source;
   S.name = d.spec.name || source.replace(/^.*\//, "").replace(/\.(ya?ml|json)$/i, "") || "scenario";
-  S.preset = preset || d.spec.planner?.preset || "paper";
+  S.preset = preset || d.spec.planner?.preset || S.catalog.default_preset;
   S.overrides = clone(overrides || {});
   S.selected = null;
   S.t = t;

@@ -17,7 +17,7 @@
 
 use apfplan::field::evaluate_field_at;
 use apfplan::geometry::Shape;
-use apfplan::planner::{plan_in, EscapeKind, LeaveRule, Motion, Placement, PlannerParams, Preset, Status, TurnSide};
+use apfplan::planner::{plan_in, PlannerParams, Preset};
 use apfplan::scenario::{parse_preset, PlannerSpec};
 use apfplan::{Scenario, ScenarioError, Vec2};
 use serde_json::{json, Value};
@@ -30,9 +30,6 @@ thread_local! {
     static FIELD: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
     static SCENARIO: RefCell<Option<Scenario>> = const { RefCell::new(None) };
 }
-
-/// Every status the planner can report, in the order of `Status`'s declaration.
-pub const STATUSES: [Status; 5] = Status::ALL;
 
 // --- memory -----------------------------------------------------------------------------
 
@@ -124,16 +121,13 @@ pub mod api {
         }
     }
 
-    /// The catalogues: presets with summaries, statuses, escape kinds, bundled scene names.
+    /// The core's catalogues (statuses, escape kinds, presets, default preset, families,
+    /// limits), with the bundled scene names and the version.
     pub fn catalog() -> Value {
-        json!({
-            "version": env!("CARGO_PKG_VERSION"),
-            "presets": Preset::ALL.iter().map(|p| json!({"name": p.name(), "summary": p.summary(), "pure_apf": p.is_pure_apf()})).collect::<Vec<_>>(),
-            "statuses": STATUSES.iter().map(|s| s.as_str()).collect::<Vec<_>>(),
-            "escape_kinds": EscapeKind::ALL.iter().map(|k| k.name()).collect::<Vec<_>>(),
-            "default_preset": Preset::DEFAULT.name(),
-            "scenes": SCENES.iter().map(|(n, _)| *n).collect::<Vec<_>>(),
-        })
+        let mut c = serde_json::to_value(apfplan::catalogue::catalogue()).expect("the catalogue serialises");
+        c["version"] = json!(env!("CARGO_PKG_VERSION"));
+        c["scenes"] = json!(SCENES.iter().map(|(n, _)| *n).collect::<Vec<_>>());
+        c
     }
 
     /// `{"name"}` → `{"name", "text"}`: a bundled scenario's YAML.
@@ -293,9 +287,12 @@ pub mod api {
         Ok((preset, planner_params(sc, preset, overrides).map_err(msg)?))
     }
 
-    /// The name the CLI prints for the planner: the given preset, the file's, or `paper`.
+    /// The name the CLI prints for the planner: the given preset, the file's, or the default.
     fn planner_name(sc: &Scenario, preset: Option<Preset>) -> String {
-        preset.map(|p| p.name().to_string()).or_else(|| sc.spec.planner.as_ref().and_then(|p| p.preset.clone())).unwrap_or_else(|| "paper".to_string())
+        preset
+            .map(|p| p.name().to_string())
+            .or_else(|| sc.spec.planner.as_ref().and_then(|p| p.preset.clone()))
+            .unwrap_or_else(|| Preset::DEFAULT.name().to_string())
     }
 
     /// `{"preset"?, "overrides"?}` → the plan on the current scenario (see [`plan_on`]).
@@ -333,7 +330,7 @@ pub mod api {
             })).collect::<Vec<_>>(),
             "collision": collision,
             "guide": r.guide.iter().map(|&q| pair(q)).collect::<Vec<_>>(),
-            "params": params_json(&p),
+            "params": serde_json::to_value(PlannerSpec::of(&p)).map_err(|e| e.to_string())?,
         }))
     }
 
@@ -353,7 +350,11 @@ pub mod api {
 
     /// `{"preset"?, "overrides"?}` → the resolved parameters only.
     pub fn resolved(req: &Value) -> Result<Value, String> {
-        with_current(|sc| Ok(json!({"planner": planner_name(sc, params(sc, req)?.0), "params": params_json(&params(sc, req)?.1)})))
+        with_current(|sc| {
+            Ok(
+                json!({"planner": planner_name(sc, params(sc, req)?.0), "params": serde_json::to_value(PlannerSpec::of(&params(sc, req)?.1)).map_err(|e| e.to_string())?}),
+            )
+        })
     }
 
     /// `{"t"}` → the obstacles' shapes at time t.
@@ -408,57 +409,6 @@ pub mod api {
             Some(text) => Ok(json!({"yaml": load_scenario(text, &settings_of(req)?)?.to_yaml()})),
             None => export(),
         }
-    }
-
-    /// The resolved parameters in the scenario schema's own shape (as the Python bindings'
-    /// `planner_params`), so the page's sliders start at the preset's values.
-    pub fn params_json(p: &PlannerParams) -> Value {
-        let f = &p.field;
-        let attractive = match f.attractive.kind {
-            apfplan::field::AttractiveKind::Quadratic => json!({"kind": "quadratic", "gain": f.attractive.gain}),
-            apfplan::field::AttractiveKind::Conic { switch_distance } => {
-                json!({"kind": "conic", "gain": f.attractive.gain, "switch_distance": switch_distance})
-            }
-        };
-        let repulsive = json!({
-            "kind": match f.repulsive.kind { apfplan::field::RepulsiveKind::Paper => "paper", apfplan::field::RepulsiveKind::Khatib => "khatib" },
-            "gain": f.repulsive.gain, "influence": f.repulsive.influence, "velocity_gain": f.repulsive.velocity_gain,
-        });
-        let goal_factor = match f.goal_factor {
-            apfplan::field::GoalFactor::None => json!({"kind": "none"}),
-            apfplan::field::GoalFactor::Exponential { scale } => json!({"kind": "exponential", "scale": scale}),
-            apfplan::field::GoalFactor::Power { scale, exponent } => json!({"kind": "power", "scale": scale, "exponent": exponent}),
-        };
-        let e = &p.escape;
-        let vt = &e.virtual_target;
-        let bf = &e.boundary;
-        let chain: Vec<&str> = e.chain().map(EscapeKind::name).collect();
-        let escape = json!({
-            "kind": match chain.len() { 0 => json!("none"), 1 => json!(chain[0]), _ => json!(chain) },
-            "max_escapes": e.max_escapes,
-            "placement": match vt.placement { Placement::GoalOffset => "goal-offset", Placement::Lateral => "lateral" },
-            "offset": vt.offset, "lateral": vt.lateral, "gain": vt.gain,
-            "hold_steps": vt.hold_steps, "release_distance": vt.release_distance,
-            "clearance": bf.clearance, "lookahead": bf.lookahead,
-            "leave": match bf.leave { LeaveRule::Distance => "distance", LeaveRule::Bug2 => "bug2" },
-            "side": match bf.side { TurnSide::Auto => "auto", TurnSide::Left => "left", TurnSide::Right => "right" },
-            "walk_steps": e.random_walk.steps, "walk_growth": e.random_walk.growth, "seed": e.random_walk.seed,
-            "obstacle_radius": e.virtual_obstacle.radius, "obstacle_gain": e.virtual_obstacle.gain,
-        });
-        let motion = match p.motion {
-            Motion::Step => json!({"kind": "step"}),
-            Motion::Gradient { alpha } => json!({"kind": "gradient", "alpha": alpha}),
-        };
-        let mut out = json!({
-            "step": p.step, "max_steps": p.max_steps, "goal_tolerance": p.goal_tolerance, "motion": motion,
-            "attractive": attractive, "repulsive": repulsive, "goal_factor": goal_factor, "escape": escape,
-            "smooth": match p.smooth { None => json!(false), Some(m) => json!(m) },
-            "stall": {"force_threshold": p.stall.force_threshold, "window": p.stall.window, "fraction": p.stall.fraction},
-        });
-        if let Some(g) = p.guide {
-            out["guide"] = json!({"lookahead": g.lookahead});
-        }
-        out
     }
 }
 
@@ -544,7 +494,6 @@ mod tests {
             let core = apfplan::scenario::from_json_value::<PlannerSpec>(bad.clone(), "planner").and_then(|o| sc.planner_params(None, Some(&o))).unwrap_err();
             let ours = api::planner_params(&sc, None, Some(&bad)).unwrap_err();
             assert_eq!(ours.path, core.path, "{ours} vs {core}");
-            eprintln!("override error: ours `{ours}`, core `{core}`");
             assert!(ours.line.is_none(), "{ours}");
         }
     }

@@ -1,7 +1,8 @@
 //! One conformance suite over every planner: every preset on every bundled scene (static,
 //! moving, maps) and on generated scenes of every family (proptest over seeds), held to one
 //! contract:
-//! - exactly one status of the catalogue, and an honest one;
+//! - an honest status (the catalogue's names are checked through Python, where a binding could
+//!   emit another);
 //! - no NaN or infinity in any output (an empty world's clearance is the one +∞);
 //! - the path inside the workspace, and every step at most one step length;
 //! - clearance ≥ 0 unless the status is `collision`;
@@ -66,9 +67,6 @@ fn check(sc: &Scenario, preset: Preset) -> Result<(), String> {
     let (w, p) = (&sc.world, &problem.params);
     let ctx = format!("{} / {}: {:?} after {} steps", sc.spec.name.as_deref().unwrap_or("?"), preset.name(), r.status, r.steps);
     let fail = |what: &str| Err(format!("{ctx}: {what}"));
-    if !Status::ALL.contains(&r.status) {
-        return fail("status outside the catalogue");
-    }
     if r.reached() != (r.status == Status::Reached) || r.path.len() != r.steps + 1 || r.steps > p.max_steps {
         return fail("steps or status inconsistent");
     }

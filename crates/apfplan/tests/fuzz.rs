@@ -26,7 +26,7 @@
 //! `FUZZ_INPUT_SECONDS` (per-input limit, default 30), `FUZZ_REPLAY` (run one saved input).
 
 use apfplan::map::{decode_image, parse_movingai_map, parse_ros_yaml, parse_scen, ros_occupancy};
-use apfplan::planner::{plan, PlanResult, Preset, Status};
+use apfplan::planner::{plan, PlanResult, Preset};
 use apfplan::scenario::MemoryFiles;
 use apfplan::{geometry::Vec2, Scenario};
 use rand::{Rng, SeedableRng};
@@ -473,12 +473,9 @@ fn finite_point(p: Vec2) -> bool {
     p.x.is_finite() && p.y.is_finite()
 }
 
-/// Every output of a plan finite, and its status one of the catalogue.
+/// Every output of a plan finite.
 fn check_plan(sc: &Scenario, r: &PlanResult, preset: Preset) -> Result<(), String> {
     let bad = |what: &str| Err(format!("{preset:?}: {what} (status {})", r.status));
-    if !matches!(r.status, Status::Reached | Status::Collision | Status::LocalMinimum | Status::Unreachable | Status::MaxSteps) {
-        return bad("status outside the catalogue");
-    }
     if r.path.is_empty() || !r.path.iter().all(|&p| finite_point(p)) {
         return bad("a path point is not finite");
     }

@@ -88,20 +88,15 @@ fn huge_numbers_are_refused_with_their_range_and_never_reach_a_plan_as_nan() {
 
 #[test]
 fn escapes_that_never_move_the_robot_end_the_plan_within_a_bounded_count() {
-    // A goal walled in by a closed ring, the virtual-obstacle escape and a large escape budget:
-    // the bumps piled up at the stall point without a step (quadratic work, 1e5 escapes took
-    // 34 s); now at most a few escapes a step, and the plan ends quickly and honestly.
-    let (w, s, g) = ring_with_gap(0.0);
+    // A robot between a disc and the workspace bound (no walls): every field step would leave
+    // the workspace, a stall; each virtual obstacle placed there leaves it so, and the bumps
+    // piled up at step 0 until `max_escapes` (quadratic work: 1e5 escapes took 34 s). Now at
+    // most a few escapes a step, and the plan ends `local_minimum`.
+    let w = World::new(Vec2::ZERO, Vec2::new(100.0, 100.0), false, vec![Shape::Circle(Circle { center: Vec2::new(3.0, 50.0), radius: 1.5 })]);
     let mut p = Preset::ImprovedVirtualObstacle.params(w.diagonal());
     p.escape.max_escapes = 10_000;
-    let started = std::time::Instant::now();
-    let r = plan_in(&w, s, g, 0.5, &p);
-    assert_ne!(r.status, Status::Reached);
-    assert!(r.escapes.len() <= 10_000);
-    let per_step = r.escapes.iter().fold(std::collections::BTreeMap::<usize, usize>::new(), |mut m, e| {
-        *m.entry(e.step).or_default() += 1;
-        m
-    });
-    assert!(per_step.values().all(|&n| n <= apfplan::planner::escape::MAX_ESCAPES_PER_STEP), "{per_step:?}");
-    assert!(started.elapsed().as_secs() < 60);
+    let r = plan_in(&w, Vec2::new(0.6, 50.0), Vec2::new(90.0, 50.0), 0.5, &p);
+    assert_eq!(r.status, Status::LocalMinimum);
+    assert_eq!(r.steps, 0);
+    assert_eq!(r.escapes.len(), apfplan::planner::escape::MAX_ESCAPES_PER_STEP, "all at step 0, then the cap");
 }

@@ -206,4 +206,26 @@ proptest! {
             prop_assert!(d <= r + 1e-6, "contact reported at t = {} where the separation is {} (dense minimum {} at {tmin})", h.time, d - r, dmin - r);
         }
     }
+
+    /// A world where nothing moves takes its own tight loop, with the start's real clearance
+    /// (which lets it skip every obstacle at once): the same answer as dense sampling.
+    #[test]
+    fn the_static_swept_test_agrees_with_dense_sampling(
+        kind in 0u8..3, cx in 30.0f64..70.0, cy in 30.0f64..70.0, size in 0.5f64..6.0,
+        ax in 20.0f64..80.0, ay in 20.0f64..80.0, step_x in -3.0f64..3.0, step_y in -3.0f64..3.0, r in 0.0f64..3.0,
+    ) {
+        let mut w = world_with(kind, v(cx, cy), size, 3, 0.0, 0.0);
+        w.motions.clear();
+        let (a, b) = (v(ax, ay), v(ax + step_x, ay + step_y));
+        let clearance = w.clearance(a, r).0;
+        let hit = w.swept_contact_during(a, b, r, clearance, &mut PoseCache::at(&w, 0.0), 0.0, 1.0);
+        let (dmin, _) = dense_min(&w, 0, a, b, 0.0, 1.0, 20_000);
+        if dmin < r - 1e-9 {
+            prop_assert!(hit.is_some(), "dense sampling finds separation {}, the swept test nothing", dmin - r);
+        }
+        if let Some(h) = hit {
+            prop_assert!(dmin <= r + 1e-6, "a contact where dense sampling keeps {} clear", dmin - r);
+            prop_assert!(distance_at(&w, 0, a, b, 0.0, 1.0, h.time) <= r + 1e-6);
+        }
+    }
 }

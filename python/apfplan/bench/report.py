@@ -8,7 +8,7 @@ from pathlib import Path
 from ..scenario import ScenarioError
 from .sets import all_planners
 from .store import read_rows
-from .summary import _f, summarize, summary_markdown
+from .summary import _f, is_true, summarize, summary_markdown
 
 
 def report(results: str | os.PathLike[str], outdir: str | os.PathLike[str]) -> Path:
@@ -55,7 +55,7 @@ def report(results: str | os.PathLike[str], outdir: str | os.PathLike[str]) -> P
             data, labels = [], []
             for p in planners:
                 v = [_f(r[key]) for r in rows if r["planner"] == p and r["family"] == f
-                     and (key != "length_ratio" or str(r["reached"]) in ("True", "true", "1"))]
+                     and (key != "length_ratio" or is_true(r["reached"]))]
                 v = [x for x in v if x is not None and (not log or x > 0)]
                 if v:
                     data.append(v)

@@ -13,6 +13,7 @@ from typing import Any
 
 from .._io import decode, read_bytes
 from ..scenario import ScenarioError
+from .summary import is_true
 
 COLUMNS = [
     "scenario", "family", "seed", "index", "planner", "status", "reached", "collision", "steps",
@@ -181,9 +182,10 @@ def _typed(column: str, value: Any) -> Any:
     if value is None or value == "":
         return None
     if column in BOOL_COLUMNS:
-        return str(value) in ("True", "true", "1")
+        return is_true(value)
     if column in INT_COLUMNS:
-        return int(float(value)) if not isinstance(value, int) else value
+        # Exact for every seed up to 2^64 - 1 (a float round trip is not); "12.0" too.
+        return value if isinstance(value, int) else int(value) if str(value).lstrip("-").isdigit() else int(float(value))
     if column in FLOAT_COLUMNS:
         x = float(value)
         return x if math.isfinite(x) else None

@@ -12,6 +12,11 @@ from .sets import all_planners
 TRUE = ("True", "true", "1")
 
 
+def is_true(value: Any) -> bool:
+    """A results-file flag (a bool, or its text in a CSV) as a bool."""
+    return str(value) in TRUE
+
+
 def wilson(successes: int, n: int, z: float = 1.959964) -> tuple[float, float]:
     """Wilson score interval of a binomial proportion (95 % by default)."""
     if n == 0:
@@ -43,12 +48,12 @@ def summarize(rows: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
     out = []
     for (planner, family), rs in sorted(groups.items(), key=lambda kv: (kv[0][1], order.get(kv[0][0], 99), kv[0][0])):
         n = len(rs)
-        ok = sum(str(r["reached"]) in ("True", "true", "1") for r in rs)
+        ok = sum(is_true(r["reached"]) for r in rs)
         lo, hi = wilson(ok, n)
         def med(key: str, only_ok: bool = False, rs: list[dict[str, Any]] = rs) -> float | None:
-            return _median([_f(r[key]) for r in rs if not only_ok or str(r["reached"]) in TRUE])
+            return _median([_f(r[key]) for r in rs if not only_ok or is_true(r["reached"])])
         out.append(dict(planner=planner, family=family, runs=n, reached=ok, success=ok / n if n else 0.0,
-                        ci_low=lo, ci_high=hi, collisions=sum(str(r["collision"]) in ("True", "true", "1") for r in rs),
+                        ci_low=lo, ci_high=hi, collisions=sum(is_true(r["collision"]) for r in rs),
                         median_length_ratio=med("length_ratio", True), median_min_clearance=med("min_clearance", True),
                         median_time_s=med("compute_time_s")))
     return out

@@ -54,6 +54,18 @@ pub(super) fn first_contact(a: Vec2, b: Vec2, shape: &Shape, r: f64) -> f64 {
     hi
 }
 
+/// The exact swept test against static obstacle `i`, skipped cheaply when its lower bound is
+/// beyond `reach` (step length + r).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn static_hit(i: usize, ob: &Shape, a: Vec2, b: Vec2, r: f64, reach: f64, t0: f64, dt: f64) -> Option<Hit> {
+    if ob.distance_lower_bound(a) > reach {
+        return None;
+    }
+    let d = distance_segment_shape(a, b, ob);
+    (d <= r).then(|| Hit { contact: Contact::Obstacle(i), time: t0 + dt * first_contact(a, b, ob, r), clearance: d - r })
+}
+
 /// The adaptive test of one moving obstacle over one step (see the module doc): the time of
 /// the first contact found and the clearance there (distance − r; ≤ 0 for a true contact, 0
 /// for a contact reported because the test could not prove the sub-interval clear).
@@ -119,17 +131,7 @@ impl World {
     /// The swept test against the obstacles of a world where none moves (the common case,
     /// kept a tight loop).
     fn static_contact(&self, a: Vec2, b: Vec2, r: f64, reach: f64, t0: f64, dt: f64) -> Option<Hit> {
-        for (i, ob) in self.obstacles.iter().enumerate() {
-            if ob.distance_lower_bound(a) > reach {
-                continue;
-            }
-            let d = distance_segment_shape(a, b, ob);
-            if d <= r {
-                let tau = first_contact(a, b, ob, r);
-                return Some(Hit { contact: Contact::Obstacle(i), time: t0 + dt * tau, clearance: d - r });
-            }
-        }
-        None
+        self.obstacles.iter().enumerate().find_map(|(i, ob)| static_hit(i, ob, a, b, r, reach, t0, dt))
     }
 
     /// Something a disc of radius `r` sweeping from `a` to `b` touches, if any: an exact
@@ -173,14 +175,10 @@ impl World {
         }
         for (i, ob) in self.obstacles.iter().enumerate() {
             match self.motion(i) {
+                None if statics_clear => {}
                 None => {
-                    if statics_clear || ob.distance_lower_bound(a) > reach {
-                        continue;
-                    }
-                    let d = distance_segment_shape(a, b, ob);
-                    if d <= r {
-                        let tau = first_contact(a, b, ob, r);
-                        return Some(Hit { contact: Contact::Obstacle(i), time: t0 + dt * tau, clearance: d - r });
+                    if let Some(hit) = static_hit(i, ob, a, b, r, reach, t0, dt) {
+                        return Some(hit);
                     }
                 }
                 Some(m) => {

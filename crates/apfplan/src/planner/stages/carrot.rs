@@ -55,12 +55,18 @@ impl Carrot {
 
     /// The carrot for a robot at `p` without advancing the progress.
     pub fn peek(&self, p: Vec2) -> Vec2 {
-        self.clone().update(p)
+        self.point_at(self.progress_at(p) + self.lookahead)
     }
 
-    /// Advance the robot's progress with its position `p` (monotone: the nearest point of
-    /// the path within two lookaheads of the current progress) and return the carrot.
+    /// Advance the robot's progress with its position `p` and return the carrot.
     pub fn update(&mut self, p: Vec2) -> Vec2 {
+        self.progress = self.progress_at(p);
+        self.point_at(self.progress + self.lookahead)
+    }
+
+    /// The robot's progress at `p`: monotone, the nearest point of the path within two
+    /// lookaheads of the current progress.
+    fn progress_at(&self, p: Vec2) -> f64 {
         let window = self.progress + 2.0 * self.lookahead;
         let mut best = (f64::INFINITY, self.progress);
         for i in 1..self.points.len() {
@@ -76,7 +82,6 @@ impl Carrot {
                 best = (d, self.arc[i - 1] + q.distance(self.points[i - 1]));
             }
         }
-        self.progress = self.progress.max(best.1.min(window));
-        self.point_at(self.progress + self.lookahead)
+        self.progress.max(best.1.min(window))
     }
 }
