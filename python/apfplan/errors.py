@@ -39,6 +39,11 @@ class ApfplanError(ValueError):
             return self
         return type(self)(self.message, file=file, line=self.line, path=self.path)
 
+    def without_line(self: _E) -> _E:
+        """The same error without its line unless it names a file (a text built in code, or
+        values from the command line, have no line a user could look up)."""
+        return type(self)(self.message, file=self.file, line=self.line if self.file else None, path=self.path)
+
     def renamed(self: _E, old: str, new: str) -> _E:
         """The same error with field path ``old`` shown as ``new`` (e.g. ``robot.start`` as
         ``--start``); an error about another field is kept."""

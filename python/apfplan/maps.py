@@ -100,26 +100,28 @@ def load_grid(path: str | Path, *, resolution: float | None = None, unknown: str
 
 
 _FLAGS = (("robot.start", "--start"), ("robot.goal", "--goal"), ("robot.radius", "--radius"))
-_SCEN = (("robot.start", "start"), ("robot.goal", "goal"), ("robot.radius", "radius"), ("--start", "start"), ("--goal", "goal"),
-         ("--radius", "radius"))
+_SCEN = (("robot.start", "start"), ("robot.goal", "goal"), ("robot.radius", "radius"))
 
 
 def _flag(error: ScenarioError, names: tuple[tuple[str, str], ...] = _FLAGS, *, file: str | None = None,
           line: int | None = None) -> ScenarioError:
     """A core error about the robot → one about the command-line flags (``names``), at ``file``
     and ``line`` when given; without them no line (the values came from the command line)."""
-    e = ScenarioError(error.message, file=file or error.file, line=line if file else (error.line if error.file else None), path=error.path)
+    e = error.without_line() if file is None else type(error)(error.message, file=file, line=line, path=error.path)
     for key, flag in names:
         e = e.renamed(key, flag)
     return e
 
 
 def map_scenario(path: str | Path, start: Sequence[float], goal: Sequence[float], *, radius: float | None = None,
-                 resolution: float | None = None, unknown: str | None = None, planner: dict[str, Any] | None = None) -> Scenario:
+                 resolution: float | None = None, unknown: str | None = None, planner: dict[str, Any] | None = None,
+                 grid: Any = None, names: tuple[tuple[str, str], ...] = _FLAGS) -> Scenario:
     """A map-only scenario: the map's extent is the workspace; the robot radius defaults to a
-    quarter of a cell."""
+    quarter of a cell. ``grid``: the map's grid when the caller has read it already; ``names``:
+    how errors name the robot's fields (the command-line flags by default)."""
     p = Path(path)
-    grid = load_grid(p, resolution=resolution, unknown=unknown)
+    if radius is None and grid is None:
+        grid = load_grid(p, resolution=resolution, unknown=unknown)
     r = 0.25 * grid.resolution if radius is None else float(radius)
     spec: dict[str, Any] = {"file": p.name}
     if resolution is not None:
@@ -129,7 +131,7 @@ def map_scenario(path: str | Path, start: Sequence[float], goal: Sequence[float]
     try:
         sc = Scenario(None, start, goal, robot_radius=r, map=spec, name=p.stem, base_dir=str(p.parent), planner=planner)
     except ScenarioError as e:
-        raise _flag(e) from None
+        raise _flag(e, names) from None
     sc.source = str(p)
     return sc
 
@@ -175,7 +177,8 @@ def find_scen_map(scen: Path, name: str) -> Path:
 def scen_scenarios(path: str | Path, problems: Sequence[ScenProblem], *, resolution: float | None = None,
                    radius: float | None = None) -> list[Scenario]:
     """One scenario per problem: start and goal at the cell centres (origin + ((x + 0.5)·res,
-    (H − y − 0.5)·res)); each map is read and transformed once. ``resolution`` is the cell
+    (H − y − 0.5)·res)); each map's grid is read once here, and its distance transform built once
+    (the problems after the first reuse it). ``resolution`` is the cell
     side of a MovingAI map (default 1); a ROS map has its own, and its origin."""
     scen = Path(path)
     base: dict[str, Scenario] = {}
@@ -184,15 +187,15 @@ def scen_scenarios(path: str | Path, problems: Sequence[ScenProblem], *, resolut
     for pr in problems:
         if pr.map not in frames:
             mp = find_scen_map(scen, pr.map)
-            grid = load_grid(mp, resolution=resolution if mp.suffix.lower() == ".map" else None)
+            map_res = resolution if mp.suffix.lower() == ".map" else None
+            grid = load_grid(mp, resolution=map_res)
             frames[pr.map] = (float(grid.resolution), (float(grid.origin[0]), float(grid.origin[1])))
         res, origin = frames[pr.map]
         s = _cell(pr, pr.start, res, origin)
         g = _cell(pr, pr.goal, res, origin)
         if pr.map not in base:
-            mp = find_scen_map(scen, pr.map)
             try:
-                sc = map_scenario(mp, s, g, radius=radius, resolution=resolution if mp.suffix.lower() == ".map" else None)
+                sc = map_scenario(mp, s, g, radius=radius, resolution=map_res, grid=grid, names=())
             except ScenarioError as e:
                 # The first problem's start or goal builds the scenario: name its .scen line.
                 raise _flag(e, _SCEN, file=str(scen), line=pr.line) from None

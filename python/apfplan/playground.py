@@ -10,7 +10,6 @@ Run it with ``make playground`` or ``python -m apfplan.playground [--port N] [--
 
 from __future__ import annotations
 
-import argparse
 import functools
 import gzip
 import http.server
@@ -133,16 +132,10 @@ def serve(port: int = 8000, open_browser: bool = False) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m apfplan.playground", description=__doc__.splitlines()[0])
-    ap.add_argument("--port", type=int, default=8000)
-    ap.add_argument("--open", action="store_true", help="open a browser")
-    args = ap.parse_args(argv)
-    try:
-        serve(args.port, args.open)
-    except PlaygroundError as e:
-        print(f"apfplan: error: {e}", file=sys.stderr)
-        return 2
-    return 0
+    """``python -m apfplan.playground``: the same as ``apfplan playground``."""
+    from .cli import main as cli_main
+
+    return cli_main(["playground", *(sys.argv[1:] if argv is None else argv)])
 
 
 if __name__ == "__main__":

@@ -203,7 +203,7 @@ class Scenario:
             core = _core.CoreScenario.from_text(json.dumps(spec), base_dir)
         except ScenarioError as e:
             # Built in code: no text, so no line; the field path says where.
-            raise ScenarioError(e.message, file=e.file, line=e.line if e.file else None, path=e.path) from None
+            raise e.without_line() from None
         self._init(core, None, base_dir)
 
     def _init(self, core: Any, source: str | None, base_dir: str | None = None) -> None:

@@ -16,7 +16,7 @@ import numpy as np
 from .. import _core
 from ..planning import plan_many
 from ..scenario import Scenario, ScenarioError
-from .sets import GRID_PLANNERS, OMPL_PLANNERS, Item, check_planners, ompl_available
+from .sets import GRID_PLANNERS, MAX_JOBS, OMPL_PLANNERS, Item, check_planners, ompl_available
 from .store import COLUMNS, ResultsStore
 
 Row = dict[str, Any]
@@ -188,16 +188,16 @@ def sweep(
 
 
 def dask_workers(address: str) -> int | None:
-    """The worker count of ``local:N`` (1 to 256), None for a scheduler address."""
+    """The worker count of ``local:N`` (1 to MAX_JOBS), None for a scheduler address."""
     if not address.startswith("local:"):
         return None
     text = address.split(":", 1)[1] or "2"
     try:
         n = int(text)
     except ValueError:
-        raise ScenarioError(f"--dask {address}: local:N takes a number of workers") from None
-    if not 1 <= n <= 256:
-        raise ScenarioError(f"--dask {address}: local:N takes 1 to 256 workers")
+        raise ScenarioError(f"--dask local:N takes a number of workers, got {address!r}") from None
+    if not 1 <= n <= MAX_JOBS:
+        raise ScenarioError(f"--dask local:N takes 1 to {MAX_JOBS} workers, got {address!r}")
     return n
 
 

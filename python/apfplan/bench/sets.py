@@ -9,17 +9,19 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .. import _core
-from ..planning import presets
+from ..catalogue import FAMILIES, PRESETS
 from ..scenario import Scenario, ScenarioError, bundled_names, load
 
 OMPL_PLANNERS = ("rrtconnect", "rrtstar")
 GRID_PLANNERS = ("astar", "astar-smooth")
 #: Most scenarios of one generated family.
 MAX_COUNT = 10**6
+#: Most threads or Dask workers a sweep may ask for.
+MAX_JOBS = 256
 
 
 def apf_planners() -> list[str]:
-    return [n for n, _ in presets()]
+    return list(PRESETS)
 
 
 def all_planners() -> list[str]:
@@ -60,7 +62,7 @@ def make_item(id: str, family: str, sc: Scenario, *, seed: int | None = None, in
 
 
 def families() -> list[str]:
-    return list(_core.families())
+    return list(FAMILIES)
 
 
 def _check_count(count: int, seed: int) -> None:

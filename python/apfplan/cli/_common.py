@@ -12,6 +12,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from ..bench.sets import MAX_COUNT, MAX_JOBS
+
 if TYPE_CHECKING:
     from ..planning import PlanResult
     from ..scenario import Scenario
@@ -20,9 +22,6 @@ EXIT_OK, EXIT_NOT_REACHED, EXIT_USAGE = 0, 1, 2
 #: Exit status after a closed pipe (``apfplan ... | head``), as a shell reports SIGPIPE.
 EXIT_PIPE = 141
 #: Most threads a sweep may ask for.
-MAX_JOBS = 256
-#: Most scenarios a generated family may have.
-MAX_COUNT = 10**6
 #: Latest time (seconds) a snapshot may be drawn at.
 MAX_TIME = 1e9
 #: Options that take a coordinate pair, which may be negative (``--start -0.5,-0.5``).
@@ -134,11 +133,7 @@ def seed(text: str) -> int:
     return v
 
 
-def fps(text: str) -> int:
-    v = _int(text, "--fps")
-    if not 1 <= v <= 240:
-        raise argparse.ArgumentTypeError(f"--fps must be from 1 to 240, got {v}")
-    return v
+fps = bounded_int("--fps", 1, 240)
 
 
 def seconds(text: str) -> float:
@@ -179,17 +174,17 @@ def planners(text: str) -> list[str]:
 
 
 def dask_address(text: str) -> str:
-    """A scheduler address, or ``local:N`` with 1 <= N <= MAX_JOBS workers."""
-    if text.startswith("local:"):
-        n = text.split(":", 1)[1] or "2"
-        try:
-            workers = int(n)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"--dask local:N takes a number of workers, got {text!r}") from None
-        if not 1 <= workers <= MAX_JOBS:
-            raise argparse.ArgumentTypeError(f"--dask local:N takes 1 to {MAX_JOBS} workers, got {text!r}")
-    elif not text.strip():
+    """A scheduler address, or ``local:N`` with 1 <= N <= MAX_JOBS workers (checked by the
+    bench's own parser, here at the command line)."""
+    from ..bench.runners import dask_workers
+    from ..scenario import ScenarioError
+
+    if not text.strip():
         raise argparse.ArgumentTypeError("--dask takes a scheduler address or local:N")
+    try:
+        dask_workers(text)
+    except ScenarioError as e:
+        raise argparse.ArgumentTypeError(e.message) from None
     return text
 
 
@@ -221,9 +216,9 @@ def planner_args(q: argparse.ArgumentParser, verb: str, together: str) -> None:
 
 
 def preset_names() -> list[str]:
-    from ..planning import presets
+    from ..catalogue import PRESETS
 
-    return [n for n, _ in presets()]
+    return list(PRESETS)
 
 
 # -- loading and outputs ------------------------------------------------------------------------

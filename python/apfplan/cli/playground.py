@@ -4,17 +4,9 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import EXIT_OK, UsageError
+from ._common import EXIT_OK, UsageError, bounded_int
 
-
-def _port(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--port takes a whole number, got {text!r}") from None
-    if not 0 <= v <= 65535:
-        raise argparse.ArgumentTypeError(f"--port must be from 0 to 65535, got {v}")
-    return v
+_port = bounded_int("--port", 0, 65535)
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
