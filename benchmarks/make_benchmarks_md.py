@@ -16,10 +16,10 @@ import subprocess
 import time
 from pathlib import Path
 
-from apfplan import __version__, bench
+from apfplan import __version__, bench, catalogue
 from apfplan._io import write_text
 
-FAMILIES = ["random", "gnron", "u-trap", "narrow-gap", "lattice"]
+FAMILIES = list(catalogue.FAMILIES)
 
 
 def placement_table(items) -> str:
@@ -37,8 +37,8 @@ def placement_table(items) -> str:
     return "\n".join(lines) + "\n"
 
 
-PURE_APF = ["traditional", "improved", "paper", "paper-lateral", "khatib", "ge-cui", "improved+boundary", "paper+boundary",
-            "paper+boundary+smooth", "improved+random-walk", "improved+virtual-obstacle"]
+#: The pure potential-field presets, in catalogue order (ties in `max` stay deterministic).
+PURE_APF = [p for p in catalogue.PRESETS if p in catalogue.PURE_APF]
 
 
 def target_table(summary) -> str:

@@ -17,14 +17,17 @@ README = Path(__file__).resolve().parents[1] / "README.md"
 
 
 def test_the_readme_preset_table_lists_every_preset_of_the_core_in_order():
-    rows = re.findall(r"^\| `([a-z0-9+-]+)` \| ", README.read_text(encoding="utf-8"), re.M)
-    table = [r for r in rows if r in PRESETS or "+" in r or r in ("traditional", "improved", "paper", "guided")]
-    assert table == list(PRESETS), "README's preset table drifted from the core's catalogue"
+    text = README.read_text(encoding="utf-8")
+    section = text.split("\n## Planners\n", 1)[1].split("\n## ", 1)[0]
+    table = section.split("| preset | what it is |", 1)[1].split("\n\n", 1)[0]
+    rows = re.findall(r"^\| `([^`]+)` \| ", table, re.M)
+    assert rows == list(PRESETS), "README's preset table drifted from the core's catalogue"
 
 
 def test_the_python_lists_are_the_core_catalogue():
-    assert apfplan.STATUSES == STATUSES == tuple(e["name"] for e in json.loads(_core.catalogue())["statuses"])
-    assert apfplan.ESCAPE_KINDS == ESCAPE_KINDS
+    # Against what the core says through its other exports, and the values the docs promise.
+    assert STATUSES == ("reached", "collision", "local_minimum", "unreachable", "max_steps")
+    assert ESCAPE_KINDS == ("virtual-target", "boundary-following", "random-walk", "virtual-obstacle")
     assert [n for n, _ in apfplan.presets()] == list(PRESETS) == [n for n, _ in _core.presets()]
     assert DEFAULT_PRESET == "paper" and FAMILIES == tuple(_core.families())
     assert CATALOGUE["limits"]["max_steps"] == 10_000_000
@@ -83,3 +86,17 @@ def test_potential_at_a_step_includes_the_virtual_target_the_plan_held():
     t = vt[0].target
     expected = plain + 0.5 * gain * ((q[0][0] - t[0]) ** 2 + (q[0][1] - t[1]) ** 2)
     assert held == pytest.approx(expected, rel=1e-12)
+
+
+def test_an_explicit_time_zero_is_kept_with_a_plan_step():
+    sc = apfplan.load("paper-fig4")
+    r = apfplan.plan(sc, planner="paper")
+    k = r.steps // 2
+    # Just outside the moving circle at step k's time; at t = 0 it is elsewhere.
+    circle = sc.obstacles_at(k * r.time_step)[sc.moving[0]]
+    q = [[circle.center[0] + circle.radius + 2.0, circle.center[1]]]
+    at_step = apfplan.potential(sc, q, plan=r, step=k)[0]
+    assert at_step == apfplan.potential(sc, q, plan=r, step=k, t=k * r.time_step)[0]
+    assert at_step != apfplan.potential(sc, q, plan=r, step=k, t=0.0)[0]
+    u, f = apfplan.planning.field_at(sc, q, plan=r, step=k)
+    assert u[0] == at_step and (f == apfplan.force(sc, q, plan=r, step=k)).all()

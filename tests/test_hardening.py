@@ -107,9 +107,11 @@ def test_ascii_terminal_keeps_a_finished_result(tmp_path):
 
 
 def test_closed_pipe_exits_quietly():
-    p = subprocess.run(f"'{sys.executable}' -m apfplan plan paper-fig3 --json | head -c 1 >/dev/null; exit ${{PIPESTATUS[0]}}",
+    # `true` exits long before the interpreter has started and planned: the write meets a
+    # closed pipe (EPIPE), as `... | head` does with a long output.
+    p = subprocess.run(f"'{sys.executable}' -m apfplan plan paper-fig3 --json | true; exit ${{PIPESTATUS[0]}}",
                        shell=True, executable="/bin/bash", capture_output=True, text=True)
-    assert p.returncode in (0, 141), p
+    assert p.returncode == 141, p
     assert p.stderr == ""
     p = subprocess.run(f"'{sys.executable}' -m apfplan examples --planners | head -n 1 >/dev/null",
                        shell=True, executable="/bin/bash", capture_output=True, text=True)
@@ -463,3 +465,15 @@ def test_generated_series_are_made_in_chunks_and_equal_the_whole_series():
     # A chunk from the middle is the same scenarios as those indices of the whole series.
     middle = [apfplan.Scenario._from_core(c).to_yaml() for c in _core.generate("gnron", 11, 3, sets._CHUNK)]
     assert middle == whole[sets._CHUNK : sets._CHUNK + 3]
+
+
+def test_parquet_keeps_every_seed_exactly(tmp_path):
+    pq = pytest.importorskip("pyarrow.parquet")
+    from apfplan.bench.store import COLUMNS, write_parquet
+
+    seeds = [str(2**64 - 1), str(2**53 + 1), "0"]
+    rows = [{c: "" for c in COLUMNS} | {"seed": s, "index": "3", "reached": "True"} for s in seeds]
+    write_parquet(rows, tmp_path / "r.parquet")
+    table = pq.read_table(tmp_path / "r.parquet")
+    assert table.column("seed").to_pylist() == [int(s) for s in seeds]
+    assert table.column("index").to_pylist() == [3, 3, 3] and table.column("reached").to_pylist() == [True] * 3

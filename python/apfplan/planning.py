@@ -24,7 +24,7 @@ if TYPE_CHECKING:
 ScenarioLike = Union[Scenario, str, "os.PathLike[str]"]
 
 
-__all__ = ["ESCAPE_KINDS", "STATUSES", "Escape", "PlanResult", "force", "plan", "plan_many", "planner_table", "potential", "presets"]
+__all__ = ["ESCAPE_KINDS", "STATUSES", "Escape", "PlanResult", "field_at", "force", "plan", "plan_many", "planner_table", "potential", "presets"]
 
 
 def presets() -> list[tuple[str, str]]:
@@ -276,7 +276,13 @@ def _points(points: Iterable[Sequence[float]] | np.ndarray) -> np.ndarray:
     return a
 
 
-def _field(scenario: ScenarioLike, points: Any, planner: str | None, t: float, plan: PlanResult | None, step: int | None,
+def field_at(scenario: ScenarioLike, points: Any, *, planner: str | None = None, t: float | None = None, plan: PlanResult | None = None,
+             step: int | None = None, **overrides: Any) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`potential` and :func:`force` from one evaluation of the field."""
+    return _field(scenario, points, planner, t, plan, step, overrides)
+
+
+def _field(scenario: ScenarioLike, points: Any, planner: str | None, t: float | None, plan: PlanResult | None, step: int | None,
            overrides: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
     sc, planner = as_scenario(scenario), _planner_arg(planner)
     if plan is not None:
@@ -284,16 +290,16 @@ def _field(scenario: ScenarioLike, points: Any, planner: str | None, t: float, p
         k = 0 if step is None else int(step)
         if not 0 <= k <= plan.steps:
             raise ValueError(f"step must be from 0 to the plan's {plan.steps} steps, got {k}")
-        if step is not None and t == 0.0:
+        if t is None:
             t = k * plan.time_step
         return _core.field(sc._core, _points(points), planner, _overrides_json(overrides), float(t), plan._c, k)
-    return _core.field(sc._core, _points(points), planner, _overrides_json(overrides), float(t))
+    return _core.field(sc._core, _points(points), planner, _overrides_json(overrides), float(t or 0.0))
 
 
-def potential(scenario: ScenarioLike, points: Any, *, planner: str | None = None, t: float = 0.0, plan: PlanResult | None = None,
+def potential(scenario: ScenarioLike, points: Any, *, planner: str | None = None, t: float | None = None, plan: PlanResult | None = None,
               step: int | None = None, **overrides: Any) -> np.ndarray:
     """Total potential of ``planner``'s field at M points (+inf inside obstacles), with the
-    obstacles in their poses at time ``t``.
+    obstacles in their poses at time ``t`` (default 0).
 
     With ``plan`` (a :class:`PlanResult` of this scenario) and ``step``, the field that plan
     followed at that step: its virtual target, if one was held then, and its virtual obstacles
@@ -301,7 +307,7 @@ def potential(scenario: ScenarioLike, points: Any, *, planner: str | None = None
     return _field(scenario, points, planner, t, plan, step, overrides)[0]
 
 
-def force(scenario: ScenarioLike, points: Any, *, planner: str | None = None, t: float = 0.0, plan: PlanResult | None = None,
+def force(scenario: ScenarioLike, points: Any, *, planner: str | None = None, t: float | None = None, plan: PlanResult | None = None,
           step: int | None = None, **overrides: Any) -> np.ndarray:
     """Total force −∇U of ``planner``'s field at M points, as an M×2 array (obstacles at time
     ``t``); ``plan`` and ``step`` as for :func:`potential`."""

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from .catalogue import DEFAULT_PRESET, PRESETS
-from .planning import PlanResult, force, potential
+from .planning import PlanResult, field_at, potential
 from .scenario import CircleGeometry, Scenario
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -65,8 +65,8 @@ def speed_note(scenario: Scenario, planners: Sequence[str | None]) -> str:
     dt = scenario.time_step
     texts = []
     for name in dict.fromkeys(planners or [None]):
-        step = float(scenario.planner_params(name)["step"])
-        texts.append(f"{step / dt:.3g} units/s (step {step:.3g} / time_step {dt:g} s)")
+        speed = robot_speed(scenario, name)
+        texts.append(f"{speed:.3g} units/s (step {speed * dt:.3g} / time_step {dt:g} s)")
     return "robot speed " + "; ".join(dict.fromkeys(texts))
 
 
@@ -183,9 +183,9 @@ def draw_field(ax: Axes, scenario: Scenario, planner: str | None = None, resolut
     ax_, ay_ = np.linspace(x0, x1, arrows + 2)[1:-1], np.linspace(y0, y1, max(2, int(arrows * (y1 - y0) / (x1 - x0))) + 2)[1:-1]
     AX, AY = np.meshgrid(ax_, ay_)
     pts = np.column_stack([AX.ravel(), AY.ravel()])
-    F = force(scenario, pts, planner=planner, t=t, **overrides)
+    U_arrows, F = field_at(scenario, pts, planner=planner, t=t, **overrides)
     n = np.linalg.norm(F, axis=1)
-    ok = (n > 0) & np.isfinite(n) & np.isfinite(potential(scenario, pts, planner=planner, t=t, **overrides))
+    ok = (n > 0) & np.isfinite(n) & np.isfinite(U_arrows)
     F[ok] /= n[ok, None]
     ax.quiver(pts[ok, 0], pts[ok, 1], F[ok, 0], F[ok, 1], color="0.25", alpha=0.6, width=0.002, zorder=1)
     return filled
