@@ -31,7 +31,7 @@ const S = {
   plan: null, field: null, shapes: [], t: 0, playing: false, tEnd: 0,
   tool: "select", selected: null, drag: null, draft: [], hover: null,
   show: { heat: true, arrows: true, escapes: true },
-  view: null, error: null, planMs: null, lastFrameMs: null,
+  view: null, error: null, planMs: null,
 };
 
 function hasEscape(p, kind) {
@@ -154,13 +154,11 @@ function scheduleTiming() {
 
 /** Re-plan / re-evaluate what changed, then draw (synchronously: one frame). */
 function update({ plan = false, field = false, shapes = true } = {}) {
-  const t0 = performance.now();
   if (plan) replan();
   if (field || !S.field) refield();
   if (shapes) S.shapes = S.apf.shapes(S.t);
   draw();
   renderStatus();
-  S.lastFrameMs = performance.now() - t0;
 }
 
 // --- the heat map ---------------------------------------------------------------------------
@@ -822,9 +820,7 @@ function exportPng() {
 // --- start ---------------------------------------------------------------------------------
 
 async function main() {
-  const t0 = performance.now();
   S.apf = await Apf.load();
-  S.timing = { main_start: t0, wasm_ready: performance.now() };
   S.catalog = S.apf.catalog();
   const custom = new Option("— your scene —", "");
   custom.disabled = true;
@@ -895,8 +891,6 @@ async function main() {
     if (err) showError(err);
   }
   setTimeUi();
-  S.loadMs = performance.now() - t0;
-  S.timing.first_frame = performance.now();
   document.body.dataset.ready = "1";
 }
 
