@@ -297,3 +297,26 @@ def test_plot_snapshots_pose_obstacles_at_each_time(fig4):
             assert any(np.allclose(e, res["paper"].path[k]) for e in ends)
     finally:
         plt.close(fig)
+
+
+def test_the_clock_moves_to_the_corner_that_covers_nothing():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Rectangle
+
+    from apfplan.animation import place_in_free_corner
+
+    fig, ax = plt.subplots(figsize=(8, 6.4), dpi=100)
+    try:
+        ax.set_xlim(0, 100)
+        ax.set_ylim(0, 100)
+        blocks = [ax.add_patch(Rectangle((0, 80), 30, 20)), ax.add_patch(Rectangle((70, 0), 30, 20))]  # top-left, bottom-right
+        path = np.column_stack([np.linspace(60, 100, 50), np.linspace(60, 100, 50)])  # through the top-right
+        clock = ax.text(0.01, 0.99, "t =  1.00 s\npaper: reached", transform=ax.transAxes, va="top", ha="left")
+        fig.canvas.draw()
+        place_in_free_corner(clock, ax, blocks, [], [path])
+        assert clock.get_position() == (0.01, 0.01) and (clock.get_va(), clock.get_ha()) == ("bottom", "left")
+    finally:
+        plt.close(fig)

@@ -371,3 +371,18 @@ def test_snapshots_legend_under_the_panels_and_speed_in_title(bundled):
         assert fig.get_suptitle() == f"paper-fig4: robot speed {step / sc.time_step:.3g} units/s (step {step:.3g} / time_step {sc.time_step:g} s)"
     finally:
         _close(fig)
+
+
+def test_the_plan_command_names_the_bounds_and_the_robot_when_it_collides_with_them(tmp_path, capsys):
+    from apfplan.bench import generate
+    from apfplan.cli import main
+
+    sc = list(generate("lattice", 19, 1))[18]
+    f = tmp_path / "lattice-18.yaml"
+    f.write_text(sc.to_yaml())
+    assert main(["plan", str(f), "--planner", "traditional"]) == 1
+    hit = apfplan.plan(sc, planner="traditional").collision
+    (x0, y0), (x1, y1) = sc.bounds
+    line = [ln.strip() for ln in capsys.readouterr().out.splitlines() if "collided" in ln]
+    assert line == [f"collided with the workspace bounds [{x0:g}, {y0:g}] to [{x1:g}, {y1:g}] at step {hit.step} "
+                    f"(t = {hit.time:.3f} s), robot at ({hit.point[0]:.3f}, {hit.point[1]:.3f})"]

@@ -4,7 +4,7 @@ imageio-ffmpeg package bundles). matplotlib, Pillow and imageio-ffmpeg are impor
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any, Callable
 
@@ -20,6 +20,7 @@ from .plotting import (
     planner_style,
     reference_track,
     speed_note,
+    tight_layout,
     update_patches,
 )
 from .scenario import Scenario
@@ -142,6 +143,30 @@ def _sink(path: str, tmp: Path, fps: int, size: tuple[int, int]) -> _GifSink | _
     raise WriterUnavailable(f"{path}: animations can be written as .gif or .mp4")
 
 
+def place_in_free_corner(text: Any, ax: Any, patches: Sequence[Any], tracks: Iterable[np.ndarray], paths: Sequence[np.ndarray]) -> None:
+    """Move ``text`` (drawn at the axes' top-left) to the corner of the map where it covers
+    the fewest things: obstacles (their outlines), moving obstacles' tracks and the paths.
+    Ties keep the top-left."""
+    renderer = ax.figure.canvas.get_renderer()
+    box = text.get_window_extent(renderer)
+    frame = ax.get_window_extent(renderer)
+    w, h = box.width / frame.width + 0.02, box.height / frame.height + 0.02
+    to_axes = (ax.transData + ax.transAxes.inverted()).transform
+    points = [to_axes(p) for p in [*paths, *tracks] if len(p)]
+    boxes = [ax.transAxes.inverted().transform(p.get_window_extent(renderer)) for p in patches]
+
+    def covered(x0: float, y0: float) -> int:
+        n = sum(int(np.count_nonzero((q[:, 0] > x0) & (q[:, 0] < x0 + w) & (q[:, 1] > y0) & (q[:, 1] < y0 + h))) for q in points)
+        return n + 100 * sum(1 for (a, b), (c, d) in boxes if a < x0 + w and c > x0 and b < y0 + h and d > y0)
+
+    corners = [((0.01, 0.99), "top", "left", (0.0, 1.0 - h)), ((0.99, 0.99), "top", "right", (1.0 - w, 1.0 - h)),
+               ((0.01, 0.01), "bottom", "left", (0.0, 0.0)), ((0.99, 0.01), "bottom", "right", (1.0 - w, 0.0))]
+    (x, y), va, ha, _ = min(corners, key=lambda c: covered(*c[3]))
+    text.set_position((x, y))
+    text.set_va(va)
+    text.set_ha(ha)
+
+
 def animate(
     scenario: Scenario,
     results: Sequence[PlanResult],
@@ -202,12 +227,16 @@ def animate(
         robots.append((r, line, dot, vt, segs))
         dynamic.extend((line, dot, vt, *(g for _, _, g in segs)))
     clock = ax.text(0.01, 0.99, "", transform=ax.transAxes, va="top", ha="left", fontsize=10, zorder=10,
-                    family="monospace", bbox=dict(fc="white", ec="0.7", alpha=0.85))
+                    family="monospace", multialignment="left", bbox=dict(fc="white", ec="0.7", alpha=0.85))
     dynamic.append(clock)
-    ax.legend(loc="lower right", fontsize=8, framealpha=0.85)
+    # Below the map, where it covers nothing (the frame's height is fixed: the map shrinks).
+    handles, _ = ax.get_legend_handles_labels()
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.07), ncol=min(3, max(1, len(handles))), fontsize=8, frameon=False)
     note = speed_note(scenario, [r.planner for r in results])  # the step is a speed here: say which
     ax.set_title(plain_text(scenario.name + (f"\n{note}" if note else "")), fontsize=10 if note else None)
-    fig.tight_layout()
+    tight_layout(fig)
+    clock.set_text(plain_text(f"t = {0.0:6.2f} s\n" + "\n".join(f"{r.planner}: {max(r.status, 'running', key=len)}" for r in results)))
+    place_in_free_corner(clock, ax, patches, tracks.values(), [r.path for r in results])
     for a in dynamic:
         a.set_animated(True)
     canvas: Any = fig.canvas  # Agg: copy_from_bbox, restore_region, buffer_rgba

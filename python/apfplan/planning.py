@@ -149,6 +149,21 @@ class PlanResult:
         c = self._c.collision()
         return None if c is None else CollisionInfo(c[0], int(c[1]), float(c[2]), (float(c[3][0]), float(c[3][1])))
 
+    def collision_text(self, scenario: Scenario | None = None) -> str:
+        """What the plan collided with (``""`` when it did not): ``"obstacle 2"``, ``"the
+        map"`` or the workspace bounds, with their corners when ``scenario`` is given."""
+        c = self.collision
+        if c is None:
+            return ""
+        if c.obstacle == "map":
+            return "the map"
+        if c.obstacle == "workspace":
+            if scenario is None:
+                return "the workspace bounds"
+            (x0, y0), (x1, y1) = scenario.bounds
+            return f"the workspace bounds [{x0:g}, {y0:g}] to [{x1:g}, {y1:g}]"
+        return f"obstacle {c.obstacle}"
+
     def to_dict(self, include_path: bool = True) -> dict[str, Any]:
         """A JSON-ready summary (strict JSON: a clearance with no obstacle at all is null)."""
         clearance = self.min_clearance if np.isfinite(self.min_clearance) else None

@@ -70,12 +70,6 @@ def speed_note(scenario: Scenario, planners: Sequence[str | None]) -> str:
     return "robot speed " + "; ".join(dict.fromkeys(texts))
 
 
-def workspace_text(scenario: Scenario) -> str:
-    """``"the workspace bounds [x0, y0] to [x1, y1]"``."""
-    (x0, y0), (x1, y1) = scenario.bounds
-    return f"the workspace bounds [{x0:g}, {y0:g}] to [{x1:g}, {y1:g}]"
-
-
 MOVING_FACE = "#4a7fd6"
 
 
@@ -267,16 +261,8 @@ def _once(ax: Axes, label: str) -> str | None:
 
 
 def collision_text(result: PlanResult, scenario: Scenario | None = None) -> str:
-    """What the plan collided with: ``"obstacle 2"``, ``"the map"`` or the workspace bounds
-    (with their corners when ``scenario`` is given)."""
-    c = result.collision
-    if c is None:
-        return ""
-    if c.obstacle == "map":
-        return "the map"
-    if c.obstacle == "workspace":
-        return workspace_text(scenario) if scenario is not None else "the workspace bounds"
-    return f"obstacle {c.obstacle}"
+    """What the plan collided with: :meth:`PlanResult.collision_text`."""
+    return result.collision_text(scenario)
 
 
 def draw_result(ax: Axes, result: PlanResult, color: str, label: str | None = None, index: int = 0, style: str | None = None,
@@ -323,6 +309,16 @@ def figure(size_px: tuple[int, int] = (1000, 800), dpi: int = 100, ncols: int = 
     return fig, list(axes[0])
 
 
+def tight_layout(fig: Figure, rect: tuple[float, float, float, float] = (0.0, 0.0, 1.0, 1.0)) -> None:
+    """``fig.tight_layout`` as a best effort: a picture too small for the map and its
+    decorations keeps matplotlib's layout instead of warning."""
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", "Tight layout not applied", UserWarning)
+        fig.tight_layout(rect=rect)
+
+
 #: Where :func:`plot_plans` puts the legend: outside the map, to its right.
 LEGEND_OUTSIDE: dict[str, Any] = dict(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, fontsize=8, framealpha=0.9)
 
@@ -366,11 +362,7 @@ def plot_plans(
         field_colorbar(ax, filled, scenario, planner)
     ax.legend(**LEGEND_OUTSIDE)
     if own:
-        import warnings
-
-        with warnings.catch_warnings():  # a picture too small for map and legend: best effort
-            warnings.filterwarnings("ignore", "Tight layout not applied", UserWarning)
-            fig.tight_layout()
+        tight_layout(fig)
     return fig
 
 
@@ -418,9 +410,5 @@ def plot_snapshots(
         bottom = min(0.4, (-(-len(handles) // ncol) * 16 + 8) / size_px[1])
     note = speed_note(scenario, [r.planner for r in results])
     fig.suptitle(plain_text(scenario.name + (f": {note}" if note else "")))
-    import warnings
-
-    with warnings.catch_warnings():
-        warnings.filterwarnings("ignore", "Tight layout not applied", UserWarning)
-        fig.tight_layout(rect=(0.0, bottom, 1.0, 1.0))
+    tight_layout(fig, rect=(0.0, bottom, 1.0, 1.0))
     return fig

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from typing import TYPE_CHECKING
 
 from ._common import (
     EXIT_NOT_REACHED,
@@ -16,6 +17,10 @@ from ._common import (
     scenario_inputs,
     write_path,
 )
+
+if TYPE_CHECKING:
+    from ..planning import PlanResult
+    from ..scenario import Scenario
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -55,7 +60,15 @@ def run(args: argparse.Namespace) -> int:
         c.print(f"  steps {r.steps}, path length {r.path_length:.2f}, min clearance {r.min_clearance:.2f}, "
                 f"distance to goal {r.final_goal_distance:.2f}, escapes {len(r.escapes)}, {r.compute_time_s * 1e3:.3f} ms")
         if r.collision:
-            who = r.collision.obstacle
-            what = "the map" if who == "map" else "the workspace bounds" if who == "workspace" else f"obstacle {who}"
-            c.print(f"  collided with {what} at step {r.collision.step} (t = {r.collision.time:.3f} s)")
+            c.print(f"  {collision_line(sc, r)}")
     return EXIT_OK if r.reached else EXIT_NOT_REACHED
+
+
+
+def collision_line(sc: Scenario, r: PlanResult) -> str:
+    """Where a plan collided, in one line: what it hit (the bounds with their corners), the
+    step, the world time and the robot's centre."""
+    hit = r.collision
+    assert hit is not None
+    x, y = hit.point
+    return f"collided with {r.collision_text(sc)} at step {hit.step} (t = {hit.time:.3f} s), robot at ({x:.3f}, {y:.3f})"
