@@ -132,7 +132,12 @@ fn an_image_declaring_a_huge_size_is_refused_before_allocating() {
     let mut big = png_bytes(1, 1, &[0]);
     big[16..20].copy_from_slice(&11000u32.to_be_bytes());
     big[20..24].copy_from_slice(&11000u32.to_be_bytes());
+    // The IHDR's CRC made valid again, so the decoder reads the header and the size guard,
+    // not the checksum, is what refuses the file.
+    let crc = crc32(&big[12..29]);
+    big[29..33].copy_from_slice(&crc.to_be_bytes());
     let msg = decode_image(&big).expect_err("too large for its data").message;
+    assert!(msg.contains("declares 11000 x 11000 pixels, more than its") && msg.contains("bytes can hold"), "{msg}");
     assert_human(&msg);
     // Above the cell limit: refused with the limit.
     let msg = decode_image(b"P5 40000 40000 255\n").expect_err("too large").message;
@@ -167,4 +172,16 @@ fn an_inline_map_too_large_names_the_limit() {
     );
     let e = Scenario::from_text_with("version: 1\nrobot: {start: [1, 1], goal: [2, 2]}\nmap: {file: m.yaml}\n", &fs).expect_err("corrupt");
     assert_human(&e.to_string());
+}
+
+/// CRC-32 (ISO-HDLC, PNG's chunk checksum), bit by bit: tests only.
+fn crc32(bytes: &[u8]) -> u32 {
+    let mut c = !0u32;
+    for &b in bytes {
+        c ^= u32::from(b);
+        for _ in 0..8 {
+            c = if c & 1 != 0 { 0xEDB8_8320 ^ (c >> 1) } else { c >> 1 };
+        }
+    }
+    !c
 }
