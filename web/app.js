@@ -306,6 +306,7 @@ function draw() {
   // obstacles (in their poses at t)
   const moving = new Set(S.desc.moving);
   S.shapes.forEach((sh, i) => {
+    if (sh.absent) return; // a recorded trajectory outside its samples
     shapePath(sh);
     ctx.fillStyle = moving.has(i) ? "rgba(255,120,90,0.78)" : "rgba(26,30,38,0.88)";
     ctx.fill();
@@ -589,7 +590,7 @@ function hit(pw) {
   const r = Math.max(S.desc.radius, 7 / S.view.s);
   if (Math.hypot(pw[0] - S.desc.goal[0], pw[1] - S.desc.goal[1]) <= r + tol / 2) return "goal";
   if (Math.hypot(pw[0] - S.desc.start[0], pw[1] - S.desc.start[1]) <= r + tol / 2) return "start";
-  for (let i = S.shapes.length - 1; i >= 0; i--) if (pointInShape(S.shapes[i], pw, tol / 2)) return i;
+  for (let i = S.shapes.length - 1; i >= 0; i--) if (!S.shapes[i].absent && pointInShape(S.shapes[i], pw, tol / 2)) return i;
   return null;
 }
 

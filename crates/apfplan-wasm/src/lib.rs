@@ -239,13 +239,23 @@ pub mod api {
         Ok(d)
     }
 
+    /// The obstacles' shapes at `t`; one that does not exist then (a recorded trajectory
+    /// outside its samples) is marked `"absent": true` (drawn nowhere, never picked).
     fn shapes_json(sc: &Scenario, t: f64) -> Value {
+        let present = sc.world.present_at(t);
         sc.world
             .shapes_at(t)
             .iter()
-            .map(|s| match s {
-                Shape::Circle(c) => json!({"kind": "circle", "center": pair(c.center), "radius": c.radius}),
-                Shape::Polygon(p) => json!({"kind": "polygon", "vertices": p.vertices().iter().map(|&q| pair(q)).collect::<Vec<_>>()}),
+            .zip(present)
+            .map(|(s, here)| {
+                let mut v = match s {
+                    Shape::Circle(c) => json!({"kind": "circle", "center": pair(c.center), "radius": c.radius}),
+                    Shape::Polygon(p) => json!({"kind": "polygon", "vertices": p.vertices().iter().map(|&q| pair(q)).collect::<Vec<_>>()}),
+                };
+                if !here {
+                    v["absent"] = json!(true);
+                }
+                v
             })
             .collect()
     }

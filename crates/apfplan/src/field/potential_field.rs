@@ -125,11 +125,8 @@ pub fn evaluate_field_at(
         }
         let (d, q) = match world.motion(i) {
             None => world.obstacles[i].distance(p),
-            Some(_) => {
-                let pose = poses.exact(world, i, time);
-                let (d, q) = world.obstacles[i].distance(pose.to_local(p));
-                (d, pose.to_world(q))
-            }
+            // An absent obstacle: +∞, no term.
+            Some(_) => world.distance_in_pose(i, p, &poses.exact(world, i, time)),
         };
         let rho = d - radius;
         if rho < clearance {

@@ -16,6 +16,18 @@ pub struct Pose {
 impl Pose {
     pub const IDENTITY: Pose = Pose { translation: Vec2::ZERO, pivot: Vec2::ZERO, cos: 1.0, sin: 0.0 };
 
+    /// The pose of an obstacle that does not exist at that time (a recorded trajectory
+    /// outside its samples with `outside: absent`): the world's distance queries, the field
+    /// and the swept test ignore it ([`Pose::is_absent`]). Its translation is infinite, so a
+    /// query that forgot to check would still see it infinitely far away.
+    pub const ABSENT: Pose = Pose { translation: Vec2::new(f64::INFINITY, f64::INFINITY), pivot: Vec2::ZERO, cos: 1.0, sin: 0.0 };
+
+    /// Whether this is [`Pose::ABSENT`].
+    #[inline]
+    pub fn is_absent(&self) -> bool {
+        self.translation.x == f64::INFINITY
+    }
+
     pub fn new(translation: Vec2, pivot: Vec2, angle: f64) -> Self {
         let (sin, cos) = angle.sin_cos();
         Pose { translation, pivot, cos, sin }

@@ -166,6 +166,20 @@ pub enum MotionModelKind {
     Orbit,
     /// Rotation in place only (`angular_velocity`).
     Spin,
+    /// `samples: [[t, x, y], ...]` (strictly increasing t; linear interpolation between
+    /// them), `outside: absent|hold` (default `absent`: the obstacle does not exist before
+    /// its first or after its last sample). No spin.
+    Trajectory,
+}
+
+/// What a trajectory does outside its samples.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum TrajectoryOutside {
+    /// The obstacle does not exist then.
+    Absent,
+    /// It stays at the end sample.
+    Hold,
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
@@ -197,6 +211,11 @@ pub struct MotionModelSpec {
     pub angular_speed: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub angular_velocity: Option<f64>,
+    /// A trajectory's `[t, x, y]` samples (each with its line).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub samples: Option<Vec<Spanned<[f64; 3]>>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outside: Option<TrajectoryOutside>,
 }
 
 /// `planner:` — a preset plus any overrides. Every field is optional.

@@ -1,7 +1,7 @@
 //! Validation of a parsed scenario into the world model: every number finite, every shape
 //! well formed, start and goal free and inside the workspace.
 
-use super::schema::{MotionModelKind, MotionModelSpec, ObstacleSpec, ScenarioSpec, ShapeKind, WaypointMode};
+use super::schema::{MotionModelKind, MotionModelSpec, ObstacleSpec, ScenarioSpec, ShapeKind, TrajectoryOutside, WaypointMode};
 use super::{load_grid, FileSource, ScenarioError};
 use crate::geometry::{check_simple, Circle, Polygon, Shape, Vec2};
 use crate::map::DistanceMap;
@@ -15,6 +15,13 @@ pub use crate::geometry::COORDINATE_LIMIT;
 /// Largest `time_step` (seconds of world time per step): with at most 10⁷ steps, every time and
 /// every moving obstacle's displacement (speeds within ±1e12) stays finite.
 pub const MAX_TIME_STEP: f64 = 1e6;
+
+/// Most samples one recorded trajectory may have.
+pub const MAX_TRAJECTORY_SAMPLES: usize = 1 << 20;
+
+/// Fastest a recorded trajectory may move between two samples (the limit of every other
+/// model's speeds): every displacement and bound stays finite.
+pub const MAX_TRAJECTORY_SPEED: f64 = COORDINATE_LIMIT;
 
 fn coordinate(path: &str, v: f64) -> Result<f64, ScenarioError> {
     if finite(path, v)?.abs() > COORDINATE_LIMIT {
@@ -115,6 +122,7 @@ pub fn obstacle_motion(path: &str, m: &MotionModelSpec, shape: &Shape, world: &W
         MotionModelKind::Waypoints => "waypoints",
         MotionModelKind::Orbit => "orbit",
         MotionModelKind::Spin => "spin",
+        MotionModelKind::Trajectory => "trajectory",
     };
     let present = [
         ("velocity", m.velocity.is_some()),
@@ -124,12 +132,16 @@ pub fn obstacle_motion(path: &str, m: &MotionModelSpec, shape: &Shape, world: &W
         ("mode", m.mode.is_some()),
         ("center", m.center.is_some()),
         ("angular_speed", m.angular_speed.is_some()),
+        ("samples", m.samples.is_some()),
+        ("outside", m.outside.is_some()),
+        ("angular_velocity", m.angular_velocity.is_some() && m.kind == MotionModelKind::Trajectory),
     ];
     let allowed: &[&str] = match m.kind {
         MotionModelKind::Linear => &["velocity", "bounce"],
         MotionModelKind::Waypoints => &["points", "speed", "mode"],
         MotionModelKind::Orbit => &["center", "angular_speed"],
         MotionModelKind::Spin => &[],
+        MotionModelKind::Trajectory => &["samples", "outside"],
     };
     for (field, is_set) in present {
         if is_set && !allowed.contains(&field) {
@@ -181,9 +193,47 @@ pub fn obstacle_motion(path: &str, m: &MotionModelSpec, shape: &Shape, world: &W
             Path::Orbit { center, angular_speed: w.to_radians() }
         }
         MotionModelKind::Spin => Path::Linear { velocity: Vec2::ZERO, bounce: false },
+        MotionModelKind::Trajectory => trajectory(path, m.samples.as_deref().ok_or_else(|| need("samples"))?, m.outside)?,
     };
     let extent = pivot.distance(shape.bound_center()) + shape.bound_radius();
     Ok(ObstacleMotion::new(path_model, angular_velocity, pivot, extent, lo, hi))
+}
+
+/// A trajectory's samples: at least one, at most [`MAX_TRAJECTORY_SAMPLES`], finite
+/// coordinates, strictly increasing finite times, speeds within [`MAX_TRAJECTORY_SPEED`];
+/// an error names the sample and its line.
+fn trajectory(path: &str, samples: &[serde_saphyr::Spanned<[f64; 3]>], outside: Option<TrajectoryOutside>) -> Result<Path, ScenarioError> {
+    let spath = format!("{path}.samples");
+    if samples.is_empty() {
+        return Err(ScenarioError::new(spath, "a trajectory needs at least 1 sample [t, x, y]"));
+    }
+    if samples.len() > MAX_TRAJECTORY_SAMPLES {
+        return Err(ScenarioError::new(spath, format!("has {} samples, more than the {MAX_TRAJECTORY_SAMPLES} a trajectory may have", samples.len())));
+    }
+    let (mut times, mut points): (Vec<f64>, Vec<Vec2>) = (Vec::with_capacity(samples.len()), Vec::with_capacity(samples.len()));
+    for (k, s) in samples.iter().enumerate() {
+        let here = format!("{spath}[{k}]");
+        let at = |e: ScenarioError| e.at_line(s.referenced.line());
+        let [t, x, y] = s.value;
+        let t = coordinate(&format!("{here}[0]"), t).map_err(at)?;
+        let p = Vec2::new(coordinate(&format!("{here}[1]"), x).map_err(at)?, coordinate(&format!("{here}[2]"), y).map_err(at)?);
+        if let (Some(&t0), Some(&p0)) = (times.last(), points.last()) {
+            if t <= t0 {
+                return Err(at(ScenarioError::new(format!("{here}[0]"), format!("times must increase strictly: {} follows {}", show(t), show(t0)))));
+            }
+            let speed = p0.distance(p) / (t - t0);
+            // Finite distance over a positive gap: never NaN (+∞ for a gap too small to divide by).
+            if speed > MAX_TRAJECTORY_SPEED {
+                return Err(at(ScenarioError::new(
+                    here,
+                    format!("moves at {} units/s from the sample before, faster than {MAX_TRAJECTORY_SPEED:e}", show(speed)),
+                )));
+            }
+        }
+        times.push(t);
+        points.push(p);
+    }
+    Ok(Path::Trajectory { times, points, hold: outside == Some(TrajectoryOutside::Hold) })
 }
 
 /// Validate the whole scenario and build its world.
@@ -235,7 +285,9 @@ pub fn build_world(spec: &ScenarioSpec, files: &dyn FileSource, reuse: Option<Ar
             let m = match &o.value.motion {
                 None => None,
                 Some(m) => {
-                    Some(obstacle_motion(&format!("obstacles[{i}].motion"), m, &world.obstacles[i], &world).map_err(|e| e.at_line(o.referenced.line()))?)
+                    // The obstacle's line unless the error has its own (a trajectory sample's).
+                    let line = |e: ScenarioError| if e.line.is_some() { e } else { e.at_line(o.referenced.line()) };
+                    Some(obstacle_motion(&format!("obstacles[{i}].motion"), m, &world.obstacles[i], &world).map_err(line)?)
                 }
             };
             motions.push(m);
@@ -253,13 +305,17 @@ pub fn build_world(spec: &ScenarioSpec, files: &dyn FileSource, reuse: Option<Ar
         }
         None => 0.0,
     };
+    let mut poses0 = Vec::new();
+    world.poses_at(0.0, &mut poses0);
     for (name, s) in [("robot.start", &r.start), ("robot.goal", &r.goal)] {
         let line = s.referenced.line();
         let p = point(name, s.value).map_err(|e| e.at_line(line))?;
         if !world.contains_disc(p, radius) {
             return Err(ScenarioError::new(name, format!("({}, {}) is outside the workspace (with the robot radius {radius})", p.x, p.y)).at_line(line));
         }
-        let (c, which) = world.clearance(p, radius);
+        // Moving obstacles in their poses at t = 0 (a trajectory's first sample need not be
+        // where its shape is written, and it may not exist yet).
+        let (c, which) = world.clearance_posed(p, radius, &poses0);
         if c <= 0.0 {
             let what = match which {
                 Some(i) => format!("obstacles[{i}]"),

@@ -99,28 +99,44 @@ impl World {
         }
     }
 
-    /// Every obstacle's shape at time `t`, materialized (for drawing; planning uses poses).
+    /// Every obstacle's shape at time `t`, materialized (for drawing; planning uses poses). An
+    /// obstacle that does not exist then ([`World::present_at`]) is in its nearest sample's pose.
     pub fn shapes_at(&self, t: f64) -> Vec<Shape> {
         self.obstacles
             .iter()
             .enumerate()
             .map(|(i, s)| match self.motion(i) {
                 None => s.clone(),
-                Some(m) => s.posed(&m.pose(t)),
+                Some(m) => s.posed(&m.pose_held(t)),
             })
             .collect()
     }
 
-    /// Signed distance from `p` to obstacle `i` in pose `poses[i]` and the nearest point.
+    /// Whether each obstacle exists at time `t` (false only for a recorded trajectory outside
+    /// its samples with `outside: absent`).
+    pub fn present_at(&self, t: f64) -> Vec<bool> {
+        (0..self.obstacles.len()).map(|i| self.motion(i).is_none_or(|m| m.present(t))).collect()
+    }
+
+    /// Signed distance from `p` to obstacle `i` in pose `poses[i]` and the nearest point
+    /// (+∞ and `p` itself for an absent obstacle).
     #[inline]
     pub fn distance_posed(&self, i: usize, p: Vec2, poses: &[Pose]) -> (f64, Vec2) {
         match poses.get(i) {
             None => self.obstacles[i].distance(p),
-            Some(pose) => {
-                let (d, q) = self.obstacles[i].distance(pose.to_local(p));
-                (d, pose.to_world(q))
-            }
+            Some(pose) => self.distance_in_pose(i, p, pose),
         }
+    }
+
+    /// Signed distance from `p` to obstacle `i` in `pose` and the nearest point (+∞ and `p`
+    /// itself when the pose is [`Pose::ABSENT`]).
+    #[inline]
+    pub fn distance_in_pose(&self, i: usize, p: Vec2, pose: &Pose) -> (f64, Vec2) {
+        if pose.is_absent() {
+            return (f64::INFINITY, p);
+        }
+        let (d, q) = self.obstacles[i].distance(pose.to_local(p));
+        (d, pose.to_world(q))
     }
 
     /// Cheap lower bound of [`World::distance_posed`].
@@ -128,6 +144,7 @@ impl World {
     pub fn lower_bound_posed(&self, i: usize, p: Vec2, poses: &[Pose]) -> f64 {
         match poses.get(i) {
             None => self.obstacles[i].distance_lower_bound(p),
+            Some(pose) if pose.is_absent() => f64::INFINITY,
             Some(pose) => self.obstacles[i].distance_lower_bound(pose.to_local(p)),
         }
     }

@@ -1,7 +1,10 @@
 //! Motion models of moving obstacles (paper §4.2): linear with bounce or stop at the
 //! workspace bounds, waypoints (loop or ping-pong), and orbit; any of them may also spin.
-//! A model maps time to a [`Pose`] of the obstacle's shape as written in the scenario (the
-//! pose at t = 0 is the identity), and gives the velocity of any point of the obstacle.
+//! Recorded trajectories (linear interpolation between timed samples, e.g. pedestrians of the
+//! ETH/UCY data sets) do not spin and may be absent before their first and after their last
+//! sample. A model maps time to a [`Pose`] of the obstacle's shape as written in the scenario
+//! (the pose at t = 0 is the identity, except for a trajectory, whose samples are absolute
+//! positions of the reference point), and gives the velocity of any point of the obstacle.
 
 use super::Pose;
 use crate::geometry::Vec2;
@@ -17,6 +20,11 @@ pub enum Path {
     Waypoints { points: Vec<Vec2>, speed: f64, pingpong: bool, cumulative: Vec<f64> },
     /// The reference point circles `center` at `angular_speed` (rad/s, counter-clockwise).
     Orbit { center: Vec2, angular_speed: f64 },
+    /// Recorded samples: the reference point is at `points[k]` at `times[k]` (strictly
+    /// increasing) and moves in a straight line at constant velocity between two samples.
+    /// Outside `[times[0], times[n−1]]` the obstacle stays at the end sample (`hold`) or does
+    /// not exist ([`Pose::ABSENT`]).
+    Trajectory { times: Vec<f64>, points: Vec<Vec2>, hold: bool },
 }
 
 /// A motion model bound to one obstacle.
@@ -77,6 +85,23 @@ impl Path {
         }
         Path::Waypoints { points, speed, pingpong, cumulative }
     }
+
+    /// A trajectory's position and velocity at `t` (held at the end samples outside them),
+    /// and the number of samples at or before `t` (0 before the first, n at or after the last).
+    fn sample(times: &[f64], points: &[Vec2], t: f64) -> (Vec2, Vec2, usize) {
+        let n = times.len();
+        let k = times.partition_point(|&s| s <= t);
+        if k == 0 {
+            return (points[0], Vec2::ZERO, 0);
+        }
+        if k == n {
+            return (points[n - 1], Vec2::ZERO, n);
+        }
+        let (t0, t1, p0, p1) = (times[k - 1], times[k], points[k - 1], points[k]);
+        let span = t1 - t0;
+        // Exactly points[k−1] at times[k−1].
+        (p0 + (p1 - p0) * ((t - t0) / span), (p1 - p0) / span, k)
+    }
 }
 
 impl ObstacleMotion {
@@ -89,9 +114,41 @@ impl ObstacleMotion {
         m
     }
 
-    /// Position and velocity of the reference point at time `t`.
+    /// Whether the obstacle exists at time `t` (false only outside a trajectory's samples
+    /// with `outside: absent`).
+    #[inline]
+    pub fn present(&self, t: f64) -> bool {
+        let (lo, hi) = self.lifetime();
+        t >= lo && t <= hi
+    }
+
+    /// The closed time interval in which the obstacle exists: everything but a trajectory
+    /// with `outside: absent` exists always (−∞, +∞).
+    #[inline]
+    pub fn lifetime(&self) -> (f64, f64) {
+        match &self.path {
+            Path::Trajectory { times, hold: false, .. } => (times[0], times[times.len() - 1]),
+            _ => (f64::NEG_INFINITY, f64::INFINITY),
+        }
+    }
+
+    /// A trajectory's sample times (the knots between its straight pieces); `None` for the
+    /// other models.
+    pub fn knots(&self) -> Option<&[f64]> {
+        match &self.path {
+            Path::Trajectory { times, .. } => Some(times),
+            _ => None,
+        }
+    }
+
+    /// Position and velocity of the reference point at time `t` (a trajectory outside its
+    /// samples: the end sample's position, at rest, whether held or absent).
     pub fn reference(&self, t: f64) -> (Vec2, Vec2) {
         match &self.path {
+            Path::Trajectory { times, points, .. } => {
+                let (p, v, _) = Path::sample(times, points, t);
+                (p, v)
+            }
             Path::Linear { velocity, bounce } => {
                 let (x, vx) = reflect(self.pivot.x, velocity.x, t, self.lo.x, self.hi.x, *bounce);
                 let (y, vy) = reflect(self.pivot.y, velocity.y, t, self.lo.y, self.hi.y, *bounce);
@@ -167,6 +224,7 @@ impl ObstacleMotion {
                 (lap as i64, seg)
             }
             Path::Orbit { .. } => (0, 0),
+            Path::Trajectory { times, .. } => (times.partition_point(|&s| s <= t) as i64, 0),
         }
     }
 
@@ -175,6 +233,21 @@ impl ObstacleMotion {
     /// velocity·(t′ − t) for every t′ in it (a spin, if any, comes on top). `None` for
     /// waypoints and orbits (their poses are evaluated each time).
     pub fn straight_piece(&self, t: f64) -> Option<(f64, f64, Vec2)> {
+        // Keep a margin from the piece's ends, where rounding could put t′ in the next piece.
+        let eps = 1e-9 * (1.0 + t.abs());
+        if let Path::Trajectory { times, points, hold } = &self.path {
+            // Between two samples, or before the first / after the last when held there; an
+            // absent obstacle has no pose to move.
+            let n = times.len();
+            let (_, v, k) = Path::sample(times, points, t);
+            let (lo, hi) = match k {
+                0 if *hold => (f64::NEG_INFINITY, times[0]),
+                k if k == n && *hold => (times[n - 1], f64::INFINITY),
+                k if k == 0 || k == n => return None,
+                k => (times[k - 1], times[k]),
+            };
+            return (lo + eps < hi - eps && t >= lo && t <= hi).then_some((lo + eps, hi - eps, v));
+        }
         let Path::Linear { velocity, bounce } = &self.path else { return None };
         // One axis: the interval of t in which the coordinate moves at a constant velocity.
         fn axis(x0: f64, v: f64, t: f64, a: f64, b: f64, bounce: bool) -> (f64, f64, f64) {
@@ -200,8 +273,6 @@ impl ObstacleMotion {
         let (xl, xh, vx) = axis(self.pivot.x, velocity.x, t, self.lo.x, self.hi.x, *bounce);
         let (yl, yh, vy) = axis(self.pivot.y, velocity.y, t, self.lo.y, self.hi.y, *bounce);
         let (lo, hi) = (xl.max(yl), xh.min(yh));
-        // Keep a margin from the piece's ends, where rounding could put t′ in the next piece.
-        let eps = 1e-9 * (1.0 + t.abs());
         (lo + eps < hi - eps && t >= lo && t <= hi).then_some((lo + eps, hi - eps, Vec2::new(vx, vy)))
     }
 
@@ -212,11 +283,23 @@ impl ObstacleMotion {
             Path::Linear { velocity, .. } => velocity.norm(),
             Path::Waypoints { speed, .. } => *speed,
             Path::Orbit { center, angular_speed } => angular_speed.abs() * self.pivot.distance(*center),
+            Path::Trajectory { times, points, .. } => {
+                times.windows(2).zip(points.windows(2)).map(|(t, p)| p[0].distance(p[1]) / (t[1] - t[0])).fold(0.0, f64::max)
+            }
         }
     }
 
-    /// The pose of the obstacle's shape at time `t`.
+    /// The pose of the obstacle's shape at time `t` ([`Pose::ABSENT`] when it does not exist
+    /// then).
     pub fn pose(&self, t: f64) -> Pose {
+        if !self.present(t) {
+            return Pose::ABSENT;
+        }
+        self.pose_held(t)
+    }
+
+    /// The pose at time `t`, an absent trajectory held at its end sample (for drawing).
+    pub fn pose_held(&self, t: f64) -> Pose {
         let (p, _) = self.reference(t);
         if self.angular_velocity == 0.0 {
             return Pose { translation: p - self.pivot, pivot: self.pivot, cos: 1.0, sin: 0.0 };

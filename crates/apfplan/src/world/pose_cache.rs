@@ -41,10 +41,16 @@ impl PoseCache {
     }
 
     /// The pose of obstacle `i` as last evaluated, and how far it may have moved since, at `t`.
+    /// An obstacle absent when last evaluated may have appeared anywhere since: the identity
+    /// with an infinite slack (no bound).
     #[inline]
     pub fn stale(&self, world: &World, i: usize, t: f64) -> Option<(Pose, f64)> {
         let m = world.motion(i)?;
-        Some((self.poses[i], m.max_point_speed * (t - self.stamps[i]).abs()))
+        let pose = self.poses[i];
+        if pose.is_absent() && self.stamps[i] != t {
+            return Some((Pose::IDENTITY, f64::INFINITY));
+        }
+        Some((pose, m.max_point_speed * (t - self.stamps[i]).abs()))
     }
 
     /// The exact pose of obstacle `i` at `t` (identity for a static one), evaluated if needed.

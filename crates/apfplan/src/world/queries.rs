@@ -62,6 +62,7 @@ impl World {
         for (i, ob) in self.obstacles.iter().enumerate() {
             let (la, lb) = match poses.get(i) {
                 None => (a, b),
+                Some(pose) if pose.is_absent() => continue,
                 Some(pose) => (pose.to_local(a), pose.to_local(b)),
             };
             if ob.distance_lower_bound(la) - r - reach >= best {

@@ -4,6 +4,10 @@
 //! * Static obstacles, and obstacles translating at one constant velocity through the whole
 //!   step: exact, as a segment–shape test in the obstacle's own frame (where the relative
 //!   motion is a segment), with the first contact found by bisection on the prefix.
+//! * Recorded trajectories: exact too. The step is cut at the sample times and at the ends of
+//!   the obstacle's lifetime; in each piece both the robot and the obstacle move at constant
+//!   velocity, so the relative motion in the obstacle's frame is a segment
+//!   ([`trajectory_contact`]). Pieces in which the obstacle is absent are skipped.
 //! * Anything else (bounces, waypoint corners, orbits, spins, any mix): an adaptive test that
 //!   is conservative by construction. Every material point of the obstacle moves at most
 //!   `V = max_point_speed` ([`ObstacleMotion::max_point_speed`]), so over a sub-interval of
@@ -127,6 +131,65 @@ pub(super) fn moving_contact(ob: &Shape, m: &ObstacleMotion, a: Vec2, b: Vec2, r
     best
 }
 
+/// The exact swept test of one step against a recorded trajectory (see the module doc): the
+/// time of the first contact and the least clearance (distance − r) on the piece where it
+/// is. `clearance_at_a` (at `t0`, which counted the obstacle when it existed then) rules the
+/// obstacle out cheaply; `dt = 0` tests the segment `a`–`b` at the instant `t0`.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn trajectory_contact(
+    ob: &Shape,
+    m: &ObstacleMotion,
+    knots: &[f64],
+    a: Vec2,
+    b: Vec2,
+    r: f64,
+    clearance_at_a: f64,
+    t0: f64,
+    dt: f64,
+) -> Option<(f64, f64)> {
+    let len = a.distance(b);
+    if dt <= 0.0 || dt.is_nan() {
+        if !m.present(t0) {
+            return None;
+        }
+        let pose = m.pose(t0);
+        let (la, lb) = (pose.to_local(a), pose.to_local(b));
+        let d = distance_segment_shape(la, lb, ob);
+        return (d <= r).then_some((t0, d - r));
+    }
+    let t1 = t0 + dt;
+    let (life_lo, life_hi) = m.lifetime();
+    let (s0, s1) = (t0.max(life_lo), t1.min(life_hi));
+    if s0 > s1 {
+        return None;
+    }
+    // Present from t0 on: the clearance at `a` counted it, and neither the robot nor the
+    // obstacle's material can close more than `len + speed·dt` of it within the step.
+    if s0 == t0 && clearance_at_a > len + m.max_point_speed * dt {
+        return None;
+    }
+    let robot = |s: f64| if s >= t1 { b } else { a + (b - a) * ((s - t0) / dt) };
+    let local = |s: f64| m.pose(s).to_local(robot(s));
+    let mut k = knots.partition_point(|&u| u <= s0);
+    let (mut u0, mut l0) = (s0, local(s0));
+    loop {
+        // The next sample time inside the step, or the end of what is left of it.
+        let u1 = if k < knots.len() && knots[k] < s1 { knots[k] } else { s1 };
+        let l1 = local(u1);
+        if ob.distance_lower_bound(l0) - l0.distance(l1) <= r {
+            let d = distance_segment_shape(l0, l1, ob);
+            if d <= r {
+                return Some((u0 + (u1 - u0) * first_contact(l0, l1, ob, r), d - r));
+            }
+        }
+        if u1 >= s1 {
+            return None;
+        }
+        (u0, l0) = (u1, l1);
+        k += 1;
+    }
+}
+
 impl World {
     /// The swept test against the obstacles of a world where none moves (the common case,
     /// kept a tight loop).
@@ -179,6 +242,12 @@ impl World {
                 None => {
                     if let Some(hit) = static_hit(i, ob, a, b, r, reach, t0, dt) {
                         return Some(hit);
+                    }
+                }
+                Some(m) if m.knots().is_some() => {
+                    let knots = m.knots().unwrap_or_default();
+                    if let Some((time, clearance)) = trajectory_contact(ob, m, knots, a, b, r, clearance_at_a, t0, dt) {
+                        return Some(Hit { contact: Contact::Obstacle(i), time, clearance });
                     }
                 }
                 Some(m) => {
