@@ -15,9 +15,11 @@ from ._core import __version__
 from .catalogue import DEFAULT_PRESET, FAMILIES, PRESETS
 from .errors import ApfplanError, MapError
 from .planning import (
+    DEFAULT_PERSONAL_SPACE,
     ESCAPE_KINDS,
     STATUSES,
     CollisionInfo,
+    CrowdMetrics,
     Escape,
     PlanResult,
     force,
@@ -53,6 +55,8 @@ __all__ = [
     "Circle",
     "CircleGeometry",
     "CollisionInfo",
+    "CrowdMetrics",
+    "DEFAULT_PERSONAL_SPACE",
     "ESCAPE_KINDS",
     "Escape",
     "GridMap",

@@ -18,7 +18,7 @@ from .plotting import (
     plain_text,
     planner_color,
     planner_style,
-    reference_track,
+    reference_tracks,
     speed_note,
     update_patches,
 )
@@ -184,7 +184,7 @@ def animate(
         dynamic.append(image)
         dynamic.extend(p for i, p in enumerate(patches) if i not in moving)  # redrawn over the field
     dynamic.extend(patches[i] for i in moving)
-    tracks = {i: reference_track(scenario, i, times) for i in moving}
+    tracks = reference_tracks(scenario, moving, times)
     track_lines = {i: ax.plot([], [], ":", color=MOVING_FACE, lw=1.2, zorder=2)[0] for i in moving}
     dynamic.extend(track_lines.values())
     robots = []

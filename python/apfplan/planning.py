@@ -24,7 +24,8 @@ if TYPE_CHECKING:
 ScenarioLike = Union[Scenario, str, "os.PathLike[str]"]
 
 
-__all__ = ["ESCAPE_KINDS", "STATUSES", "Escape", "PlanResult", "field_at", "force", "plan", "plan_many", "planner_table", "potential", "presets"]
+__all__ = ["DEFAULT_PERSONAL_SPACE", "ESCAPE_KINDS", "STATUSES", "CrowdMetrics", "Escape", "PlanResult",
+           "field_at", "force", "plan", "plan_many", "planner_table", "potential", "presets"]
 
 
 def presets() -> list[tuple[str, str]]:
@@ -56,18 +57,60 @@ class CollisionInfo:
     point: tuple[float, float]
 
 
+#: The default personal-space radius of :meth:`PlanResult.crowd_metrics` (0.5 m).
+DEFAULT_PERSONAL_SPACE = 0.5
+
+
+@dataclass(frozen=True)
+class CrowdMetrics:
+    """Crowd-navigation metrics of a plan among moving obstacles ("agents"), taken at the path
+    points (point k at time k·time_step), each agent in its pose then; agents absent then (a
+    recorded trajectory outside its samples) are not counted. See docs/theory.md, "Crowd
+    metrics". Nothing is NaN: what has no value is None."""
+
+    #: Number of moving obstacles.
+    agents: int
+    #: Least distance between the robot's disc and any agent (≤ 0 on contact); None when no
+    #: agent was present at any path point.
+    min_separation: float | None
+    #: The personal-space radius used for the intrusions.
+    personal_space: float
+    #: Path points with an agent closer than ``personal_space``.
+    intrusion_steps: int
+    #: ``intrusion_steps * time_step`` (seconds).
+    intrusion_time: float
+    #: ``intrusion_steps`` / number of path points.
+    intrusion_fraction: float
+    #: World time at which the goal was reached; None unless reached.
+    time_to_goal: float | None
+    #: Unnecessary turning per unit length (rad per unit; Guzzi et al. 2013).
+    path_irregularity: float
+
+
 class PlanResult:
     """The outcome of one plan: a thin view of the core's result (nothing is copied until
     asked for; ``path`` is converted once, on first access). ``scenario`` is the name of the
     scenario planned."""
 
-    __slots__ = ("_c", "planner", "scenario", "_path")
+    __slots__ = ("_c", "planner", "scenario", "_path", "_sc")
 
-    def __init__(self, core: Any, planner: str | None = None, scenario: str | None = None) -> None:
+    def __init__(self, core: Any, planner: str | None = None, scenario: str | None = None, core_scenario: Any = None) -> None:
         self._c = core
         self.planner = planner
         self.scenario = scenario
         self._path: np.ndarray | None = None
+        self._sc = core_scenario
+
+    def crowd_metrics(self, personal_space: float = DEFAULT_PERSONAL_SPACE) -> CrowdMetrics | None:
+        """The plan's :class:`CrowdMetrics` with the personal-space radius ``personal_space``
+        (scene units, default 0.5); None in a scenario without moving obstacles. Computed in
+        the core from the plan and its scenario."""
+        if self._sc is None:
+            raise ValueError("this PlanResult does not know its scenario (make it with plan() or plan_many())")
+        if isinstance(personal_space, bool) or not isinstance(personal_space, (int, float)):
+            raise TypeError(f"personal_space must be a number, got {type(personal_space).__name__}")
+        d = _core.crowd_metrics(self._sc, self._c, float(personal_space))
+        return None if d is None else CrowdMetrics(**d)
 
     @property
     def status(self) -> str:
@@ -168,6 +211,9 @@ class PlanResult:
             "collision": None if collision is None else asdict(collision),
             "compute_time_s": self.compute_time_s,
         }
+        if self._sc is not None:
+            crowd = self.crowd_metrics()
+            d["crowd"] = None if crowd is None else asdict(crowd)
         if include_path:
             d["path"] = self.path.tolist()
             d["times"] = self.times.tolist()
@@ -208,7 +254,7 @@ def plan(scenario: ScenarioLike, *, planner: str | None = None, **overrides: Any
     """
     sc = as_scenario(scenario)
     c = _core.plan(sc._core, _planner_arg(planner), _overrides_json(overrides) if overrides else None)
-    return PlanResult(c, planner or _planner_name(sc, planner), sc.name)
+    return PlanResult(c, planner or _planner_name(sc, planner), sc.name, sc._core)
 
 
 def plan_many(
@@ -224,7 +270,7 @@ def plan_many(
     if isinstance(jobs, bool) or not isinstance(jobs, int) or not 0 <= jobs <= 1024:
         raise ValueError(f"jobs must be a whole number from 0 (all cores) to 1024, got {jobs!r}")
     ds = _core.plan_many([s._core for s in scs], _planner_arg(planner), _overrides_json(overrides), int(jobs))
-    return [PlanResult(d, _planner_name(s, planner), s.name) for d, s in zip(ds, scs)]
+    return [PlanResult(d, _planner_name(s, planner), s.name, s._core) for d, s in zip(ds, scs)]
 
 
 #: The columns of :func:`results_frame`.

@@ -80,14 +80,17 @@ MOVING_FACE = "#4a7fd6"
 
 
 def obstacle_patches(scenario: Scenario, t: float = 0.0) -> list:
-    """One matplotlib patch per obstacle in its pose at time ``t`` (moving ones in blue)."""
+    """One matplotlib patch per obstacle in its pose at time ``t`` (moving ones in blue); an
+    obstacle absent then (a recorded trajectory outside its samples) gets an invisible patch."""
     from matplotlib.patches import Circle as CirclePatch
     from matplotlib.patches import Polygon as PolygonPatch
 
     moving = set(scenario.moving)
+    present = scenario.present_at(t) if moving else None
     out: list[Any] = []
     for i, g in enumerate(scenario.obstacles_at(t)):
-        style: dict[str, Any] = dict(fc=MOVING_FACE if i in moving else "0.55", ec="0.15", lw=0.8, zorder=3 if i in moving else 2)
+        style: dict[str, Any] = dict(fc=MOVING_FACE if i in moving else "0.55", ec="0.15", lw=0.8, zorder=3 if i in moving else 2,
+                                     visible=True if present is None else present[i])
         if isinstance(g, CircleGeometry):
             out.append(CirclePatch(g.center, g.radius, **style))
         else:
@@ -96,8 +99,11 @@ def obstacle_patches(scenario: Scenario, t: float = 0.0) -> list:
 
 
 def update_patches(patches: list, scenario: Scenario, t: float) -> None:
-    """Move ``patches`` (from :func:`obstacle_patches`) to the obstacles' poses at ``t``."""
-    for patch, g in zip(patches, scenario.obstacles_at(t)):
+    """Move ``patches`` (from :func:`obstacle_patches`) to the obstacles' poses at ``t``, hiding
+    those absent then."""
+    present = scenario.present_at(t) if scenario.moving else [True] * len(patches)
+    for patch, g, here in zip(patches, scenario.obstacles_at(t), present):
+        patch.set_visible(here)
         if g[0] == "circle":
             patch.set_center(g[1])
         else:
@@ -105,12 +111,25 @@ def update_patches(patches: list, scenario: Scenario, t: float) -> None:
 
 
 def reference_track(scenario: Scenario, index: int, times: np.ndarray) -> np.ndarray:
-    """Positions over ``times`` of obstacle ``index``'s centre (vertex centroid for polygons)."""
-    pts = []
+    """Positions over ``times`` of obstacle ``index``'s centre (vertex centroid for polygons);
+    NaN rows (a gap in a drawn line) where it is absent (a recorded trajectory outside its
+    samples). For drawing only."""
+    return reference_tracks(scenario, [index], times)[index]
+
+
+def reference_tracks(scenario: Scenario, indices: Sequence[int], times: np.ndarray) -> dict[int, np.ndarray]:
+    """:func:`reference_track` of each of ``indices``, with one look at the scene per time (a
+    crowd of hundreds stays fast)."""
+    pts: dict[int, list[Any]] = {i: [] for i in indices}
+    moving = bool(scenario.moving)
     for t in times:
-        g = scenario.obstacles_at(float(t))[index]
-        pts.append(g[1] if g[0] == "circle" else np.mean(np.asarray(g[1]), axis=0))
-    return np.asarray(pts, dtype=float).reshape(-1, 2)
+        gs = scenario.obstacles_at(float(t))
+        present = scenario.present_at(float(t)) if moving else None
+        for i in indices:
+            g = gs[i]
+            here = present is None or present[i]
+            pts[i].append((g[1] if g[0] == "circle" else np.mean(np.asarray(g[1]), axis=0)) if here else (np.nan, np.nan))
+    return {i: np.asarray(p, dtype=float).reshape(-1, 2) for i, p in pts.items()}
 
 
 MAP_CMAP = "Greys"
@@ -222,11 +241,13 @@ def draw_moving(ax: Axes, scenario: Scenario, end: float, samples: int = 200) ->
     if not moving:
         return []
     times = np.linspace(0.0, max(end, 0.0), max(2, samples))
+    tracks = reference_tracks(scenario, moving, times)
     for n, i in enumerate(moving):
-        tr = reference_track(scenario, i, times)
+        tr = tracks[i]
         ax.plot(tr[:, 0], tr[:, 1], ":", color=MOVING_FACE, lw=1.2, zorder=2.5, label="moving obstacle track" if n == 0 else None)
     out = []
-    for n, patch in enumerate(p for i, p in enumerate(obstacle_patches(scenario, end)) if i in set(moving)):
+    shown = (p for i, p in enumerate(obstacle_patches(scenario, end)) if i in set(moving) and p.get_visible())
+    for n, patch in enumerate(shown):
         patch.set(fill=False, ec=MOVING_FACE, lw=1.4, ls="--", hatch="//", zorder=3.5,
                   label=plain_text(f"moving obstacle at t = {end:.3g} s") if n == 0 else None)
         ax.add_patch(patch)
@@ -399,8 +420,9 @@ def plot_snapshots(
     for ax, t, letter in zip(axes, times, "abcdefghijklmnopqrstuvwxyz"):
         draw_scenario(ax, scenario, t)
         track_times = np.linspace(0.0, t, max(2, int(t / scenario.time_step) + 1))
+        tracks = reference_tracks(scenario, moving, track_times)
         for i in moving:
-            tr = reference_track(scenario, i, track_times)
+            tr = tracks[i]
             ax.plot(tr[:, 0], tr[:, 1], ":", color=MOVING_FACE, lw=1.2, zorder=2)
         for j, r in enumerate(results):
             k = min(len(r.path) - 1, int(round(t / r.time_step)))

@@ -326,6 +326,12 @@ class Scenario:
         or :class:`PolygonGeometry` ``("polygon", [(x, y), ...])``."""
         return self.obstacles_at(0.0)
 
+    def present_at(self, t: float) -> list[bool]:
+        """Whether each obstacle exists at time ``t``: False only for a recorded trajectory
+        outside its samples with ``outside: absent`` (drawn nowhere; :meth:`obstacles_at`
+        still gives it, at its nearest sample)."""
+        return list(_core.present_at(self._core, float(t)))
+
     def obstacles_at(self, t: float) -> list[ObstacleGeometry]:
         """Every obstacle's exact geometry at time ``t`` (seconds), moving ones in their pose
         then — the one place motion is computed, shared by planning, plots and animations."""

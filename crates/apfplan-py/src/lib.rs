@@ -452,6 +452,37 @@ fn path_metrics<'py>(py: Python<'py>, scenario: &CoreScenario, path: PyReadonlyA
     Ok(d)
 }
 
+/// The crowd metrics of `plan` (a plan of `scenario`) with the personal-space radius
+/// `personal_space`: a dict (`agents`, `min_separation`, `personal_space`, `intrusion_steps`,
+/// `intrusion_time`, `intrusion_fraction`, `time_to_goal`, `path_irregularity`; no value is
+/// None), or None in a scenario without moving obstacles.
+#[pyfunction]
+#[pyo3(signature = (scenario, plan, personal_space=0.5))] // apfplan::metrics::DEFAULT_PERSONAL_SPACE
+fn crowd_metrics<'py>(py: Python<'py>, scenario: &CoreScenario, plan: &CorePlan, personal_space: f64) -> PyResult<Option<Bound<'py, pyo3::types::PyDict>>> {
+    if !(personal_space.is_finite() && personal_space >= 0.0) {
+        return Err(PyValueError::new_err(format!("personal_space must be a finite number >= 0, got {personal_space}")));
+    }
+    let sc = &scenario.inner;
+    let Some(m) = apfplan::metrics::crowd_metrics(&plan.r, &sc.world, sc.goal, sc.radius, personal_space) else { return Ok(None) };
+    let d = pyo3::types::PyDict::new(py);
+    d.set_item("agents", m.agents)?;
+    d.set_item("min_separation", m.min_separation)?;
+    d.set_item("personal_space", m.personal_space)?;
+    d.set_item("intrusion_steps", m.intrusion_steps)?;
+    d.set_item("intrusion_time", m.intrusion_time)?;
+    d.set_item("intrusion_fraction", m.intrusion_fraction)?;
+    d.set_item("time_to_goal", m.time_to_goal)?;
+    d.set_item("path_irregularity", m.path_irregularity)?;
+    Ok(Some(d))
+}
+
+/// Whether each obstacle exists at time `t` (false only for a recorded trajectory outside
+/// its samples with `outside: absent`).
+#[pyfunction]
+fn present_at(scenario: &CoreScenario, t: f64) -> Vec<bool> {
+    scenario.inner.world.present_at(t)
+}
+
 /// Whether the robot disc at (x, y) is free by more than `margin` (inside the workspace,
 /// clear of every obstacle at rest): the validity check the sampling baselines use. With
 /// `margin` half the motion-checking resolution, every point of a motion whose samples pass
@@ -570,6 +601,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(grid_astar, m)?)?;
     m.add_function(wrap_pyfunction!(path_metrics, m)?)?;
     m.add_function(wrap_pyfunction!(is_free, m)?)?;
+    m.add_function(wrap_pyfunction!(crowd_metrics, m)?)?;
+    m.add_function(wrap_pyfunction!(present_at, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -1,4 +1,8 @@
-//! Path metrics: length, clearance, smoothness.
+//! Path metrics: length, clearance, smoothness; the crowd metrics among moving agents
+//! ([`crowd`]).
+
+mod crowd;
+pub use crowd::{crowd_metrics, path_irregularity, CrowdMetrics, DEFAULT_PERSONAL_SPACE};
 
 use crate::geometry::Vec2;
 use crate::world::World;

@@ -14,7 +14,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .. import _core
-from ..planning import plan_many
+from ..planning import PlanResult, plan_many
 from ..scenario import Scenario, ScenarioError
 from .sets import GRID_PLANNERS, MAX_JOBS, OMPL_PLANNERS, Item, check_planners, ompl_available
 from .store import COLUMNS, ResultsStore
@@ -48,10 +48,20 @@ def _num(v: Any) -> Any:
     return "" if v is None or (isinstance(v, float) and not math.isfinite(v)) else v
 
 
+def _crowd(row: Row, r: PlanResult) -> Row:
+    """The row with the plan's crowd metrics (default personal space), where it has agents."""
+    m = r.crowd_metrics()
+    if m is not None:
+        row.update(min_separation=_num(m.min_separation), intrusion_time=_num(m.intrusion_time),
+                   intrusion_fraction=_num(m.intrusion_fraction), time_to_goal=_num(m.time_to_goal),
+                   path_irregularity=_num(m.path_irregularity))
+    return row
+
+
 def run_apf(items: Sequence[Item], planner: str, jobs: int) -> list[Row]:
     results = plan_many([it.scenario for it in items], planner=planner, jobs=jobs)
-    return [_row(it, planner, r.status, r.path, r.compute_time_s, r.steps, len(r.escapes),
-                 r.min_clearance if it.scenario.moving else None) for it, r in zip(items, results)]
+    return [_crowd(_row(it, planner, r.status, r.path, r.compute_time_s, r.steps, len(r.escapes),
+                        r.min_clearance if it.scenario.moving else None), r) for it, r in zip(items, results)]
 
 
 def run_grid(item: Item, planner: str) -> Row:

@@ -1,0 +1,74 @@
+"""``apfplan import eth FILE``: a recorded crowd (ETH/UCY text format) as a scenario of
+pedestrians following their recorded trajectories (see :mod:`apfplan.crowd`)."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+from ._common import EXIT_OK, length, refuse_inputs, safe, xy
+
+
+def _positive(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (0 < v < math.inf):
+        raise argparse.ArgumentTypeError(f"expected a finite number > 0, got {text!r}")
+    return v
+
+
+def _time(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a time in seconds, got {text!r}") from None
+    if not math.isfinite(v):
+        raise argparse.ArgumentTypeError(f"expected a finite time in seconds, got {text!r}")
+    return v
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    q = sub.add_parser(
+        "import", help="import a recorded crowd (ETH/UCY text) as a scenario",
+        description="Import a recorded crowd as a scenario: one moving disc per pedestrian following its samples "
+                    "(motion kind trajectory, absent before its first and after its last sample). The ETH/UCY text "
+                    "format has rows `frame id x y` (4 columns) or, in the original ETH obsmat.txt, "
+                    "`frame id x z y vx vz vy` (8 columns; z and the velocities are ignored), whitespace- or "
+                    "tab-separated; time is t = frame / FPS - FROM.")
+    q.add_argument("format", choices=("eth",), help="the file format: eth (ETH/UCY)")
+    q.add_argument("file", help="the crowd file")
+    q.add_argument("--fps", type=_positive, required=True, help="frames per second of the file's frame numbers")
+    q.add_argument("--radius", type=_positive, default=0.3, help="pedestrian radius (default 0.3)")
+    q.add_argument("--from", dest="t_from", type=_time, metavar="T", help="first time kept, in seconds (frame / fps); "
+                   "the scene's t = 0 (default: the first row's time)")
+    q.add_argument("--to", dest="t_to", type=_time, metavar="T", help="last time kept, in seconds (frame / fps)")
+    q.add_argument("--start", type=xy, metavar="X,Y", help="robot start (default: across the scene's longer side, outside the data)")
+    q.add_argument("--goal", type=xy, metavar="X,Y", help="robot goal (default: opposite the start)")
+    q.add_argument("--robot-radius", type=length, default=0.3, help="robot radius (default 0.3)")
+    q.add_argument("--margin", type=_positive, default=2.0, help="workspace margin around the data (default 2)")
+    q.add_argument("--time-step", type=_positive, default=0.1, help="seconds per planner step (default 0.1)")
+    q.add_argument("--speed", type=_positive, default=1.0, help="robot speed: the planner step is speed x time step (default 1)")
+    q.add_argument("--name", help="scenario name (default: the file's stem)")
+    q.add_argument("-o", "--output", required=True, help="the scenario file to write (.yaml)")
+    q.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from .._io import write_text
+    from ..crowd import crowd_yaml, read_eth
+    from ..scenario import Scenario
+
+    if args.t_from is not None and args.t_to is not None and args.t_to < args.t_from:
+        raise ValueError(f"--to {args.t_to:g} is before --from {args.t_from:g}")
+    refuse_inputs(args.output, [args.file])
+    crowd = read_eth(args.file, args.fps, args.t_from, args.t_to)
+    text = crowd_yaml(crowd, radius=args.radius, robot_radius=args.robot_radius, start=args.start, goal=args.goal,
+                      margin=args.margin, time_step=args.time_step, speed=args.speed, name=args.name)
+    sc = Scenario.from_text(text, args.output)  # the core's validation, before anything is written
+    write_text(args.output, text)
+    end = max(s[-1][0] for s in crowd.tracks.values())
+    print(f"wrote {safe(args.output)}: {len(crowd.tracks)} pedestrians, {crowd.samples} samples, t from 0 to {end:g} s "
+          f"({crowd.columns}-column rows); robot ({sc.start[0]:g}, {sc.start[1]:g}) -> ({sc.goal[0]:g}, {sc.goal[1]:g})")
+    return EXIT_OK
