@@ -67,10 +67,10 @@ def samples_of(sc) -> dict[str, list[list[float]]]:
 
 def expected(rows, fps: float = 2.5, t_from: float | None = None, t_to: float | None = None):
     kept = [r for r in rows if (t_from is None or r[0] / fps >= t_from) and (t_to is None or r[0] / fps <= t_to)]
-    t0 = t_from if t_from is not None else min(r[0] / fps for r in kept)
+    f0 = min(r[0] for r in kept)
     out: dict[str, list[list[float]]] = {}
     for f, pid, x, y in sorted(kept, key=lambda r: (r[1], r[0])):
-        out.setdefault(f"ped-{pid}", []).append([f / fps - t0, x, y])
+        out.setdefault(f"ped-{pid}", []).append([f / fps - t_from if t_from is not None else (f - f0) / fps, x, y])
     return out
 
 
@@ -245,3 +245,17 @@ def test_crowd_yaml_rejects_bad_parameters(tmp_path):
             crowd_yaml(crowd, **kw)
     with pytest.raises(apfplan.ScenarioError, match="fps"):
         read_eth(src, 0.0)
+
+
+def test_the_bundled_crowd_is_the_synthetic_crowd_imported():
+    from importlib import resources
+
+    from apfplan.crowd import parse_eth, synthetic_eth
+
+    bundled = (resources.files("apfplan") / "scenarios" / "crowd.yaml").read_text(encoding="utf-8")
+    assert bundled == crowd_yaml(parse_eth(synthetic_eth(), "synthetic-crowd.txt", 2.5), name="crowd")
+    sc = apfplan.load("crowd")
+    assert len(sc.moving) == 24
+    r = apfplan.plan(sc, planner="paper")
+    m = r.crowd_metrics()
+    assert r.reached and m is not None and m.min_separation is not None and m.min_separation > 0

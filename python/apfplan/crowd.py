@@ -9,8 +9,9 @@ lines and lines starting with ``#`` are skipped), told apart by the column count
 * 8 columns ``frame id x z y vx vz vy`` (the original ETH ``obsmat.txt``: ``z`` is the height,
   ignored, and so are the velocities, which the interpolation between samples replaces).
 
-Time is ``t = frame / fps - t0`` (``t0``: the window's start, ``--from``, default the first
-row's time, so the scene starts at t = 0 with the robot). Coordinates are taken as they are
+Time is ``t = frame / fps - t0`` with ``t0`` the window's start (``--from``), or by default
+``t = (frame - f0) / fps`` with ``f0`` the first frame kept, so the scene starts at t = 0 with
+the robot (and round frame counts give round times). Coordinates are taken as they are
 (metres in both data sets). Every float is written with ``repr`` so that the scenario's samples
 equal the file's numbers exactly.
 """
@@ -26,7 +27,7 @@ from pathlib import Path
 from ._io import read_text
 from .scenario import ScenarioError
 
-__all__ = ["Crowd", "crowd_yaml", "read_eth"]
+__all__ = ["Crowd", "crowd_yaml", "parse_eth", "read_eth", "synthetic_eth"]
 
 #: Column counts of the two layouts.
 ETH_COLUMNS = {4: "frame id x y", 8: "frame id x z y vx vz vy"}
@@ -35,14 +36,22 @@ ETH_COLUMNS = {4: "frame id x y", 8: "frame id x z y vx vz vy"}
 @dataclass(frozen=True)
 class Crowd:
     """Tracks read from a crowd file: per pedestrian id (as written, ``1.0`` → ``"1"``) its
-    samples ``(t, x, y)`` in time order; ``t0`` is the time subtracted (seconds), ``columns``
-    the layout detected."""
+    samples ``(t, x, y)`` in time order; ``t0`` is the time subtracted (seconds), ``f0`` the
+    first frame when time counts from it (no ``--from``), ``columns`` the layout detected."""
 
     tracks: dict[str, list[tuple[float, float, float]]]
     t0: float
     fps: float
     columns: int
     source: str
+    f0: float | None = None
+
+    @property
+    def clock(self) -> str:
+        """How scene time was made from the frames, as a formula."""
+        if self.f0 is None:
+            return f"t = frame / {self.fps!r} - {self.t0!r}"
+        return f"t = (frame - {self.f0!r}) / {self.fps!r}"
 
     @property
     def samples(self) -> int:
@@ -69,9 +78,15 @@ def read_eth(path: str | Path, fps: float, t_from: float | None = None, t_to: fl
     (default: the first kept row's time). Errors name the file and the line."""
     if not (isinstance(fps, (int, float)) and math.isfinite(fps) and fps > 0):
         raise ScenarioError(f"fps must be a finite number > 0, got {fps!r}")
-    text = read_text(path)
+    return parse_eth(read_text(path), str(path), fps, t_from, t_to)
+
+
+def parse_eth(text: str, path: str, fps: float, t_from: float | None = None, t_to: float | None = None) -> Crowd:
+    """:func:`read_eth` of ``text`` (``path`` names it in errors)."""
+    if not (isinstance(fps, (int, float)) and math.isfinite(fps) and fps > 0):
+        raise ScenarioError(f"fps must be a finite number > 0, got {fps!r}")
     columns = 0
-    rows: list[tuple[float, str, float, float, int]] = []
+    rows: list[tuple[float, str, float, float, int, float]] = []
     for n, line in enumerate(text.splitlines(), 1):
         tokens = line.split()
         if not tokens or tokens[0].startswith("#"):
@@ -90,23 +105,25 @@ def read_eth(path: str | Path, fps: float, t_from: float | None = None, t_to: fl
         t = frame / fps
         if (t_from is not None and t < t_from) or (t_to is not None and t > t_to):
             continue
-        rows.append((t, ident, x, y, n))
+        rows.append((t, ident, x, y, n, frame))
     if columns == 0:
         raise ScenarioError(f"{path}: no rows (an ETH/UCY file has rows `{ETH_COLUMNS[4]}`)")
     if not rows:
         raise ScenarioError(f"{path}: no rows between --from {t_from} and --to {t_to} (t = frame / {fps!r})")
-    t0 = t_from if t_from is not None else min(r[0] for r in rows)
+    f0 = min(r[5] for r in rows)
+    t0 = t_from if t_from is not None else f0 / fps
     by_id: dict[str, list[tuple[float, float, float, int]]] = {}
-    for t, ident, x, y, n in rows:
-        by_id.setdefault(ident, []).append((t, x, y, n))
+    for t, ident, x, y, n, frame in rows:
+        # Scene time: frame / fps - from, or (frame - first frame) / fps.
+        by_id.setdefault(ident, []).append((t - t_from if t_from is not None else (frame - f0) / fps, x, y, n))
     tracks: dict[str, list[tuple[float, float, float]]] = {}
     for ident, samples in by_id.items():
         samples.sort(key=lambda s: s[0])
         for a, b in zip(samples, samples[1:]):
             if b[0] == a[0]:
                 raise ScenarioError(f"{path}:{b[3]}: pedestrian {ident} appears twice at frame time {b[0]!r} s (also line {a[3]})")
-        tracks[ident] = [(t - t0, x, y) for t, x, y, _ in samples]
-    return Crowd(tracks, t0, float(fps), columns, str(path))
+        tracks[ident] = [(t, x, y) for t, x, y, _ in samples]
+    return Crowd(tracks, t0, float(fps), columns, str(path), None if t_from is not None else f0)
 
 
 def _f(v: float) -> str:
@@ -149,7 +166,7 @@ def crowd_yaml(crowd: Crowd, *, radius: float = 0.3, robot_radius: float = 0.3, 
     out = [
         "version: 1",
         f"name: {json.dumps(title)}",
-        f"description: {json.dumps(f'ETH/UCY import of {Path(crowd.source).name}: {len(crowd.tracks)} pedestrians, t = frame / {crowd.fps!r} - {crowd.t0!r}')}",
+        f"description: {json.dumps(f'ETH/UCY import of {Path(crowd.source).name}: {len(crowd.tracks)} pedestrians, {crowd.clock}')}",
         f"workspace: {{bounds: [{_pair(lo)}, {_pair(hi)}]}}",
         f"robot: {{start: {_pair(start)}, goal: {_pair(goal)}, radius: {_f(robot_radius)}}}",
         f"time_step: {_f(time_step)}",
@@ -169,3 +186,28 @@ def crowd_yaml(crowd: Crowd, *, radius: float = 0.3, robot_radius: float = 0.3, 
         ]
         out += [f"        - [{_f(t)}, {_f(x)}, {_f(y)}]" for t, x, y in samples]
     return "\n".join(out) + "\n"
+
+
+def synthetic_eth(seed: int = 0, pedestrians: int = 24, duration: float = 40.0, fps: float = 2.5) -> str:
+    """A synthetic crowd in the 4-column ETH/UCY format (``frame id x y``, tab-separated, one
+    frame per 1/``fps`` s, coordinates in millimetre steps like the data sets): ``pedestrians``
+    walkers crossing a 16 × 8 m plaza from either side at 0.8–1.5 m/s with a slight drift,
+    entering at staggered times within ``duration`` seconds and leaving at the far side. The
+    bundled ``crowd`` scene is made from ``synthetic_eth()`` (see tests/test_crowd.py)."""
+    import random
+
+    rng = random.Random(seed)
+    rows: list[tuple[int, int, float, float]] = []
+    for pid in range(1, pedestrians + 1):
+        rightward = pid % 2 == 1
+        speed = rng.uniform(0.8, 1.5)
+        drift = rng.uniform(-0.15, 0.15)
+        x, y = (0.0, rng.uniform(0.5, 7.5)) if rightward else (16.0, rng.uniform(0.5, 7.5))
+        frame = int(rng.uniform(0.0, 0.75 * duration) * fps)
+        while 0.0 <= x <= 16.0 and 0.0 <= y <= 8.0:
+            rows.append((frame, pid, round(x, 3), round(y, 3)))
+            x += (speed if rightward else -speed) / fps
+            y += drift / fps
+            frame += 1
+    rows.sort()
+    return "".join(f"{f}\t{p}\t{x!r}\t{y!r}\n" for f, p, x, y in rows)

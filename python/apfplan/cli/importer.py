@@ -36,7 +36,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                     "(motion kind trajectory, absent before its first and after its last sample). The ETH/UCY text "
                     "format has rows `frame id x y` (4 columns) or, in the original ETH obsmat.txt, "
                     "`frame id x z y vx vz vy` (8 columns; z and the velocities are ignored), whitespace- or "
-                    "tab-separated; time is t = frame / FPS - FROM.")
+                    "tab-separated; time is t = frame / FPS - FROM, or (frame - first frame) / FPS without --from.")
     q.add_argument("format", choices=("eth",), help="the file format: eth (ETH/UCY)")
     q.add_argument("file", help="the crowd file")
     q.add_argument("--fps", type=_positive, required=True, help="frames per second of the file's frame numbers")
