@@ -277,7 +277,7 @@ const EXTREMES: [&str; 24] = [
 
 const SYNTAX: [&str; 20] = ["{", "}", "[", "]", ",", ":", "- ", "&a ", "*a", "!!str ", "|", ">", "'", "\"", "#", "\n", "  ", "\t", "~", "<<: "];
 
-const KEYS: [&str; 16] = [
+const KEYS: [&str; 18] = [
     "time_step: 0.0001",
     "time_step: 1e9",
     "planner: {preset: paper}",
@@ -287,6 +287,8 @@ const KEYS: [&str; 16] = [
     "  motion: {kind: orbit, center: [0, 0], angular_speed: 1e9}",
     "  motion: {kind: linear, velocity: [1e12, -3e11], bounce: true}",
     "  motion: {kind: waypoints, points: [[0, 0], [0, 0]], speed: 5}",
+    "  motion: {kind: trajectory, samples: [[0, 0, 0], [1e-300, 1e12, 0]]}",
+    "  motion: {kind: trajectory, samples: [[-1e12, 0, 0], [1e12, 1, 1]], outside: hold}",
     "  - {shape: circle, center: [50, 50], radius: 1e-9}",
     "  - {shape: polygon, vertices: [[0, 0], [1e300, 0], [0, 1e300]]}",
     "  - {shape: rectangle, center: [10, 10], size: [0, 0]}",
@@ -373,6 +375,17 @@ fn random_scene(rng: &mut ChaCha8Rng) -> String {
                 number(rng, 0.0, 200.0),
                 pick(rng, &["loop", "pingpong"])
             ),
+            4 => {
+                // A recorded trajectory: a few samples at increasing times near the obstacle.
+                let mut tk = number(rng, -5.0, 5.0).parse::<f64>().unwrap_or(0.0);
+                let samples: Vec<String> = (0..rng.random_range(1..6))
+                    .map(|_| {
+                        tk += 0.01 + 3.0 * rng.random::<f64>();
+                        format!("[{tk}, {:.3}, {:.3}]", s * rng.random::<f64>(), s * rng.random::<f64>())
+                    })
+                    .collect();
+                format!(", motion: {{kind: trajectory, samples: [{}], outside: {}}}", samples.join(", "), pick(rng, &["absent", "hold"]))
+            }
             _ => String::new(),
         };
         t += &format!("  - {{{shape}{motion}}}\n");
