@@ -3,7 +3,7 @@
 
 use super::{AttractiveParams, GoalFactor, RepulsiveParams, VirtualObstacle, VirtualTarget};
 use crate::geometry::Vec2;
-use crate::world::{PoseCache, World};
+use crate::world::{Candidates, PoseCache, World};
 
 /// The parameters that define a field (everything but the world and the goal).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -107,42 +107,101 @@ pub fn evaluate_field_at(
             }
         }
     };
-    for i in 0..world.obstacles.len() {
-        // Skip the exact query when the cheap bound proves the obstacle is out of influence
-        // and farther than the nearest one found so far (the clearance stays exact).
-        let lb = match poses.stale(world, i, time) {
-            None => world.obstacles[i].distance_lower_bound(p),
-            // A rotated pose: the disc of radius `extent` about the moved pivot bounds the
-            // obstacle whatever its angle, so no rotation is needed to rule it out.
-            Some((pose, slack)) if pose.sin != 0.0 => match world.motion(i) {
-                Some(m) => (p - (m.pivot + pose.translation)).norm() - m.extent - slack,
-                None => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
-            },
-            Some((pose, slack)) => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
-        } - radius;
-        if lb > d0 && lb >= clearance {
-            continue;
-        }
-        let (d, q) = match world.motion(i) {
-            None => world.obstacles[i].distance(p),
-            Some(_) => {
-                let pose = poses.exact(world, i, time);
-                let (d, q) = world.obstacles[i].distance(pose.to_local(p));
-                (d, pose.to_world(q))
+    // One obstacle's term (skipped when the cheap bound proves it is out of influence and
+    // farther than the nearest one found so far: the clearance stays exact). A macro, not a
+    // closure, so that the plain loop compiles exactly as a loop (small worlds).
+    macro_rules! visit {
+        ($i:expr) => {
+            'term: {
+                let i: usize = $i;
+                let lb = match poses.stale(world, i, time) {
+                    None => world.obstacles[i].distance_lower_bound(p),
+                    // A rotated pose: the disc of radius `extent` about the moved pivot bounds the
+                    // obstacle whatever its angle, so no rotation is needed to rule it out.
+                    Some((pose, slack)) if pose.sin != 0.0 => match world.motion(i) {
+                        Some(m) => (p - (m.pivot + pose.translation)).norm() - m.extent - slack,
+                        None => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
+                    },
+                    Some((pose, slack)) => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
+                } - radius;
+                if lb > d0 && lb >= clearance {
+                    break 'term;
+                }
+                let (d, q) = match world.motion(i) {
+                    None => world.obstacles[i].distance(p),
+                    Some(_) => {
+                        let pose = poses.exact(world, i, time);
+                        let (d, q) = world.obstacles[i].distance(pose.to_local(p));
+                        (d, pose.to_world(q))
+                    }
+                };
+                let rho = d - radius;
+                if rho < clearance {
+                    clearance = rho;
+                    nearest = Some(i);
+                }
+                let dir = (p - q).normalized();
+                let dir = if d < 0.0 { -dir } else { dir };
+                let scale = match world.motion(i) {
+                    Some(m) if kappa > 0.0 && rho <= d0 => 1.0 + kappa * m.point_velocity(time, q).dot(dir).max(0.0),
+                    _ => 1.0,
+                };
+                add(rho, dir, scale, &mut u, &mut grad);
             }
         };
-        let rho = d - radius;
-        if rho < clearance {
-            clearance = rho;
-            nearest = Some(i);
+    }
+    // The static obstacles within reach of the influence come from the spatial index (in
+    // index order, merged with the moving ones, so the sums add the same terms in the same
+    // order as the plain loop); the nearest one beyond, for the exact clearance, from its
+    // outward search.
+    let reach = d0 + radius;
+    let mut cands = None;
+    let indexed = match world.spatial_index() {
+        Some(ix) if reach.is_finite() => {
+            ix.box_candidates(p - Vec2::new(reach, reach), p + Vec2::new(reach, reach), cands.insert(Candidates::default())).map(|c| (ix, c))
         }
-        let dir = (p - q).normalized();
-        let dir = if d < 0.0 { -dir } else { dir };
-        let scale = match world.motion(i) {
-            Some(m) if kappa > 0.0 && rho <= d0 => 1.0 + kappa * m.point_velocity(time, q).dot(dir).max(0.0),
-            _ => 1.0,
-        };
-        add(rho, dir, scale, &mut u, &mut grad);
+        _ => None,
+    };
+    match indexed {
+        None => {
+            for i in 0..world.obstacles.len() {
+                visit!(i);
+            }
+        }
+        Some((ix, statics)) => {
+            let moving = ix.moving();
+            let mut m = 0;
+            for &s in statics {
+                while m < moving.len() && moving[m] < s {
+                    visit!(moving[m] as usize);
+                    m += 1;
+                }
+                visit!(s as usize);
+            }
+            for &i in &moving[m..] {
+                visit!(i as usize);
+            }
+            if clearance > d0 {
+                // Nothing within influence: the nearest static obstacle beyond the box (walls
+                // that are nearer cut the search short; they win the report then).
+                let wall = if world.walls { world.wall_distances(p).iter().fold(f64::INFINITY, |m, w| m.min(w.0 - radius)) } else { f64::INFINITY };
+                let lo = p - Vec2::new(reach, reach);
+                let hi = p + Vec2::new(reach, reach);
+                ix.expand(lo, hi, true, clearance.min(wall) + radius - reach, |i| {
+                    let i = i as usize;
+                    if world.obstacles[i].distance_lower_bound(p) - radius <= clearance {
+                        let rho = world.obstacles[i].distance(p).0 - radius;
+                        if rho < clearance || (rho == clearance && nearest.is_some_and(|j| i < j)) {
+                            clearance = rho;
+                            nearest = Some(i);
+                        }
+                    }
+                    // Distance from the box of what still matters (see `expand`: a point at
+                    // distance D from the box is at least reach + D from p).
+                    clearance.min(wall) + radius - reach
+                });
+            }
+        }
     }
     if let Some(map) = &world.map {
         // One obstacle through the nearest occupied point: the interpolated distance d and its

@@ -4,12 +4,14 @@
 mod motion;
 mod pose_cache;
 mod queries;
+mod spatial_index;
 mod swept;
 
 pub use crate::geometry::Pose;
 pub use motion::{ObstacleMotion, Path};
 pub use pose_cache::PoseCache;
 pub use queries::Nearest;
+pub use spatial_index::{Candidates, SpatialIndex, MAX_CELLS_PER_OBSTACLE, MIN_INDEXED};
 pub use swept::{MAX_EVALUATIONS, TOLERANCE};
 
 use crate::geometry::{Shape, Vec2};
@@ -34,6 +36,11 @@ pub struct World {
     /// A static occupancy-grid map beside the shapes (outside its grid is free); it acts as
     /// one obstacle through its nearest occupied point.
     pub map: Option<Arc<DistanceMap>>,
+    /// The spatial index of the static obstacles ([`World::spatial_index`]), built at the
+    /// first query and shared by clones. Build a new world rather than replacing
+    /// `obstacles` or `motions` of one that was queried (a world whose counts no longer
+    /// match its index is queried without it).
+    index: spatial_index::IndexCache,
 }
 
 /// A contact found by the swept test.
@@ -60,7 +67,7 @@ pub enum Contact {
 impl World {
     /// A world of static obstacles.
     pub fn new(lo: Vec2, hi: Vec2, walls: bool, obstacles: Vec<Shape>) -> Self {
-        World { lo, hi, walls, obstacles, motions: Vec::new(), time_step: 1.0, map: None }
+        World { lo, hi, walls, obstacles, motions: Vec::new(), time_step: 1.0, map: None, index: Default::default() }
     }
 
     /// The same world with an occupancy-grid map.
@@ -76,7 +83,16 @@ impl World {
     }
 
     fn clone_empty(&self) -> World {
-        World { lo: self.lo, hi: self.hi, walls: self.walls, obstacles: Vec::new(), motions: Vec::new(), time_step: self.time_step, map: self.map.clone() }
+        World {
+            lo: self.lo,
+            hi: self.hi,
+            walls: self.walls,
+            obstacles: Vec::new(),
+            motions: Vec::new(),
+            time_step: self.time_step,
+            map: self.map.clone(),
+            index: Default::default(),
+        }
     }
 
     /// Whether any obstacle moves.
@@ -166,13 +182,37 @@ impl World {
         if let Some(map) = &self.map {
             best.0 = map.exact_distance(p) - r;
         }
-        for i in 0..self.obstacles.len() {
-            if self.lower_bound_posed(i, p, poses) - r >= best.0 {
-                continue;
+        let visit = |i: usize, best: &mut (f64, Option<usize>)| {
+            if self.lower_bound_posed(i, p, poses) - r > best.0 {
+                return;
             }
             let d = self.distance_posed(i, p, poses).0 - r;
-            if d < best.0 {
-                best = (d, Some(i));
+            // Ties go to the lowest index (and to the map), as in a loop in index order.
+            if d < best.0 || (d == best.0 && best.1.is_some_and(|j| i < j)) {
+                *best = (d, Some(i));
+            }
+        };
+        match self.spatial_index() {
+            None => {
+                for i in 0..self.obstacles.len() {
+                    if self.lower_bound_posed(i, p, poses) - r >= best.0 {
+                        continue;
+                    }
+                    let d = self.distance_posed(i, p, poses).0 - r;
+                    if d < best.0 {
+                        best = (d, Some(i));
+                    }
+                }
+            }
+            Some(ix) => {
+                for &i in ix.moving() {
+                    visit(i as usize, &mut best);
+                }
+                let cutoff = best.0 + r;
+                ix.expand(p, p, false, cutoff, |i| {
+                    visit(i as usize, &mut best);
+                    best.0 + r
+                });
             }
         }
         best

@@ -59,15 +59,31 @@ impl World {
             best = best.min(map.segment_distance(a, b) - r);
         }
         let reach = a.distance(b);
-        for (i, ob) in self.obstacles.iter().enumerate() {
+        let visit = |i: usize, best: &mut f64| {
+            let ob = &self.obstacles[i];
             let (la, lb) = match poses.get(i) {
                 None => (a, b),
                 Some(pose) => (pose.to_local(a), pose.to_local(b)),
             };
-            if ob.distance_lower_bound(la) - r - reach >= best {
-                continue;
+            if ob.distance_lower_bound(la) - r - reach >= *best {
+                return;
             }
-            best = best.min(distance_segment_shape(la, lb, ob) - r);
+            *best = best.min(distance_segment_shape(la, lb, ob) - r);
+        };
+        match self.spatial_index() {
+            None => (0..self.obstacles.len()).for_each(|i| visit(i, &mut best)),
+            Some(ix) => {
+                for &i in ix.moving() {
+                    visit(i as usize, &mut best);
+                }
+                // An obstacle's distance to the segment is at least its distance to the
+                // segment's bounding box.
+                let (lo, hi) = (Vec2::new(a.x.min(b.x), a.y.min(b.y)), Vec2::new(a.x.max(b.x), a.y.max(b.y)));
+                ix.expand(lo, hi, false, best + r, |i| {
+                    visit(i as usize, &mut best);
+                    best + r
+                });
+            }
         }
         best
     }

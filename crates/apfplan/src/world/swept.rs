@@ -23,7 +23,7 @@
 //! is the earliest instant found where the separation is ≤ r (no earlier instant is
 //! unproved, to the tolerance).
 
-use super::{Contact, Hit, ObstacleMotion, Path, PoseCache, World};
+use super::{Candidates, Contact, Hit, ObstacleMotion, Path, PoseCache, World};
 use crate::geometry::{distance_segment_shape, Shape, Vec2};
 
 /// Distance evaluations per moving obstacle and step before the adaptive test gives up and
@@ -52,6 +52,12 @@ pub(super) fn first_contact(a: Vec2, b: Vec2, shape: &Shape, r: f64) -> f64 {
         }
     }
     hi
+}
+
+/// The box of a disc of radius `r` swept from `a` to `b`.
+#[inline]
+fn step_box(a: Vec2, b: Vec2, r: f64) -> (Vec2, Vec2) {
+    (Vec2::new(a.x.min(b.x) - r, a.y.min(b.y) - r), Vec2::new(a.x.max(b.x) + r, a.y.max(b.y) + r))
 }
 
 /// The exact swept test against static obstacle `i`, skipped cheaply when its lower bound is
@@ -130,8 +136,68 @@ pub(super) fn moving_contact(ob: &Shape, m: &ObstacleMotion, a: Vec2, b: Vec2, r
 impl World {
     /// The swept test against the obstacles of a world where none moves (the common case,
     /// kept a tight loop).
+    /// With the spatial index, only the obstacles whose box meets the step's box inflated by
+    /// `r`, in index order (the same first hit as the plain loop).
     fn static_contact(&self, a: Vec2, b: Vec2, r: f64, reach: f64, t0: f64, dt: f64) -> Option<Hit> {
-        self.obstacles.iter().enumerate().find_map(|(i, ob)| static_hit(i, ob, a, b, r, reach, t0, dt))
+        let mut cands = None;
+        let (lo, hi) = step_box(a, b, r);
+        match self.spatial_index().and_then(|ix| ix.box_candidates(lo, hi, cands.insert(Candidates::default()))) {
+            None => self.obstacles.iter().enumerate().find_map(|(i, ob)| static_hit(i, ob, a, b, r, reach, t0, dt)),
+            Some(c) => c.iter().find_map(|&i| static_hit(i as usize, &self.obstacles[i as usize], a, b, r, reach, t0, dt)),
+        }
+    }
+
+    /// The swept test of one obstacle of a world with moving ones (see
+    /// [`World::swept_contact_during`]).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn obstacle_hit(
+        &self,
+        i: usize,
+        a: Vec2,
+        b: Vec2,
+        r: f64,
+        len: f64,
+        clearance_at_a: f64,
+        statics_clear: bool,
+        poses: &mut PoseCache,
+        t0: f64,
+        dt: f64,
+    ) -> Option<Hit> {
+        let reach = len + r;
+        let ob = &self.obstacles[i];
+        match self.motion(i) {
+            None if statics_clear => None,
+            None => static_hit(i, ob, a, b, r, reach, t0, dt),
+            Some(m) => {
+                // How far the obstacle's material can move in this step, at most.
+                let shift = m.max_point_speed * dt.abs();
+                if clearance_at_a > len + shift {
+                    return None;
+                }
+                let p0 = poses.exact(self, i, t0);
+                if ob.distance_lower_bound(p0.to_local(a)) > reach + shift {
+                    return None;
+                }
+                // One exact piece when the obstacle translates at constant velocity through
+                // the whole step (no bounce, corner or wrap in between), or stands still.
+                let straight = shift == 0.0
+                    || poses.straight_through(self, i, t0, t0 + dt)
+                    || (m.angular_velocity == 0.0 && !matches!(m.path, Path::Orbit { .. }) && m.piece(t0) == m.piece(t0 + dt));
+                if straight {
+                    let la = p0.to_local(a);
+                    let lb = if shift == 0.0 { p0.to_local(b) } else { m.pose(t0 + dt).to_local(b) };
+                    let d = distance_segment_shape(la, lb, ob);
+                    if d <= r {
+                        let tau = first_contact(la, lb, ob, r);
+                        return Some(Hit { contact: Contact::Obstacle(i), time: t0 + dt * tau, clearance: d - r });
+                    }
+                    None
+                } else {
+                    moving_contact(ob, m, a, b, r, t0, dt).map(|(time, clearance)| Hit { contact: Contact::Obstacle(i), time, clearance })
+                }
+            }
+        }
     }
 
     /// Something a disc of radius `r` sweeping from `a` to `b` touches, if any: an exact
@@ -173,43 +239,32 @@ impl World {
         if self.motions.is_empty() {
             return if statics_clear { None } else { self.static_contact(a, b, r, reach, t0, dt) };
         }
-        for (i, ob) in self.obstacles.iter().enumerate() {
-            match self.motion(i) {
-                None if statics_clear => {}
-                None => {
-                    if let Some(hit) = static_hit(i, ob, a, b, r, reach, t0, dt) {
+        let mut test = |i: usize| self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt);
+        // With the spatial index: the static obstacles near the step merged with the moving
+        // ones, in index order (the same first hit as the plain loop).
+        let mut cands = None;
+        let indexed = self.spatial_index().and_then(|ix| {
+            let (lo, hi) = step_box(a, b, r);
+            let statics: &[u32] = if statics_clear { &[] } else { ix.box_candidates(lo, hi, cands.insert(Candidates::default()))? };
+            Some((ix.moving(), statics))
+        });
+        match indexed {
+            None => (0..self.obstacles.len()).find_map(|i| self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt)),
+            Some((moving, statics)) => {
+                let mut m = 0;
+                for &s in statics {
+                    while m < moving.len() && moving[m] < s {
+                        if let Some(hit) = test(moving[m] as usize) {
+                            return Some(hit);
+                        }
+                        m += 1;
+                    }
+                    if let Some(hit) = test(s as usize) {
                         return Some(hit);
                     }
                 }
-                Some(m) => {
-                    // How far the obstacle's material can move in this step, at most.
-                    let shift = m.max_point_speed * dt.abs();
-                    if clearance_at_a > len + shift {
-                        continue;
-                    }
-                    let p0 = poses.exact(self, i, t0);
-                    if ob.distance_lower_bound(p0.to_local(a)) > reach + shift {
-                        continue;
-                    }
-                    // One exact piece when the obstacle translates at constant velocity through
-                    // the whole step (no bounce, corner or wrap in between), or stands still.
-                    let straight = shift == 0.0
-                        || poses.straight_through(self, i, t0, t0 + dt)
-                        || (m.angular_velocity == 0.0 && !matches!(m.path, Path::Orbit { .. }) && m.piece(t0) == m.piece(t0 + dt));
-                    if straight {
-                        let la = p0.to_local(a);
-                        let lb = if shift == 0.0 { p0.to_local(b) } else { m.pose(t0 + dt).to_local(b) };
-                        let d = distance_segment_shape(la, lb, ob);
-                        if d <= r {
-                            let tau = first_contact(la, lb, ob, r);
-                            return Some(Hit { contact: Contact::Obstacle(i), time: t0 + dt * tau, clearance: d - r });
-                        }
-                    } else if let Some((time, clearance)) = moving_contact(ob, m, a, b, r, t0, dt) {
-                        return Some(Hit { contact: Contact::Obstacle(i), time, clearance });
-                    }
-                }
+                moving[m..].iter().find_map(|&i| test(i as usize))
             }
         }
-        None
     }
 }

@@ -1,0 +1,409 @@
+//! A uniform grid over the static obstacles' bounding boxes, so that a query touches only
+//! the obstacles near it instead of every obstacle of the world.
+//!
+//! Built once per [`World`] (lazily, at the first query of a world with at least
+//! [`MIN_INDEXED`] static obstacles; smaller worlds keep the plain loop, which is faster
+//! there) and shared by the world's clones. Each static obstacle is listed in every cell its
+//! bounding box (inflated by a rounding margin) overlaps, in compressed rows (`starts`,
+//! `items`); obstacles that would span more than [`MAX_CELLS_PER_OBSTACLE`] cells are kept in
+//! a short `large` list that every query includes; moving obstacles are not binned (the
+//! queries loop over [`SpatialIndex::moving`] as before).
+//!
+//! The API for other queries (the visibility graph, the guide, the escapes):
+//! * [`SpatialIndex::box_candidates`]: the static obstacles whose box may meet a query box,
+//!   in increasing index order, each once (so a sum over them adds the same terms in the same
+//!   order as a loop over every obstacle); `None` when the box covers most of the grid (then
+//!   loop over every obstacle).
+//! * [`SpatialIndex::expand`]: visit the static obstacles ring by ring of cells outward from
+//!   a query box until the visitor's cutoff distance is proved smaller than anything left
+//!   (a nearest-obstacle search: the clearance stays exact). An obstacle may be visited more
+//!   than once, in no particular order.
+//!
+//! Exactness: an obstacle that is not a candidate of a box lies farther than the box's
+//! half-size from every point in it (its box is binned with a margin larger than the
+//! rounding of the distance functions), so skipping it changes no result.
+
+use super::World;
+use crate::geometry::Vec2;
+
+/// Fewest static obstacles for which a world builds the index (below, queries loop).
+pub const MIN_INDEXED: usize = 32;
+
+/// Most cells one obstacle is binned into; a larger one joins the list every query checks.
+pub const MAX_CELLS_PER_OBSTACLE: usize = 1024;
+
+/// The grid.
+#[derive(Clone, Debug)]
+pub struct SpatialIndex {
+    origin: Vec2,
+    cell: f64,
+    inv_cell: f64,
+    nx: i64,
+    ny: i64,
+    /// `items[starts[c]..starts[c + 1]]`: the obstacles of cell `c = ix + iy·nx`.
+    starts: Vec<u32>,
+    items: Vec<u32>,
+    /// Static obstacles too large to bin (candidates of every query), increasing.
+    large: Vec<u32>,
+    /// Moving obstacles (not binned), increasing.
+    moving: Vec<u32>,
+    /// Absolute rounding margin (distances within it of a bound are kept).
+    margin: f64,
+    /// Obstacle and motion counts the index was built for (a changed world is not indexed).
+    built_for: (usize, usize),
+}
+
+/// Candidate obstacle indices: a short inline buffer that spills to the heap.
+pub struct Candidates {
+    inline: [u32; 64],
+    len: usize,
+    heap: Vec<u32>,
+}
+
+impl Default for Candidates {
+    fn default() -> Self {
+        Candidates { inline: [0; 64], len: 0, heap: Vec::new() }
+    }
+}
+
+impl Candidates {
+    #[inline]
+    fn push(&mut self, i: u32) {
+        if self.len < self.inline.len() {
+            self.inline[self.len] = i;
+            self.len += 1;
+        } else {
+            if self.heap.is_empty() {
+                self.heap.extend_from_slice(&self.inline);
+            }
+            self.heap.push(i);
+        }
+    }
+
+    /// The indices, increasing, each once (after [`SpatialIndex::box_candidates`]).
+    #[inline]
+    pub fn as_slice(&self) -> &[u32] {
+        if self.heap.is_empty() {
+            &self.inline[..self.len]
+        } else {
+            &self.heap
+        }
+    }
+
+    fn sort_dedup(&mut self) {
+        if self.heap.is_empty() {
+            let s = &mut self.inline[..self.len];
+            // Few candidates: insertion sort.
+            for i in 1..s.len() {
+                let mut j = i;
+                while j > 0 && s[j - 1] > s[j] {
+                    s.swap(j - 1, j);
+                    j -= 1;
+                }
+            }
+            let mut w = 0;
+            for r in 0..self.len {
+                if w == 0 || self.inline[w - 1] != self.inline[r] {
+                    self.inline[w] = self.inline[r];
+                    w += 1;
+                }
+            }
+            self.len = w;
+        } else {
+            self.heap.sort_unstable();
+            self.heap.dedup();
+        }
+    }
+}
+
+/// The typical size of a list of positive numbers: its median (0 when empty).
+fn median(mut v: Vec<f64>) -> f64 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    let mid = v.len() / 2;
+    *v.select_nth_unstable_by(mid, f64::total_cmp).1
+}
+
+impl SpatialIndex {
+    /// The index of `world`'s static obstacles (every obstacle whose motion is `None`).
+    pub fn build(world: &World) -> SpatialIndex {
+        let n = world.obstacles.len();
+        let statics: Vec<usize> = (0..n).filter(|&i| world.motion(i).is_none()).collect();
+        let moving: Vec<u32> = (0..n).filter(|&i| world.motion(i).is_some()).map(|i| i as u32).collect();
+        let boxes: Vec<(Vec2, Vec2)> = statics.iter().map(|&i| world.obstacles[i].aabb()).collect();
+        let (mut lo, mut hi) = (Vec2::new(f64::INFINITY, f64::INFINITY), Vec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY));
+        for (a, b) in &boxes {
+            lo = Vec2::new(lo.x.min(a.x), lo.y.min(a.y));
+            hi = Vec2::new(hi.x.max(b.x), hi.y.max(b.y));
+        }
+        if boxes.is_empty() {
+            (lo, hi) = (Vec2::ZERO, Vec2::ZERO);
+        }
+        // Rounding margin: far above the few ulps by which a computed distance can differ
+        // from the exact one at these coordinates, far below any geometric size.
+        let scale = lo.x.abs().max(lo.y.abs()).max(hi.x.abs()).max(hi.y.abs()).max(1.0);
+        let margin = 1e-9 * scale;
+        let (lo, hi) = (lo - Vec2::new(margin, margin), hi + Vec2::new(margin, margin));
+        let (w, h) = (hi.x - lo.x, hi.y - lo.y);
+        // Cell side: about one obstacle per cell (density), and no smaller than a typical
+        // obstacle (so most sit in one to four cells).
+        let extent = median(boxes.iter().map(|(a, b)| (b.x - a.x).max(b.y - a.y)).collect());
+        let density = (w * h / boxes.len().max(1) as f64).sqrt();
+        let mut cell = extent.max(density);
+        if !(cell.is_finite() && cell > 0.0) {
+            cell = w.max(h).max(1.0);
+        }
+        // At most about 4 cells per obstacle (a degenerate, elongated cloud).
+        let max_cells = 4.0 * boxes.len() as f64 + 16.0;
+        if (w / cell).ceil() * (h / cell).ceil() > max_cells {
+            cell = (w * h / max_cells).sqrt().max(w.max(h) / max_cells);
+        }
+        let nx = ((w / cell).ceil() as i64).max(1);
+        let ny = ((h / cell).ceil() as i64).max(1);
+        let mut ix = SpatialIndex {
+            origin: lo,
+            cell,
+            inv_cell: 1.0 / cell,
+            nx,
+            ny,
+            starts: Vec::new(),
+            items: Vec::new(),
+            large: Vec::new(),
+            moving,
+            margin,
+            built_for: (n, world.motions.len()),
+        };
+        // Counting pass, then filling (compressed rows).
+        let ncells = (nx * ny) as usize;
+        let mut counts = vec![0u32; ncells + 1];
+        let mut ranges = Vec::with_capacity(boxes.len());
+        for (k, (a, b)) in boxes.iter().enumerate() {
+            let (x0, y0) = ix.cell_of(*a - Vec2::new(margin, margin));
+            let (x1, y1) = ix.cell_of(*b + Vec2::new(margin, margin));
+            let (x0, x1, y0, y1) = (x0.clamp(0, nx - 1), x1.clamp(0, nx - 1), y0.clamp(0, ny - 1), y1.clamp(0, ny - 1));
+            let cells = ((x1 - x0 + 1) * (y1 - y0 + 1)) as usize;
+            if cells > MAX_CELLS_PER_OBSTACLE {
+                ix.large.push(statics[k] as u32);
+                ranges.push(None);
+                continue;
+            }
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    counts[(x + y * nx) as usize] += 1;
+                }
+            }
+            ranges.push(Some((x0, x1, y0, y1)));
+        }
+        let mut starts = Vec::with_capacity(ncells + 1);
+        let mut acc = 0u32;
+        for c in &counts[..ncells] {
+            starts.push(acc);
+            acc += c;
+        }
+        starts.push(acc);
+        let mut fill = starts.clone();
+        let mut items = vec![0u32; acc as usize];
+        for (k, r) in ranges.iter().enumerate() {
+            if let Some((x0, x1, y0, y1)) = *r {
+                for y in y0..=y1 {
+                    for x in x0..=x1 {
+                        let c = (x + y * nx) as usize;
+                        items[fill[c] as usize] = statics[k] as u32;
+                        fill[c] += 1;
+                    }
+                }
+            }
+        }
+        ix.starts = starts;
+        ix.items = items;
+        ix
+    }
+
+    /// Whether this index still describes `world` (same obstacle and motion counts).
+    #[inline]
+    pub fn fits(&self, world: &World) -> bool {
+        self.built_for == (world.obstacles.len(), world.motions.len())
+    }
+
+    /// The moving obstacles, increasing (not binned: every query loops over them).
+    #[inline]
+    pub fn moving(&self) -> &[u32] {
+        &self.moving
+    }
+
+    /// The rounding margin: distances within it of a bound count as within the bound.
+    #[inline]
+    pub fn margin(&self) -> f64 {
+        self.margin
+    }
+
+    /// Heap bytes held by the index.
+    pub fn heap_bytes(&self) -> usize {
+        4 * (self.starts.capacity() + self.items.capacity() + self.large.capacity() + self.moving.capacity())
+    }
+
+    #[inline]
+    fn cell_of(&self, p: Vec2) -> (i64, i64) {
+        // Far-away points give far-away cells (clamped so that ring arithmetic cannot
+        // overflow; `as` maps NaN to 0).
+        const FAR: i64 = 1 << 40;
+        let c = |v: f64| ((v * self.inv_cell).floor() as i64).clamp(-FAR, FAR);
+        (c(p.x - self.origin.x), c(p.y - self.origin.y))
+    }
+
+    #[inline]
+    fn cell_items(&self, x: i64, y: i64) -> &[u32] {
+        let c = (x + y * self.nx) as usize;
+        &self.items[self.starts[c] as usize..self.starts[c + 1] as usize]
+    }
+
+    /// The static obstacles whose bounding box may meet the box `[lo, hi]`, increasing, each
+    /// once, into `out` (cleared first); every other static obstacle is farther than
+    /// `margin` outside it. `None` when the box spans more than a quarter of the grid's
+    /// cells: loop over every obstacle instead.
+    pub fn box_candidates<'a>(&self, lo: Vec2, hi: Vec2, out: &'a mut Candidates) -> Option<&'a [u32]> {
+        out.len = 0;
+        out.heap.clear();
+        let (x0, y0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
+        let (x1, y1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
+        let (x0, x1, y0, y1) = (x0.max(0), x1.min(self.nx - 1), y0.max(0), y1.min(self.ny - 1));
+        if x0 <= x1 && y0 <= y1 {
+            if ((x1 - x0 + 1) as f64) * ((y1 - y0 + 1) as f64) * 4.0 > (self.nx * self.ny) as f64 && self.nx * self.ny > 4 {
+                return None;
+            }
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    for &i in self.cell_items(x, y) {
+                        out.push(i);
+                    }
+                }
+            }
+        }
+        for &i in &self.large {
+            out.push(i);
+        }
+        out.sort_dedup();
+        Some(out.as_slice())
+    }
+
+    /// Visit the static obstacles outward from the box `[lo, hi]`, ring of cells by ring of
+    /// cells (the large ones first), until every obstacle not yet visited is proved farther
+    /// from the box than the cutoff: `visit(i)` returns the current cutoff distance (from the
+    /// box; +∞ to go on). With `skip_box`, the cells meeting the box itself are not visited
+    /// (the caller has seen their obstacles, e.g. through [`SpatialIndex::box_candidates`]);
+    /// `cutoff` is the cutoff before the first visit.
+    pub fn expand(&self, lo: Vec2, hi: Vec2, skip_box: bool, mut cutoff: f64, mut visit: impl FnMut(u32) -> f64) {
+        if !skip_box {
+            for &i in &self.large {
+                cutoff = visit(i);
+            }
+        }
+        let (bx0, by0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
+        let (bx1, by1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
+        let (gx, gy) = (self.nx - 1, self.ny - 1);
+        // Rings before this one do not meet the grid.
+        let k_first = 0.max(bx0 - gx).max(-bx1).max(by0 - gy).max(-by1);
+        let mut k = if skip_box { k_first.max(1) } else { k_first };
+        loop {
+            // The cells of ring k (Chebyshev distance k from the box's cells), within the grid.
+            let (rx0, rx1, ry0, ry1) = (bx0 - k, bx1 + k, by0 - k, by1 + k);
+            let (cx0, cx1) = (rx0.max(0), rx1.min(gx));
+            let mut ring = |x: i64, y: i64, cutoff: &mut f64| {
+                for &i in self.cell_items(x, y) {
+                    *cutoff = visit(i);
+                }
+            };
+            if k == 0 {
+                for y in ry0.max(0)..=ry1.min(gy) {
+                    for x in cx0..=cx1 {
+                        ring(x, y, &mut cutoff);
+                    }
+                }
+            } else {
+                for y in [ry0, ry1] {
+                    if (0..=gy).contains(&y) {
+                        for x in cx0..=cx1 {
+                            ring(x, y, &mut cutoff);
+                        }
+                    }
+                }
+                for x in [rx0, rx1] {
+                    if (0..=gx).contains(&x) {
+                        for y in (ry0 + 1).max(0)..=(ry1 - 1).min(gy) {
+                            ring(x, y, &mut cutoff);
+                        }
+                    }
+                }
+            }
+            if rx0 <= 0 && ry0 <= 0 && rx1 >= gx && ry1 >= gy {
+                return; // the whole grid is seen
+            }
+            // Anything not seen lies outside the block of rings 0..=k: at least this far
+            // from the box.
+            let o = self.origin;
+            let s = self.cell;
+            let bound = (lo.x - (o.x + rx0 as f64 * s))
+                .min(o.x + (rx1 + 1) as f64 * s - hi.x)
+                .min(lo.y - (o.y + ry0 as f64 * s))
+                .min(o.y + (ry1 + 1) as f64 * s - hi.y);
+            if bound - 2.0 * self.margin > cutoff {
+                return;
+            }
+            k += 1;
+        }
+    }
+}
+
+/// The lazily built index of a world, shared by its clones; equal for any two worlds (it is
+/// derived from the obstacles, which `World`'s equality compares).
+#[derive(Clone, Default)]
+pub struct IndexCache(std::sync::Arc<std::sync::OnceLock<Option<SpatialIndex>>>);
+
+impl PartialEq for IndexCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for IndexCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(if self.0.get().is_some_and(Option::is_some) { "IndexCache(built)" } else { "IndexCache" })
+    }
+}
+
+impl IndexCache {
+    /// A cache that never builds (the plain loops).
+    fn disabled() -> Self {
+        let cell = std::sync::OnceLock::new();
+        let _ = cell.set(None);
+        IndexCache(std::sync::Arc::new(cell))
+    }
+}
+
+impl World {
+    /// The same world queried without the spatial index (every query loops over every
+    /// obstacle): the reference the index is tested and measured against.
+    pub fn unindexed(mut self) -> World {
+        self.index = IndexCache::disabled();
+        self
+    }
+
+    /// The spatial index of the static obstacles, built at the first call; `None` for a world
+    /// of fewer than [`MIN_INDEXED`] static obstacles (loop over them), or one whose obstacles
+    /// or motions were replaced after the index was built.
+    #[inline]
+    pub fn spatial_index(&self) -> Option<&SpatialIndex> {
+        if self.obstacles.len() < MIN_INDEXED {
+            return None;
+        }
+        self.index
+            .0
+            .get_or_init(|| {
+                let statics = (0..self.obstacles.len()).filter(|&i| self.motion(i).is_none()).count();
+                (statics >= MIN_INDEXED).then(|| SpatialIndex::build(self))
+            })
+            .as_ref()
+            .filter(|ix| ix.fits(self))
+    }
+}

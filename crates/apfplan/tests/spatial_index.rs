@@ -1,0 +1,169 @@
+//! The spatial index changes no result: on random worlds (circles, rotated rectangles,
+//! polygons, long walls; uniform and clustered; static and with moving obstacles) every
+//! indexed query equals the plain loop over every obstacle bit for bit — the field
+//! (potential, gradient, clearance, nearest), the clearance, the nearest boundary, the swept
+//! disc's clearance and the swept test.
+
+use apfplan::field::*;
+use apfplan::geometry::{Circle, Polygon, Shape, Vec2};
+use apfplan::world::{ObstacleMotion, Path, PoseCache, MIN_INDEXED};
+use apfplan::World;
+use proptest::prelude::*;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+fn v(x: f64, y: f64) -> Vec2 {
+    Vec2::new(x, y)
+}
+
+/// A random world of `n` obstacles in [0, 500]², clustered or uniform; `moving` of them move.
+fn random_world(seed: u64, n: usize, clustered: bool, moving: usize, walls: bool) -> World {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let centres: Vec<Vec2> = (0..4).map(|_| v(rng.random_range(50.0..450.0), rng.random_range(50.0..450.0))).collect();
+    let mut obstacles = Vec::with_capacity(n);
+    for _ in 0..n {
+        let c = if clustered {
+            let k = centres[rng.random_range(0..centres.len())];
+            k + v(rng.random_range(-40.0..40.0), rng.random_range(-40.0..40.0))
+        } else {
+            v(rng.random_range(0.0..500.0), rng.random_range(0.0..500.0))
+        };
+        let shape = match rng.random_range(0..10) {
+            0..=4 => Shape::Circle(Circle { center: c, radius: rng.random_range(0.1..5.0) }),
+            5 | 6 => Shape::Polygon(Polygon::rectangle(c, [rng.random_range(0.2..12.0), rng.random_range(0.2..12.0)], rng.random_range(0.0..180.0))),
+            7 => {
+                // A long wall, now and then one spanning the world (the index's large list).
+                let len = if rng.random_range(0..6) == 0 { 480.0 } else { rng.random_range(20.0..120.0) };
+                Shape::Polygon(Polygon::rectangle(c, [len, 1.0], [0.0, 90.0, 30.0][rng.random_range(0..3)]))
+            }
+            _ => {
+                let k = rng.random_range(3..9);
+                let (r, a0) = (rng.random_range(0.5..8.0), rng.random_range(0.0..6.3));
+                Shape::Polygon(Polygon::new((0..k).map(|j| c + Vec2::new(r, 0.0).rotated(a0 + j as f64 * std::f64::consts::TAU / k as f64)).collect()))
+            }
+        };
+        obstacles.push(shape);
+    }
+    let mut w = World::new(v(-50.0, -50.0), v(550.0, 550.0), walls, obstacles);
+    if moving > 0 {
+        let mut motions = vec![None; n];
+        for _ in 0..moving {
+            let i = rng.random_range(0..n);
+            let shape = &w.obstacles[i];
+            let pivot = match shape {
+                Shape::Circle(c) => c.center,
+                Shape::Polygon(p) => p.vertex_centroid(),
+            };
+            let extent = pivot.distance(shape.bound_center()) + shape.bound_radius();
+            let path = match rng.random_range(0..3) {
+                0 => Path::Linear { velocity: v(rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0)), bounce: true },
+                1 => Path::Orbit { center: pivot + v(rng.random_range(-9.0..9.0), rng.random_range(-9.0..9.0)), angular_speed: rng.random_range(-0.5..0.5) },
+                _ => Path::waypoints(vec![pivot, pivot + v(10.0, 3.0), pivot + v(4.0, 12.0)], rng.random_range(0.1..3.0), false),
+            };
+            let spin = if rng.random_range(0..3) == 0 { rng.random_range(-0.3..0.3) } else { 0.0 };
+            motions[i] = Some(ObstacleMotion::new(path, spin, pivot, extent, v(-1e3, -1e3), v(1e3, 1e3)));
+        }
+        w.motions = motions;
+    }
+    w
+}
+
+fn params(influence: f64, velocity_gain: f64, khatib: bool) -> FieldParams {
+    FieldParams {
+        attractive: AttractiveParams { kind: AttractiveKind::Quadratic, gain: 1.0 },
+        repulsive: RepulsiveParams { kind: if khatib { RepulsiveKind::Khatib } else { RepulsiveKind::Paper }, gain: 300.0, influence, velocity_gain },
+        goal_factor: GoalFactor::Exponential { scale: 20.0 },
+    }
+}
+
+fn bits(s: &FieldSample) -> (u64, u64, u64, u64, Option<usize>) {
+    (s.potential.to_bits(), s.gradient.x.to_bits(), s.gradient.y.to_bits(), s.clearance.to_bits(), s.nearest)
+}
+
+/// Query points: anywhere around the world, far outside now and then, or on an obstacle.
+fn points(w: &World, seed: u64, n: usize) -> Vec<Vec2> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed);
+    (0..n)
+        .map(|k| match k % 8 {
+            0 => v(rng.random_range(-3000.0..3000.0), rng.random_range(-3000.0..3000.0)),
+            1 => w.obstacles[rng.random_range(0..w.obstacles.len())].bound_center(),
+            _ => v(rng.random_range(-80.0..580.0), rng.random_range(-80.0..580.0)),
+        })
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn indexed_queries_equal_the_plain_loops(
+        seed in any::<u64>(), n in MIN_INDEXED..400usize, clustered in any::<bool>(), walls in any::<bool>(),
+        influence in prop_oneof![0.5f64..5.0, 5.0f64..40.0, Just(400.0)], khatib in any::<bool>(), radius in 0.0f64..2.0,
+    ) {
+        let w = random_world(seed, n, clustered, 0, walls);
+        prop_assert!(w.spatial_index().is_some());
+        let plain = w.clone().unindexed();
+        prop_assert!(plain.spatial_index().is_none());
+        let fp = params(influence, 0.0, khatib);
+        let goal = v(480.0, 470.0);
+        for p in points(&w, seed, 60) {
+            let (a, b) = (evaluate_field(&fp, &w, radius, goal, p, &FieldTerms::NONE), evaluate_field(&fp, &plain, radius, goal, p, &FieldTerms::NONE));
+            prop_assert_eq!(bits(&a), bits(&b), "field at {:?}", p);
+            prop_assert_eq!(w.clearance(p, radius), plain.clearance(p, radius));
+            prop_assert_eq!(w.nearest_boundary(p, radius, &[]), plain.nearest_boundary(p, radius, &[]));
+            prop_assert_eq!(w.reported_clearance(p, radius).to_bits(), plain.reported_clearance(p, radius).to_bits());
+            let q = p + Vec2::new(3.0, -1.5).rotated(p.x);
+            prop_assert_eq!(w.segment_clearance(p, q, radius, &[]).to_bits(), plain.segment_clearance(p, q, radius, &[]).to_bits());
+            prop_assert_eq!(w.swept_contact(p, q, radius), plain.swept_contact(p, q, radius));
+            let c = w.clearance(p, radius).0;
+            let mut pc = PoseCache::at(&w, 0.0);
+            prop_assert_eq!(
+                w.swept_contact_during(p, q, radius, c, &mut pc, 0.0, 1.0),
+                plain.swept_contact_during(p, q, radius, c, &mut PoseCache::at(&plain, 0.0), 0.0, 1.0)
+            );
+        }
+    }
+
+    #[test]
+    fn indexed_queries_equal_the_plain_loops_among_moving_obstacles(
+        seed in any::<u64>(), n in MIN_INDEXED + 20..300usize, clustered in any::<bool>(), walls in any::<bool>(),
+        moving in 1usize..20, influence in 1.0f64..30.0, kappa in prop_oneof![Just(0.0f64), 0.1f64..2.0], t in 0.0f64..40.0,
+    ) {
+        let w = random_world(seed, n, clustered, moving, walls);
+        prop_assert!(w.is_dynamic() && w.spatial_index().is_some());
+        let plain = w.clone().unindexed();
+        let fp = params(influence, kappa, false);
+        let goal = v(480.0, 470.0);
+        let mut poses = Vec::new();
+        w.poses_at(t, &mut poses);
+        for p in points(&w, seed, 40) {
+            let a = evaluate_field_at(&fp, &w, &mut PoseCache::at(&w, t), t, 0.5, goal, p, &FieldTerms::NONE);
+            let b = evaluate_field_at(&fp, &plain, &mut PoseCache::at(&plain, t), t, 0.5, goal, p, &FieldTerms::NONE);
+            prop_assert_eq!(bits(&a), bits(&b), "field at {:?}", p);
+            prop_assert_eq!(w.clearance_posed(p, 0.5, &poses), plain.clearance_posed(p, 0.5, &poses));
+            prop_assert_eq!(w.nearest_boundary(p, 0.5, &poses), plain.nearest_boundary(p, 0.5, &poses));
+            let q = p + Vec2::new(2.0, 1.0).rotated(p.y);
+            prop_assert_eq!(w.segment_clearance(p, q, 0.5, &poses).to_bits(), plain.segment_clearance(p, q, 0.5, &poses).to_bits());
+            let c = w.clearance_posed(p, 0.5, &poses).0;
+            for c in [c, f64::NEG_INFINITY] {
+                prop_assert_eq!(
+                    w.swept_contact_during(p, q, 0.5, c, &mut PoseCache::at(&w, t), t, 1.0),
+                    plain.swept_contact_during(p, q, 0.5, c, &mut PoseCache::at(&plain, t), t, 1.0)
+                );
+            }
+        }
+    }
+}
+
+/// A world below the threshold keeps the plain loop; a world changed after its index was
+/// built is queried without it (and still answers exactly).
+#[test]
+fn small_and_changed_worlds_are_not_indexed() {
+    let small = random_world(1, MIN_INDEXED - 1, false, 0, false);
+    assert!(small.spatial_index().is_none());
+    let mut w = random_world(2, 100, true, 0, false);
+    assert!(w.spatial_index().is_some());
+    w.obstacles.push(Shape::Circle(Circle { center: v(250.0, 250.0), radius: 1.0 }));
+    assert!(w.spatial_index().is_none());
+    assert_eq!(w.clearance(v(250.0, 252.0), 0.0), (1.0, Some(100)));
+}
