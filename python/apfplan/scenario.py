@@ -154,6 +154,61 @@ def _obstacle_from_dict(d: Mapping[str, Any]) -> Obstacle:
     return Polygon([tuple(v) for v in d["vertices"]], name, shape)
 
 
+def _rows(a: Any, n: int, what: str, optional_last: bool = False) -> np.ndarray:
+    """``a`` as a C-contiguous float (N, n) array (an (N, n - 1) one gets a zero last column
+    with ``optional_last``); None is an empty one."""
+    if a is None:
+        return np.zeros((0, n))
+    x = np.ascontiguousarray(a, dtype=float)
+    if x.ndim == 2 and optional_last and x.shape[1] == n - 1:
+        x = np.ascontiguousarray(np.column_stack([x, np.zeros(len(x))]))
+    if x.ndim != 2 or (x.shape[1] != n and len(x) > 0):
+        raise ScenarioError(f"{what}: expected an (N, {n}) array, got shape {x.shape}")
+    return x.reshape(-1, n)
+
+
+_KIND = {"polygon": 2, "triangle": 3}
+
+
+def _pack(obstacles: list[Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[tuple[int, str]]] | None:
+    """Obstacle objects as the core's arrays (kinds, circles, rectangles, vertices, offsets,
+    names); None when one is not a plain obstacle object or not well formed (the JSON path
+    then reports it)."""
+    kinds: list[int] = []
+    circles: list[Any] = []
+    rects: list[Any] = []
+    verts: list[Any] = []
+    offsets = [0]
+    names: list[tuple[int, str]] = []
+    try:
+        for i, o in enumerate(obstacles):
+            t = type(o)
+            if t is Circle:
+                kinds.append(0)
+                circles.append((*o.center, o.radius))
+            elif t is Rectangle:
+                kinds.append(1)
+                rects.append((*o.center, *o.size, o.angle))
+            elif t is Polygon and o.shape in _KIND:
+                kinds.append(_KIND[o.shape])
+                verts.extend(o.vertices)
+                offsets.append(len(verts))
+            else:
+                return None
+            if o.name is not None:
+                if not isinstance(o.name, str):
+                    return None
+                names.append((i, o.name))
+        c = np.array(circles, dtype=float).reshape(-1, 3) if circles else np.zeros((0, 3))
+        r = np.array(rects, dtype=float).reshape(-1, 5) if rects else np.zeros((0, 5))
+        v = np.array(verts, dtype=float).reshape(-1, 2) if verts else np.zeros((0, 2))
+        if len(c) != len(circles) or len(r) != len(rects) or len(v) != len(verts):
+            return None
+    except (TypeError, ValueError):
+        return None
+    return np.array(kinds, dtype=np.uint8), c, r, v, np.array(offsets, dtype=np.uint64), names
+
+
 class Scenario:
     """A validated planning scenario: workspace, robot, obstacles and planner settings.
 
@@ -187,7 +242,6 @@ class Scenario:
         spec: dict[str, Any] = {
             "version": 1,
             "robot": {"start": _point(start), "goal": _point(goal), "radius": float(robot_radius)},
-            "obstacles": [o.to_dict() if hasattr(o, "to_dict") else dict(o) for o in obstacles],
         }
         if bounds is not None:
             spec["workspace"] = {"bounds": [_point(b) for b in bounds], "walls": bool(walls)}
@@ -199,8 +253,17 @@ class Scenario:
             spec["description"] = description
         if planner:
             spec["planner"] = dict(planner)
+        obstacles = list(obstacles)
+        # Obstacle objects go to the core as arrays (no text round trip); mappings (which
+        # may carry a motion) as JSON.
+        packed = _pack(obstacles)
         try:
-            core = _core.CoreScenario.from_text(json.dumps(spec), base_dir)
+            if packed is not None:
+                kinds, c, r, v, off, names = packed
+                core = _core.CoreScenario.from_arrays(json.dumps(spec), kinds, c, r, v, off, names, base_dir)
+            else:
+                spec["obstacles"] = [o.to_dict() if hasattr(o, "to_dict") else dict(o) for o in obstacles]
+                core = _core.CoreScenario.from_text(json.dumps(spec), base_dir)
         except ScenarioError as e:
             # Built in code: no text, so no line; the field path says where.
             raise e.without_line() from None
@@ -211,7 +274,71 @@ class Scenario:
         self.source = source
         #: Directory that the ``map:`` file is relative to.
         self.base_dir = base_dir
-        self._spec: dict[str, Any] = json.loads(core.to_json())
+        self._header: dict[str, Any] = json.loads(core.to_json(False))
+        self._full: dict[str, Any] | None = None
+
+    @property
+    def _spec(self) -> dict[str, Any]:
+        """The scenario as a dict, read from the core at the first use (the obstacles of a
+        large scenario are costly to convert)."""
+        if self._full is None:
+            self._full = json.loads(self._core.to_json())
+        return self._full
+
+    @classmethod
+    def from_arrays(
+        cls,
+        bounds: Sequence[PointLike] | None,
+        start: PointLike,
+        goal: PointLike,
+        *,
+        circles: Any = None,
+        rectangles: Any = None,
+        polygons: Any = None,
+        robot_radius: float = 0.0,
+        planner: Mapping[str, Any] | None = None,
+        name: str | None = None,
+        walls: bool = False,
+        description: str | None = None,
+        map: GridMap | Mapping[str, Any] | None = None,
+        base_dir: str | None = None,
+    ) -> Scenario:
+        """A scenario whose obstacles come as numpy arrays, without one Python object per
+        obstacle: ``circles`` (N, 3) rows ``cx, cy, r``; ``rectangles`` (N, 4) rows ``cx, cy,
+        w, h`` or (N, 5) with the angle in degrees; ``polygons`` a list of (k, 2) vertex
+        arrays, or a pair ``(vertices (M, 2), offsets)`` where polygon j has the vertices
+        ``offsets[j]:offsets[j + 1]``. Obstacle indices (``obstacles[i]`` in errors, collision
+        reports) count the circles first, then the rectangles, then the polygons."""
+        c = _rows(circles, 3, "circles")
+        r = _rows(rectangles, 5, "rectangles", optional_last=True)
+        if polygons is None:
+            v, off = np.zeros((0, 2)), np.zeros(1, dtype=np.uint64)
+        elif isinstance(polygons, tuple) and len(polygons) == 2:
+            v, off = _rows(polygons[0], 2, "polygons vertices"), np.ascontiguousarray(polygons[1], dtype=np.uint64)
+        else:
+            parts = [_rows(p, 2, f"polygons[{j}]") for j, p in enumerate(polygons)]
+            v = np.concatenate(parts) if parts else np.zeros((0, 2))
+            off = np.concatenate([[0], np.cumsum([len(p) for p in parts])]).astype(np.uint64)
+        kinds = np.concatenate([np.zeros(len(c), np.uint8), np.ones(len(r), np.uint8), np.full(len(off) - 1, 2, np.uint8)])
+        self = cls.__new__(cls)
+        spec: dict[str, Any] = {"version": 1, "robot": {"start": _point(start), "goal": _point(goal), "radius": float(robot_radius)}}
+        if bounds is not None:
+            _check_bounds(bounds)
+            spec["workspace"] = {"bounds": [_point(b) for b in bounds], "walls": bool(walls)}
+        if map is not None:
+            spec["map"] = map.to_dict() if hasattr(map, "to_dict") else dict(map)
+        if name is not None:
+            spec["name"] = name
+        if description is not None:
+            spec["description"] = description
+        if planner:
+            spec["planner"] = dict(planner)
+        try:
+            core = _core.CoreScenario.from_arrays(json.dumps(spec), kinds, c, r, v, off, [], base_dir)
+        except ScenarioError as e:
+            raise e.without_line() from None
+        self._init(core, None, base_dir)
+        return self
 
     @classmethod
     def _from_core(cls, core: Any, source: str | None = None, base_dir: str | None = None) -> Scenario:
@@ -235,11 +362,11 @@ class Scenario:
     # -- views ---------------------------------------------------------------------------
     @property
     def name(self) -> str:
-        return self._spec.get("name") or (Path(self.source).stem if self.source else "scenario")
+        return self._header.get("name") or (Path(self.source).stem if self.source else "scenario")
 
     @property
     def description(self) -> str:
-        return self._spec.get("description", "")
+        return self._header.get("description", "")
 
     @property
     def bounds(self) -> np.ndarray:
@@ -269,7 +396,7 @@ class Scenario:
     @property
     def planner(self) -> dict[str, Any]:
         """The file's ``planner:`` section (a preset plus overrides), as written."""
-        return dict(self._spec.get("planner") or {})
+        return dict(self._header.get("planner") or {})
 
     @property
     def time_step(self) -> float:
@@ -300,7 +427,7 @@ class Scenario:
     @property
     def map_spec(self) -> dict[str, Any] | None:
         """The file's ``map:`` section, as written."""
-        m = self._spec.get("map")
+        m = self._header.get("map")
         return dict(m) if m else None
 
     @property
@@ -363,7 +490,7 @@ class Scenario:
         return Scenario._from_core(self._core.with_settings(settings), self.source, self.base_dir)
 
     def __repr__(self) -> str:
-        return f"Scenario({self.name!r}, {len(self._spec.get('obstacles', []))} obstacles, start={self.start.tolist()}, goal={self.goal.tolist()})"
+        return f"Scenario({self.name!r}, {self._core.obstacle_count} obstacles, start={self.start.tolist()}, goal={self.goal.tolist()})"
 
 
 def _non_finite(value: Any, path: str) -> str | None:

@@ -7,7 +7,7 @@ use apfplan::planner::{plan_in, PlanResult, PlannerParams, Preset, Problem};
 use apfplan::scenario::{parse_preset, PlannerSpec};
 use apfplan::{Scenario, ScenarioError as CoreError, Vec2};
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyList;
@@ -103,6 +103,46 @@ impl CoreScenario {
         Ok(CoreScenario { inner })
     }
 
+    /// A scenario from a JSON header (every section but `obstacles`) and obstacles as arrays
+    /// (`apfplan::scenario::BulkObstacles`: kinds 0 circle, 1 rectangle, 2 polygon, 3
+    /// triangle; circles N×3, rectangles N×5, polygon vertices M×2 with offsets), validated as
+    /// a file is.
+    #[staticmethod]
+    #[pyo3(signature = (header, kinds, circles, rectangles, vertices, offsets, names, base_dir=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn from_arrays(
+        py: Python<'_>,
+        header: &str,
+        kinds: PyReadonlyArray1<'_, u8>,
+        circles: PyReadonlyArray2<'_, f64>,
+        rectangles: PyReadonlyArray2<'_, f64>,
+        vertices: PyReadonlyArray2<'_, f64>,
+        offsets: PyReadonlyArray1<'_, u64>,
+        names: Vec<(usize, String)>,
+        base_dir: Option<&str>,
+    ) -> PyResult<Self> {
+        let spec = apfplan::scenario::from_yaml_str(header).map_err(err)?;
+        let cols = |a: &PyReadonlyArray2<'_, f64>, n: usize, what: &str| -> PyResult<Vec<f64>> {
+            let v = a.as_array();
+            if v.ncols() != n && v.nrows() > 0 {
+                return Err(PyValueError::new_err(format!("{what} must be an N x {n} array, got {} columns", v.ncols())));
+            }
+            Ok(v.iter().copied().collect())
+        };
+        let (c, r, v) = (cols(&circles, 3, "circles")?, cols(&rectangles, 5, "rectangles")?, cols(&vertices, 2, "vertices")?);
+        let (k, o): (Vec<u8>, Vec<u64>) = (kinds.as_array().iter().copied().collect(), offsets.as_array().iter().copied().collect());
+        let files = dir_source(base_dir);
+        let bulk = apfplan::scenario::BulkObstacles { kinds: &k, circles: &c, rectangles: &r, vertices: &v, offsets: &o, names: &names };
+        let inner = py.detach(|| Scenario::from_arrays(spec, &bulk, &files)).map_err(err)?;
+        Ok(CoreScenario { inner })
+    }
+
+    /// Number of obstacles.
+    #[getter]
+    fn obstacle_count(&self) -> usize {
+        self.inner.world.obstacles.len()
+    }
+
     /// `(width, height, resolution, (origin_x, origin_y), yaw, subdivisions)` of the map, or None.
     #[allow(clippy::type_complexity)] // (width, height, resolution, origin, yaw, occupied)
     fn map_info(&self) -> Option<(usize, usize, f64, (f64, f64), f64, usize)> {
@@ -133,8 +173,15 @@ impl CoreScenario {
         self.inner.to_yaml()
     }
 
-    fn to_json(&self) -> String {
-        self.inner.to_json().to_string()
+    /// The scenario as JSON; without `obstacles` when `obstacles` is false (cheap for a
+    /// million obstacles).
+    #[pyo3(signature = (obstacles=true))]
+    fn to_json(&self, obstacles: bool) -> String {
+        if obstacles {
+            self.inner.to_json().to_string()
+        } else {
+            self.inner.header_json().to_string()
+        }
     }
 
     #[getter]

@@ -1,6 +1,7 @@
 //! Scenarios: the file schema, parsing with field paths and lines, validation into a
 //! [`World`], planner resolution and `--set key.path=value` overrides.
 
+mod bulk;
 mod error;
 mod locate;
 mod map_source;
@@ -11,6 +12,7 @@ mod spec_of;
 mod validate;
 
 pub use crate::yaml::{did_you_mean, humanize_serde_message};
+pub use bulk::{BulkObstacles, BULK_CIRCLE, BULK_POLYGON, BULK_RECTANGLE, BULK_TRIANGLE};
 pub use error::ScenarioError;
 pub use map_source::{join_relative, load_grid, map_format, FileSource, MapFormat, MemoryFiles, NoFiles};
 pub use parse::{from_json_value, from_yaml_str, MAX_ALIASES, MAX_DEPTH, MAX_NODES, MAX_REPLAYED_EVENTS, MAX_TEXT_BYTES};
@@ -82,6 +84,28 @@ impl Scenario {
     /// The scenario as a JSON value.
     pub fn to_json(&self) -> serde_json::Value {
         serde_json::to_value(&self.spec).unwrap_or_default()
+    }
+
+    /// The scenario as a JSON value without its `obstacles` (cheap whatever their number).
+    pub fn header_json(&self) -> serde_json::Value {
+        let s = &self.spec;
+        let header = ScenarioSpec {
+            version: s.version,
+            name: s.name.clone(),
+            description: s.description.clone(),
+            workspace: s.workspace.clone(),
+            robot: s.robot.clone(),
+            map: s.map.clone(),
+            time_step: s.time_step.clone(),
+            planner: s.planner.clone(),
+            obstacles: Vec::new(),
+            benchmark: s.benchmark.clone(),
+        };
+        let mut v = serde_json::to_value(&header).unwrap_or_default();
+        if let Some(m) = v.as_object_mut() {
+            m.remove("obstacles");
+        }
+        v
     }
 
     /// Apply `key.path=value` overrides (`planner.repulsive.gain=1e5`, `robot.goal=[400,300]`);

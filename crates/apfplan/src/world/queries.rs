@@ -76,13 +76,19 @@ impl World {
                 for &i in ix.moving() {
                     visit(i as usize, &mut best);
                 }
-                // An obstacle's distance to the segment is at least its distance to the
-                // segment's bounding box.
-                let (lo, hi) = (Vec2::new(a.x.min(b.x), a.y.min(b.y)), Vec2::new(a.x.max(b.x), a.y.max(b.y)));
-                ix.expand(lo, hi, false, best + r, |i| {
-                    visit(i as usize, &mut best);
-                    best + r
-                });
+                // The search runs piece by piece (pieces about one cell long, so that a long
+                // diagonal does not search its whole bounding box): an obstacle that no piece's
+                // search reaches is farther than the cutoff from every piece, so from the
+                // segment. Distances are of the whole segment, as in the plain loop.
+                let pieces = (a.distance(b) / ix.cell()).ceil().clamp(1.0, 1e6) as usize;
+                for j in 0..pieces {
+                    let (p, q) = (a + (b - a) * (j as f64 / pieces as f64), a + (b - a) * ((j + 1) as f64 / pieces as f64));
+                    let (lo, hi) = (Vec2::new(p.x.min(q.x), p.y.min(q.y)), Vec2::new(p.x.max(q.x), p.y.max(q.y)));
+                    ix.expand(lo, hi, false, best + r, |i| {
+                        visit(i as usize, &mut best);
+                        best + r
+                    });
+                }
             }
         }
         best

@@ -238,6 +238,12 @@ impl SpatialIndex {
         self.margin
     }
 
+    /// The cells' side.
+    #[inline]
+    pub fn cell(&self) -> f64 {
+        self.cell
+    }
+
     /// Heap bytes held by the index.
     pub fn heap_bytes(&self) -> usize {
         4 * (self.starts.capacity() + self.items.capacity() + self.large.capacity() + self.moving.capacity())

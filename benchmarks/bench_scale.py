@@ -1,0 +1,131 @@
+"""Scale sweep (issue 12): worlds of 10^2 ... 10^6 circles at constant density.
+
+One circle of radius 1-4 per 400 unit^2, uniformly placed in a square of side sqrt(400 N); the
+circles near the diagonal are removed so that the robot (radius 0.5) runs the free diagonal
+from corner to corner with influence 10 and step 1 (preset ``traditional``, repulsive gain 1:
+the preset's gain, scaled to the workspace, makes local minima between the circles). For each N:
+
+* build: ``Scenario(obstacles=[Circle(...), ...])`` and ``Scenario.from_arrays(circles=...)``
+  (seconds, one run each);
+* per planner step: the plan's compute time over its steps (median of ``--repeat`` plans);
+* per ``force()`` point: ``apfplan.force`` on 20,000 random points over the number of points.
+
+``--moving N`` adds the dynamic comparison: N circles of the same density, all moving
+(``linear`` with bounce, or ``orbit``), against the same circles static, per planner step.
+
+    .venv/bin/python benchmarks/bench_scale.py --sizes 100,1000,10000,100000,1000000 --moving 10000
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+import numpy as np
+
+import apfplan
+from apfplan import Circle, Scenario
+
+PLANNER = {"preset": "traditional", "step": 1.0, "max_steps": 10_000_000, "repulsive": {"influence": 10.0, "gain": 1.0}}
+
+
+def world(n: int, seed: int = 12) -> tuple[float, np.ndarray]:
+    """The square's side and the circles (cx, cy, r) off the diagonal."""
+    side = float(np.sqrt(400.0 * n))
+    rng = np.random.default_rng(seed)
+    c = np.column_stack([rng.uniform(0, side, n), rng.uniform(0, side, n), rng.uniform(1.0, 4.0, n)])
+    # Distance to the diagonal y = x: |x - y| / sqrt 2; keep the robot's corridor free.
+    keep = np.abs(c[:, 0] - c[:, 1]) / np.sqrt(2.0) > c[:, 2] + 1.5
+    corner = 8.0
+    keep &= (np.hypot(c[:, 0], c[:, 1]) > corner + c[:, 2]) & (np.hypot(side - c[:, 0], side - c[:, 1]) > corner + c[:, 2])
+    return side, c[keep]
+
+
+def build(n: int) -> tuple[Scenario, float, float]:
+    side, c = world(n)
+    bounds = [[-5.0, -5.0], [side + 5.0, side + 5.0]]
+    start, goal = [2.0, 2.0], [side - 2.0, side - 2.0]
+    objects = [Circle((x, y), r) for x, y, r in c.tolist()]
+    t = time.perf_counter()
+    via_objects = Scenario(bounds=bounds, start=start, goal=goal, obstacles=objects, robot_radius=0.5, planner=PLANNER)
+    t_objects = time.perf_counter() - t
+    t = time.perf_counter()
+    via_arrays = Scenario.from_arrays(bounds, start, goal, circles=c, robot_radius=0.5, planner=PLANNER)
+    t_arrays = time.perf_counter() - t
+    assert via_objects.to_yaml() == via_arrays.to_yaml() if n <= 10_000 else True
+    return via_arrays, t_objects, t_arrays
+
+
+def per_step(sc: Scenario, repeat: int) -> tuple[float, int, str]:
+    times, steps, status = [], 0, ""
+    for _ in range(repeat):
+        r = apfplan.plan(sc)
+        times.append(r.compute_time_s / max(r.steps, 1))
+        steps, status = r.steps, r.status
+    return statistics.median(times), steps, status
+
+
+def per_point(sc: Scenario, m: int = 20_000) -> float:
+    rng = np.random.default_rng(3)
+    lo, hi = sc.bounds
+    pts = np.column_stack([rng.uniform(lo[0], hi[0], m), rng.uniform(lo[1], hi[1], m)])
+    best = float("inf")
+    for _ in range(3):
+        t = time.perf_counter()
+        apfplan.force(sc, pts)
+        best = min(best, time.perf_counter() - t)
+    return best / m
+
+
+def moving(n: int, repeat: int) -> list[tuple[str, float, int, str]]:
+    side, c = world(n)
+    bounds = [[-5.0, -5.0], [side + 5.0, side + 5.0]]
+    rng = np.random.default_rng(5)
+    rows = []
+    for kind in ("static", "linear", "orbit"):
+        obstacles = []
+        for x, y, r in c.tolist():
+            d = {"shape": "circle", "center": [x, y], "radius": r}
+            if kind == "linear":
+                a = rng.uniform(0, 2 * np.pi)
+                d["motion"] = {"kind": "linear", "velocity": [0.3 * np.cos(a), 0.3 * np.sin(a)], "bounce": True}
+            elif kind == "orbit":
+                d["motion"] = {"kind": "orbit", "center": [x + 3.0, y], "angular_speed": 10.0}
+            obstacles.append(d)
+        sc = Scenario(bounds=bounds, start=[2.0, 2.0], goal=[side - 2.0, side - 2.0], obstacles=obstacles, robot_radius=0.5, planner=PLANNER)
+        s, steps, status = per_step(sc, repeat)
+        rows.append((kind, s, steps, status))
+    return rows
+
+
+def fmt(s: float) -> str:
+    return f"{s * 1e9:.0f} ns" if s < 1e-6 else f"{s * 1e6:.2f} µs"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", default="100,1000,10000,100000,1000000")
+    ap.add_argument("--moving", type=int, default=0, help="circles of the moving comparison (0: none)")
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--no-smooth", action="store_true", help="without the shortcut smoothing of the reached path")
+    a = ap.parse_args()
+    if a.no_smooth:
+        PLANNER["smooth"] = False
+    print("| circles | build (objects) | build (numpy) | per step | steps | per `force()` point |")
+    print("|---|---|---|---|---|---|")
+    for n in [int(s) for s in a.sizes.split(",")]:
+        sc, t_obj, t_arr = build(n)
+        s, steps, status = per_step(sc, a.repeat)
+        f = per_point(sc)
+        print(f"| {n:,} | {t_obj:.2f} s | {t_arr:.2f} s | {fmt(s)} | {steps} ({status}) | {fmt(f)} |", flush=True)
+    if a.moving:
+        print(f"\n{a.moving:,} circles, all moving or all static:\n")
+        print("| motion | per step | steps |")
+        print("|---|---|---|")
+        for kind, s, steps, status in moving(a.moving, a.repeat):
+            print(f"| {kind} | {fmt(s)} | {steps} ({status}) |", flush=True)
+
+
+if __name__ == "__main__":
+    main()

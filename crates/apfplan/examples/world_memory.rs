@@ -1,0 +1,65 @@
+//! Memory of a built world of shapes (issue 12's target: ≤ 100 bytes per circle and per
+//! polygon edge): heap bytes counted by a counting allocator (exact, unlike the resident set)
+//! for a world of N circles, of N rectangles and of N 12-gons, each with its spatial index.
+//! `cargo run --release -p apfplan --example world_memory -- 1000000`
+
+use apfplan::geometry::{Circle, Polygon, Shape, Vec2};
+use apfplan::World;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+static LIVE: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        LIVE.fetch_add(l.size(), Ordering::Relaxed);
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        LIVE.fetch_sub(l.size(), Ordering::Relaxed);
+        unsafe { System.dealloc(p, l) }
+    }
+}
+
+#[global_allocator]
+static A: Counting = Counting;
+
+fn live() -> usize {
+    LIVE.load(Ordering::Relaxed)
+}
+
+/// A cheap deterministic sequence in [0, 1).
+fn unit(k: u64) -> f64 {
+    let x = k.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (k >> 7).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    (x >> 11) as f64 / (1u64 << 53) as f64
+}
+
+fn measure(label: &str, n: usize, edges_per: usize, make: impl Fn(Vec2, f64) -> Shape) {
+    let side = (400.0 * n as f64).sqrt();
+    let before = live();
+    let obstacles: Vec<Shape> = (0..n as u64).map(|k| make(Vec2::new(unit(3 * k) * side, unit(3 * k + 1) * side), 1.0 + 3.0 * unit(3 * k + 2))).collect();
+    let world = World::new(Vec2::ZERO, Vec2::new(side, side), false, obstacles);
+    let shapes = live() - before;
+    let built = world.spatial_index().is_some();
+    let total = live() - before;
+    let edges = (n * edges_per) as f64;
+    println!(
+        "{label}: {n} obstacles, {} edges: shapes {:.1} B/edge, index {:.1} B/edge ({}), total {:.1} B/edge (size_of Shape {} B)",
+        n * edges_per,
+        shapes as f64 / edges,
+        (total - shapes) as f64 / edges,
+        if built { "built" } else { "none" },
+        total as f64 / edges,
+        std::mem::size_of::<Shape>()
+    );
+}
+
+fn main() {
+    let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(1_000_000);
+    measure("circles", n, 1, |c, r| Shape::Circle(Circle { center: c, radius: r }));
+    measure("rectangles", n, 4, |c, r| Shape::Polygon(Polygon::rectangle(c, [r, 2.0 * r], 30.0)));
+    measure("12-gons", n / 4, 12, |c, r| {
+        Shape::Polygon(Polygon::new((0..12).map(|j| c + Vec2::new(r, 0.0).rotated(j as f64 * std::f64::consts::TAU / 12.0)).collect()))
+    });
+}
