@@ -174,6 +174,16 @@ def _pack(obstacles: list[Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.
     """Obstacle objects as the core's arrays (kinds, circles, rectangles, vertices, offsets,
     names); None when one is not a plain obstacle object or not well formed (the JSON path
     then reports it)."""
+    if obstacles and all(t is Circle for t in map(type, obstacles)):
+        # Only circles (the large case): column by column, without a loop in Python.
+        try:
+            c = np.column_stack([np.array([o.center for o in obstacles], dtype=float), np.fromiter((o.radius for o in obstacles), float, len(obstacles))])
+        except (TypeError, ValueError):
+            return None
+        named = [(i, o.name) for i, o in enumerate(obstacles) if o.name is not None]
+        if c.shape != (len(obstacles), 3) or not all(isinstance(n, str) for _, n in named):
+            return None
+        return np.zeros(len(obstacles), np.uint8), c, np.zeros((0, 5)), np.zeros((0, 2)), np.zeros(1, np.uint64), named
     kinds: list[int] = []
     circles: list[Any] = []
     rects: list[Any] = []
