@@ -59,16 +59,38 @@ impl World {
             best = best.min(map.segment_distance(a, b) - r);
         }
         let reach = a.distance(b);
-        for (i, ob) in self.obstacles.iter().enumerate() {
+        let visit = |i: usize, best: &mut f64| {
+            let ob = &self.obstacles[i];
             let (la, lb) = match poses.get(i) {
                 None => (a, b),
-                Some(pose) if pose.is_absent() => continue,
+                Some(pose) if pose.is_absent() => return,
                 Some(pose) => (pose.to_local(a), pose.to_local(b)),
             };
-            if ob.distance_lower_bound(la) - r - reach >= best {
-                continue;
+            if ob.distance_lower_bound(la) - r - reach >= *best {
+                return;
             }
-            best = best.min(distance_segment_shape(la, lb, ob) - r);
+            *best = best.min(distance_segment_shape(la, lb, ob) - r);
+        };
+        match self.spatial_index() {
+            None => (0..self.obstacles.len()).for_each(|i| visit(i, &mut best)),
+            Some(ix) => {
+                for &i in ix.moving() {
+                    visit(i as usize, &mut best);
+                }
+                // The search runs piece by piece (pieces about one cell long, so that a long
+                // diagonal does not search its whole bounding box): an obstacle that no piece's
+                // search reaches is farther than the cutoff from every piece, so from the
+                // segment. Distances are of the whole segment, as in the plain loop.
+                let pieces = (a.distance(b) / ix.cell()).ceil().clamp(1.0, 1e6) as usize;
+                for j in 0..pieces {
+                    let (p, q) = (a + (b - a) * (j as f64 / pieces as f64), a + (b - a) * ((j + 1) as f64 / pieces as f64));
+                    let (lo, hi) = (Vec2::new(p.x.min(q.x), p.y.min(q.y)), Vec2::new(p.x.max(q.x), p.y.max(q.y)));
+                    ix.expand(lo, hi, false, best + r, |i| {
+                        visit(i as usize, &mut best);
+                        best + r
+                    });
+                }
+            }
         }
         best
     }
