@@ -21,7 +21,7 @@ from apfplan import Circle, Rectangle, Scenario, ScenarioError, _core, bench
 from conftest import assert_usage_error, run
 
 FAMILIES = tuple(_core.families())
-DOCUMENTED_FAMILIES = {"random", "gnron", "u-trap", "narrow-gap", "lattice"}
+DOCUMENTED_FAMILIES = {"random", "gnron", "u-trap", "narrow-gap", "lattice", "cylinders", "clutter"}
 SWEEP_PLANNERS = ["traditional", "paper", "astar", "astar-smooth"]
 
 
@@ -68,7 +68,7 @@ def sample() -> dict[str, list[Scenario]]:
 # --------------------------------------------------------------------------------------------
 # 1. generators
 # --------------------------------------------------------------------------------------------
-def test_families_are_the_documented_five():
+def test_families_are_the_documented_seven():
     assert set(FAMILIES) == DOCUMENTED_FAMILIES
     assert len(FAMILIES) == len(set(FAMILIES))
     assert bench.families() == list(FAMILIES)

@@ -37,7 +37,7 @@ fn names_round_trip_through_serde_and_the_catalogue() {
     for (entry, kind) in c.escape_kinds.iter().zip(EscapeKind::ALL) {
         assert_eq!(serde_json::to_value(kind).unwrap(), serde_json::json!(entry.name));
     }
-    assert_eq!(c.families.iter().map(|f| f.name).collect::<Vec<_>>(), ["random", "gnron", "u-trap", "narrow-gap", "lattice"]);
+    assert_eq!(c.families.iter().map(|f| f.name).collect::<Vec<_>>(), ["random", "gnron", "u-trap", "narrow-gap", "lattice", "cylinders", "clutter"]);
 }
 
 #[test]

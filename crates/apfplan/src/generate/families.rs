@@ -1,4 +1,5 @@
-//! The families: `random`, `gnron`, `u-trap`, `narrow-gap`, `lattice`.
+//! The families: `random`, `gnron`, `u-trap`, `narrow-gap`, `lattice` here; `cylinders` and
+//! `clutter` in their own files.
 
 use super::Draw;
 use rand::Rng;
@@ -23,10 +24,16 @@ pub enum Family {
     /// Clutter of small cylinders on a lattice grown by a cellular automaton, start and goal
     /// on opposite sides (as in autonomous-navigation benchmarks).
     Lattice,
+    /// The BARN procedure: 0.075 m cylinders on a 0.15 m grid grown by a cellular automaton
+    /// in a 5 × 10 m field walled by cylinders, robot radius 0.2 m, goal 10 m ahead.
+    Cylinders,
+    /// Polygon clutter in 450 × 360: 16–25 rectangles, rotated rectangles, triangles and
+    /// concave stars.
+    Clutter,
 }
 
 impl Family {
-    pub const ALL: [Family; 5] = [Family::Random, Family::Gnron, Family::UTrap, Family::NarrowGap, Family::Lattice];
+    pub const ALL: [Family; 7] = [Family::Random, Family::Gnron, Family::UTrap, Family::NarrowGap, Family::Lattice, Family::Cylinders, Family::Clutter];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -35,6 +42,8 @@ impl Family {
             Family::UTrap => "u-trap",
             Family::NarrowGap => "narrow-gap",
             Family::Lattice => "lattice",
+            Family::Cylinders => "cylinders",
+            Family::Clutter => "clutter",
         }
     }
 
@@ -50,6 +59,8 @@ impl Family {
             Family::UTrap => "a U of three bars between start and goal, opening toward the start",
             Family::NarrowGap => "a wall across the workspace with one gap of 1.5-4 robot diameters",
             Family::Lattice => "clutter of small cylinders on a lattice grown by a cellular automaton",
+            Family::Cylinders => "BARN-like cylinder fields: 0.075 m cylinders on a 0.15 m cellular-automaton grid, walls, robot 0.2 m, goal 10 m ahead",
+            Family::Clutter => "polygon clutter in 450 x 360: 16-25 rectangles, rotated rectangles, triangles and concave stars",
         }
     }
 
@@ -60,11 +71,13 @@ impl Family {
             Family::UTrap => u_trap(r),
             Family::NarrowGap => narrow_gap(r),
             Family::Lattice => lattice(r),
+            Family::Cylinders => super::cylinders::cylinders(r),
+            Family::Clutter => super::clutter::clutter(r),
         }
     }
 }
 
-fn base(w: f64, h: f64, start: [f64; 2], goal: [f64; 2], radius: f64, obstacles: Vec<Value>) -> Value {
+pub(super) fn base(w: f64, h: f64, start: [f64; 2], goal: [f64; 2], radius: f64, obstacles: Vec<Value>) -> Value {
     json!({
         "version": 1,
         "workspace": {"bounds": [[0.0, 0.0], [w, h]]},
@@ -73,16 +86,16 @@ fn base(w: f64, h: f64, start: [f64; 2], goal: [f64; 2], radius: f64, obstacles:
     })
 }
 
-fn round(x: f64) -> f64 {
+pub(super) fn round(x: f64) -> f64 {
     (x * 1000.0).round() / 1000.0
 }
 
-fn pt(x: f64, y: f64) -> [f64; 2] {
+pub(super) fn pt(x: f64, y: f64) -> [f64; 2] {
     [round(x), round(y)]
 }
 
 /// A random obstacle around `c` of typical size `s`.
-fn shape(r: &mut ChaCha8Rng, c: [f64; 2], s: f64) -> Value {
+pub(super) fn shape(r: &mut ChaCha8Rng, c: [f64; 2], s: f64) -> Value {
     match r.random_range(0..4) {
         0 => json!({"shape": "circle", "center": c, "radius": round(s * r.random_range(0.5..1.0))}),
         1 => json!({"shape": "rectangle", "center": c, "size": [round(s * r.random_range(0.6..2.0)), round(s * r.random_range(0.6..2.0))],

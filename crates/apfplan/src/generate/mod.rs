@@ -3,6 +3,8 @@
 //! solvable (a collision-free path exists for the robot radius, by the tangent visibility
 //! graph) and carries its optimal length.
 
+mod clutter;
+mod cylinders;
 mod families;
 
 pub use families::Family;
