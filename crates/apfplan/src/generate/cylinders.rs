@@ -32,15 +32,16 @@ fn neighbours(grid: &[Vec<bool>], x: usize, y: usize) -> usize {
     k
 }
 
+#[allow(clippy::needless_range_loop)] // neighbour lookups index the grid
 pub(super) fn cylinders(r: &mut ChaCha8Rng) -> Draw {
     let fill = r.random_range(0.15..0.35);
     let iterations = r.random_range(0..5);
     // The field: side columns are walls, the inner cells occupied with probability `fill`.
     let wall = |x: usize| x == 0 || x == COLS - 1;
     let mut grid = vec![vec![false; COLS]; ROWS];
-    for y in FIELD {
-        for x in 0..COLS {
-            grid[y][x] = wall(x) || r.random_bool(fill);
+    for row in &mut grid[FIELD] {
+        for (x, cell) in row.iter_mut().enumerate() {
+            *cell = wall(x) || r.random_bool(fill);
         }
     }
     // Smoothing (the cave rule): a cell lives on with at least 4 occupied neighbours and is
