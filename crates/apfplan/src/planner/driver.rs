@@ -8,7 +8,7 @@
 
 use super::escape::{Ctx, EscapeChain, EscapeStep};
 use super::followed_field::FollowedField;
-use super::stages::{global_guide, smooth, Carrot, Guide};
+use super::stages::{global_guide, smooth, track, Carrot, Guide};
 use super::{CollisionInfo, EscapeKind, Motion, PlanResult, PlannerParams, Problem, StallDetector, Status};
 use crate::field::FieldTerms;
 use crate::geometry::Vec2;
@@ -24,8 +24,17 @@ pub fn plan(problem: &Problem) -> PlanResult {
 
 /// [`plan`] with the parts of a [`Problem`] passed separately (no copy of the world).
 pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &PlannerParams) -> PlanResult {
-    let (guide, carrot) = match params.guide.map(|g| (g, global_guide(world, start, goal, radius))) {
+    let (guide, carrot) = match params.guide.map(|g| (g, global_guide(world, start, goal, radius, params.step))) {
         None | Some((_, Guide::None)) => (Vec::new(), None),
+        // Static worlds: the tracker stage plans instead of the loop.
+        Some((_, Guide::Path(points))) if !world.is_dynamic() => {
+            let replan = |p: Vec2| match global_guide(world, p, goal, radius, params.step) {
+                Guide::Path(r) => Some(r),
+                _ => None,
+            };
+            let result = track(world, start, goal, radius, params, points, replan);
+            return smoothed(world, radius, params, result);
+        }
         Some((g, Guide::Path(points))) => (points.clone(), Some(Carrot::new(points, g.lookahead))),
         Some((_, Guide::Unreachable)) => {
             let mut result = Run::new(world, start, goal, radius, params, None).finish(Status::Unreachable, Vec::new());
@@ -35,8 +44,12 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
     };
     let mut run = Run::new(world, start, goal, radius, params, carrot);
     let status = run.drive();
-    let mut result = run.finish(status, guide);
-    if let (Some(margin), Status::Reached) = (params.smooth, status) {
+    smoothed(world, radius, params, run.finish(status, guide))
+}
+
+/// The smoothing stage on a reached result, when the parameters ask for it.
+fn smoothed(world: &World, radius: f64, params: &PlannerParams, mut result: PlanResult) -> PlanResult {
+    if let (Some(margin), Status::Reached) = (params.smooth, result.status) {
         if let Some(path) = smooth(world, &result.path, radius, margin, params.step) {
             result.steps = path.len() - 1;
             result.min_clearance = path.iter().map(|&q| world.reported_clearance(q, radius)).fold(f64::INFINITY, f64::min);

@@ -315,7 +315,7 @@ impl Preset {
             Preset::PaperBoundarySmooth => "paper+boundary, then the reached path shortcut (exact swept test, static worlds)",
             Preset::ImprovedRandomWalk => "improved + seeded random walks of growing length on stalls (Barraquand-Latombe)",
             Preset::ImprovedVirtualObstacle => "improved + a permanent repulsive virtual obstacle at each stall point",
-            Preset::Guided => "NOT pure APF: the global shortest path (visibility graph, or A* on a map) tracked by the improved field via a carrot",
+            Preset::Guided => "NOT pure APF: a global tangent-graph path (or A* on a map) tracked by the improved field via a carrot, repulsion capped to its corridor, the path itself where tracking fails",
         }
     }
 
@@ -365,7 +365,7 @@ impl Preset {
             },
             stall: StallParams { force_threshold: 1e-9 * k * l, window: 20, fraction: 0.1 },
             escape,
-            guide: (self == Preset::Guided).then_some(GuideParams { lookahead: d0 }),
+            guide: (self == Preset::Guided).then_some(GuideParams { lookahead: 3.0 * step }),
             smooth: (self == Preset::PaperBoundarySmooth).then_some(escape.boundary.clearance),
         }
     }

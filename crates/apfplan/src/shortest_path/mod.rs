@@ -9,7 +9,10 @@
 //! turn the two differ by a few tenths of a per cent; both are reported.
 
 mod connectivity;
+mod obstacle_grid;
+mod tangent_graph;
 mod visibility_graph;
 
 pub use connectivity::provably_disconnected;
+pub use tangent_graph::{tangent_path, TangentPath};
 pub use visibility_graph::{shortest_path, Bound, ShortestPath};

@@ -33,6 +33,16 @@ impl Carrot {
         &self.points
     }
 
+    /// The robot's progress (arc length) after the last [`Carrot::update`].
+    pub fn progress(&self) -> f64 {
+        self.progress
+    }
+
+    /// The index of the first point strictly beyond arc length `s`.
+    pub fn index_after(&self, s: f64) -> usize {
+        self.arc.partition_point(|&a| a <= s)
+    }
+
     fn total(&self) -> f64 {
         self.arc.last().copied().unwrap_or(0.0)
     }

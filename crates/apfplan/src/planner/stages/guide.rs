@@ -1,11 +1,13 @@
 //! The global guide stage (`guided` planner): a global path from start to goal before the
-//! step loop — the visibility-graph shortest path (tangent bound, strictly clear) among
-//! shapes; on a world with an occupancy-grid map, grid A* at half the map's resolution,
-//! shortcut under the exact swept test.
+//! step loop — among shapes, the tangent-graph path ([`tangent_path`], pruned candidates,
+//! fast) kept a little off the obstacles where it can be (a quarter step, then a twentieth,
+//! then none), and the complete visibility graph (tangent bound, strictly clear) when that
+//! finds nothing; on a world with an occupancy-grid map, grid A* at half the map's
+//! resolution, shortcut under the exact swept test.
 
 use crate::baselines::{grid_astar, shortcut, GridAstarParams};
 use crate::geometry::Vec2;
-use crate::shortest_path::{provably_disconnected, shortest_path, Bound};
+use crate::shortest_path::{provably_disconnected, shortest_path, tangent_path, Bound};
 use crate::world::World;
 
 /// What the guide stage found.
@@ -20,9 +22,13 @@ pub enum Guide {
 }
 
 /// The guide for a disc of `radius` from `start` to `goal`.
-pub fn global_guide(world: &World, start: Vec2, goal: Vec2, radius: f64) -> Guide {
+pub fn global_guide(world: &World, start: Vec2, goal: Vec2, radius: f64, step: f64) -> Guide {
     let found = match &world.map {
-        None => shortest_path(world, start, goal, radius, Bound::Upper).map(|sp| sp.points),
+        None => [0.25 * step, 0.05 * step, 0.0]
+            .into_iter()
+            .find_map(|margin| tangent_path(world, start, goal, radius + margin))
+            .map(|tp| tp.points)
+            .or_else(|| shortest_path(world, start, goal, radius, Bound::Upper).map(|sp| sp.points)),
         Some(map) => {
             let cell = 0.5 * map.grid().resolution();
             grid_astar(world, start, goal, radius, GridAstarParams { cell }).map(|p| shortcut(world, &p, radius))

@@ -1,0 +1,219 @@
+//! The `guided` planner's tracker (static worlds): the field follows a carrot on the global
+//! path — attraction and goal factor toward the carrot, repulsion limited to the corridor the
+//! path proved free (its influence capped by the clearance of the global path around the
+//! robot's progress), every step under the exact swept test. A step the swept test refuses,
+//! or a stall, hands the robot to the path itself: back to its projection on the path, then
+//! along the path in steps; a move the path cannot make either (the robot stranded beside
+//! it) replans from the current pose, and, failing that, walks back along its own clear track
+//! to the start and follows the global path from there. So the plan reaches the goal whenever
+//! the global path does, within the step budget, and is never longer than the global path by
+//! more than the detour back to it.
+
+use super::carrot::Carrot;
+use crate::field::{evaluate_field_at, FieldParams, FieldTerms};
+use crate::geometry::Vec2;
+use crate::metrics::path_length;
+use crate::planner::{PlanResult, PlannerParams, StallDetector, Status};
+use crate::world::{PoseCache, World};
+
+/// Replans from the current pose before the tracker gives the field up for good.
+const MAX_REPLANS: usize = 3;
+
+struct Tracker<'a> {
+    world: &'a World,
+    goal: Vec2,
+    radius: f64,
+    params: &'a PlannerParams,
+    path: Vec<Vec2>,
+    min_clearance: f64,
+}
+
+impl Tracker<'_> {
+    fn p(&self) -> Vec2 {
+        *self.path.last().unwrap_or(&self.goal)
+    }
+
+    fn clear(&self, a: Vec2, b: Vec2) -> bool {
+        self.world.swept_contact(a, b, self.radius).is_none()
+    }
+
+    fn budget_left(&self) -> bool {
+        self.path.len() <= self.params.max_steps
+    }
+
+    /// Take the straight move to `q` in pieces of at most one step, each swept; false (and no
+    /// move) when some piece is not clear or the budget runs out first.
+    fn walk_to(&mut self, q: Vec2) -> bool {
+        let from = self.p();
+        let n = (from.distance(q) / self.params.step).ceil().max(1.0) as usize;
+        if self.path.len() + n > self.params.max_steps + 1 || !self.clear(from, q) {
+            return false;
+        }
+        for k in 1..=n {
+            let b = if k == n { q } else { from + (q - from) * (k as f64 / n as f64) };
+            self.push(b);
+        }
+        true
+    }
+
+    fn push(&mut self, q: Vec2) {
+        self.min_clearance = self.min_clearance.min(self.world.reported_clearance(q, self.radius));
+        self.path.push(q);
+    }
+
+    /// Follow `route` from the robot's projection on it to its end, every piece swept; false
+    /// when a piece is not clear or the budget runs out.
+    fn follow(&mut self, route: &Carrot, from_progress: f64) -> bool {
+        let q = route.point_at(from_progress);
+        if !self.walk_to(q) {
+            return false;
+        }
+        let pts = route.points();
+        let start = route.index_after(from_progress);
+        for &v in &pts[start..] {
+            if !self.walk_to(v) {
+                return false;
+            }
+        }
+        true
+    }
+}
+
+/// The field's parameters with the repulsion's influence capped at `cap`.
+fn capped(field: &FieldParams, cap: f64) -> FieldParams {
+    let mut f = *field;
+    f.repulsive.influence = f.repulsive.influence.min(cap.max(0.0));
+    f
+}
+
+/// Track `route` (a clear global path from `start` to `goal`) in the static `world`; the
+/// result as the driver reports it (no escapes). `replan(p)` gives a clear global path from
+/// `p` to the goal.
+pub fn track(
+    world: &World,
+    start: Vec2,
+    goal: Vec2,
+    radius: f64,
+    params: &PlannerParams,
+    route: Vec<Vec2>,
+    replan: impl Fn(Vec2) -> Option<Vec<Vec2>>,
+) -> PlanResult {
+    let lookahead = params.guide.map_or(params.step, |g| g.lookahead).max(params.step);
+    let guide = route.clone();
+    let mut t = Tracker { world, goal, radius, params, path: vec![start], min_clearance: world.reported_clearance(start, radius) };
+    let mut carrot = Carrot::new(route, lookahead);
+    // The clearance of the route at its points, for the corridor cap.
+    let mut corridor = corridor_of(world, &carrot, radius);
+    let mut stall = StallDetector::new(params.stall, params.step);
+    let mut poses = PoseCache::at(world, 0.0);
+    let terms = FieldTerms::default();
+    let mut replans = 0;
+    let mut tracking = true;
+    let status = loop {
+        let p = t.p();
+        if p.distance(goal) <= params.goal_tolerance && (p == goal || t.walk_to(goal)) {
+            break Status::Reached;
+        }
+        if !t.budget_left() {
+            break Status::MaxSteps;
+        }
+        if tracking {
+            let c = carrot.update(p);
+            let cap = corridor.cap(carrot.progress(), lookahead);
+            let field = capped(&params.field, cap);
+            let sample = evaluate_field_at(&field, world, &mut poses, 0.0, radius, c, p, &terms);
+            let f = sample.force();
+            let limit = params.step.min(p.distance(c).max(1e-12 * params.step)).min(p.distance(goal));
+            let n = f.norm();
+            let q = if n.is_finite() && n > params.stall.force_threshold { p + f * (limit / n) } else { p };
+            if q != p && q.x.is_finite() && q.y.is_finite() && world.contains_disc(q, radius) && t.clear(p, q) {
+                t.push(q);
+                if !stall.push(q) {
+                    continue;
+                }
+            }
+            // Refused or stalled: the path itself.
+            tracking = false;
+        }
+        let progress = carrot.progress();
+        if t.follow(&carrot, progress) {
+            continue;
+        }
+        if !t.budget_left() {
+            break Status::MaxSteps;
+        }
+        // Stranded beside the path: replan from here, or walk back and follow the route.
+        let p = t.p();
+        if replans < MAX_REPLANS {
+            replans += 1;
+            if let Some(r) = replan(p).filter(|r| r.len() >= 2) {
+                carrot = Carrot::new(r, lookahead);
+                corridor = corridor_of(world, &carrot, radius);
+                stall.reset();
+                tracking = true;
+                continue;
+            }
+        }
+        let back: Vec<Vec2> = t.path.iter().rev().skip(1).copied().collect();
+        let mut ok = true;
+        for q in back {
+            if !t.walk_to(q) {
+                ok = false;
+                break;
+            }
+        }
+        let home = Carrot::new(guide.clone(), lookahead);
+        if !(ok && t.follow(&home, 0.0)) {
+            break if t.budget_left() { Status::LocalMinimum } else { Status::MaxSteps };
+        }
+    };
+    let steps = t.path.len() - 1;
+    PlanResult {
+        status,
+        path_length: path_length(&t.path),
+        final_goal_distance: t.p().distance(goal),
+        steps,
+        min_clearance: t.min_clearance,
+        time_step: world.time_step,
+        escapes: Vec::new(),
+        collision: None,
+        guide,
+        smoothed: false,
+        path: t.path,
+    }
+}
+
+/// The clearance of a route at its points.
+struct Corridor {
+    arc: Vec<f64>,
+    clearance: Vec<f64>,
+}
+
+impl Corridor {
+    /// The least clearance of the route's points within `window` of arc length `s` (and of
+    /// the pieces' ends around it).
+    fn cap(&self, s: f64, window: f64) -> f64 {
+        let i = self.arc.partition_point(|&a| a < s - window).saturating_sub(1);
+        let mut best = f64::INFINITY;
+        for k in i..self.arc.len() {
+            best = best.min(self.clearance[k]);
+            if self.arc[k] > s + window {
+                break;
+            }
+        }
+        best
+    }
+}
+
+fn corridor_of(world: &World, route: &Carrot, radius: f64) -> Corridor {
+    let pts = route.points();
+    let mut arc = Vec::with_capacity(pts.len());
+    let mut s = 0.0;
+    for (i, p) in pts.iter().enumerate() {
+        if i > 0 {
+            s += p.distance(pts[i - 1]);
+        }
+        arc.push(s);
+    }
+    Corridor { arc, clearance: pts.iter().map(|&q| world.reported_clearance(q, radius)).collect() }
+}
