@@ -162,14 +162,7 @@ const GOAL: usize = usize::MAX - 1;
 /// search finds none (which proves nothing). The search with pruned candidates first, then,
 /// when it finds nothing, every circle as a candidate of every other.
 pub fn tangent_path(world: &World, start: Vec2, goal: Vec2, radius: f64) -> Option<TangentPath> {
-    let first = search(world, start, goal, radius, false, f64::INFINITY);
-    if std::env::var_os("APF_COMPLETE").is_none() {
-        return first.or_else(|| search(world, start, goal, radius, true, f64::INFINITY));
-    }
-    match first {
-        None => search(world, start, goal, radius, true, f64::INFINITY),
-        Some(p) => search(world, start, goal, radius, true, p.length * (1.0 + 1e-9)).filter(|q| q.length < p.length).or(Some(p)),
-    }
+    search(world, start, goal, radius, false, f64::INFINITY).or_else(|| search(world, start, goal, radius, true, f64::INFINITY))
 }
 
 fn search(world: &World, start: Vec2, goal: Vec2, radius: f64, complete: bool, bound: f64) -> Option<TangentPath> {
