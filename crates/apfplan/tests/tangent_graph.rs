@@ -28,7 +28,7 @@ fn check(family: Family, seed: u64, index: u64) -> Result<bool, String> {
     }
     for s in tp.points.windows(2) {
         let c = w.segment_clearance(s[0], s[1], r, &[]);
-        if !(c > 0.0) {
+        if c.is_nan() || c <= 0.0 {
             return Err(format!("{name}: segment {:?} -> {:?} has clearance {c}", s[0], s[1]));
         }
     }

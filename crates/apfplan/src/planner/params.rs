@@ -366,7 +366,7 @@ impl Preset {
             stall: StallParams { force_threshold: 1e-9 * k * l, window: 20, fraction: 0.1 },
             escape,
             guide: (self == Preset::Guided).then_some(GuideParams { lookahead: 3.0 * step }),
-            smooth: (self == Preset::PaperBoundarySmooth).then_some(escape.boundary.clearance),
+            smooth: (self == Preset::PaperBoundarySmooth).then_some(0.01 * d0),
         }
     }
 }
