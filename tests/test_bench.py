@@ -781,3 +781,15 @@ def test_sweep_on_dask_reads_map_files(tmp_path):
     remote = bench.sweep(items, ["paper"], tmp_path / "dask.csv", dask="local:1").rows
     assert [r["status"] for r in remote] == [r["status"] for r in local] == ["reached"]
     assert remote[0]["path_length"] == local[0]["path_length"]
+
+
+def test_user_files_are_reported_per_scenario(tmp_path):
+    """A directory of a user's files: each file its own set (name, else file stem), a generated
+    scene keeps its family."""
+    named = Scenario(bounds=((0, 0), (10, 10)), start=(1, 1), goal=(9, 9), name="corridor")
+    (tmp_path / "a.yaml").write_text(named.to_yaml(), encoding="utf-8")
+    text = Scenario(bounds=((0, 0), (10, 10)), start=(1, 1), goal=(9, 2)).to_yaml()
+    (tmp_path / "b.yaml").write_text(text, encoding="utf-8")
+    (tmp_path / "c.yaml").write_text(_gen("clutter", 1, 2)[0].to_yaml(), encoding="utf-8")
+    items = bench.resolve_sets([str(tmp_path)])
+    assert [it.family for it in items] == ["corridor", "b", "clutter"]

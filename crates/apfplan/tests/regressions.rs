@@ -100,3 +100,19 @@ fn escapes_that_never_move_the_robot_end_the_plan_within_a_bounded_count() {
     assert_eq!(r.steps, 0);
     assert_eq!(r.escapes.len(), apfplan::planner::escape::MAX_ESCAPES_PER_STEP, "all at step 0, then the cap");
 }
+
+/// Smoothing once doubled a path's points every round where nothing could be shortcut and
+/// returned 33,416 steps for a plan of at most 5,000 (found by the conformance suite).
+#[test]
+fn a_smoothed_path_never_has_more_steps_than_were_walked() {
+    let sc = generate(Family::Cylinders, 158117, 617).unwrap();
+    let problem = sc.problem(Some(Preset::PaperBoundarySmooth), None).unwrap();
+    let r = plan(&problem);
+    assert_eq!(r.path.len(), r.steps + 1);
+    assert!(r.steps <= problem.params.max_steps, "{} steps", r.steps);
+    let walked = plan(&sc.problem(Some(Preset::PaperBoundary), None).unwrap());
+    assert_eq!(walked.status, r.status);
+    if r.smoothed {
+        assert!(r.steps <= walked.steps && r.path_length <= walked.path_length * (1.0 + 1e-12));
+    }
+}

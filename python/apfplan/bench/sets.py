@@ -128,9 +128,11 @@ def resolve_sets(sets: Sequence[str], *, count: int = 200, seed: int = 0) -> lis
 
 
 def _file_item(p: Path) -> Item:
+    """A scenario file as an item: a generated scene keeps its family; a user's file is its own
+    set (its name, else its file name without the suffix), so the summary reports it apart."""
     sc = load(p)
     b = sc.to_dict().get("benchmark") or {}
-    return make_item(str(p), b.get("family", "file"), sc, seed=b.get("seed"), index=b.get("index"))
+    return make_item(str(p), b.get("family", sc.name or p.stem), sc, seed=b.get("seed"), index=b.get("index"))
 
 
 def check_planners(names: Sequence[str]) -> list[str]:

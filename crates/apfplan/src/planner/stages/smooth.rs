@@ -1,6 +1,6 @@
 //! The smoothing stage after the step loop: a reached path in a static world shortcut under
 //! the exact swept test for the robot radius plus a clearance margin, then tightened — each
-//! piece halved and every inner point pulled toward the chord of its neighbours as far as the
+//! piece longer than four steps halved and every inner point pulled toward the chord of its neighbours as far as the
 //! swept test allows (halving the pull until both pieces are clear), shortcut again, for a few
 //! rounds — so the path contracts toward the shortest one around the same obstacles while its
 //! clearance stays at least the margin; resampled at the step length. Path simplification, as
@@ -14,7 +14,8 @@ use crate::world::World;
 /// Rounds of halving, pulling and shortcutting.
 const ROUNDS: usize = 6;
 
-/// The smoothed path, when it is shorter than `path`; keeps the first and last points.
+/// The smoothed path, when it is shorter than `path` and has no more points (so no more steps
+/// than were walked); keeps the first and last points.
 pub fn smooth(world: &World, path: &[Vec2], radius: f64, margin: f64, step: f64) -> Option<Vec<Vec2>> {
     if world.is_dynamic() {
         return None;
@@ -23,21 +24,23 @@ pub fn smooth(world: &World, path: &[Vec2], radius: f64, margin: f64, step: f64)
     let mut pts = shortcut(world, path, r);
     for _ in 0..ROUNDS {
         let before = path_length(&pts);
-        pts = shortcut(world, &tighten(world, &halved(&pts), r), r);
+        pts = shortcut(world, &tighten(world, &halved(&pts, 4.0 * step), r), r);
         if path_length(&pts) > before * (1.0 - 1e-6) {
             break;
         }
     }
     let fine = resample(&pts, step);
-    (path_length(&fine) < path_length(path) * (1.0 - 1e-12) || fine.len() < path.len()).then_some(fine)
+    (fine.len() <= path.len() && (path_length(&fine) < path_length(path) * (1.0 - 1e-12) || fine.len() < path.len())).then_some(fine)
 }
 
-/// Every piece cut in two (room for a corner to slide).
-fn halved(pts: &[Vec2]) -> Vec<Vec2> {
+/// Every piece longer than `longer` cut in two (room for a corner to slide).
+fn halved(pts: &[Vec2], longer: f64) -> Vec<Vec2> {
     let mut out = Vec::with_capacity(2 * pts.len());
     for w in pts.windows(2) {
         out.push(w[0]);
-        out.push((w[0] + w[1]) * 0.5);
+        if w[0].distance(w[1]) > longer {
+            out.push((w[0] + w[1]) * 0.5);
+        }
     }
     out.extend(pts.last());
     out
