@@ -186,11 +186,16 @@ fn the_guided_planner_follows_its_global_path() {
     let r = run(&w, s, g, p);
     assert_eq!(r.status, Status::Reached);
     let sp = shortest_path(&w, s, g, 1.0, Bound::Upper).unwrap();
-    assert_eq!(r.guide, sp.points);
+    // The guide is the tangent-graph path: from the start to the goal, as short as the
+    // visibility graph's (the symmetric U has two optimal sides), clear for the radius.
+    assert_eq!((r.guide.first(), r.guide.last()), (Some(&s), Some(&g)));
+    let guide_length = apfplan::metrics::path_length(&r.guide);
+    assert!(guide_length <= sp.length * (1.0 + 1e-3), "{guide_length} vs {}", sp.length);
+    assert!(r.guide.windows(2).all(|q| w.segment_is_clear(q[0], q[1], 1.0)));
     // Never farther from the global path than the carrot's lookahead, and not much longer.
     let d0 = p.field.repulsive.influence;
     for q in &r.path {
-        let d = sp.points.windows(2).map(|w| apfplan::geometry::distance_point_segment(*q, w[0], w[1])).fold(f64::INFINITY, f64::min);
+        let d = r.guide.windows(2).map(|w| apfplan::geometry::distance_point_segment(*q, w[0], w[1])).fold(f64::INFINITY, f64::min);
         assert!(d <= d0, "{d}");
     }
     assert!(r.path_length < 1.15 * sp.length, "{} vs {}", r.path_length, sp.length);
