@@ -403,7 +403,7 @@ def test_metrics_collision_of_a_segment_crossing_an_obstacle(disc_scene):
 # --------------------------------------------------------------------------------------------
 def test_plan_many_equals_sequential_plans_in_order():
     scs = [sc for f in FAMILIES for sc in _gen(f, 6, 2)]
-    assert len(scs) == 30
+    assert len(scs) == 6 * len(FAMILIES) == 42
     for preset in ("traditional", "paper"):
         seq = [apfplan.plan(sc, planner=preset) for sc in scs]
         par = apfplan.plan_many(scs, planner=preset, jobs=2)
