@@ -21,7 +21,7 @@ from apfplan import Circle, Rectangle, Scenario, ScenarioError, _core, bench
 from conftest import assert_usage_error, run
 
 FAMILIES = tuple(_core.families())
-DOCUMENTED_FAMILIES = {"random", "gnron", "u-trap", "narrow-gap", "lattice"}
+DOCUMENTED_FAMILIES = {"random", "gnron", "u-trap", "narrow-gap", "lattice", "cylinders", "clutter"}
 SWEEP_PLANNERS = ["traditional", "paper", "astar", "astar-smooth"]
 
 
@@ -68,7 +68,7 @@ def sample() -> dict[str, list[Scenario]]:
 # --------------------------------------------------------------------------------------------
 # 1. generators
 # --------------------------------------------------------------------------------------------
-def test_families_are_the_documented_five():
+def test_families_are_the_documented_seven():
     assert set(FAMILIES) == DOCUMENTED_FAMILIES
     assert len(FAMILIES) == len(set(FAMILIES))
     assert bench.families() == list(FAMILIES)
@@ -403,7 +403,7 @@ def test_metrics_collision_of_a_segment_crossing_an_obstacle(disc_scene):
 # --------------------------------------------------------------------------------------------
 def test_plan_many_equals_sequential_plans_in_order():
     scs = [sc for f in FAMILIES for sc in _gen(f, 6, 2)]
-    assert len(scs) == 30
+    assert len(scs) == 6 * len(FAMILIES) == 42
     for preset in ("traditional", "paper"):
         seq = [apfplan.plan(sc, planner=preset) for sc in scs]
         par = apfplan.plan_many(scs, planner=preset, jobs=2)
@@ -781,3 +781,15 @@ def test_sweep_on_dask_reads_map_files(tmp_path):
     remote = bench.sweep(items, ["paper"], tmp_path / "dask.csv", dask="local:1").rows
     assert [r["status"] for r in remote] == [r["status"] for r in local] == ["reached"]
     assert remote[0]["path_length"] == local[0]["path_length"]
+
+
+def test_user_files_are_reported_per_scenario(tmp_path):
+    """A directory of a user's files: each file its own set (name, else file stem), a generated
+    scene keeps its family."""
+    named = Scenario(bounds=((0, 0), (10, 10)), start=(1, 1), goal=(9, 9), name="corridor")
+    (tmp_path / "a.yaml").write_text(named.to_yaml(), encoding="utf-8")
+    text = Scenario(bounds=((0, 0), (10, 10)), start=(1, 1), goal=(9, 2)).to_yaml()
+    (tmp_path / "b.yaml").write_text(text, encoding="utf-8")
+    (tmp_path / "c.yaml").write_text(_gen("clutter", 1, 2)[0].to_yaml(), encoding="utf-8")
+    items = bench.resolve_sets([str(tmp_path)])
+    assert [it.family for it in items] == ["corridor", "b", "clutter"]
