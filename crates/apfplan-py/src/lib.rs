@@ -280,6 +280,7 @@ impl CorePlan {
             apfplan::world::Contact::Obstacle(i) => i.into_pyobject(py)?.into_any(),
             apfplan::world::Contact::Workspace => "workspace".into_pyobject(py)?.into_any(),
             apfplan::world::Contact::Map => "map".into_pyobject(py)?.into_any(),
+            apfplan::world::Contact::Points => "points".into_pyobject(py)?.into_any(),
         };
         Ok(Some((who, c.step, c.time, pair(c.point)).into_pyobject(py)?.into_any()))
     }

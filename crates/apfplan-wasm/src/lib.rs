@@ -310,6 +310,7 @@ pub mod api {
                 apfplan::world::Contact::Obstacle(i) => json!(i),
                 apfplan::world::Contact::Workspace => json!("workspace"),
                 apfplan::world::Contact::Map => json!("map"),
+                apfplan::world::Contact::Points => json!("points"),
             };
             json!({"obstacle": who, "step": c.step, "time": c.time, "point": pair(c.point)})
         });

@@ -157,6 +157,18 @@ pub fn evaluate_field_at(
         let (d, dir) = map.distance(p);
         add(d - radius, dir, 1.0, &mut u, &mut grad);
     }
+    if let Some(points) = &world.points {
+        // Sensed points: one obstacle through the nearest point (exact, from the grid),
+        // looked up only as far as it can repel or be the nearest thing.
+        if let Some((d, q)) = points.nearest_within(p, (d0 + radius).max(clearance + radius)) {
+            let rho = d - radius;
+            if rho < clearance {
+                clearance = rho;
+                nearest = None;
+            }
+            add(rho, (p - q).normalized(), 1.0, &mut u, &mut grad);
+        }
+    }
     if world.walls {
         for (d, dir) in world.wall_distances(p) {
             let rho = d - radius;

@@ -6,15 +6,16 @@
 //! with the goal itself as the last point (the final leg swept like any step), `unreachable`
 //! only with an independent proof ([`crate::shortest_path::provably_disconnected`]).
 
-use super::escape::{Ctx, EscapeChain, EscapeStep};
-use super::followed_field::FollowedField;
+use super::controller::{Controller, Decision, State};
+use super::kinematics::{arc_chords, integrate, Command, Kinematics, Robot};
 use super::stages::{global_guide, smooth, Carrot, Guide};
-use super::{CollisionInfo, EscapeKind, Motion, PlanResult, PlannerParams, Problem, StallDetector, Status};
-use crate::field::FieldTerms;
+use super::{CollisionInfo, PlanResult, PlannerParams, Problem, Status};
 use crate::geometry::Vec2;
 use crate::metrics::path_length;
-use crate::shortest_path::provably_disconnected;
-use crate::world::{PoseCache, World};
+use crate::world::{Hit, PoseCache, World};
+
+/// The sagitta tolerance of a unicycle's arc in the swept test, as a fraction of the step.
+pub const ARC_TOLERANCE: f64 = 1e-3;
 
 /// Plan a path for `problem`. Always terminates within `params.max_steps` steps.
 pub fn plan(problem: &Problem) -> PlanResult {
@@ -24,16 +25,23 @@ pub fn plan(problem: &Problem) -> PlanResult {
 
 /// [`plan`] with the parts of a [`Problem`] passed separately (no copy of the world).
 pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &PlannerParams) -> PlanResult {
+    plan_robot(world, start, 0.0, goal, &Robot::holonomic(radius), params)
+}
+
+/// [`plan_in`] for a robot of any kinematics starting with `heading` (rad; a unicycle's path
+/// then comes with its headings).
+pub fn plan_robot(world: &World, start: Vec2, heading: f64, goal: Vec2, robot: &Robot, params: &PlannerParams) -> PlanResult {
+    let (radius, robot) = (robot.radius, *robot);
     let (guide, carrot) = match params.guide.map(|g| (g, global_guide(world, start, goal, radius))) {
         None | Some((_, Guide::None)) => (Vec::new(), None),
         Some((g, Guide::Path(points))) => (points.clone(), Some(Carrot::new(points, g.lookahead))),
         Some((_, Guide::Unreachable)) => {
-            let mut result = Run::new(world, start, goal, radius, params, None).finish(Status::Unreachable, Vec::new());
+            let mut result = Run::new(world, (start, heading), goal, robot, params, None).finish(Status::Unreachable, Vec::new());
             result.min_clearance = world.reported_clearance(start, radius);
             return result;
         }
     };
-    let mut run = Run::new(world, start, goal, radius, params, carrot);
+    let mut run = Run::new(world, (start, heading), goal, robot, params, carrot);
     let status = run.drive();
     let mut result = run.finish(status, guide);
     if let (Some(margin), Status::Reached) = (params.smooth, status) {
@@ -48,196 +56,104 @@ pub fn plan_in(world: &World, start: Vec2, goal: Vec2, radius: f64, params: &Pla
     result
 }
 
-/// The state of one plan's step loop.
+/// The plant of one plan: the controller's moves executed in the scenario's world (the swept
+/// test of each, the path, the clearance, the collision).
 struct Run<'a> {
     world: &'a World,
     goal: Vec2,
     radius: f64,
-    params: &'a PlannerParams,
-    p: Vec2,
+    state: State,
     path: Vec<Vec2>,
-    steps: usize,
+    headings: Vec<f64>,
     min_clearance: f64,
     collision: Option<CollisionInfo>,
     poses: PoseCache,
-    field: FollowedField<'a>,
-    terms: FieldTerms,
-    chain: EscapeChain,
-    stall: StallDetector,
-    /// A stall seen after a step (or asked for by an escape), handled at the next iteration
-    /// after that point's clearance and goal test, so a stall inside the goal tolerance is
-    /// `reached`.
-    stalled: bool,
-    /// With a step-taking or field-reshaping escape in the chain, a field step that would
-    /// leave the workspace is a stall, not a collision (the paper's own method keeps it one).
-    bounds_stall: bool,
+    controller: Controller,
 }
 
 impl<'a> Run<'a> {
-    fn new(world: &'a World, start: Vec2, goal: Vec2, radius: f64, params: &'a PlannerParams, carrot: Option<Carrot>) -> Self {
+    fn new(world: &'a World, (start, heading): (Vec2, f64), goal: Vec2, robot: Robot, params: &PlannerParams, carrot: Option<Carrot>) -> Self {
         let mut path = Vec::with_capacity(params.max_steps.min(1 << 12) + 2);
         path.push(start);
+        let headings = if robot.kinematics == Kinematics::Holonomic { Vec::new() } else { vec![heading] };
         Run {
             world,
             goal,
-            radius,
-            params,
-            p: start,
+            radius: robot.radius,
+            state: State { position: start, heading, speed: 0.0, yaw_rate: 0.0 },
             path,
-            steps: 0,
+            headings,
             min_clearance: f64::INFINITY,
             collision: None,
             poses: PoseCache::at(world, 0.0),
-            field: FollowedField::new(&params.field, world, radius, goal, carrot),
-            terms: FieldTerms::default(),
-            chain: EscapeChain::new(params),
-            stall: StallDetector::new(params.stall, params.step),
-            stalled: false,
-            bounds_stall: params.escape.chain().any(|k| k != EscapeKind::VirtualTarget),
+            controller: Controller::with_carrot(*params, robot, goal, carrot).with_period(world.time_step),
         }
     }
 
-    /// The step loop.
+    /// The step loop: the controller's cycles against the scenario's world.
     fn drive(&mut self) -> Status {
         loop {
-            let t = self.steps as f64 * self.world.time_step;
-            let sample = self.field.sample(&mut self.poses, t, self.p, &self.terms);
-            self.min_clearance = self.min_clearance.min(sample.clearance);
-            if self.p.distance(self.goal) <= self.params.goal_tolerance && self.final_leg(sample.clearance, t) {
-                return Status::Reached;
-            }
-            let stepping = self.chain.is_stepping();
-            if stepping && self.steps >= self.params.max_steps {
-                return Status::MaxSteps;
-            }
-            let force = sample.force();
-            let stalled = !stepping && (std::mem::take(&mut self.stalled) || self.stall.force_vanishes(force.norm()));
-            let next = if stepping || stalled {
-                match self.escape_turn(stepping, t, force) {
-                    Ok(Some(q)) => q,
-                    Ok(None) => continue,
-                    Err(status) => return status,
+            let t = self.controller.steps() as f64 * self.world.time_step;
+            let step = self.controller.step(self.world, &mut self.poses, self.state, t);
+            self.min_clearance = self.min_clearance.min(step.least);
+            match step.decision {
+                Decision::Reached { leg, least } => {
+                    self.min_clearance = self.min_clearance.min(least);
+                    if let Some(&last) = leg.last() {
+                        self.state.position = last;
+                        self.path.extend(leg);
+                    }
+                    return Status::Reached;
                 }
-            } else if self.steps >= self.params.max_steps {
-                return Status::MaxSteps;
-            } else {
-                match self.field_step(force) {
-                    Some(q) => q,
-                    None => {
-                        self.stalled = true;
-                        continue;
+                Decision::End(status) => return status,
+                Decision::Move { to, heading, command } => {
+                    if self.advance(to, heading, command, step.clearance, t) {
+                        return Status::Collision;
                     }
                 }
-            };
-            if self.advance(next, sample.clearance, t) {
-                return Status::Collision;
             }
         }
     }
 
-    /// A turn of the escapes: the move of the strategy in charge (`stepping`), or a new stall
-    /// handed to the chain. `Ok(None)`: evaluate the field again; `Err`: the plan ends.
-    fn escape_turn(&mut self, stepping: bool, t: f64, force: Vec2) -> Result<Option<Vec2>, Status> {
-        let steps_left = self.params.max_steps.saturating_sub(self.steps);
-        let poses = self.poses.all_exact(self.world, t);
-        let (world, radius, goal, p, step, steps) = (self.world, self.radius, self.goal, self.p, self.params.step, self.steps);
-        let ctx = Ctx { world, poses, radius, goal, p, t, step, steps, steps_left, field: &self.field, force };
-        if !stepping {
-            if !self.chain.on_stall(&ctx, &mut self.terms) {
-                return Err(Status::LocalMinimum);
-            }
-            self.stall.reset();
-            return Ok(None);
-        }
-        match self.chain.step(&ctx) {
-            EscapeStep::Move(q) => Ok(Some(q)),
-            EscapeStep::HandBack => {
-                self.stall.reset();
-                Ok(None)
-            }
-            EscapeStep::Closed if provably_disconnected(world, p, goal, radius) => Err(Status::Unreachable),
-            EscapeStep::Closed | EscapeStep::Stalled { .. } => {
-                self.stalled = true;
-                Ok(None)
-            }
-        }
-    }
-
-    /// The field's move from the current pose along `force`; `None` when it would leave the
-    /// workspace and that counts as a stall, or when the force gives no finite direction.
-    fn field_step(&self, force: Vec2) -> Option<Vec2> {
-        let limit = self.params.step.min(self.p.distance(self.goal));
-        let fnorm = force.norm();
-        let d = match self.params.motion {
-            Motion::Step if fnorm.is_finite() => force * (limit / fnorm),
-            Motion::Gradient { alpha } if fnorm.is_finite() && (fnorm * alpha).is_finite() => {
-                let d = force * alpha;
-                let n = d.norm();
-                if n > limit {
-                    d * (limit / n)
-                } else {
-                    d
-                }
-            }
-            // A force too large to square: its direction, scaled first, at the full step.
-            _ => (force / force.x.abs().max(force.y.abs())).normalized() * limit,
-        };
-        let q = self.p + d;
-        if !(q.x.is_finite() && q.y.is_finite()) || (self.bounds_stall && !self.world.contains_disc(q, self.radius)) {
-            return None;
-        }
-        Some(q)
-    }
-
-    /// Step to `next` with the exact swept test; true on a collision.
-    fn advance(&mut self, next: Vec2, clearance: f64, t: f64) -> bool {
-        self.steps += 1;
+    /// Execute one move with the exact swept test (a unicycle's arc as chords, see
+    /// [`arc_chords`]); true on a collision.
+    fn advance(&mut self, next: Vec2, heading: f64, command: Command, clearance: f64, t: f64) -> bool {
         let dt = self.world.time_step;
-        if let Some(hit) = self.world.swept_contact_during(self.p, next, self.radius, clearance, &mut self.poses, t, dt) {
-            self.path.push(next);
+        let hit = if self.headings.is_empty() {
+            self.world.swept_contact_during(self.state.position, next, self.radius, clearance, &mut self.poses, t, dt)
+        } else {
+            self.arc_contact(command, clearance, t)
+        };
+        self.path.push(next);
+        if !self.headings.is_empty() {
+            self.headings.push(heading);
+        }
+        if let Some(hit) = hit {
             self.min_clearance = self.min_clearance.min(hit.clearance);
-            self.collision = Some(CollisionInfo { contact: hit.contact, step: self.steps, time: hit.time, point: next });
+            self.collision = Some(CollisionInfo { contact: hit.contact, step: self.controller.steps(), time: hit.time, point: next });
             return true;
         }
-        self.p = next;
-        self.path.push(next);
-        if !self.chain.is_stepping() {
-            self.stalled = self.stall.push(next);
-            self.chain.after_field_step(next, self.steps, &mut self.terms);
-        }
+        self.state = State { position: next, heading, speed: command.speed, yaw_rate: command.yaw_rate };
         false
     }
 
-    /// Within the goal tolerance: the last leg to the goal itself, swept like any step (in
-    /// pieces of at most one step length, one time step each); false (planning goes on) when
-    /// it is not clear.
-    fn final_leg(&mut self, clearance: f64, t: f64) -> bool {
-        let d = self.p.distance(self.goal);
-        if d == 0.0 {
-            return true;
-        }
-        let n = (d / self.params.step).ceil().max(1.0) as usize;
+    /// The swept test of a unicycle's arc over one period: each chord swept with the radius
+    /// grown by the sagitta bound (conservative by at most [`ARC_TOLERANCE`] × step).
+    fn arc_contact(&mut self, command: Command, clearance: f64, t: f64) -> Option<Hit> {
         let dt = self.world.time_step;
-        let (from, mut poses) = (self.p, self.poses.clone());
-        let (mut c, mut least) = (clearance, self.min_clearance);
-        let mut leg = Vec::with_capacity(n);
-        for k in 1..=n {
-            let a = leg.last().copied().unwrap_or(from);
-            let b = if k == n { self.goal } else { from + (self.goal - from) * (k as f64 / n as f64) };
-            let tk = t + (k - 1) as f64 * dt;
-            if self.world.swept_contact_during(a, b, self.radius, c, &mut poses, tk, dt).is_some() {
-                return false;
+        let (v, w) = (command.speed, command.yaw_rate);
+        let (k, sag) = arc_chords(v, w, dt, ARC_TOLERANCE * self.controller.params().step);
+        let (mut a, h0) = (self.state.position, self.state.heading);
+        for j in 1..=k {
+            let (b, _) = integrate(self.state.position, h0, v, w, dt * j as f64 / k as f64);
+            let c = if j == 1 { clearance - sag } else { f64::NEG_INFINITY };
+            let tj = t + dt * (j - 1) as f64 / k as f64;
+            if let Some(hit) = self.world.swept_contact_during(a, b, self.radius + sag, c, &mut self.poses, tj, dt / k as f64) {
+                return Some(hit);
             }
-            c = self.field.sample(&mut poses, tk + dt, b, &self.terms).clearance;
-            least = least.min(c);
-            leg.push(b);
+            a = b;
         }
-        self.steps += n;
-        self.p = self.goal;
-        self.path.extend(leg);
-        self.min_clearance = least;
-        self.poses = poses;
-        true
+        None
     }
 
     fn finish(self, status: Status, guide: Vec<Vec2>) -> PlanResult {
@@ -247,10 +163,11 @@ impl<'a> Run<'a> {
             path_length: path_length(&self.path),
             final_goal_distance,
             path: self.path,
-            steps: self.steps,
+            headings: self.headings,
+            steps: self.controller.steps(),
             min_clearance: self.min_clearance,
             time_step: self.world.time_step,
-            escapes: self.chain.events,
+            escapes: self.controller.into_escapes(),
             collision: self.collision,
             guide,
             smoothed: false,

@@ -37,6 +37,9 @@ pub struct PlanResult {
     /// Every position from the start on; on a collision the last one is the colliding point;
     /// when reached, the last one is the goal itself.
     pub path: Vec<Vec2>,
+    /// The heading (rad) at each path point for a non-holonomic robot (empty for a holonomic
+    /// one).
+    pub headings: Vec<f64>,
     /// Number of steps taken.
     pub steps: usize,
     pub path_length: f64,

@@ -2,12 +2,14 @@
 //! obstacles, some of which may move, and optionally a static occupancy-grid map.
 
 mod motion;
+mod point_cloud;
 mod pose_cache;
 mod queries;
 mod swept;
 
 pub use crate::geometry::Pose;
 pub use motion::{ObstacleMotion, Path};
+pub use point_cloud::PointCloud;
 pub use pose_cache::PoseCache;
 pub use queries::Nearest;
 pub use swept::{MAX_EVALUATIONS, TOLERANCE};
@@ -34,6 +36,9 @@ pub struct World {
     /// A static occupancy-grid map beside the shapes (outside its grid is free); it acts as
     /// one obstacle through its nearest occupied point.
     pub map: Option<Arc<DistanceMap>>,
+    /// Sensed obstacle points (a laser scan's returns), static; like the map, they act as one
+    /// obstacle through the nearest point.
+    pub points: Option<Arc<PointCloud>>,
 }
 
 /// A contact found by the swept test.
@@ -55,12 +60,14 @@ pub enum Contact {
     Workspace,
     /// An occupied cell of the map.
     Map,
+    /// A sensed point ([`World::points`]).
+    Points,
 }
 
 impl World {
     /// A world of static obstacles.
     pub fn new(lo: Vec2, hi: Vec2, walls: bool, obstacles: Vec<Shape>) -> Self {
-        World { lo, hi, walls, obstacles, motions: Vec::new(), time_step: 1.0, map: None }
+        World { lo, hi, walls, obstacles, motions: Vec::new(), time_step: 1.0, map: None, points: None }
     }
 
     /// The same world with an occupancy-grid map.
@@ -76,7 +83,16 @@ impl World {
     }
 
     fn clone_empty(&self) -> World {
-        World { lo: self.lo, hi: self.hi, walls: self.walls, obstacles: Vec::new(), motions: Vec::new(), time_step: self.time_step, map: self.map.clone() }
+        World {
+            lo: self.lo,
+            hi: self.hi,
+            walls: self.walls,
+            obstacles: Vec::new(),
+            motions: Vec::new(),
+            time_step: self.time_step,
+            map: self.map.clone(),
+            points: self.points.clone(),
+        }
     }
 
     /// Whether any obstacle moves.
@@ -165,6 +181,9 @@ impl World {
         let mut best = (f64::INFINITY, None);
         if let Some(map) = &self.map {
             best.0 = map.exact_distance(p) - r;
+        }
+        if let Some((d, _)) = self.points.as_ref().and_then(|c| c.nearest_within(p, best.0 + r)) {
+            best = (best.0.min(d - r), None);
         }
         for i in 0..self.obstacles.len() {
             if self.lower_bound_posed(i, p, poses) - r >= best.0 {

@@ -39,6 +39,10 @@ impl World {
                         n
                     }
                 }
+                // A sensed point is nearest: away from it.
+                (None, _) if self.points.as_ref().and_then(|c| c.nearest(p)).is_some_and(|(d, _)| d - r == c) => {
+                    self.points.as_ref().and_then(|pc| pc.nearest(p)).map_or(Vec2::ZERO, |(_, q)| (p - q).normalized())
+                }
                 // The map is nearest: the direction of its distance field's gradient.
                 (None, Some(map)) => map.distance(p).1.normalized(),
                 (None, None) => Vec2::ZERO,
@@ -57,6 +61,9 @@ impl World {
             [a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y, b.x - lo.x, hi.x - b.x, b.y - lo.y, hi.y - b.y].into_iter().fold(f64::INFINITY, f64::min) - r;
         if let Some(map) = &self.map {
             best = best.min(map.segment_distance(a, b) - r);
+        }
+        if let Some(points) = &self.points {
+            best = best.min(points.segment_distance(a, b) - r);
         }
         let reach = a.distance(b);
         for (i, ob) in self.obstacles.iter().enumerate() {

@@ -167,6 +167,13 @@ impl World {
                 }
             }
         }
+        if let Some(points) = &self.points {
+            if clearance_at_a <= len {
+                if let Some((clearance, tau)) = points.swept_contact(a, b, r) {
+                    return Some(Hit { contact: Contact::Points, time: t0 + dt * tau, clearance });
+                }
+            }
+        }
         // No static obstacle can be reached within the step when the clearance at `a` exceeds
         // the step's length (loop-invariant: decided once).
         let statics_clear = clearance_at_a > len;

@@ -19,7 +19,7 @@ pub use random_walk::{RandomWalk, RandomWalker};
 pub use virtual_obstacle::VirtualObstacles;
 pub use virtual_target::VirtualTargetEscape;
 
-use super::followed_field::FollowedField;
+use super::followed_field::FieldView;
 use super::{EscapeKind, EscapeParams, PlannerParams};
 use crate::field::FieldTerms;
 use crate::geometry::Vec2;
@@ -40,7 +40,7 @@ pub struct Ctx<'a> {
     pub steps: usize,
     pub steps_left: usize,
     /// The field the robot follows (goal or carrot, with the escapes' terms).
-    pub field: &'a FollowedField<'a>,
+    pub field: FieldView<'a>,
     /// The field's force at `p`.
     pub force: Vec2,
 }
