@@ -13,6 +13,7 @@ variants, with a Rust core::
 
 from ._core import __version__
 from .catalogue import DEFAULT_PRESET, FAMILIES, PRESETS
+from .control import CONTROL_STATUSES, ControlOutput, Controller, Scan
 from .errors import ApfplanError, MapError
 from .planning import (
     ESCAPE_KINDS,
@@ -44,6 +45,10 @@ from .scenario import (
 )
 
 __all__ = [
+    "CONTROL_STATUSES",
+    "ControlOutput",
+    "Controller",
+    "Scan",
     "DEFAULT_PRESET",
     "FAMILIES",
     "PRESETS",

@@ -92,6 +92,12 @@ class PlanResult:
         return self._c.steps
 
     @property
+    def headings(self) -> np.ndarray | None:
+        """The heading (rad) at each path point of a non-holonomic robot (``robot.kinematics:
+        diff-drive``), or None for a holonomic one."""
+        return self._c.headings()
+
+    @property
     def path_length(self) -> float:
         return self._c.path_length
 
@@ -171,6 +177,9 @@ class PlanResult:
         if include_path:
             d["path"] = self.path.tolist()
             d["times"] = self.times.tolist()
+            headings = self.headings
+            if headings is not None:
+                d["headings"] = headings.tolist()
         return d
 
     def __repr__(self) -> str:

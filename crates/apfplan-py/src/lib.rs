@@ -1,9 +1,11 @@
 //! Thin PyO3 bindings: the private module `apfplan._core`. Everything else lives in the
 //! `apfplan` core crate (logic) and the `apfplan` Python package (facade, CLI, plots).
 
+mod controller;
+
 use apfplan::field::{evaluate_field_at, FieldTerms};
 use apfplan::geometry::Shape;
-use apfplan::planner::{plan_in, PlanResult, PlannerParams, Preset, Problem};
+use apfplan::planner::{plan_robot, PlanResult, PlannerParams, Preset, Problem};
 use apfplan::scenario::{parse_preset, PlannerSpec};
 use apfplan::{Scenario, ScenarioError as CoreError, Vec2};
 use numpy::ndarray::Array2;
@@ -254,6 +256,10 @@ impl CorePlan {
     fn time_step(&self) -> f64 {
         self.r.time_step
     }
+    /// The headings (rad) at the path points of a non-holonomic robot, or None.
+    fn headings<'py>(&self, py: Python<'py>) -> Option<Bound<'py, numpy::PyArray1<f64>>> {
+        (!self.r.headings.is_empty()).then(|| numpy::ndarray::Array1::from_vec(self.r.headings.clone()).into_pyarray(py))
+    }
     /// The path as a new N×2 float64 array.
     fn path<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray2<f64>> {
         let flat: Vec<f64> = self.r.path.iter().flat_map(|p| [p.x, p.y]).collect();
@@ -292,9 +298,10 @@ impl CorePlan {
 fn plan(py: Python<'_>, scenario: &CoreScenario, planner: Option<&str>, overrides: Option<&str>) -> PyResult<CorePlan> {
     let params = params(&scenario.inner, planner, overrides)?;
     let sc = &scenario.inner;
+    let (robot, heading) = sc.robot(&params).map_err(err)?;
     let (r, secs) = py.detach(|| {
         let t = Instant::now();
-        let r = plan_in(&sc.world, sc.start, sc.goal, sc.radius, &params);
+        let r = plan_robot(&sc.world, sc.start, heading, sc.goal, &robot, &params);
         (r, t.elapsed().as_secs_f64())
     });
     Ok(CorePlan { r, secs })
@@ -312,10 +319,16 @@ fn plan_many<'py>(
     jobs: usize,
 ) -> PyResult<Vec<CorePlan>> {
     use rayon::prelude::*;
-    let items = scenarios.iter().map(|s| Ok((&s.inner, params(&s.inner, planner, overrides)?))).collect::<PyResult<Vec<_>>>()?;
-    let run = |(sc, p): &(&Scenario, PlannerParams)| {
+    let items = scenarios
+        .iter()
+        .map(|s| {
+            let p = params(&s.inner, planner, overrides)?;
+            Ok((&s.inner, p, s.inner.robot(&p).map_err(err)?))
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let run = |(sc, p, (robot, heading)): &(&Scenario, PlannerParams, (apfplan::planner::Robot, f64))| {
         let t = Instant::now();
-        let r = plan_in(&sc.world, sc.start, sc.goal, sc.radius, p);
+        let r = plan_robot(&sc.world, sc.start, *heading, sc.goal, robot, p);
         CorePlan { r, secs: t.elapsed().as_secs_f64() }
     };
     let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(|e| PyValueError::new_err(format!("cannot start {jobs} threads: {e}")))?;
@@ -559,6 +572,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<CoreScenario>()?;
     m.add_class::<CorePlan>()?;
     m.add_class::<CoreGrid>()?;
+    m.add_class::<controller::CoreController>()?;
     m.add_function(wrap_pyfunction!(parse_scen, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(plan_many, m)?)?;

@@ -298,9 +298,10 @@ def write_path(path: str, r: PlanResult) -> None:
     elif suffix == ".csv":
         buf = io.StringIO()
         w = csv.writer(buf)
-        w.writerow(["step", "t", "x", "y"])
+        headings = r.headings
+        w.writerow(["step", "t", "x", "y"] + ([] if headings is None else ["heading"]))
         for i, ((x, y), t) in enumerate(zip(r.path, r.times)):
-            w.writerow([i, repr(float(t)), repr(float(x)), repr(float(y))])
+            w.writerow([i, repr(float(t)), repr(float(x)), repr(float(y))] + ([] if headings is None else [repr(float(headings[i]))]))
         write_text(path, buf.getvalue())
     else:
         raise UsageError(f"-o {path}: the path can be written as .json or .csv")

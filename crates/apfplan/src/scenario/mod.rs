@@ -6,6 +6,7 @@ mod locate;
 mod map_source;
 mod parse;
 mod resolve;
+mod resolve_robot;
 pub mod schema;
 mod spec_of;
 mod validate;
@@ -23,7 +24,7 @@ pub use validate::COORDINATE_LIMIT;
 
 use crate::geometry::Vec2;
 use crate::map::DistanceMap;
-use crate::planner::{PlannerParams, Preset, Problem};
+use crate::planner::{PlannerParams, Preset, Problem, Robot};
 use crate::world::World;
 use std::sync::Arc;
 
@@ -71,6 +72,7 @@ impl Scenario {
             p.resolve(world.diagonal())?;
         }
         let r = &spec.robot;
+        r.resolve(&spec.planner.clone().unwrap_or_default().resolve(world.diagonal())?, world.time_step, world.diagonal())?;
         Ok(Scenario { start: Vec2::from(r.start.value), goal: Vec2::from(r.goal.value), radius: r.radius.as_ref().map_or(0.0, |s| s.value), world, spec })
     }
 
@@ -127,6 +129,12 @@ impl Scenario {
             spec = from_json_value(merged, "planner")?;
         }
         spec.resolve(self.world.diagonal())
+    }
+
+    /// The robot (radius and kinematics; a unicycle's limit defaults follow `params`' step)
+    /// and its initial heading (rad).
+    pub fn robot(&self, params: &PlannerParams) -> Result<(Robot, f64), ScenarioError> {
+        self.spec.robot.resolve(params, self.world.time_step, self.world.diagonal())
     }
 
     /// The planning problem for a planner.

@@ -107,6 +107,32 @@ pub struct RobotSpec {
     pub goal: Spanned<[f64; 2]>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub radius: Option<Spanned<f64>>,
+    /// `holonomic` (default) or `diff-drive` (a unicycle with the limits below).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kinematics: Option<Spanned<KinematicsKind>>,
+    /// Initial heading (degrees, counter-clockwise from +x); default: toward the goal.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading: Option<Spanned<f64>>,
+    /// Forward speed limit (units per second); default: the planner's step per time step.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_speed: Option<Spanned<f64>>,
+    /// Yaw-rate limit (degrees per second); default 90.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_yaw_rate: Option<Spanned<f64>>,
+    /// Forward acceleration limit (units per second²); default: max_speed per time step.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_accel: Option<Spanned<f64>>,
+    /// Yaw acceleration limit (degrees per second²); default: max_yaw_rate per time step.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_yaw_accel: Option<Spanned<f64>>,
+}
+
+/// `robot.kinematics:`
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum KinematicsKind {
+    Holonomic,
+    DiffDrive,
 }
 
 /// Obstacle shapes.
