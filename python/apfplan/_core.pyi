@@ -10,6 +10,7 @@ __all__ = [
     "CorePlan",
     "CoreGrid",
     "CoreController",
+    "scan_ranges",
     "parse_scen",
     "plan",
     "plan_many",
@@ -123,6 +124,9 @@ class CoreController:
         scan: tuple[npt.NDArray[np.float64], float, float, float, tuple[float, float], float] | None = None,
     ) -> tuple[str, tuple[float, float], float, float, tuple[float, float], float, tuple[float, float], str | None, float]: ...
 
+def scan_ranges(
+    scenario: CoreScenario, t: float, origin: tuple[float, float], angles: npt.NDArray[np.float64], range_max: float
+) -> npt.NDArray[np.float64]: ...
 def parse_scen(text: str) -> list[tuple[int, int, str, int, int, tuple[int, int], tuple[int, int], float]]: ...
 def families() -> list[str]: ...
 def generate(family: str, seed: int, count: int, start: int = 0) -> list[CoreScenario]: ...

@@ -142,3 +142,25 @@ impl CoreController {
         Ok((o.status.as_str(), pair(c.velocity), c.speed, c.yaw_rate, pair(o.next), o.next_heading, pair(o.target), o.escape.map(|k| k.name()), o.clearance))
     }
 }
+
+/// The ranges a laser at `origin` measures at time `t` along `angles` (rad, world frame) in
+/// the scenario's world, `range_max` where nothing is nearer (GIL released).
+#[pyfunction]
+pub fn scan_ranges<'py>(
+    py: Python<'py>,
+    scenario: &CoreScenario,
+    t: f64,
+    origin: (f64, f64),
+    angles: PyReadonlyArray1<'py, f64>,
+    range_max: f64,
+) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
+    use numpy::IntoPyArray;
+    if !(range_max > 0.0 && range_max.is_finite() && t.is_finite() && origin.0.is_finite() && origin.1.is_finite()) {
+        return Err(PyValueError::new_err("scan: origin, t and range_max must be finite, range_max > 0"));
+    }
+    let angles = angles.as_array().to_vec();
+    let w = &scenario.inner.world;
+    let o = Vec2::new(origin.0, origin.1);
+    let r: Vec<f64> = py.detach(|| angles.iter().map(|&a| w.ray_range(o, Vec2::new(a.cos(), a.sin()), t, range_max)).collect());
+    Ok(numpy::ndarray::Array1::from_vec(r).into_pyarray(py))
+}

@@ -573,6 +573,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<CorePlan>()?;
     m.add_class::<CoreGrid>()?;
     m.add_class::<controller::CoreController>()?;
+    m.add_function(wrap_pyfunction!(controller::scan_ranges, m)?)?;
     m.add_function(wrap_pyfunction!(parse_scen, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(plan_many, m)?)?;

@@ -16,14 +16,14 @@ import threading
 from collections.abc import Sequence
 from typing import Any
 
-from . import animate, bench, demo, examples, generate, plan, playground, plot, scen, validate
+from . import animate, bench, demo, examples, generate, plan, playground, plot, scen, simulate, validate
 from . import map as map_command
 from ._common import EXIT_NOT_REACHED, EXIT_OK, EXIT_PIPE, EXIT_USAGE, Parser, UsageError, error_line, normalize_argv
 
 __all__ = ["EXIT_NOT_REACHED", "EXIT_OK", "EXIT_USAGE", "UsageError", "build_parser", "main"]
 
 #: The commands, in the order of ``apfplan --help``.
-COMMANDS = (plan, plot, animate, validate, scen, map_command, examples, generate, bench, demo, playground)
+COMMANDS = (plan, simulate, plot, animate, validate, scen, map_command, examples, generate, bench, demo, playground)
 
 
 def build_parser() -> argparse.ArgumentParser:

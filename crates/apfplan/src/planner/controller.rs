@@ -72,6 +72,8 @@ pub struct Controller {
     steps: usize,
     /// The last move was a field step: the next cycle records the position it reached.
     observe: bool,
+    /// This cycle's model is sensed (it changes from cycle to cycle).
+    pub(super) sensing: bool,
     pub(super) model: super::sensed::Model,
 }
 
@@ -95,6 +97,7 @@ impl Controller {
             bounds_stall: params.escape.chain().any(|k| k != EscapeKind::VirtualTarget),
             steps: 0,
             observe: false,
+            sensing: false,
             model: super::sensed::Model::default(),
         }
     }
@@ -222,7 +225,8 @@ impl Controller {
         let steps_left = self.params.max_steps.saturating_sub(self.steps);
         let poses = poses.all_exact(world, t);
         let (radius, goal, step, steps) = (self.robot.radius, self.goal, self.params.step, self.steps);
-        let ctx = Ctx { world, poses, radius, goal, p, t, step, steps, steps_left, field: self.field.view(world), force };
+        let replay = !self.sensing && self.robot.kinematics == Kinematics::Holonomic;
+        let ctx = Ctx { world, poses, radius, goal, p, t, step, steps, steps_left, field: self.field.view(world), force, replay };
         if !stepping {
             if !self.chain.on_stall(&ctx, &mut self.terms) {
                 return Err(Status::LocalMinimum);

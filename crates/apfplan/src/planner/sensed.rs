@@ -132,6 +132,7 @@ impl Controller {
         self.model.last_t = Some(input.t);
         let mut world = self.model.world.take().unwrap_or_else(|| World::new(Vec2::new(-FAR, -FAR), Vec2::new(FAR, FAR), false, Vec::new()));
         world.time_step = self.period();
+        self.sensing = input.obstacles.is_some() || input.scan.is_some();
         let sensed = sense(&mut world, &mut self.model, input);
         let result = sensed.map(|()| self.cycle(&world, input));
         self.model.world = Some(world);

@@ -5,6 +5,7 @@ mod motion;
 mod point_cloud;
 mod pose_cache;
 mod queries;
+mod raycast;
 mod swept;
 
 pub use crate::geometry::Pose;
@@ -12,6 +13,7 @@ pub use motion::{ObstacleMotion, Path};
 pub use point_cloud::PointCloud;
 pub use pose_cache::PoseCache;
 pub use queries::Nearest;
+pub use raycast::{ray_shape, MAP_EPSILON, MAP_MARCHES};
 pub use swept::{MAX_EVALUATIONS, TOLERANCE};
 
 use crate::geometry::{Shape, Vec2};

@@ -290,7 +290,7 @@ impl Escape for BoundaryFollowing {
         // The look-ahead's moves are exactly what following would do in a static world (and a
         // guided carrot cannot change them).
         self.mode = match moves {
-            Some(m) if !world.is_dynamic() && !ctx.field.is_guided() => Following::Replay(m, 0),
+            Some(m) if ctx.replay && !world.is_dynamic() && !ctx.field.is_guided() => Following::Replay(m, 0),
             _ => Following::Follow(f),
         };
         Takeover::Steps

@@ -43,6 +43,10 @@ pub struct Ctx<'a> {
     pub field: FieldView<'a>,
     /// The field's force at `p`.
     pub force: Vec2,
+    /// Whether a strategy may replay moves it looked ahead at: the world model is the whole
+    /// world and the robot executes each move exactly (`plan()` with a holonomic robot; not a
+    /// controller whose model is sensed anew every cycle, nor a unicycle).
+    pub replay: bool,
 }
 
 /// How a strategy responds to a stall.

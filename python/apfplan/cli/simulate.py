@@ -1,0 +1,138 @@
+"""``apfplan simulate``: the online controller closed-loop on a scenario (sensing, control
+rate, kinematics, seeded actuation noise); writes the trajectory (CSV/JSON) and a plot."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import math
+from pathlib import Path
+
+from ._common import (
+    EXIT_NOT_REACHED,
+    EXIT_OK,
+    UsageError,
+    bounded_int,
+    check_image_suffix,
+    load_scenario,
+    preset_names,
+    refuse_inputs,
+    safe,
+    scenario_args,
+    scenario_inputs,
+    seed,
+)
+
+
+def _positive(what: str, hi: float) -> object:
+    def parse(text: str) -> float:
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{what} takes a number, got {text!r}") from None
+        if not (0.0 < v <= hi):
+            raise argparse.ArgumentTypeError(f"{what} must be in (0, {hi:g}], got {text}")
+        return v
+
+    return parse
+
+
+def _noise(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--noise takes a number, got {text!r}") from None
+    if not (0.0 <= v <= 10.0):
+        raise argparse.ArgumentTypeError(f"--noise must be in [0, 10], got {text}")
+    return v
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    q = sub.add_parser("simulate", help="run the online controller closed-loop on a scenario")
+    scenario_args(q)
+    q.add_argument("--planner", "-p", help="preset: " + ", ".join(preset_names()))
+    q.add_argument("--kinematics", choices=("holonomic", "diff-drive"), help="the robot's kinematics (default: the scenario's)")
+    q.add_argument("--sense", choices=("shapes", "scan"), default="shapes",
+                   help="what the robot senses each cycle: the obstacles' shapes with velocities, or a 2-D laser scan")
+    q.add_argument("--rate", type=_positive("--rate", 1e6), metavar="HZ", help="control rate (default: one cycle per time_step)")
+    q.add_argument("--noise", type=_noise, default=0.0, metavar="SIGMA", help="relative actuation noise (default 0)")
+    q.add_argument("--seed", type=seed, default=0, help="seed of the noise")
+    q.add_argument("--beams", type=bounded_int("--beams", 3, 100_000), default=360, help="beams of the scan (default 360)")
+    q.add_argument("--range-max", type=_positive("--range-max", 1e12), metavar="R", help="scan range (default: a quarter of the diagonal)")
+    q.add_argument("--json", action="store_true", help="print one JSON summary")
+    q.add_argument("-o", "--output", help="write the trajectory to a .csv or .json file")
+    q.add_argument("--plot", metavar="FILE", help="draw the run to a .png, .svg or .pdf")
+    q.set_defaults(run=run)
+
+
+def write_trajectory(path: str, traj: object) -> None:
+    from .._io import write_text
+    from ..simulation import Trajectory
+
+    assert isinstance(traj, Trajectory)
+    suffix = Path(path).suffix.lower()
+    if suffix == ".json":
+        write_text(path, json.dumps(traj.to_dict(), indent=1, allow_nan=False) + "\n")
+    elif suffix == ".csv":
+        buf = io.StringIO()
+        w = csv.writer(buf)
+        w.writerow(["step", "t", "x", "y", "heading", "speed", "yaw_rate", "status", "clearance"])
+        for i in range(len(traj.t)):
+            c = traj.clearance[i]
+            w.writerow([i, repr(traj.t[i]), repr(traj.x[i]), repr(traj.y[i]), repr(traj.heading[i]), repr(traj.speed[i]),
+                        repr(traj.yaw_rate[i]), traj.control[i], repr(c) if math.isfinite(c) else ""])
+        write_text(path, buf.getvalue())
+    else:
+        raise UsageError(f"-o {path}: the trajectory can be written as .json or .csv")
+
+
+def plot_trajectory(path: str, sc: object, traj: object) -> None:
+    import numpy as np
+
+    from ..plotting import draw_scenario, figure, save
+    from ..simulation import Trajectory
+
+    assert isinstance(traj, Trajectory)
+    fig, (ax,) = figure((1000, 800))
+    draw_scenario(ax, sc, t=traj.t[-1] if traj.t else 0.0)  # type: ignore[arg-type]
+    p = traj.path
+    ax.plot(p[:, 0], p[:, 1], color="tab:blue", lw=1.5, label=f"{traj.kinematics}, {traj.sense}: {traj.status}")
+    if traj.kinematics != "holonomic" and len(p):
+        every = max(1, len(p) // 40)
+        h = np.asarray(traj.heading)[::every]
+        ax.quiver(p[::every, 0], p[::every, 1], np.cos(h), np.sin(h), color="tab:blue", width=0.003, scale=40, label="heading")
+    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title(f"apfplan simulate: {traj.scenario}")
+    save(fig, path)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..simulation import simulate
+
+    if args.plot:
+        check_image_suffix(args.plot)
+    sc = load_scenario(args)
+    for target in (args.output, args.plot):
+        if target:
+            refuse_inputs(target, scenario_inputs(sc))
+    if args.output and Path(args.output).suffix.lower() not in (".json", ".csv"):
+        raise UsageError(f"-o {args.output}: the trajectory can be written as .json or .csv")
+    try:
+        traj = simulate(sc, planner=args.planner, kinematics=args.kinematics, sense=args.sense, rate=args.rate, noise=args.noise,
+                        seed=args.seed, beams=args.beams, range_max=args.range_max)
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+    if args.output:
+        write_trajectory(args.output, traj)
+    if args.plot:
+        plot_trajectory(args.plot, sc, traj)
+    if args.json:
+        d = traj.to_dict()
+        d.pop("trajectory")
+        print(json.dumps(d, allow_nan=False))
+    else:
+        print(f"{safe(sc.name)}: {traj.status} after {len(traj.t) - 1} cycles ({traj.t[-1] if traj.t else 0.0:.3f} s), "
+              f"{traj.kinematics}, sensing {traj.sense}, path length {traj.path_length:.2f}, min clearance {traj.min_clearance:.3f}")
+    return EXIT_OK if traj.reached else EXIT_NOT_REACHED
