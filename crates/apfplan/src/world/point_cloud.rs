@@ -80,8 +80,11 @@ impl PointCloud {
         (j.clamp(0, self.ny - 1) * self.nx + i.clamp(0, self.nx - 1)) as usize
     }
 
+    /// The cell of `q` (clamped far outside the grid, so ring arithmetic cannot overflow).
     fn coords(&self, q: Vec2) -> (i64, i64) {
-        (((q.x - self.lo.x) / self.cell).floor() as i64, ((q.y - self.lo.y) / self.cell).floor() as i64)
+        const FAR: f64 = (1u64 << 40) as f64;
+        let c = |v: f64| if v.is_nan() { 0 } else { v.floor().clamp(-FAR, FAR) as i64 };
+        (c((q.x - self.lo.x) / self.cell), c((q.y - self.lo.y) / self.cell))
     }
 
     fn bucket(&self, i: i64, j: i64) -> &[Vec2] {
@@ -119,7 +122,7 @@ impl PointCloud {
     /// The nearest point to `p` and its distance, if one is within `limit` (exact: rings of
     /// cells around `p`'s cell until no unvisited cell can hold a nearer point).
     pub fn nearest_within(&self, p: Vec2, limit: f64) -> Option<(f64, Vec2)> {
-        if self.lower_bound(p) > limit {
+        if self.is_empty() || self.lower_bound(p) > limit {
             return None;
         }
         let (ci, cj) = self.coords(p);
