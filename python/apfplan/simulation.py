@@ -197,6 +197,8 @@ def simulate(scenario: ScenarioLike, *, planner: str | None = None, kinematics: 
             p = p + np.asarray(o.velocity) * (1.0 + noise * rng.standard_normal()) * dt
         else:
             p, h = _arc(p, h, o.speed * (1.0 + noise * rng.standard_normal()), o.yaw_rate * (1.0 + noise * rng.standard_normal()), dt)
-        vel, w = np.asarray(o.velocity, dtype=float), o.yaw_rate
+        # The velocity now: a unicycle's points along its heading at the end of the arc.
+        vel = np.asarray(o.velocity, dtype=float) if ctl.kinematics == "holonomic" else o.speed * np.array([math.cos(h), math.sin(h)])
+        w = o.yaw_rate
     out.escapes = ctl.escapes()
     return out
