@@ -13,7 +13,7 @@ variants, with a Rust core::
 
 from ._core import __version__
 from .catalogue import DEFAULT_PRESET, FAMILIES, PRESETS
-from .control import CONTROL_STATUSES, ControlOutput, Controller, Scan
+from .control import CONTROL_STATUSES, Controller, ControlOutput, Scan
 from .errors import ApfplanError, MapError
 from .planning import (
     ESCAPE_KINDS,

@@ -103,7 +103,7 @@ class CoreGrid:
 
 @final
 class CoreController:
-    def __init__(self, scenario: CoreScenario, planner: str | None = None, overrides: str | None = None, known: str = "bounds") -> None: ...
+    def __new__(cls, scenario: CoreScenario, planner: str | None = None, overrides: str | None = None, known: str = "bounds") -> CoreController: ...
     @property
     def period(self) -> float: ...
     @property
@@ -116,7 +116,7 @@ class CoreController:
         self,
         position: tuple[float, float],
         heading: float = 0.0,
-        velocity: tuple[float, float] = (0.0, 0.0),
+        velocity: tuple[float, float] = ...,
         yaw_rate: float = 0.0,
         t: float = 0.0,
         circles: npt.NDArray[np.float64] | None = None,

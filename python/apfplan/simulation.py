@@ -16,7 +16,7 @@ import numpy as np
 from . import _core
 from .control import Controller, Scan
 from .planning import ScenarioLike, as_scenario
-from .scenario import Scenario
+from .scenario import CircleGeometry, Scenario
 
 __all__ = ["SENSE_MODES", "Trajectory", "simulate"]
 
@@ -106,9 +106,9 @@ def _sensed_shapes(sc: Scenario, t: float, dt: float) -> tuple[np.ndarray, list[
     now, then = sc.obstacles_at(t), sc.obstacles_at(t + dt)
     circles, polygons = [], []
     for a, b in zip(now, then):
-        if a.kind == "circle":
+        if isinstance(a, CircleGeometry) and isinstance(b, CircleGeometry):
             circles.append((*a.center, a.radius, (b.center[0] - a.center[0]) / dt, (b.center[1] - a.center[1]) / dt))
-        else:
+        elif not isinstance(a, CircleGeometry) and not isinstance(b, CircleGeometry):
             va, vb = np.asarray(a.vertices, dtype=float), np.asarray(b.vertices, dtype=float)
             v = (vb.mean(axis=0) - va.mean(axis=0)) / dt
             polygons.append((va, (float(v[0]), float(v[1]))))
@@ -122,7 +122,7 @@ def true_clearance(sc: Scenario, p: np.ndarray, t: float) -> float:
     (x0, y0), (x1, y1) = sc.bounds
     best = min(p[0] - x0, x1 - p[0], p[1] - y0, y1 - p[1]) - r
     for g in sc.obstacles_at(t):
-        if g.kind == "circle":
+        if isinstance(g, CircleGeometry):
             best = min(best, float(np.hypot(p[0] - g.center[0], p[1] - g.center[1])) - g.radius - r)
             continue
         v = np.asarray(g.vertices, dtype=float)
@@ -178,13 +178,15 @@ def simulate(scenario: ScenarioLike, *, planner: str | None = None, kinematics: 
         if sense == "shapes":
             kw["circles"], kw["polygons"] = _sensed_shapes(sc, t, dt)
         else:
-            angles = h + angle_min + inc * np.arange(beams)
+            angles = np.asarray(h + angle_min + inc * np.arange(beams), dtype=np.float64)
             ranges = _core.scan_ranges(sc._core, t, (float(p[0]), float(p[1])), angles, rmax)
             kw["scan"] = Scan(ranges, angle_min, inc, rmax)
         o = ctl.update(p, h, vel, w, t, **kw)
         c = true_clearance(sc, p, t)
-        out.t.append(t), out.x.append(float(p[0])), out.y.append(float(p[1])), out.heading.append(h)
-        out.speed.append(o.speed), out.yaw_rate.append(o.yaw_rate), out.control.append(o.status), out.clearance.append(c)
+        for column, value in ((out.t, t), (out.x, float(p[0])), (out.y, float(p[1])), (out.heading, h), (out.speed, o.speed),
+                              (out.yaw_rate, o.yaw_rate), (out.clearance, c)):
+            column.append(value)
+        out.control.append(o.status)
         if c <= 0.0:
             out.status = "collision"
             break

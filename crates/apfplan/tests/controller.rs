@@ -160,7 +160,7 @@ proptest! {
     #[test]
     fn the_chords_of_an_arc_grown_by_the_sagitta_cover_it(v in 0.0f64..10.0, w in -6.0f64..6.0, tau in 0.01f64..2.0, h in -4.0f64..4.0, tol in 1e-4f64..1.0) {
         let (k, sag) = arc_chords(v, w, tau, tol);
-        prop_assert!(k >= 1 && k <= apfplan::planner::MAX_CHORDS);
+        prop_assert!((1..=apfplan::planner::MAX_CHORDS).contains(&k));
         if k < apfplan::planner::MAX_CHORDS {
             prop_assert!(sag <= tol * (1.0 + 1e-9) + 1e-15, "sagitta {} > tolerance {}", sag, tol);
         }
@@ -186,7 +186,7 @@ proptest! {
         let (mut e, mut th) = (Vec2::ZERO, h);
         for _ in 0..n {
             let d = tau / n as f64;
-            e = e + Vec2::new((th + 0.5 * w * d).cos(), (th + 0.5 * w * d).sin()) * (v * d);
+            e += Vec2::new((th + 0.5 * w * d).cos(), (th + 0.5 * w * d).sin()) * (v * d);
             th += w * d;
         }
         prop_assert!(q.distance(e) <= 1e-6 * (1.0 + v * tau), "{:?} vs {:?}", q, e);
@@ -245,7 +245,8 @@ fn scan_only(sc: &Scenario, preset: Preset) -> (ControlStatus, Vec2, usize) {
     let mut p = sc.start;
     for k in 0..params.max_steps {
         let ranges = scan_of(&sc.world, p, range_max);
-        let scan = Scan { ranges: &ranges, angle_min: -std::f64::consts::PI, angle_increment: 1f64.to_radians(), range_max, offset: Vec2::ZERO, offset_yaw: 0.0 };
+        let scan =
+            Scan { ranges: &ranges, angle_min: -std::f64::consts::PI, angle_increment: 1f64.to_radians(), range_max, offset: Vec2::ZERO, offset_yaw: 0.0 };
         let o = c.update(&Input { scan: Some(&scan), ..input(p, 0.0, 0.0, 0.0, k as f64) }).unwrap();
         assert!(sc.world.clearance(p, sc.radius).0 > 0.0, "cycle {k}: the robot at {p:?} touches an obstacle");
         if o.status != ControlStatus::Moving {
