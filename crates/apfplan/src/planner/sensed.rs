@@ -203,6 +203,42 @@ fn check(input: &Input, last_t: Option<f64>) -> Result<(), ControlError> {
     Ok(())
 }
 
+/// The unit directions of consecutive beams: each the previous one turned by the increment
+/// (one complex product), the angle evaluated exactly every [`Beams::EXACT_EVERY`] beams so
+/// the rounding cannot drift.
+struct Beams {
+    first: f64,
+    inc: f64,
+    k: usize,
+    dir: Vec2,
+    turn: Vec2,
+}
+
+impl Beams {
+    const EXACT_EVERY: usize = 64;
+
+    fn new(first: f64, inc: f64) -> Self {
+        let (s, c) = inc.sin_cos();
+        Beams { first, inc, k: 0, dir: Vec2::ZERO, turn: Vec2::new(c, s) }
+    }
+}
+
+impl Iterator for Beams {
+    type Item = Vec2;
+
+    fn next(&mut self) -> Option<Vec2> {
+        self.dir = if self.k % Beams::EXACT_EVERY == 0 {
+            let (s, c) = (self.first + self.k as f64 * self.inc).sin_cos();
+            Vec2::new(c, s)
+        } else {
+            let (d, t) = (self.dir, self.turn);
+            Vec2::new(d.x * t.x - d.y * t.y, d.x * t.y + d.y * t.x)
+        };
+        self.k += 1;
+        Some(self.dir)
+    }
+}
+
 /// Put this cycle's sensed obstacles and scan into the model `world` (after the known ones).
 fn sense(world: &mut World, model: &mut Model, input: &Input) -> Result<(), ControlError> {
     world.obstacles.truncate(model.known);
@@ -230,10 +266,12 @@ fn sense(world: &mut World, model: &mut Model, input: &Input) -> Result<(), Cont
         let (c, sn) = (input.heading.cos(), input.heading.sin());
         let origin = input.position + Vec2::new(c * s.offset.x - sn * s.offset.y, sn * s.offset.x + c * s.offset.y);
         let yaw = input.heading + s.offset_yaw;
-        cloud.rebuild(s.ranges.iter().enumerate().filter(|(_, &r)| r.is_finite() && r > 0.0 && r < s.range_max).map(|(k, &r)| {
-            let a = yaw + s.angle_min + k as f64 * s.angle_increment;
-            origin + Vec2::new(r * a.cos(), r * a.sin())
-        }));
+        cloud.rebuild(
+            Beams::new(yaw + s.angle_min, s.angle_increment)
+                .zip(s.ranges)
+                .filter(|(_, &r)| r.is_finite() && r > 0.0 && r < s.range_max)
+                .map(|(d, &r)| origin + d * r),
+        );
         if !cloud.is_empty() {
             world.points = Some(model.cloud.clone());
         }

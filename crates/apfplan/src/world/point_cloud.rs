@@ -25,6 +25,7 @@ pub struct PointCloud {
     lo: Vec2,
     hi: Vec2,
     cell: f64,
+    inv_cell: f64,
     nx: i64,
     ny: i64,
 }
@@ -40,25 +41,32 @@ impl PointCloud {
     /// Replace the points, reusing the buffers.
     pub fn rebuild(&mut self, points: impl Iterator<Item = Vec2>) {
         self.raw.clear();
-        self.raw.extend(points);
         let (mut lo, mut hi) = (Vec2::new(f64::INFINITY, f64::INFINITY), Vec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY));
-        for q in &self.raw {
-            lo = Vec2::new(lo.x.min(q.x), lo.y.min(q.y));
-            hi = Vec2::new(hi.x.max(q.x), hi.y.max(q.y));
+        for q in points {
+            // Plain comparisons (the points are finite): no NaN-aware min/max.
+            lo.x = if q.x < lo.x { q.x } else { lo.x };
+            lo.y = if q.y < lo.y { q.y } else { lo.y };
+            hi.x = if q.x > hi.x { q.x } else { hi.x };
+            hi.y = if q.y > hi.y { q.y } else { hi.y };
+            self.raw.push(q);
         }
         let n = self.raw.len();
         let (w, h) = ((hi.x - lo.x).max(0.0), (hi.y - lo.y).max(0.0));
         // About one point per cell over the box, at most MAX_CELLS_PER_AXIS a side.
         let cell = if n == 0 { 1.0 } else { ((w * h / n as f64).sqrt()).max(w.max(h) / MAX_CELLS_PER_AXIS as f64).max(1e-9 * (1.0 + w.max(h))) };
         let (nx, ny) = if n == 0 { (0, 0) } else { ((w / cell) as i64 + 1, (h / cell) as i64 + 1) };
-        (self.lo, self.hi, self.cell) = (lo, hi, cell);
+        (self.lo, self.hi, self.cell, self.inv_cell) = (lo, hi, cell, 1.0 / cell);
         (self.nx, self.ny) = (nx.min(MAX_CELLS_PER_AXIS as i64), ny.min(MAX_CELLS_PER_AXIS as i64));
         let cells = (self.nx * self.ny) as usize;
         self.start.clear();
         self.start.resize(cells + 1, 0);
         self.scratch.clear();
-        for k in 0..n {
-            let c = self.cell_of(self.raw[k]);
+        let (inv, nx, ny) = (self.inv_cell, self.nx, self.ny);
+        for q in &self.raw {
+            // Inside the box: the offsets are ≥ 0 and truncation is the floor.
+            let i = (((q.x - lo.x) * inv) as i64).min(nx - 1);
+            let j = (((q.y - lo.y) * inv) as i64).min(ny - 1);
+            let c = (j * nx + i) as usize;
             self.scratch.push(c as u32);
             self.start[c + 1] += 1;
         }
@@ -75,16 +83,16 @@ impl PointCloud {
         }
     }
 
-    fn cell_of(&self, q: Vec2) -> usize {
-        let (i, j) = self.coords(q);
-        (j.clamp(0, self.ny - 1) * self.nx + i.clamp(0, self.nx - 1)) as usize
-    }
-
     /// The cell of `q` (clamped far outside the grid, so ring arithmetic cannot overflow).
     fn coords(&self, q: Vec2) -> (i64, i64) {
         const FAR: f64 = (1u64 << 40) as f64;
-        let c = |v: f64| if v.is_nan() { 0 } else { v.floor().clamp(-FAR, FAR) as i64 };
-        (c((q.x - self.lo.x) / self.cell), c((q.y - self.lo.y) / self.cell))
+        // floor without the libm call: truncate, then step down for a negative fraction.
+        let c = |v: f64| {
+            let v = if v.is_nan() { 0.0 } else { v.clamp(-FAR, FAR) };
+            let i = v as i64;
+            i - ((i as f64) > v) as i64
+        };
+        (c((q.x - self.lo.x) * self.inv_cell), c((q.y - self.lo.y) * self.inv_cell))
     }
 
     fn bucket(&self, i: i64, j: i64) -> &[Vec2] {
