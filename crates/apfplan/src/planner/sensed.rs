@@ -227,7 +227,7 @@ impl Iterator for Beams {
     type Item = Vec2;
 
     fn next(&mut self) -> Option<Vec2> {
-        self.dir = if self.k % Beams::EXACT_EVERY == 0 {
+        self.dir = if self.k.is_multiple_of(Beams::EXACT_EVERY) {
             let (s, c) = (self.first + self.k as f64 * self.inc).sin_cos();
             Vec2::new(c, s)
         } else {
