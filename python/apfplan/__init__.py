@@ -16,9 +16,11 @@ from .catalogue import DEFAULT_PRESET, FAMILIES, PRESETS
 from .control import CONTROL_STATUSES, Controller, ControlOutput, Scan
 from .errors import ApfplanError, MapError
 from .planning import (
+    DEFAULT_PERSONAL_SPACE,
     ESCAPE_KINDS,
     STATUSES,
     CollisionInfo,
+    CrowdMetrics,
     Escape,
     PlanResult,
     force,
@@ -58,6 +60,8 @@ __all__ = [
     "Circle",
     "CircleGeometry",
     "CollisionInfo",
+    "CrowdMetrics",
+    "DEFAULT_PERSONAL_SPACE",
     "ESCAPE_KINDS",
     "Escape",
     "GridMap",

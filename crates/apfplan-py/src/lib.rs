@@ -9,7 +9,7 @@ use apfplan::planner::{plan_robot, PlanResult, PlannerParams, Preset, Problem};
 use apfplan::scenario::{parse_preset, PlannerSpec};
 use apfplan::{Scenario, ScenarioError as CoreError, Vec2};
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyList;
@@ -105,6 +105,46 @@ impl CoreScenario {
         Ok(CoreScenario { inner })
     }
 
+    /// A scenario from a JSON header (every section but `obstacles`) and obstacles as arrays
+    /// (`apfplan::scenario::BulkObstacles`: kinds 0 circle, 1 rectangle, 2 polygon, 3
+    /// triangle; circles N×3, rectangles N×5, polygon vertices M×2 with offsets), validated as
+    /// a file is.
+    #[staticmethod]
+    #[pyo3(signature = (header, kinds, circles, rectangles, vertices, offsets, names, base_dir=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn from_arrays(
+        py: Python<'_>,
+        header: &str,
+        kinds: PyReadonlyArray1<'_, u8>,
+        circles: PyReadonlyArray2<'_, f64>,
+        rectangles: PyReadonlyArray2<'_, f64>,
+        vertices: PyReadonlyArray2<'_, f64>,
+        offsets: PyReadonlyArray1<'_, u64>,
+        names: Vec<(usize, String)>,
+        base_dir: Option<&str>,
+    ) -> PyResult<Self> {
+        let spec = apfplan::scenario::from_yaml_str(header).map_err(err)?;
+        let cols = |a: &PyReadonlyArray2<'_, f64>, n: usize, what: &str| -> PyResult<Vec<f64>> {
+            let v = a.as_array();
+            if v.ncols() != n && v.nrows() > 0 {
+                return Err(PyValueError::new_err(format!("{what} must be an N x {n} array, got {} columns", v.ncols())));
+            }
+            Ok(v.iter().copied().collect())
+        };
+        let (c, r, v) = (cols(&circles, 3, "circles")?, cols(&rectangles, 5, "rectangles")?, cols(&vertices, 2, "vertices")?);
+        let (k, o): (Vec<u8>, Vec<u64>) = (kinds.as_array().iter().copied().collect(), offsets.as_array().iter().copied().collect());
+        let files = dir_source(base_dir);
+        let bulk = apfplan::scenario::BulkObstacles { kinds: &k, circles: &c, rectangles: &r, vertices: &v, offsets: &o, names: &names };
+        let inner = py.detach(|| Scenario::from_arrays(spec, &bulk, &files)).map_err(err)?;
+        Ok(CoreScenario { inner })
+    }
+
+    /// Number of obstacles.
+    #[getter]
+    fn obstacle_count(&self) -> usize {
+        self.inner.world.obstacles.len()
+    }
+
     /// `(width, height, resolution, (origin_x, origin_y), yaw, subdivisions)` of the map, or None.
     #[allow(clippy::type_complexity)] // (width, height, resolution, origin, yaw, occupied)
     fn map_info(&self) -> Option<(usize, usize, f64, (f64, f64), f64, usize)> {
@@ -135,8 +175,15 @@ impl CoreScenario {
         self.inner.to_yaml()
     }
 
-    fn to_json(&self) -> String {
-        self.inner.to_json().to_string()
+    /// The scenario as JSON; without `obstacles` when `obstacles` is false (cheap for a
+    /// million obstacles).
+    #[pyo3(signature = (obstacles=true))]
+    fn to_json(&self, obstacles: bool) -> String {
+        if obstacles {
+            self.inner.to_json().to_string()
+        } else {
+            self.inner.header_json().to_string()
+        }
     }
 
     #[getter]
@@ -466,6 +513,37 @@ fn path_metrics<'py>(py: Python<'py>, scenario: &CoreScenario, path: PyReadonlyA
     Ok(d)
 }
 
+/// The crowd metrics of `plan` (a plan of `scenario`) with the personal-space radius
+/// `personal_space`: a dict (`agents`, `min_separation`, `personal_space`, `intrusion_steps`,
+/// `intrusion_time`, `intrusion_fraction`, `time_to_goal`, `path_irregularity`; no value is
+/// None), or None in a scenario without moving obstacles.
+#[pyfunction]
+#[pyo3(signature = (scenario, plan, personal_space=0.5))] // apfplan::metrics::DEFAULT_PERSONAL_SPACE
+fn crowd_metrics<'py>(py: Python<'py>, scenario: &CoreScenario, plan: &CorePlan, personal_space: f64) -> PyResult<Option<Bound<'py, pyo3::types::PyDict>>> {
+    if !(personal_space.is_finite() && personal_space >= 0.0) {
+        return Err(PyValueError::new_err(format!("personal_space must be a finite number >= 0, got {personal_space}")));
+    }
+    let sc = &scenario.inner;
+    let Some(m) = apfplan::metrics::crowd_metrics(&plan.r, &sc.world, sc.goal, sc.radius, personal_space) else { return Ok(None) };
+    let d = pyo3::types::PyDict::new(py);
+    d.set_item("agents", m.agents)?;
+    d.set_item("min_separation", m.min_separation)?;
+    d.set_item("personal_space", m.personal_space)?;
+    d.set_item("intrusion_steps", m.intrusion_steps)?;
+    d.set_item("intrusion_time", m.intrusion_time)?;
+    d.set_item("intrusion_fraction", m.intrusion_fraction)?;
+    d.set_item("time_to_goal", m.time_to_goal)?;
+    d.set_item("path_irregularity", m.path_irregularity)?;
+    Ok(Some(d))
+}
+
+/// Whether each obstacle exists at time `t` (false only for a recorded trajectory outside
+/// its samples with `outside: absent`).
+#[pyfunction]
+fn present_at(scenario: &CoreScenario, t: f64) -> Vec<bool> {
+    scenario.inner.world.present_at(t)
+}
+
 /// Whether the robot disc at (x, y) is free by more than `margin` (inside the workspace,
 /// clear of every obstacle at rest): the validity check the sampling baselines use. With
 /// `margin` half the motion-checking resolution, every point of a motion whose samples pass
@@ -586,6 +664,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(grid_astar, m)?)?;
     m.add_function(wrap_pyfunction!(path_metrics, m)?)?;
     m.add_function(wrap_pyfunction!(is_free, m)?)?;
+    m.add_function(wrap_pyfunction!(crowd_metrics, m)?)?;
+    m.add_function(wrap_pyfunction!(present_at, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -241,6 +241,11 @@ impl Iterator for Beams {
 
 /// Put this cycle's sensed obstacles and scan into the model `world` (after the known ones).
 fn sense(world: &mut World, model: &mut Model, input: &Input) -> Result<(), ControlError> {
+    // A fresh world (moving the buffers): the world's spatial index is built for the
+    // obstacles it was first queried with, and this cycle's obstacles are new ones.
+    let mut fresh = World::new(world.lo, world.hi, world.walls, std::mem::take(&mut world.obstacles));
+    (fresh.map, fresh.time_step, fresh.motions) = (world.map.take(), world.time_step, std::mem::take(&mut world.motions));
+    *world = fresh;
     world.obstacles.truncate(model.known);
     world.motions.clear();
     let sensed = input.obstacles.unwrap_or(&[]);

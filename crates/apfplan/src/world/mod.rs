@@ -6,6 +6,7 @@ mod point_cloud;
 mod pose_cache;
 mod queries;
 mod raycast;
+mod spatial_index;
 mod swept;
 
 pub use crate::geometry::Pose;
@@ -14,6 +15,7 @@ pub use point_cloud::PointCloud;
 pub use pose_cache::PoseCache;
 pub use queries::Nearest;
 pub use raycast::{ray_shape, MAP_EPSILON, MAP_MARCHES};
+pub use spatial_index::{Candidates, SpatialIndex, MAX_CELLS_PER_OBSTACLE, MIN_INDEXED};
 pub use swept::{MAX_EVALUATIONS, TOLERANCE};
 
 use crate::geometry::{Shape, Vec2};
@@ -41,6 +43,11 @@ pub struct World {
     /// Sensed obstacle points (a laser scan's returns), static; like the map, they act as one
     /// obstacle through the nearest point.
     pub points: Option<Arc<PointCloud>>,
+    /// The spatial index of the static obstacles ([`World::spatial_index`]), built at the
+    /// first query and shared by clones. Build a new world rather than replacing
+    /// `obstacles` or `motions` of one that was queried (a world whose counts no longer
+    /// match its index is queried without it).
+    index: spatial_index::IndexCache,
 }
 
 /// A contact found by the swept test.
@@ -69,7 +76,7 @@ pub enum Contact {
 impl World {
     /// A world of static obstacles.
     pub fn new(lo: Vec2, hi: Vec2, walls: bool, obstacles: Vec<Shape>) -> Self {
-        World { lo, hi, walls, obstacles, motions: Vec::new(), time_step: 1.0, map: None, points: None }
+        World { lo, hi, walls, obstacles, motions: Vec::new(), time_step: 1.0, map: None, points: None, index: Default::default() }
     }
 
     /// The same world with an occupancy-grid map.
@@ -94,6 +101,7 @@ impl World {
             time_step: self.time_step,
             map: self.map.clone(),
             points: self.points.clone(),
+            index: Default::default(),
         }
     }
 
@@ -117,28 +125,44 @@ impl World {
         }
     }
 
-    /// Every obstacle's shape at time `t`, materialized (for drawing; planning uses poses).
+    /// Every obstacle's shape at time `t`, materialized (for drawing; planning uses poses). An
+    /// obstacle that does not exist then ([`World::present_at`]) is in its nearest sample's pose.
     pub fn shapes_at(&self, t: f64) -> Vec<Shape> {
         self.obstacles
             .iter()
             .enumerate()
             .map(|(i, s)| match self.motion(i) {
                 None => s.clone(),
-                Some(m) => s.posed(&m.pose(t)),
+                Some(m) => s.posed(&m.pose_held(t)),
             })
             .collect()
     }
 
-    /// Signed distance from `p` to obstacle `i` in pose `poses[i]` and the nearest point.
+    /// Whether each obstacle exists at time `t` (false only for a recorded trajectory outside
+    /// its samples with `outside: absent`).
+    pub fn present_at(&self, t: f64) -> Vec<bool> {
+        (0..self.obstacles.len()).map(|i| self.motion(i).is_none_or(|m| m.present(t))).collect()
+    }
+
+    /// Signed distance from `p` to obstacle `i` in pose `poses[i]` and the nearest point
+    /// (+∞ and `p` itself for an absent obstacle).
     #[inline]
     pub fn distance_posed(&self, i: usize, p: Vec2, poses: &[Pose]) -> (f64, Vec2) {
         match poses.get(i) {
             None => self.obstacles[i].distance(p),
-            Some(pose) => {
-                let (d, q) = self.obstacles[i].distance(pose.to_local(p));
-                (d, pose.to_world(q))
-            }
+            Some(pose) => self.distance_in_pose(i, p, pose),
         }
+    }
+
+    /// Signed distance from `p` to obstacle `i` in `pose` and the nearest point (+∞ and `p`
+    /// itself when the pose is [`Pose::ABSENT`]).
+    #[inline]
+    pub fn distance_in_pose(&self, i: usize, p: Vec2, pose: &Pose) -> (f64, Vec2) {
+        if pose.is_absent() {
+            return (f64::INFINITY, p);
+        }
+        let (d, q) = self.obstacles[i].distance(pose.to_local(p));
+        (d, pose.to_world(q))
     }
 
     /// Cheap lower bound of [`World::distance_posed`].
@@ -146,6 +170,7 @@ impl World {
     pub fn lower_bound_posed(&self, i: usize, p: Vec2, poses: &[Pose]) -> f64 {
         match poses.get(i) {
             None => self.obstacles[i].distance_lower_bound(p),
+            Some(pose) if pose.is_absent() => f64::INFINITY,
             Some(pose) => self.obstacles[i].distance_lower_bound(pose.to_local(p)),
         }
     }
@@ -187,13 +212,37 @@ impl World {
         if let Some((d, _)) = self.points.as_ref().and_then(|c| c.nearest_within(p, best.0 + r)) {
             best = (best.0.min(d - r), None);
         }
-        for i in 0..self.obstacles.len() {
-            if self.lower_bound_posed(i, p, poses) - r >= best.0 {
-                continue;
+        let visit = |i: usize, best: &mut (f64, Option<usize>)| {
+            if self.lower_bound_posed(i, p, poses) - r > best.0 {
+                return;
             }
             let d = self.distance_posed(i, p, poses).0 - r;
-            if d < best.0 {
-                best = (d, Some(i));
+            // Ties go to the lowest index (and to the map), as in a loop in index order.
+            if d < best.0 || (d == best.0 && best.1.is_some_and(|j| i < j)) {
+                *best = (d, Some(i));
+            }
+        };
+        match self.spatial_index() {
+            None => {
+                for i in 0..self.obstacles.len() {
+                    if self.lower_bound_posed(i, p, poses) - r >= best.0 {
+                        continue;
+                    }
+                    let d = self.distance_posed(i, p, poses).0 - r;
+                    if d < best.0 {
+                        best = (d, Some(i));
+                    }
+                }
+            }
+            Some(ix) => {
+                for &i in ix.moving() {
+                    visit(i as usize, &mut best);
+                }
+                let cutoff = best.0 + r;
+                ix.expand(p, p, false, cutoff, |i| {
+                    visit(i as usize, &mut best);
+                    best.0 + r
+                });
             }
         }
         best

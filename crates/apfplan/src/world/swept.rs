@@ -4,6 +4,10 @@
 //! * Static obstacles, and obstacles translating at one constant velocity through the whole
 //!   step: exact, as a segment–shape test in the obstacle's own frame (where the relative
 //!   motion is a segment), with the first contact found by bisection on the prefix.
+//! * Recorded trajectories: exact too. The step is cut at the sample times and at the ends of
+//!   the obstacle's lifetime; in each piece both the robot and the obstacle move at constant
+//!   velocity, so the relative motion in the obstacle's frame is a segment
+//!   ([`trajectory_contact`]). Pieces in which the obstacle is absent are skipped.
 //! * Anything else (bounces, waypoint corners, orbits, spins, any mix): an adaptive test that
 //!   is conservative by construction. Every material point of the obstacle moves at most
 //!   `V = max_point_speed` ([`ObstacleMotion::max_point_speed`]), so over a sub-interval of
@@ -23,7 +27,7 @@
 //! is the earliest instant found where the separation is ≤ r (no earlier instant is
 //! unproved, to the tolerance).
 
-use super::{Contact, Hit, ObstacleMotion, Path, PoseCache, World};
+use super::{Candidates, Contact, Hit, ObstacleMotion, Path, PoseCache, World};
 use crate::geometry::{distance_segment_shape, Shape, Vec2};
 
 /// Distance evaluations per moving obstacle and step before the adaptive test gives up and
@@ -52,6 +56,12 @@ pub(super) fn first_contact(a: Vec2, b: Vec2, shape: &Shape, r: f64) -> f64 {
         }
     }
     hi
+}
+
+/// The box of a disc of radius `r` swept from `a` to `b`.
+#[inline]
+fn step_box(a: Vec2, b: Vec2, r: f64) -> (Vec2, Vec2) {
+    (Vec2::new(a.x.min(b.x) - r, a.y.min(b.y) - r), Vec2::new(a.x.max(b.x) + r, a.y.max(b.y) + r))
 }
 
 /// The exact swept test against static obstacle `i`, skipped cheaply when its lower bound is
@@ -127,11 +137,138 @@ pub(super) fn moving_contact(ob: &Shape, m: &ObstacleMotion, a: Vec2, b: Vec2, r
     best
 }
 
+/// The exact swept test of one step against a recorded trajectory (see the module doc): the
+/// time of the first contact and the least clearance (distance − r) on the piece where it
+/// is. `clearance_at_a` (at `t0`, which counted the obstacle when it existed then) rules the
+/// obstacle out cheaply; `dt = 0` tests the segment `a`–`b` at the instant `t0`.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn trajectory_contact(
+    ob: &Shape,
+    m: &ObstacleMotion,
+    knots: &[f64],
+    a: Vec2,
+    b: Vec2,
+    r: f64,
+    clearance_at_a: f64,
+    t0: f64,
+    dt: f64,
+) -> Option<(f64, f64)> {
+    let len = a.distance(b);
+    if dt <= 0.0 || dt.is_nan() {
+        if !m.present(t0) {
+            return None;
+        }
+        let pose = m.pose(t0);
+        let (la, lb) = (pose.to_local(a), pose.to_local(b));
+        let d = distance_segment_shape(la, lb, ob);
+        return (d <= r).then_some((t0, d - r));
+    }
+    let t1 = t0 + dt;
+    let (life_lo, life_hi) = m.lifetime();
+    let (s0, s1) = (t0.max(life_lo), t1.min(life_hi));
+    if s0 > s1 {
+        return None;
+    }
+    // Present from t0 on: the clearance at `a` counted it, and neither the robot nor the
+    // obstacle's material can close more than `len + speed·dt` of it within the step.
+    if s0 == t0 && clearance_at_a > len + m.max_point_speed * dt {
+        return None;
+    }
+    let robot = |s: f64| if s >= t1 { b } else { a + (b - a) * ((s - t0) / dt) };
+    let local = |s: f64| m.pose(s).to_local(robot(s));
+    let mut k = knots.partition_point(|&u| u <= s0);
+    let (mut u0, mut l0) = (s0, local(s0));
+    loop {
+        // The next sample time inside the step, or the end of what is left of it.
+        let u1 = if k < knots.len() && knots[k] < s1 { knots[k] } else { s1 };
+        let l1 = local(u1);
+        if ob.distance_lower_bound(l0) - l0.distance(l1) <= r {
+            let d = distance_segment_shape(l0, l1, ob);
+            if d <= r {
+                return Some((u0 + (u1 - u0) * first_contact(l0, l1, ob, r), d - r));
+            }
+        }
+        if u1 >= s1 {
+            return None;
+        }
+        (u0, l0) = (u1, l1);
+        k += 1;
+    }
+}
+
 impl World {
     /// The swept test against the obstacles of a world where none moves (the common case,
     /// kept a tight loop).
+    /// With the spatial index, only the obstacles whose box meets the step's box inflated by
+    /// `r`, in index order (the same first hit as the plain loop).
     fn static_contact(&self, a: Vec2, b: Vec2, r: f64, reach: f64, t0: f64, dt: f64) -> Option<Hit> {
-        self.obstacles.iter().enumerate().find_map(|(i, ob)| static_hit(i, ob, a, b, r, reach, t0, dt))
+        let mut cands = None;
+        let (lo, hi) = step_box(a, b, r);
+        match self.spatial_index().and_then(|ix| ix.box_candidates(lo, hi, cands.insert(Candidates::default()))) {
+            None => self.obstacles.iter().enumerate().find_map(|(i, ob)| static_hit(i, ob, a, b, r, reach, t0, dt)),
+            Some(c) => c.iter().find_map(|&i| static_hit(i as usize, &self.obstacles[i as usize], a, b, r, reach, t0, dt)),
+        }
+    }
+
+    /// The swept test of one obstacle of a world with moving ones (see
+    /// [`World::swept_contact_during`]).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn obstacle_hit(
+        &self,
+        i: usize,
+        a: Vec2,
+        b: Vec2,
+        r: f64,
+        len: f64,
+        clearance_at_a: f64,
+        statics_clear: bool,
+        poses: &mut PoseCache,
+        t0: f64,
+        dt: f64,
+    ) -> Option<Hit> {
+        let reach = len + r;
+        let ob = &self.obstacles[i];
+        match self.motion(i) {
+            None if statics_clear => None,
+            None => static_hit(i, ob, a, b, r, reach, t0, dt),
+            Some(m) if m.knots().is_some() => {
+                let knots = m.knots().unwrap_or_default();
+                trajectory_contact(ob, m, knots, a, b, r, clearance_at_a, t0, dt).map(|(time, clearance)| Hit {
+                    contact: Contact::Obstacle(i),
+                    time,
+                    clearance,
+                })
+            }
+            Some(m) => {
+                // How far the obstacle's material can move in this step, at most.
+                let shift = m.max_point_speed * dt.abs();
+                if clearance_at_a > len + shift {
+                    return None;
+                }
+                let p0 = poses.exact(self, i, t0);
+                if ob.distance_lower_bound(p0.to_local(a)) > reach + shift {
+                    return None;
+                }
+                // One exact piece when the obstacle translates at constant velocity through
+                // the whole step (no bounce, corner or wrap in between), or stands still.
+                let straight = shift == 0.0
+                    || poses.straight_through(self, i, t0, t0 + dt)
+                    || (m.angular_velocity == 0.0 && !matches!(m.path, Path::Orbit { .. }) && m.piece(t0) == m.piece(t0 + dt));
+                if straight {
+                    let la = p0.to_local(a);
+                    let lb = if shift == 0.0 { p0.to_local(b) } else { m.pose(t0 + dt).to_local(b) };
+                    let d = distance_segment_shape(la, lb, ob);
+                    if d <= r {
+                        let tau = first_contact(la, lb, ob, r);
+                        return Some(Hit { contact: Contact::Obstacle(i), time: t0 + dt * tau, clearance: d - r });
+                    }
+                    None
+                } else {
+                    moving_contact(ob, m, a, b, r, t0, dt).map(|(time, clearance)| Hit { contact: Contact::Obstacle(i), time, clearance })
+                }
+            }
+        }
     }
 
     /// Something a disc of radius `r` sweeping from `a` to `b` touches, if any: an exact
@@ -180,43 +317,32 @@ impl World {
         if self.motions.is_empty() {
             return if statics_clear { None } else { self.static_contact(a, b, r, reach, t0, dt) };
         }
-        for (i, ob) in self.obstacles.iter().enumerate() {
-            match self.motion(i) {
-                None if statics_clear => {}
-                None => {
-                    if let Some(hit) = static_hit(i, ob, a, b, r, reach, t0, dt) {
+        let mut test = |i: usize| self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt);
+        // With the spatial index: the static obstacles near the step merged with the moving
+        // ones, in index order (the same first hit as the plain loop).
+        let mut cands = None;
+        let indexed = self.spatial_index().and_then(|ix| {
+            let (lo, hi) = step_box(a, b, r);
+            let statics: &[u32] = if statics_clear { &[] } else { ix.box_candidates(lo, hi, cands.insert(Candidates::default()))? };
+            Some((ix.moving(), statics))
+        });
+        match indexed {
+            None => (0..self.obstacles.len()).find_map(|i| self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt)),
+            Some((moving, statics)) => {
+                let mut m = 0;
+                for &s in statics {
+                    while m < moving.len() && moving[m] < s {
+                        if let Some(hit) = test(moving[m] as usize) {
+                            return Some(hit);
+                        }
+                        m += 1;
+                    }
+                    if let Some(hit) = test(s as usize) {
                         return Some(hit);
                     }
                 }
-                Some(m) => {
-                    // How far the obstacle's material can move in this step, at most.
-                    let shift = m.max_point_speed * dt.abs();
-                    if clearance_at_a > len + shift {
-                        continue;
-                    }
-                    let p0 = poses.exact(self, i, t0);
-                    if ob.distance_lower_bound(p0.to_local(a)) > reach + shift {
-                        continue;
-                    }
-                    // One exact piece when the obstacle translates at constant velocity through
-                    // the whole step (no bounce, corner or wrap in between), or stands still.
-                    let straight = shift == 0.0
-                        || poses.straight_through(self, i, t0, t0 + dt)
-                        || (m.angular_velocity == 0.0 && !matches!(m.path, Path::Orbit { .. }) && m.piece(t0) == m.piece(t0 + dt));
-                    if straight {
-                        let la = p0.to_local(a);
-                        let lb = if shift == 0.0 { p0.to_local(b) } else { m.pose(t0 + dt).to_local(b) };
-                        let d = distance_segment_shape(la, lb, ob);
-                        if d <= r {
-                            let tau = first_contact(la, lb, ob, r);
-                            return Some(Hit { contact: Contact::Obstacle(i), time: t0 + dt * tau, clearance: d - r });
-                        }
-                    } else if let Some((time, clearance)) = moving_contact(ob, m, a, b, r, t0, dt) {
-                        return Some(Hit { contact: Contact::Obstacle(i), time, clearance });
-                    }
-                }
+                moving[m..].iter().find_map(|&i| test(i as usize))
             }
         }
-        None
     }
 }
