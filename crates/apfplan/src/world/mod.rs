@@ -2,15 +2,19 @@
 //! obstacles, some of which may move, and optionally a static occupancy-grid map.
 
 mod motion;
+mod point_cloud;
 mod pose_cache;
 mod queries;
+mod raycast;
 mod spatial_index;
 mod swept;
 
 pub use crate::geometry::Pose;
 pub use motion::{ObstacleMotion, Path};
+pub use point_cloud::PointCloud;
 pub use pose_cache::PoseCache;
 pub use queries::Nearest;
+pub use raycast::{ray_shape, MAP_EPSILON, MAP_MARCHES};
 pub use spatial_index::{Candidates, SpatialIndex, MAX_CELLS_PER_OBSTACLE, MIN_INDEXED};
 pub use swept::{MAX_EVALUATIONS, TOLERANCE};
 
@@ -36,6 +40,9 @@ pub struct World {
     /// A static occupancy-grid map beside the shapes (outside its grid is free); it acts as
     /// one obstacle through its nearest occupied point.
     pub map: Option<Arc<DistanceMap>>,
+    /// Sensed obstacle points (a laser scan's returns), static; like the map, they act as one
+    /// obstacle through the nearest point.
+    pub points: Option<Arc<PointCloud>>,
     /// The spatial index of the static obstacles ([`World::spatial_index`]), built at the
     /// first query and shared by clones. Build a new world rather than replacing
     /// `obstacles` or `motions` of one that was queried (a world whose counts no longer
@@ -62,12 +69,14 @@ pub enum Contact {
     Workspace,
     /// An occupied cell of the map.
     Map,
+    /// A sensed point ([`World::points`]).
+    Points,
 }
 
 impl World {
     /// A world of static obstacles.
     pub fn new(lo: Vec2, hi: Vec2, walls: bool, obstacles: Vec<Shape>) -> Self {
-        World { lo, hi, walls, obstacles, motions: Vec::new(), time_step: 1.0, map: None, index: Default::default() }
+        World { lo, hi, walls, obstacles, motions: Vec::new(), time_step: 1.0, map: None, points: None, index: Default::default() }
     }
 
     /// The same world with an occupancy-grid map.
@@ -91,6 +100,7 @@ impl World {
             motions: Vec::new(),
             time_step: self.time_step,
             map: self.map.clone(),
+            points: self.points.clone(),
             index: Default::default(),
         }
     }
@@ -198,6 +208,9 @@ impl World {
         let mut best = (f64::INFINITY, None);
         if let Some(map) = &self.map {
             best.0 = map.exact_distance(p) - r;
+        }
+        if let Some((d, _)) = self.points.as_ref().and_then(|c| c.nearest_within(p, best.0 + r)) {
+            best = (best.0.min(d - r), None);
         }
         let visit = |i: usize, best: &mut (f64, Option<usize>)| {
             if self.lower_bound_posed(i, p, poses) - r > best.0 {

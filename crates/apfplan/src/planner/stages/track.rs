@@ -179,6 +179,7 @@ pub fn track(
         collision: None,
         guide,
         smoothed: false,
+        headings: Vec::new(),
         path: t.path,
     }
 }
