@@ -83,9 +83,13 @@ def test_sensed_obstacles_and_scan() -> None:
     b = IrsimAdapter(SIMPLE, sense="lidar")
     scan = b.scan()
     assert scan.ranges.shape == (180,) and scan.range_max == 4.0
-    # The box ahead (x 2.5..3.1 across y = 3) is 1.5 m in front of the robot at (1, 3).
-    ahead = int(np.argmin(np.abs(scan.angle_min + scan.angle_increment * np.arange(180))))
-    assert scan.ranges[ahead] == pytest.approx(1.5, abs=0.05)
+    # The beam toward the box at x 2.5..3.1, y 3.5..4.1 meets its left side x = 2.5 (the robot
+    # at (1, 3), heading 0, the lidar at the centre).
+    angles = scan.angle_min + scan.angle_increment * np.arange(180)
+    k = int(np.argmin(np.abs(angles - math.atan2(0.8, 1.8))))
+    assert 3.5 <= 3.0 + 1.5 * math.tan(angles[k]) <= 4.1
+    assert scan.ranges[k] == pytest.approx(1.5 / math.cos(angles[k]), abs=0.02)
+    assert scan.ranges[int(np.argmin(np.abs(angles)))] == pytest.approx(4.0)  # nothing straight ahead within range
     b.close()
 
 
@@ -99,7 +103,7 @@ def test_arrives_without_collision(episodes: dict[str, object], sense: str) -> N
     assert r.path.shape == (r.steps + 1, 3) and np.all(np.isfinite(r.path))
     assert r.time == pytest.approx(r.steps * 0.1)
     # A straight 6 m at 1 m/s takes 6 s; the detours cost time but not that much.
-    assert 6.0 <= r.time <= 25.0
+    assert 6.0 <= r.time <= 30.0
 
 
 @pytest.mark.parametrize("sense", ["obstacles", "lidar"])

@@ -270,6 +270,9 @@ class IrsimAdapter:
         if not isinstance(robot_id, int) or robot_id < 0:
             raise _fail(self.source, "robot_id", f"must be a robot's index (0, 1, ...), got {robot_id!r}")
         _absolute_files(spec, base)
+        entry = _robot_entry(spec, robot_id)[1]
+        if entry and "goal" not in entry:
+            raise _fail(self.source, f"robot[{robot_id}].goal", "missing: the robot needs a goal")
         self.spec = spec
         self.sense, self.known, self.robot_id, self.seed = sense, known, robot_id, seed
         self.planner = planner
@@ -296,6 +299,9 @@ class IrsimAdapter:
         vmax = _vec(r.vel_max)
         if vmax.size < 2 or not np.all(np.isfinite(vmax[:2])) or np.any(vmax[:2] <= 0):
             raise _fail(self.source, f"{where}.vel_max", f"must be two positive finite numbers [v, ω], got {vmax.tolist()}")
+        vmin = _vec(r.vel_min)
+        if vmin.size < 2 or not np.all(np.isfinite(vmin[:2])) or vmin[0] > 0 or vmin[1] >= 0:
+            raise _fail(self.source, f"{where}.vel_min", f"must be [v ≤ 0, ω < 0] (the robot must stop and turn both ways), got {vmin.tolist()}")
 
     @property
     def step_time(self) -> float:
@@ -307,10 +313,13 @@ class IrsimAdapter:
         return [[float(xr[0]), float(yr[0])], [float(xr[1]), float(yr[1])]]
 
     def limits(self) -> dict[str, float]:
-        """The robot's diff-drive limits from IR-SIM (``max_speed``, ``max_yaw_rate`` in
-        deg/s, and ``max_accel``, ``max_yaw_accel`` where IR-SIM's ``acce`` is finite)."""
-        vmax = _vec(self.robot.vel_max)
-        out = {"max_speed": float(vmax[0]), "max_yaw_rate": math.degrees(float(vmax[1]))}
+        """The robot's diff-drive limits from IR-SIM: ``max_speed`` from ``vel_max``,
+        ``max_yaw_rate`` (deg/s) the lesser of ``vel_max`` and ``−vel_min`` (IR-SIM clips ω to
+        [vel_min, vel_max], by default [−1, 1]), and ``max_accel``, ``max_yaw_accel`` where
+        IR-SIM's ``acce`` is finite."""
+        vmax, vmin = _vec(self.robot.vel_max), _vec(self.robot.vel_min)
+        yaw = min(float(vmax[1]), -float(vmin[1])) if vmin.size >= 2 else float(vmax[1])
+        out = {"max_speed": float(vmax[0]), "max_yaw_rate": math.degrees(yaw)}
         acce = _vec(self.robot.info.acce)
         if acce.size >= 1 and math.isfinite(acce[0]) and acce[0] > 0:
             out["max_accel"] = float(acce[0])
@@ -425,7 +434,8 @@ class IrsimAdapter:
         """Drive the robot until IR-SIM flags it arrived or collided, or ``max_steps`` steps."""
         if self.controller.steps:
             raise RuntimeError("an IrsimAdapter runs one episode; make a new one for the next")
-        vmax = _vec(self.robot.vel_max)
+        lim = self.limits()
+        vmax = (lim["max_speed"], math.radians(lim["max_yaw_rate"]))
         statuses: list[str] = []
         commands: list[tuple[float, float]] = []
 

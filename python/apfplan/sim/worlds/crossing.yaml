@@ -18,6 +18,7 @@ robot:
     state: [1, 5, 0]
     goal: [11, 5, 0]
     vel_max: [1.0, 1.5]
+    vel_min: [-1.0, -1.5]
     acce: [1.0, 4.0]
     goal_threshold: 0.1
     behavior: {name: 'dash'}

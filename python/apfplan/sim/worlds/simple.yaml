@@ -14,6 +14,7 @@ robot:
     state: [1, 3, 0]
     goal: [7, 3, 0]
     vel_max: [1.0, 1.5]
+    vel_min: [-1.0, -1.5]
     acce: [1.0, 4.0]
     behavior: {name: 'dash'}
     sensors:
