@@ -145,6 +145,13 @@ placement (`escape: {{placement: lateral}}`) puts it λ·ρ_g to the side. Same 
   escapes (table above).
 - Baselines are complete on these sets (given time), at a much higher cost per plan.
 """
+    # The section that benchmarks/bench_irsim.py's table goes in ("IR-SIM crossing") is kept.
+    page = Path("docs/benchmarks.md")
+    prev = page.read_text() if page.exists() else ""
+    i = prev.find("\n## IR-SIM crossing")
+    if i >= 0:
+        j = prev.find("\n## ", i + 1)
+        text = text.rstrip("\n") + "\n" + prev[i:j if j >= 0 else len(prev)].rstrip("\n") + "\n"
     write_text("docs/benchmarks.md", text)
     print(f"wrote docs/benchmarks.md ({len(rows)} runs, {wall:.1f} s) and {md}")
 
