@@ -10,6 +10,7 @@ __all__ = [
     "CorePlan",
     "CoreGrid",
     "CoreController",
+    "scan_ranges",
     "parse_scen",
     "plan",
     "plan_many",
@@ -102,7 +103,7 @@ class CoreGrid:
 
 @final
 class CoreController:
-    def __init__(self, scenario: CoreScenario, planner: str | None = None, overrides: str | None = None, known: str = "bounds") -> None: ...
+    def __new__(cls, scenario: CoreScenario, planner: str | None = None, overrides: str | None = None, known: str = "bounds") -> CoreController: ...
     @property
     def period(self) -> float: ...
     @property
@@ -115,7 +116,7 @@ class CoreController:
         self,
         position: tuple[float, float],
         heading: float = 0.0,
-        velocity: tuple[float, float] = (0.0, 0.0),
+        velocity: tuple[float, float] = ...,
         yaw_rate: float = 0.0,
         t: float = 0.0,
         circles: npt.NDArray[np.float64] | None = None,
@@ -123,6 +124,9 @@ class CoreController:
         scan: tuple[npt.NDArray[np.float64], float, float, float, tuple[float, float], float] | None = None,
     ) -> tuple[str, tuple[float, float], float, float, tuple[float, float], float, tuple[float, float], str | None, float]: ...
 
+def scan_ranges(
+    scenario: CoreScenario, t: float, origin: tuple[float, float], angles: npt.NDArray[np.float64], range_max: float
+) -> npt.NDArray[np.float64]: ...
 def parse_scen(text: str) -> list[tuple[int, int, str, int, int, tuple[int, int], tuple[int, int], float]]: ...
 def families() -> list[str]: ...
 def generate(family: str, seed: int, count: int, start: int = 0) -> list[CoreScenario]: ...
