@@ -173,3 +173,11 @@ def test_example_runs_headless() -> None:
     out = subprocess.run([sys.executable, str(ex), "--episodes", "1", "--world", "simple", "--no-plot"], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr[-2000:]
     assert "arrived" in out.stdout
+
+
+def test_import_keeps_the_backend_and_is_quiet() -> None:
+    # IR-SIM switches matplotlib's backend at import and prints the failures; the adapter undoes both.
+    code = "import matplotlib; matplotlib.use('pdf'); import apfplan.sim.irsim; print(matplotlib.get_backend())"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.stdout.strip().lower() == "pdf"

@@ -16,7 +16,9 @@ works without it.
 
 from __future__ import annotations
 
+import contextlib
 import copy
+import io
 import math
 import os
 import tempfile
@@ -34,9 +36,12 @@ from ..scenario import Scenario
 try:
     import matplotlib
 
-    if not matplotlib.get_backend().lower().startswith(("agg", "module://")):
-        matplotlib.use("Agg")
-    import irsim as _irsim
+    # IR-SIM switches matplotlib to TkAgg or Qt5Agg at import (printing each failure); the
+    # adapter never draws, so the caller's backend is put back and the prints are dropped.
+    _backend = matplotlib.get_backend()
+    with contextlib.redirect_stdout(io.StringIO()):
+        import irsim as _irsim
+    matplotlib.use(_backend)
     from loguru import logger as _logger
 except ImportError as e:  # pragma: no cover - exercised only without the extra
     raise ImportError(f"apfplan.sim.irsim needs IR-SIM: pip install 'apfplan[sim]' ({e})") from None
