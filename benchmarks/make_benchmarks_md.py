@@ -145,6 +145,16 @@ placement (`escape: {{placement: lateral}}`) puts it λ·ρ_g to the side. Same 
   escapes (table above).
 - Baselines are complete on these sets (given time), at a much higher cost per plan.
 """
+    # Sections written by other scripts or by hand are kept: benchmarks/bench_irsim.py's table
+    # ("IR-SIM crossing") and the hand-written issue sections ("Issue ...").
+    page = Path("docs/benchmarks.md")
+    prev = page.read_text() if page.exists() else ""
+    for heading in ("\n## Issue ", "\n## IR-SIM crossing"):
+        i = prev.find(heading)
+        while i >= 0:
+            j = prev.find("\n## ", i + 1)
+            text = text.rstrip("\n") + "\n" + prev[i:j if j >= 0 else len(prev)].rstrip("\n") + "\n"
+            i = prev.find(heading, i + 1)
     write_text("docs/benchmarks.md", text)
     print(f"wrote docs/benchmarks.md ({len(rows)} runs, {wall:.1f} s) and {md}")
 
