@@ -247,22 +247,7 @@ class Scenario:
         """``bounds`` may be None with a ``map`` (its extent is then the workspace); a map is a
         :class:`GridMap` or a ``map:`` section such as ``{"file": "office.yaml"}`` (relative to
         ``base_dir``)."""
-        if bounds is not None:
-            _check_bounds(bounds)
-        spec: dict[str, Any] = {
-            "version": 1,
-            "robot": {"start": _point(start), "goal": _point(goal), "radius": float(robot_radius)},
-        }
-        if bounds is not None:
-            spec["workspace"] = {"bounds": [_point(b) for b in bounds], "walls": bool(walls)}
-        if map is not None:
-            spec["map"] = map.to_dict() if hasattr(map, "to_dict") else dict(map)
-        if name is not None:
-            spec["name"] = name
-        if description is not None:
-            spec["description"] = description
-        if planner:
-            spec["planner"] = dict(planner)
+        spec = _header(bounds, start, goal, robot_radius, planner, name, walls, description, map)
         obstacles = list(obstacles)
         # Obstacle objects go to the core as arrays (no text round trip); mappings (which
         # may carry a motion) as JSON.
@@ -331,18 +316,7 @@ class Scenario:
             off = np.concatenate([[0], np.cumsum([len(p) for p in parts])]).astype(np.uint64)
         kinds = np.concatenate([np.zeros(len(c), np.uint8), np.ones(len(r), np.uint8), np.full(len(off) - 1, 2, np.uint8)])
         self = cls.__new__(cls)
-        spec: dict[str, Any] = {"version": 1, "robot": {"start": _point(start), "goal": _point(goal), "radius": float(robot_radius)}}
-        if bounds is not None:
-            _check_bounds(bounds)
-            spec["workspace"] = {"bounds": [_point(b) for b in bounds], "walls": bool(walls)}
-        if map is not None:
-            spec["map"] = map.to_dict() if hasattr(map, "to_dict") else dict(map)
-        if name is not None:
-            spec["name"] = name
-        if description is not None:
-            spec["description"] = description
-        if planner:
-            spec["planner"] = dict(planner)
+        spec = _header(bounds, start, goal, robot_radius, planner, name, walls, description, map)
         try:
             core = _core.CoreScenario.from_arrays(json.dumps(spec), kinds, c, r, v, off, [], base_dir)
         except ScenarioError as e:
@@ -537,6 +511,25 @@ def _overrides_json(overrides: Mapping[str, Any]) -> str | None:
         return json.dumps(overrides, allow_nan=False)
     except TypeError as e:
         raise ScenarioError(f"planner overrides: {e}") from None
+
+
+def _header(bounds: Sequence[PointLike] | None, start: PointLike, goal: PointLike, robot_radius: float, planner: Mapping[str, Any] | None,
+            name: str | None, walls: bool, description: str | None, map: GridMap | Mapping[str, Any] | None) -> dict[str, Any]:
+    """Everything of a code-built scenario's spec but its obstacles (bounds checked first)."""
+    if bounds is not None:
+        _check_bounds(bounds)
+    spec: dict[str, Any] = {"version": 1, "robot": {"start": _point(start), "goal": _point(goal), "radius": float(robot_radius)}}
+    if bounds is not None:
+        spec["workspace"] = {"bounds": [_point(b) for b in bounds], "walls": bool(walls)}
+    if map is not None:
+        spec["map"] = map.to_dict() if hasattr(map, "to_dict") else dict(map)
+    if name is not None:
+        spec["name"] = name
+    if description is not None:
+        spec["description"] = description
+    if planner:
+        spec["planner"] = dict(planner)
+    return spec
 
 
 def _check_bounds(bounds: Any) -> None:

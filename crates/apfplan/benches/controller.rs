@@ -6,37 +6,22 @@
 //! the timed part) when it ends or after 300 cycles, so the cycles measured are steady-state
 //! ones with the model's buffers grown.
 
-use apfplan::geometry::{Circle, Shape, Vec2};
-use apfplan::planner::{ControlStatus, Controller, Input, Obstacle, Robot, Scan};
+use apfplan::geometry::Vec2;
+use apfplan::planner::{ControlStatus, Controller, Input, Robot, Scan};
 use apfplan::{Preset, World};
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
+
+#[path = "common/controller_scene.rs"]
+mod controller_scene;
+use controller_scene::discs;
 
 const START: Vec2 = Vec2::new(5.0, 50.0);
 const GOAL: Vec2 = Vec2::new(95.0, 50.0);
 
 fn bounds() -> World {
     World::new(Vec2::new(0.0, 0.0), Vec2::new(100.0, 100.0), false, Vec::new())
-}
-
-/// 100 discs of radius 1 off the corridor y ∈ [44, 56] (a fixed pseudo-random layout), each
-/// drifting slowly.
-fn discs() -> Vec<Obstacle> {
-    let mut x = 12345u64;
-    let mut next = || {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        (x >> 11) as f64 / (1u64 << 53) as f64
-    };
-    (0..100)
-        .map(|_| {
-            let cx = 2.0 + 96.0 * next();
-            let cy = if next() < 0.5 { 2.0 + 40.0 * next() } else { 58.0 + 40.0 * next() };
-            Obstacle { shape: Shape::Circle(Circle { center: Vec2::new(cx, cy), radius: 1.0 }), velocity: Vec2::new(0.01, 0.0) }
-        })
-        .collect()
 }
 
 /// Time `iters` cycles of `update` on fresh controllers driven by their own commands.

@@ -3,26 +3,13 @@
 //! the robot following its own commands, restarting every 300 cycles or when a run ends.
 //! `valgrind --tool=callgrind target/release/examples/update_cost shapes 2001` minus the run
 //! with 1, divided by 2000: instructions per update.
-use apfplan::geometry::{Circle, Shape, Vec2};
-use apfplan::planner::{ControlStatus, Controller, Input, Obstacle, Robot, Scan};
+use apfplan::geometry::Vec2;
+use apfplan::planner::{ControlStatus, Controller, Input, Robot, Scan};
 use apfplan::{Preset, World};
 
-fn discs() -> Vec<Obstacle> {
-    let mut x = 12345u64;
-    let mut next = || {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        (x >> 11) as f64 / (1u64 << 53) as f64
-    };
-    (0..100)
-        .map(|_| {
-            let cx = 2.0 + 96.0 * next();
-            let cy = if next() < 0.5 { 2.0 + 40.0 * next() } else { 58.0 + 40.0 * next() };
-            Obstacle { shape: Shape::Circle(Circle { center: Vec2::new(cx, cy), radius: 1.0 }), velocity: Vec2::new(0.01, 0.0) }
-        })
-        .collect()
-}
+#[path = "../benches/common/controller_scene.rs"]
+mod controller_scene;
+use controller_scene::discs;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
