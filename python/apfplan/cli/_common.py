@@ -99,6 +99,22 @@ def bounded_int(what: str, lo: int, hi: int | None) -> Any:
     return parse
 
 
+def bounded_float(what: str, lo: float, hi: float, *, open_lo: bool = False) -> Any:
+    """An argument type: a finite number from ``lo`` to ``hi`` (``lo`` excluded with
+    ``open_lo``)."""
+
+    def parse(text: str) -> float:
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{what} takes a number, got {text!r}") from None
+        if not ((lo < v if open_lo else lo <= v) and v <= hi):
+            raise argparse.ArgumentTypeError(f"{what} must be in {'(' if open_lo else '['}{lo:g}, {hi:g}], got {text}")
+        return v
+
+    return parse
+
+
 jobs_type = bounded_int("--jobs", 0, MAX_JOBS)
 count_type = bounded_int("--count", 1, MAX_COUNT)
 max_vertices_type = bounded_int("--max-vertices", 4, 1_000_000)

@@ -4,29 +4,16 @@ pedestrians following their recorded trajectories (see :mod:`apfplan.crowd`)."""
 from __future__ import annotations
 
 import argparse
-import math
 
-from ._common import EXIT_OK, length, refuse_inputs, safe, xy
-
-
-def _positive(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not (0 < v < math.inf):
-        raise argparse.ArgumentTypeError(f"expected a finite number > 0, got {text!r}")
-    return v
+from ._common import EXIT_OK, bounded_float, length, refuse_inputs, safe, xy
 
 
-def _time(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a time in seconds, got {text!r}") from None
-    if not math.isfinite(v):
-        raise argparse.ArgumentTypeError(f"expected a finite time in seconds, got {text!r}")
-    return v
+def _positive(what: str) -> object:
+    return bounded_float(what, 0, 1e12, open_lo=True)
+
+
+def _time(what: str) -> object:
+    return bounded_float(what, -1e12, 1e12)
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -39,17 +26,17 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                     "tab-separated; time is t = frame / FPS - FROM, or (frame - first frame) / FPS without --from.")
     q.add_argument("format", choices=("eth",), help="the file format: eth (ETH/UCY)")
     q.add_argument("file", help="the crowd file")
-    q.add_argument("--fps", type=_positive, required=True, help="frames per second of the file's frame numbers")
-    q.add_argument("--radius", type=_positive, default=0.3, help="pedestrian radius (default 0.3)")
-    q.add_argument("--from", dest="t_from", type=_time, metavar="T", help="first time kept, in seconds (frame / fps); "
+    q.add_argument("--fps", type=_positive("--fps"), required=True, help="frames per second of the file's frame numbers")
+    q.add_argument("--radius", type=_positive("--radius"), default=0.3, help="pedestrian radius (default 0.3)")
+    q.add_argument("--from", dest="t_from", type=_time("--from"), metavar="T", help="first time kept, in seconds (frame / fps); "
                    "the scene's t = 0 (default: the first row's time)")
-    q.add_argument("--to", dest="t_to", type=_time, metavar="T", help="last time kept, in seconds (frame / fps)")
+    q.add_argument("--to", dest="t_to", type=_time("--to"), metavar="T", help="last time kept, in seconds (frame / fps)")
     q.add_argument("--start", type=xy, metavar="X,Y", help="robot start (default: across the scene's longer side, outside the data)")
     q.add_argument("--goal", type=xy, metavar="X,Y", help="robot goal (default: opposite the start)")
     q.add_argument("--robot-radius", type=length, default=0.3, help="robot radius (default 0.3)")
-    q.add_argument("--margin", type=_positive, default=2.0, help="workspace margin around the data (default 2)")
-    q.add_argument("--time-step", type=_positive, default=0.1, help="seconds per planner step (default 0.1)")
-    q.add_argument("--speed", type=_positive, default=1.0, help="robot speed: the planner step is speed x time step (default 1)")
+    q.add_argument("--margin", type=_positive("--margin"), default=2.0, help="workspace margin around the data (default 2)")
+    q.add_argument("--time-step", type=_positive("--time-step"), default=0.1, help="seconds per planner step (default 0.1)")
+    q.add_argument("--speed", type=_positive("--speed"), default=1.0, help="robot speed: the planner step is speed x time step (default 1)")
     q.add_argument("--name", help="scenario name (default: the file's stem)")
     q.add_argument("-o", "--output", required=True, help="the scenario file to write (.yaml)")
     q.set_defaults(run=run)

@@ -14,6 +14,7 @@ from ._common import (
     EXIT_NOT_REACHED,
     EXIT_OK,
     UsageError,
+    bounded_float,
     bounded_int,
     check_image_suffix,
     load_scenario,
@@ -26,29 +27,6 @@ from ._common import (
 )
 
 
-def _positive(what: str, hi: float) -> object:
-    def parse(text: str) -> float:
-        try:
-            v = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{what} takes a number, got {text!r}") from None
-        if not (0.0 < v <= hi):
-            raise argparse.ArgumentTypeError(f"{what} must be in (0, {hi:g}], got {text}")
-        return v
-
-    return parse
-
-
-def _noise(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--noise takes a number, got {text!r}") from None
-    if not (0.0 <= v <= 10.0):
-        raise argparse.ArgumentTypeError(f"--noise must be in [0, 10], got {text}")
-    return v
-
-
 def add_parser(sub: argparse._SubParsersAction) -> None:
     q = sub.add_parser("simulate", help="run the online controller closed-loop on a scenario")
     scenario_args(q)
@@ -56,11 +34,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--kinematics", choices=("holonomic", "diff-drive"), help="the robot's kinematics (default: the scenario's)")
     q.add_argument("--sense", choices=("shapes", "scan"), default="shapes",
                    help="what the robot senses each cycle: the obstacles' shapes with velocities, or a 2-D laser scan")
-    q.add_argument("--rate", type=_positive("--rate", 1e6), metavar="HZ", help="control rate (default: one cycle per time_step)")
-    q.add_argument("--noise", type=_noise, default=0.0, metavar="SIGMA", help="relative actuation noise (default 0)")
+    q.add_argument("--rate", type=bounded_float("--rate", 0, 1e6, open_lo=True), metavar="HZ", help="control rate (default: one cycle per time_step)")
+    q.add_argument("--noise", type=bounded_float("--noise", 0, 10), default=0.0, metavar="SIGMA", help="relative actuation noise (default 0)")
     q.add_argument("--seed", type=seed, default=0, help="seed of the noise")
     q.add_argument("--beams", type=bounded_int("--beams", 3, 100_000), default=360, help="beams of the scan (default 360)")
-    q.add_argument("--range-max", type=_positive("--range-max", 1e12), metavar="R", help="scan range (default: a quarter of the diagonal)")
+    q.add_argument("--range-max", type=bounded_float("--range-max", 0, 1e12, open_lo=True), metavar="R", help="scan range (default: a quarter of the diagonal)")
     q.add_argument("--json", action="store_true", help="print one JSON summary")
     q.add_argument("-o", "--output", help="write the trajectory to a .csv or .json file")
     q.add_argument("--plot", metavar="FILE", help="draw the run to a .png, .svg or .pdf")

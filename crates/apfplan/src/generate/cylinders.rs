@@ -4,7 +4,7 @@
 //! it are left open; a robot of radius 0.2 m starts below the field and its goal is 10 m
 //! ahead. [`super::generate`] keeps a draw only when the robot can get through.
 
-use super::families::round;
+use super::families::{occupied_neighbours, round};
 use super::Draw;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -17,20 +17,6 @@ const CYLINDER: f64 = 0.075;
 const COLS: usize = 34;
 const ROWS: usize = 76;
 const FIELD: std::ops::Range<usize> = 8..68;
-
-/// Occupied neighbours (of 8) of cell (x, y) within the field.
-fn neighbours(grid: &[Vec<bool>], x: usize, y: usize) -> usize {
-    let mut k = 0;
-    for dy in [-1i64, 0, 1] {
-        for dx in [-1i64, 0, 1] {
-            let (nx, ny) = (x as i64 + dx, y as i64 + dy);
-            if (dx != 0 || dy != 0) && nx >= 0 && ny >= 0 && (nx as usize) < COLS && (ny as usize) < ROWS && grid[ny as usize][nx as usize] {
-                k += 1;
-            }
-        }
-    }
-    k
-}
 
 #[allow(clippy::needless_range_loop)] // neighbour lookups index the grid
 pub(super) fn cylinders(r: &mut ChaCha8Rng) -> Draw {
@@ -50,7 +36,7 @@ pub(super) fn cylinders(r: &mut ChaCha8Rng) -> Draw {
         let old = grid.clone();
         for y in FIELD {
             for x in 1..COLS - 1 {
-                let k = neighbours(&old, x, y);
+                let k = occupied_neighbours(&old, x, y);
                 grid[y][x] = if old[y][x] { k >= 4 } else { k >= 5 };
             }
         }

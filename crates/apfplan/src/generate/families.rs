@@ -212,6 +212,20 @@ fn narrow_gap(r: &mut ChaCha8Rng) -> Draw {
 }
 
 #[allow(clippy::needless_range_loop)] // neighbour lookups index the grid
+/// Occupied cells among the 8 neighbours of cell (x, y) of a row-major grid (cells outside
+/// the grid count as free): the cellular automaton of `lattice` and `cylinders`.
+pub(super) fn occupied_neighbours(grid: &[Vec<bool>], x: usize, y: usize) -> usize {
+    let mut k = 0;
+    for ny in y.saturating_sub(1)..(y + 2).min(grid.len()) {
+        for nx in x.saturating_sub(1)..(x + 2).min(grid[ny].len()) {
+            if (nx, ny) != (x, y) && grid[ny][nx] {
+                k += 1;
+            }
+        }
+    }
+    k
+}
+
 fn lattice(r: &mut ChaCha8Rng) -> Draw {
     let (cols, rows) = (24usize, 16usize);
     let fill = r.random_range(0.15..0.30);
@@ -226,21 +240,13 @@ fn lattice(r: &mut ChaCha8Rng) -> Draw {
     }
     for _ in 0..iterations {
         let old = grid.clone();
-        for y in 0..rows {
-            for x in 3..cols - 3 {
-                let mut k = 0;
-                for dy in [-1i64, 0, 1] {
-                    for dx in [-1i64, 0, 1] {
-                        let (nx, ny) = (x as i64 + dx, y as i64 + dy);
-                        if (dx != 0 || dy != 0) && nx >= 0 && ny >= 0 && (nx as usize) < cols && (ny as usize) < rows && old[ny as usize][nx as usize] {
-                            k += 1;
-                        }
-                    }
-                }
+        for (y, row) in grid.iter_mut().enumerate() {
+            for (x, cell) in row.iter_mut().enumerate().take(cols - 3).skip(3) {
+                let k = occupied_neighbours(&old, x, y);
                 if k >= 5 {
-                    grid[y][x] = true;
+                    *cell = true;
                 } else if k <= 1 && r.random_bool(0.5) {
-                    grid[y][x] = false;
+                    *cell = false;
                 }
             }
         }
