@@ -1,7 +1,7 @@
 //! Validation of a parsed scenario into the world model: every number finite, every shape
 //! well formed, start and goal free and inside the workspace.
 
-use super::schema::{MotionModelKind, MotionModelSpec, ObstacleSpec, ScenarioSpec, ShapeKind, TrajectoryOutside, WaypointMode};
+use super::schema::{MotionModelKind, MotionModelSpec, ObstacleSpec, RobotSpec, ScenarioSpec, ShapeKind, TrajectoryOutside, WaypointMode};
 use super::{load_grid, FileSource, ScenarioError};
 use crate::geometry::{check_simple, Circle, Polygon, Shape, Vec2};
 use crate::map::DistanceMap;
@@ -117,6 +117,29 @@ pub fn reference_point(shape: &Shape) -> Vec2 {
 
 /// Validate one motion model and bind it to its obstacle.
 pub fn obstacle_motion(path: &str, m: &MotionModelSpec, shape: &Shape, world: &World) -> Result<ObstacleMotion, ScenarioError> {
+    let kind = motion_fields(path, m)?;
+    let need = |field: &str| ScenarioError::new(format!("{path}.{field}"), format!("`{kind}` motion needs `{field}`"));
+    let angular_velocity = coordinate(&format!("{path}.angular_velocity"), m.angular_velocity.unwrap_or(0.0))?.to_radians();
+    if m.kind == MotionModelKind::Spin && m.angular_velocity.is_none() {
+        return Err(need("angular_velocity"));
+    }
+    let pivot = reference_point(shape);
+    // The range of the reference point that keeps the obstacle inside the bounds.
+    let (lo_b, hi_b) = shape.aabb();
+    let (ext_lo, ext_hi) = if angular_velocity != 0.0 {
+        let r = pivot.distance(shape.bound_center()) + shape.bound_radius();
+        (Vec2::new(r, r), Vec2::new(r, r))
+    } else {
+        (pivot - lo_b, hi_b - pivot)
+    };
+    let (lo, hi) = (world.lo + ext_lo, world.hi - ext_hi);
+    let path_model = path_model(path, m, kind, pivot, lo, hi)?;
+    let extent = pivot.distance(shape.bound_center()) + shape.bound_radius();
+    Ok(ObstacleMotion::new(path_model, angular_velocity, pivot, extent, lo, hi))
+}
+
+/// The motion's kind name, after checking that only its own fields are set.
+fn motion_fields(path: &str, m: &MotionModelSpec) -> Result<&'static str, ScenarioError> {
     let kind = match m.kind {
         MotionModelKind::Linear => "linear",
         MotionModelKind::Waypoints => "waypoints",
@@ -148,22 +171,13 @@ pub fn obstacle_motion(path: &str, m: &MotionModelSpec, shape: &Shape, world: &W
             return Err(ScenarioError::new(format!("{path}.{field}"), format!("does not apply to `{kind}` motion")));
         }
     }
+    Ok(kind)
+}
+
+/// The path of the reference point (`lo`..`hi`: where it keeps the obstacle inside the bounds).
+fn path_model(path: &str, m: &MotionModelSpec, kind: &str, pivot: Vec2, lo: Vec2, hi: Vec2) -> Result<Path, ScenarioError> {
     let need = |field: &str| ScenarioError::new(format!("{path}.{field}"), format!("`{kind}` motion needs `{field}`"));
-    let angular_velocity = coordinate(&format!("{path}.angular_velocity"), m.angular_velocity.unwrap_or(0.0))?.to_radians();
-    if m.kind == MotionModelKind::Spin && m.angular_velocity.is_none() {
-        return Err(need("angular_velocity"));
-    }
-    let pivot = reference_point(shape);
-    // The range of the reference point that keeps the obstacle inside the bounds.
-    let (lo_b, hi_b) = shape.aabb();
-    let (ext_lo, ext_hi) = if angular_velocity != 0.0 {
-        let r = pivot.distance(shape.bound_center()) + shape.bound_radius();
-        (Vec2::new(r, r), Vec2::new(r, r))
-    } else {
-        (pivot - lo_b, hi_b - pivot)
-    };
-    let (lo, hi) = (world.lo + ext_lo, world.hi - ext_hi);
-    let path_model = match m.kind {
+    Ok(match m.kind {
         MotionModelKind::Linear => {
             let v = m.velocity.ok_or_else(|| need("velocity"))?;
             let velocity = point(&format!("{path}.velocity"), v)?;
@@ -194,9 +208,7 @@ pub fn obstacle_motion(path: &str, m: &MotionModelSpec, shape: &Shape, world: &W
         }
         MotionModelKind::Spin => Path::Linear { velocity: Vec2::ZERO, bounce: false },
         MotionModelKind::Trajectory => trajectory(path, m.samples.as_deref().ok_or_else(|| need("samples"))?, m.outside)?,
-    };
-    let extent = pivot.distance(shape.bound_center()) + shape.bound_radius();
-    Ok(ObstacleMotion::new(path_model, angular_velocity, pivot, extent, lo, hi))
+    })
 }
 
 /// A trajectory's samples: at least one, at most [`MAX_TRAJECTORY_SAMPLES`], finite
@@ -246,25 +258,7 @@ pub fn build_world(spec: &ScenarioSpec, files: &dyn FileSource, reuse: Option<Ar
         (Some(_), Some(m)) => Some(m),
         (Some(m), None) => Some(Arc::new(DistanceMap::new(load_grid(&m.value, m.referenced.line(), files)?))),
     };
-    let (lo, hi, walls) = match (&spec.workspace, &map) {
-        (Some(ws), _) => {
-            let b = &ws.bounds;
-            let line = b.referenced.line();
-            let lo = point("workspace.bounds[0]", b.value[0]).map_err(|e| e.at_line(line))?;
-            let hi = point("workspace.bounds[1]", b.value[1]).map_err(|e| e.at_line(line))?;
-            if !(lo.x < hi.x && lo.y < hi.y) {
-                return Err(
-                    ScenarioError::new("workspace.bounds", "must be [[x_min, y_min], [x_max, y_max]] with x_min < x_max and y_min < y_max").at_line(line)
-                );
-            }
-            (lo, hi, ws.walls)
-        }
-        (None, Some(m)) => {
-            let (lo, hi) = m.grid().extent();
-            (lo, hi, false)
-        }
-        (None, None) => return Err(ScenarioError::new("workspace", "missing: a scenario needs `workspace` (or a `map`, whose extent is then the workspace)")),
-    };
+    let (lo, hi, walls) = workspace_of(spec, map.as_deref())?;
     let mut obstacles = Vec::with_capacity(spec.obstacles.len());
     for (i, o) in spec.obstacles.iter().enumerate() {
         let shape = obstacle_shape(&format!("obstacles[{i}]"), &o.value).map_err(|e| e.at_line(o.referenced.line()))?;
@@ -280,31 +274,70 @@ pub fn build_world(spec: &ScenarioSpec, files: &dyn FileSource, reuse: Option<Ar
         world.time_step = v;
     }
     if spec.obstacles.iter().any(|o| o.value.motion.is_some()) {
-        let mut motions = Vec::with_capacity(spec.obstacles.len());
-        for (i, o) in spec.obstacles.iter().enumerate() {
-            let m = match &o.value.motion {
-                None => None,
-                Some(m) => {
-                    // The obstacle's line unless the error has its own (a trajectory sample's).
-                    let line = |e: ScenarioError| if e.line.is_some() { e } else { e.at_line(o.referenced.line()) };
-                    Some(obstacle_motion(&format!("obstacles[{i}].motion"), m, &world.obstacles[i], &world).map_err(line)?)
-                }
-            };
-            motions.push(m);
-        }
-        world.motions = motions;
+        world.motions = world_motions(spec, &world)?;
     }
-    let r = &spec.robot;
-    let radius = match &r.radius {
+    let radius = robot_radius(&spec.robot)?;
+    check_endpoints(&spec.robot, &world, radius)?;
+    Ok(world)
+}
+
+/// The workspace's corners and walls: written, or the map's extent.
+fn workspace_of(spec: &ScenarioSpec, map: Option<&DistanceMap>) -> Result<(Vec2, Vec2, bool), ScenarioError> {
+    match (&spec.workspace, map) {
+        (Some(ws), _) => {
+            let b = &ws.bounds;
+            let line = b.referenced.line();
+            let lo = point("workspace.bounds[0]", b.value[0]).map_err(|e| e.at_line(line))?;
+            let hi = point("workspace.bounds[1]", b.value[1]).map_err(|e| e.at_line(line))?;
+            if !(lo.x < hi.x && lo.y < hi.y) {
+                return Err(
+                    ScenarioError::new("workspace.bounds", "must be [[x_min, y_min], [x_max, y_max]] with x_min < x_max and y_min < y_max").at_line(line)
+                );
+            }
+            Ok((lo, hi, ws.walls))
+        }
+        (None, Some(m)) => {
+            let (lo, hi) = m.grid().extent();
+            Ok((lo, hi, false))
+        }
+        (None, None) => Err(ScenarioError::new("workspace", "missing: a scenario needs `workspace` (or a `map`, whose extent is then the workspace)")),
+    }
+}
+
+/// Every obstacle's motion (`None` for a static one), checked against its built shape.
+fn world_motions(spec: &ScenarioSpec, world: &World) -> Result<Vec<Option<ObstacleMotion>>, ScenarioError> {
+    let mut motions = Vec::with_capacity(spec.obstacles.len());
+    for (i, o) in spec.obstacles.iter().enumerate() {
+        let m = match &o.value.motion {
+            None => None,
+            Some(m) => {
+                // The obstacle's line unless the error has its own (a trajectory sample's).
+                let line = |e: ScenarioError| if e.line.is_some() { e } else { e.at_line(o.referenced.line()) };
+                Some(obstacle_motion(&format!("obstacles[{i}].motion"), m, &world.obstacles[i], world).map_err(line)?)
+            }
+        };
+        motions.push(m);
+    }
+    Ok(motions)
+}
+
+fn robot_radius(r: &RobotSpec) -> Result<f64, ScenarioError> {
+    match &r.radius {
         Some(s) => {
             let v = coordinate("robot.radius", s.value).map_err(|e| e.at_line(s.referenced.line()))?;
             if v < 0.0 {
                 return Err(ScenarioError::new("robot.radius", format!("must be >= 0, got {}", show(v))).at_line(s.referenced.line()));
             }
-            v
+            Ok(v)
         }
-        None => 0.0,
-    };
+        None => Ok(0.0),
+    }
+}
+
+/// Start and goal inside the workspace and clear of every obstacle (moving ones in their
+/// poses at t = 0: a trajectory's first sample need not be where its shape is written, and
+/// it may not exist yet).
+fn check_endpoints(r: &RobotSpec, world: &World, radius: f64) -> Result<(), ScenarioError> {
     let mut poses0 = Vec::new();
     world.poses_at(0.0, &mut poses0);
     for (name, s) in [("robot.start", &r.start), ("robot.goal", &r.goal)] {
@@ -313,8 +346,6 @@ pub fn build_world(spec: &ScenarioSpec, files: &dyn FileSource, reuse: Option<Ar
         if !world.contains_disc(p, radius) {
             return Err(ScenarioError::new(name, format!("({}, {}) is outside the workspace (with the robot radius {radius})", p.x, p.y)).at_line(line));
         }
-        // Moving obstacles in their poses at t = 0 (a trajectory's first sample need not be
-        // where its shape is written, and it may not exist yet).
         let (c, which) = world.clearance_posed(p, radius, &poses0);
         if c <= 0.0 {
             let what = match which {
@@ -324,5 +355,5 @@ pub fn build_world(spec: &ScenarioSpec, files: &dyn FileSource, reuse: Option<Ar
             return Err(ScenarioError::new(name, format!("({}, {}) is inside or touching {what}", p.x, p.y)).at_line(line));
         }
     }
-    Ok(world)
+    Ok(())
 }
