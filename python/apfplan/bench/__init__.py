@@ -10,9 +10,11 @@ exact validity checks.
 
 The parts: :mod:`.sets` (scenario sets, generation, planner names), :mod:`.runners` (the
 runs, the baselines, Dask, :func:`sweep`), :mod:`.store` (CSV/Parquet streaming, locking,
-resume), :mod:`.summary` and :mod:`.report`.
+resume), :mod:`.summary`, :mod:`.report` and :mod:`.ompl_log` (OMPL benchmark logs for
+Planner Arena).
 """
 
+from .ompl_log import log_paths, smoothness, write_ompl_logs
 from .report import report
 from .runners import SweepResult, dask_workers, run_apf, run_chunk, run_grid, run_ompl, sweep
 from .sets import (
@@ -38,6 +40,9 @@ __all__ = [
     "OMPL_PLANNERS",
     "TIMING_COLUMNS",
     "Item",
+    "log_paths",
+    "smoothness",
+    "write_ompl_logs",
     "ResultsStore",
     "SweepResult",
     "all_planners",

@@ -16,6 +16,7 @@ import numpy as np
 from .. import _core
 from ..planning import PlanResult, plan_many
 from ..scenario import Scenario, ScenarioError
+from .ompl_log import smoothness
 from .sets import GRID_PLANNERS, MAX_JOBS, OMPL_PLANNERS, Item, check_planners, ompl_available
 from .store import COLUMNS, ResultsStore
 
@@ -35,7 +36,7 @@ def _row(item: Item, planner: str, status: str, path: np.ndarray | None, secs: f
         m = _core.path_metrics(item.scenario._core, np.ascontiguousarray(path, dtype=np.float64))
         row.update(path_length=_num(m["path_length"]), min_clearance=_num(m["min_clearance"] if min_clearance is None else min_clearance),
                    mean_clearance=_num(m["mean_clearance"]), heading_change_per_length=_num(m["heading_change_per_length"]),
-                   max_curvature=_num(m["max_curvature"]))
+                   max_curvature=_num(m["max_curvature"]), smoothness=_num(smoothness(path)))
         if status == "reached" and opt:
             # An APF run stops within the goal tolerance: the optimum runs to the goal itself,
             # so the ratio counts the last leg too.

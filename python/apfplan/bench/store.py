@@ -18,7 +18,7 @@ from .summary import is_true
 COLUMNS = [
     "scenario", "family", "seed", "index", "planner", "status", "reached", "collision", "steps",
     "path_length", "optimal_length", "optimal_upper", "length_ratio", "min_clearance", "mean_clearance",
-    "heading_change_per_length", "max_curvature", "escapes", "compute_time_s", "params",
+    "heading_change_per_length", "max_curvature", "smoothness", "escapes", "compute_time_s", "params",
     # Crowd metrics (APF runs in scenes with moving obstacles; empty otherwise).
     "min_separation", "intrusion_time", "intrusion_fraction", "time_to_goal", "path_irregularity",
 ]
@@ -28,7 +28,7 @@ TIMING_COLUMNS = ("compute_time_s",)
 BOOL_COLUMNS = ("reached", "collision")
 INT_COLUMNS = ("seed", "index", "steps", "escapes")
 FLOAT_COLUMNS = ("path_length", "optimal_length", "optimal_upper", "length_ratio", "min_clearance", "mean_clearance",
-                 "heading_change_per_length", "max_curvature", "compute_time_s",
+                 "heading_change_per_length", "max_curvature", "smoothness", "compute_time_s",
                  "min_separation", "intrusion_time", "intrusion_fraction", "time_to_goal", "path_irregularity")
 _HEADER = ",".join(COLUMNS).encode()
 

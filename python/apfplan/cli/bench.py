@@ -19,6 +19,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--jobs", "-j", type=jobs_type, default=0, help="threads for the APF plans (0: all cores)")
     q.add_argument("-o", "--output", help="results.csv or results.parquet (rows are written as runs finish)")
     q.add_argument("-O", "--report-dir", dest="report_dir", help="with `bench report`: directory for plots and summary.md")
+    q.add_argument("--ompl-log", dest="ompl_log", metavar="DIR",
+                   help="also write OMPL benchmark logs, one per scenario, into DIR (ompl_benchmark_statistics.py -> Planner Arena)")
     q.add_argument("--resume", action="store_true", help="continue an interrupted sweep in --output")
     q.add_argument("--dask", metavar="ADDRESS", type=dask_address, help="run on a Dask cluster (scheduler address, or local:N)")
     q.set_defaults(run=run)
@@ -40,6 +42,10 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(f"-o {args.output}: results are written as .csv or .parquet")
     planners_ = harness.check_planners(args.planner)
     items = harness.resolve_sets(args.sets, count=args.count, seed=args.seed)
+    if args.ompl_log and not args.resume:
+        taken = [p for p in harness.log_paths(({"scenario": it.id} for it in items), args.ompl_log) if p.exists()]
+        if taken:
+            raise UsageError(f"--ompl-log {args.ompl_log}: {safe(taken[0])} exists (use another directory, or --resume to rewrite it)")
     if not harness.ompl_available() and any(p in harness.OMPL_PLANNERS for p in planners_):
         print("note: OMPL is not installed (pip install 'apfplan[baselines]'): rrtconnect and rrtstar are skipped", file=sys.stderr)
     from rich.console import Console
@@ -54,4 +60,7 @@ def run(args: argparse.Namespace) -> int:
     harness.print_summary(harness.summarize(result.rows))
     if args.output:
         print(f"{len(result.rows)} rows in {safe(args.output)}")
+    if args.ompl_log:
+        logs = harness.write_ompl_logs(result.rows, args.ompl_log, seed=args.seed)
+        print(f"{len(logs)} OMPL benchmark logs in {safe(args.ompl_log)}")
     return EXIT_OK
