@@ -27,7 +27,7 @@
 //! is the earliest instant found where the separation is ≤ r (no earlier instant is
 //! unproved, to the tolerance).
 
-use super::{Candidates, Contact, Hit, ObstacleMotion, Path, PoseCache, World};
+use super::{Candidates, Contact, Hit, ObstacleMotion, Path, PoseCache, SpatialIndex, World};
 use crate::geometry::{distance_segment_shape, Shape, Vec2};
 
 /// Distance evaluations per moving obstacle and step before the adaptive test gives up and
@@ -317,32 +317,59 @@ impl World {
         if self.motions.is_empty() {
             return if statics_clear { None } else { self.static_contact(a, b, r, reach, t0, dt) };
         }
-        let mut test = |i: usize| self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt);
-        // With the spatial index: the static obstacles near the step merged with the moving
-        // ones, in index order (the same first hit as the plain loop).
-        let mut cands = None;
-        let indexed = self.spatial_index().and_then(|ix| {
-            let (lo, hi) = step_box(a, b, r);
-            let statics: &[u32] = if statics_clear { &[] } else { ix.box_candidates(lo, hi, cands.insert(Candidates::default()))? };
-            Some((ix.moving(), statics))
-        });
-        match indexed {
-            None => (0..self.obstacles.len()).find_map(|i| self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt)),
-            Some((moving, statics)) => {
-                let mut m = 0;
-                for &s in statics {
-                    while m < moving.len() && moving[m] < s {
-                        if let Some(hit) = test(moving[m] as usize) {
-                            return Some(hit);
-                        }
-                        m += 1;
-                    }
-                    if let Some(hit) = test(s as usize) {
-                        return Some(hit);
-                    }
+        let Some(ix) = self.spatial_index() else {
+            // A small world: every obstacle, a tight loop.
+            for i in 0..self.obstacles.len() {
+                if let Some(hit) = self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt) {
+                    return Some(hit);
                 }
-                moving[m..].iter().find_map(|&i| test(i as usize))
+            }
+            return None;
+        };
+        self.indexed_contact_during(ix, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt)
+    }
+
+    /// [`World::swept_contact_during`] with the spatial index: the static obstacles near the
+    /// step merged with the moving ones, in index order (the same first hit as the plain loop).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
+    fn indexed_contact_during(
+        &self,
+        ix: &SpatialIndex,
+        a: Vec2,
+        b: Vec2,
+        r: f64,
+        len: f64,
+        clearance_at_a: f64,
+        statics_clear: bool,
+        poses: &mut PoseCache,
+        t0: f64,
+        dt: f64,
+    ) -> Option<Hit> {
+        let mut test = |i: usize| self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt);
+        let mut cands = Candidates::default();
+        let (lo, hi) = step_box(a, b, r);
+        let statics: &[u32] = if statics_clear {
+            &[]
+        } else {
+            match ix.box_candidates(lo, hi, &mut cands) {
+                Some(c) => c,
+                None => return (0..self.obstacles.len()).find_map(&mut test),
+            }
+        };
+        let moving = ix.moving();
+        let mut m = 0;
+        for &s in statics {
+            while m < moving.len() && moving[m] < s {
+                if let Some(hit) = test(moving[m] as usize) {
+                    return Some(hit);
+                }
+                m += 1;
+            }
+            if let Some(hit) = test(s as usize) {
+                return Some(hit);
             }
         }
+        moving[m..].iter().find_map(|&i| test(i as usize))
     }
 }
