@@ -84,6 +84,27 @@ fn the_other_escapes_get_out_of_the_traps_they_can() {
     assert!(r.escapes.iter().any(|e| e.kind == EscapeKind::BoundaryFollowing));
 }
 
+/// The escape budget: at most `max_escapes` escapes since the last progress (a stall nearer
+/// the goal than every earlier one by more than the influence distance), so at most
+/// `max_escapes · (1 + first stall's goal distance / influence)` in all.
+fn assert_escape_budget(r: &PlanResult, goal: Vec2, p: &PlannerParams) {
+    let d0 = p.field.repulsive.influence;
+    let (mut best, mut since, mut resets) = (f64::INFINITY, 0usize, 0usize);
+    for e in &r.escapes {
+        let dg = e.stall_point.distance(goal);
+        if best.is_infinite() || dg < best - d0 {
+            best = dg;
+            since = 0;
+            resets += 1;
+        }
+        since += 1;
+        assert!(since <= p.escape.max_escapes, "{since} escapes without progress, the budget is {}", p.escape.max_escapes);
+    }
+    if let Some(first) = r.escapes.first() {
+        assert!(resets as f64 <= 1.0 + first.stall_point.distance(goal) / d0);
+    }
+}
+
 #[test]
 fn every_escape_run_terminates_within_its_budget() {
     for (w, s, g) in [u_trap(), closed_corridor(), touching_circles()] {
@@ -93,7 +114,7 @@ fn every_escape_run_terminates_within_its_budget() {
             let r = run(&w, s, g, p);
             assert!(r.steps <= 1500, "{preset:?}");
             assert_eq!(r.path.len(), r.steps + 1);
-            assert!(r.escapes.len() <= p.escape.max_escapes);
+            assert_escape_budget(&r, g, &p);
             assert_eq!(r.reached(), r.final_goal_distance <= p.goal_tolerance);
         }
     }
@@ -209,7 +230,8 @@ fn no_path_at_all_ends_with_an_honest_status() {
     let (s, g) = (Vec2::new(10.0, 30.0), Vec2::new(50.0, 30.0));
     let r = run(&ring, s, g, Preset::ImprovedBoundary.params(ring.diagonal()));
     assert_eq!(r.status, Status::Unreachable);
-    assert!(r.steps < 2000);
+    // Two loops at each of the six clearances (the set one and five halvings) prove it.
+    assert!(r.steps < 3000, "{}", r.steps);
     let r = run(&ring, s, g, Preset::Guided.params(ring.diagonal()));
     assert_eq!(r.status, Status::Unreachable);
     assert_eq!(r.steps, 0);

@@ -116,3 +116,16 @@ fn a_smoothed_path_never_has_more_steps_than_were_walked() {
         assert!(r.steps <= walked.steps && r.path_length <= walked.path_length * (1.0 + 1e-12));
     }
 }
+
+#[test]
+fn a_long_way_through_a_cylinder_field_is_not_cut_off_by_the_escape_budget() {
+    // `paper+boundary` on `cylinders` seed 1 index 5 (`apfplan generate cylinders --seed 1`):
+    // boundary following crossed the first band of cylinders and stalled again 5 m further
+    // on, where the 21st escape of the plan was refused (`local_minimum` after 1180 steps).
+    // The budget now counts escapes since the last progress toward the goal, and the first
+    // band's gaps (clearance 0.029 m) are passed at the narrowed clearance.
+    let sc = generate(Family::Cylinders, 1, 5).unwrap();
+    let r = plan(&sc.problem(Some(Preset::PaperBoundary), None).unwrap());
+    assert_eq!(r.status, Status::Reached, "{} escapes, {} steps", r.escapes.len(), r.steps);
+    assert!(r.escapes.len() > 20, "the way takes more escapes than the old total budget: {}", r.escapes.len());
+}

@@ -156,7 +156,8 @@ pub struct VirtualObstacleParams {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EscapeParams {
     chain: [Option<EscapeKind>; 4],
-    /// Give up (status `local_minimum`) after this many escapes.
+    /// Give up (status `local_minimum`) after this many escapes without progress: without a
+    /// stall nearer the goal than every earlier one by more than the influence distance.
     pub max_escapes: usize,
     pub virtual_target: VirtualTargetParams,
     pub boundary: BoundaryParams,

@@ -188,8 +188,10 @@ impl BoundaryFollower {
                 }
             }
         }
-        // Loops are counted at the first point where the robot reached the boundary.
-        let target = self.params.clearance + 0.5 * s;
+        // Loops are counted at the first point where the robot reached the boundary. The
+        // setpoint sits above the clearance by half a step, or by half the clearance where
+        // that is less (a narrowed clearance must fit a passage narrower than the step).
+        let target = self.params.clearance + 0.5 * s.min(self.params.clearance);
         if self.anchor.is_none() && c <= target + s {
             self.anchor = Some(p);
         }
@@ -235,8 +237,9 @@ impl BoundaryFollower {
 }
 
 /// How many times boundary following halves its clearance at one stall place before a full
-/// loop counts as a claim of unreachability.
-const MAX_NARROWING: u32 = 3;
+/// loop counts as a claim of unreachability: down to 1/32 of the set clearance (on the
+/// `cylinders` family, seed 1, 200 scenes: three halvings reach 195, five 197).
+const MAX_NARROWING: u32 = 5;
 
 /// Who moves the robot while boundary following is in charge.
 #[derive(Clone, Debug)]

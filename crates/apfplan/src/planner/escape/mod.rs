@@ -113,6 +113,10 @@ pub struct EscapeChain {
     order: Vec<usize>,
     max_escapes: usize,
     repeat_radius: f64,
+    /// The stall point nearest the goal so far (its distance), and the escapes since a stall
+    /// came nearer than that by more than `repeat_radius`.
+    best_goal_distance: f64,
+    since_progress: usize,
     level: usize,
     same_place: bool,
     stepping: Option<usize>,
@@ -135,7 +139,18 @@ impl EscapeChain {
             order.push(i);
         }
         let repeat_radius = params.field.repulsive.influence;
-        EscapeChain { strategies, order, max_escapes: esc.max_escapes, repeat_radius, level: 0, same_place: false, stepping: None, events: Vec::new() }
+        EscapeChain {
+            strategies,
+            order,
+            max_escapes: esc.max_escapes,
+            repeat_radius,
+            best_goal_distance: f64::INFINITY,
+            since_progress: 0,
+            level: 0,
+            same_place: false,
+            stepping: None,
+            events: Vec::new(),
+        }
     }
 
     /// Whether a strategy moves the robot now.
@@ -143,8 +158,16 @@ impl EscapeChain {
         self.stepping.is_some()
     }
 
-    /// A stall at `ctx.p`: start the next strategy; false when none is left.
+    /// A stall at `ctx.p`: start the next strategy; false when none is left, or after
+    /// `max_escapes` escapes without progress (no stall nearer the goal than every earlier
+    /// one by more than the influence distance: a long way through clutter may take many
+    /// escapes, a trap takes them all at one place).
     pub fn on_stall(&mut self, ctx: &Ctx, terms: &mut FieldTerms) -> bool {
+        let dg = ctx.p.distance(ctx.goal);
+        if dg < self.best_goal_distance - self.repeat_radius || self.best_goal_distance.is_infinite() {
+            self.best_goal_distance = dg;
+            self.since_progress = 0;
+        }
         let previous = self.events.last().map(|e| e.stall_point);
         let repeated = self.same_place || previous.is_some_and(|q| q.distance(ctx.p) <= self.repeat_radius);
         let fresh = !repeated || std::mem::take(&mut self.same_place);
@@ -153,9 +176,10 @@ impl EscapeChain {
         // A strategy that reshapes the field without the robot moving (a virtual obstacle that
         // does not free it) could pile up escapes at one step: at most a few per step.
         let at_this_step = self.events.iter().rev().take_while(|e| e.step == ctx.steps).count();
-        if self.events.len() >= self.max_escapes || at_this_step >= MAX_ESCAPES_PER_STEP {
+        if self.since_progress >= self.max_escapes || at_this_step >= MAX_ESCAPES_PER_STEP {
             return false;
         }
+        self.since_progress += 1;
         self.end(ctx.steps, None);
         for s in self.strategies.iter_mut() {
             s.interrupt(terms);
