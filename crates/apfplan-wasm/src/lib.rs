@@ -145,81 +145,25 @@ pub mod api {
         }
     }
 
-    /// Parse and validate `text` (YAML or JSON) with the core's parser, apply `settings`
-    /// (`key.path=value`, as `--set`), keep it as the current scenario, and describe it.
+    /// Parse and validate `text` (YAML or JSON) with the core's parser and apply `settings`
+    /// (`key.path=value`, as `--set`) with the core's `Scenario::with_settings`, as the
+    /// Python bindings do.
     pub fn load_scenario(text: &str, settings: &[String]) -> Result<Scenario, String> {
         let sc = Scenario::from_text(text).map_err(msg)?;
         if settings.is_empty() {
             Ok(sc)
         } else {
-            with_settings(&sc, settings).map_err(|e| format!("--set {e}"))
+            sc.with_settings(settings).map_err(|e| format!("--set {e}"))
         }
     }
 
-    /// Re-parse a JSON value with the core's YAML parser (JSON is YAML), reporting the
-    /// field path without the line of the generated text, as `from_json_value` would.
-    fn reparse<T: serde::de::DeserializeOwned>(value: &Value, context: &str) -> Result<T, ScenarioError> {
-        apfplan::scenario::from_yaml_str(&value.to_string()).map_err(|e| {
-            let path = match (context.is_empty(), e.path.is_empty()) {
-                (true, _) => e.path,
-                (false, true) => context.to_string(),
-                (false, false) => format!("{context}.{}", e.path),
-            };
-            ScenarioError::new(path, e.message)
-        })
-    }
-
-    /// `Scenario::with_settings` (`key.path=value`, values read as YAML), with the result
-    /// parsed by the core's YAML parser rather than its serde_json path: the same scenario,
-    /// and the .wasm holds one deserializer per schema type instead of two (half the size).
-    pub fn with_settings(sc: &Scenario, settings: &[String]) -> Result<Scenario, ScenarioError> {
-        let mut root = sc.to_json();
-        for s in settings {
-            let (key, raw) = s.split_once('=').ok_or_else(|| ScenarioError::new(s.as_str(), "an override must look like key.path=value"))?;
-            let key = key.trim();
-            let value: Value =
-                apfplan::scenario::from_yaml_str(raw.trim()).map_err(|e| ScenarioError::new(key, format!("bad value `{raw}`: {}", e.message)))?;
-            let parts: Vec<&str> = key.split('.').collect();
-            let mut node = &mut root;
-            for (i, part) in parts.iter().enumerate() {
-                let Value::Object(obj) = node else { return Err(ScenarioError::new(key, format!("`{}` is not a section", parts[..i].join(".")))) };
-                if i + 1 == parts.len() {
-                    obj.insert(part.to_string(), value.clone());
-                    break;
-                }
-                node = obj.entry(part.to_string()).or_insert_with(|| Value::Object(Default::default()));
-            }
-        }
-        let spec: apfplan::scenario::ScenarioSpec = reparse(&root, "")?;
-        Scenario::from_spec(spec)
-    }
-
-    fn deep_merge(into: &mut Value, from: Value) {
-        match (into, from) {
-            (Value::Object(a), Value::Object(b)) => {
-                for (k, v) in b {
-                    deep_merge(a.entry(k).or_insert(Value::Null), v);
-                }
-            }
-            (slot, v) => *slot = v,
-        }
-    }
-
-    /// `Scenario::planner_params`: `preset` replaces the file's preset, the file's
-    /// `planner:` fields and then `overrides` (a partial `planner:` section) override it.
+    /// The planner as the Python bindings resolve it: `overrides` (a partial `planner:`
+    /// section, as JSON) read by the core's `from_json_value`, then
+    /// `Scenario::planner_params` (`preset` replaces the file's preset, the file's
+    /// `planner:` fields and then the overrides override it).
     pub fn planner_params(sc: &Scenario, preset: Option<Preset>, overrides: Option<&Value>) -> Result<PlannerParams, ScenarioError> {
-        let mut spec = sc.spec.planner.clone().unwrap_or_default();
-        if let Some(p) = preset {
-            spec.preset = Some(p.name().to_string());
-        }
-        if let Some(o) = overrides {
-            // Checked on its own first, so an error names the override's own field.
-            let _: PlannerSpec = reparse(o, "planner")?;
-            let mut merged = serde_json::to_value(&spec).unwrap_or_default();
-            deep_merge(&mut merged, o.clone());
-            spec = reparse(&merged, "planner")?;
-        }
-        spec.resolve(sc.world.diagonal())
+        let spec: Option<PlannerSpec> = overrides.map(|o| apfplan::scenario::from_json_value(o.clone(), "planner")).transpose()?;
+        sc.planner_params(preset, spec.as_ref())
     }
 
     fn settings_of(req: &Value) -> Result<Vec<String>, String> {
@@ -474,19 +418,16 @@ mod tests {
 
     #[test]
     fn settings_are_the_cores() {
+        let text = SCENES.iter().find(|(n, _)| *n == "paper-fig3").unwrap().1;
         let sc = scene("paper-fig3");
-        let settings = ["planner.repulsive.gain=5e4", "robot.goal=[390, 290]", "obstacles.0.name=x"].map(String::from);
-        for s in [&settings[..2], &settings[2..]] {
-            match (api::with_settings(&sc, s), sc.with_settings(s)) {
-                (Ok(a), Ok(b)) => assert_eq!(a.to_json(), b.to_json()),
-                (Err(a), Err(b)) => assert_eq!(a.path, b.path, "{a} vs {b}"),
-                (a, b) => panic!("{s:?}: {:?} vs {:?}", a.map(|x| x.to_json()), b.map(|x| x.to_json())),
-            }
-        }
+        let ok = ["planner.repulsive.gain=5e4", "robot.goal=[390, 290]"].map(String::from);
+        assert_eq!(api::load_scenario(text, &ok).unwrap().to_json(), sc.with_settings(&ok).unwrap().to_json());
+        let bad = ["obstacles.0.name=x".to_string()];
+        assert_eq!(api::load_scenario(text, &bad).unwrap_err(), format!("--set {}", sc.with_settings(&bad).unwrap_err()));
     }
 
     #[test]
-    fn overrides_are_the_cores() {
+    fn overrides_are_the_python_bindings() {
         let sc = scene("paper-fig3");
         let cases = [
             json!({"step": 2.5, "repulsive": {"gain": 1e5, "influence": 30.0}, "goal_factor": {"scale": 20.0}}),
@@ -501,10 +442,13 @@ mod tests {
                 assert_eq!(format!("{ours:?}"), format!("{core:?}"), "{preset:?} {o}");
             }
         }
-        for bad in [json!({"stepp": 1}), json!({"repulsive": {"gain": "x"}}), json!({"escape": {"kind": "nope"}})] {
-            let core = apfplan::scenario::from_json_value::<PlannerSpec>(bad.clone(), "planner").and_then(|o| sc.planner_params(None, Some(&o))).unwrap_err();
+        // The same one-line errors as `apfplan.plan(..., overrides)` raises.
+        for (bad, want) in [
+            (json!({"stepp": 1}), "planner.stepp: unknown key `stepp` (did you mean `step`?)"),
+            (json!({"repulsive": {"gain": "x"}}), "planner.repulsive.gain: expected a number, got string \"x\""),
+        ] {
             let ours = api::planner_params(&sc, None, Some(&bad)).unwrap_err();
-            assert_eq!(ours.path, core.path, "{ours} vs {core}");
+            assert_eq!(ours.to_string(), want);
             assert!(ours.line.is_none(), "{ours}");
         }
     }
