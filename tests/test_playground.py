@@ -8,6 +8,7 @@ missing or APFPLAN_DOCS_SCREENSHOT=1.
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import threading
@@ -249,3 +250,49 @@ def test_a_broken_share_link_says_so_over_the_default_scene(browser, url):
         assert p.plan()["status"] == "reached"  # paper-fig3 with paper
     finally:
         p.close()
+
+
+UNICYCLE = {"kinematics": "diff-drive", "max_speed": 1.5, "max_yaw_rate": 60.0, "max_accel": 1.5, "max_yaw_accel": 90.0}
+
+
+def _same_plan(r: dict, py, what: str) -> None:
+    assert (r["status"], r["steps"], len(r["escapes"])) == (py.status, py.steps, len(py.escapes)), what
+    np.testing.assert_allclose(np.array(r["path"]), py.path, rtol=0, atol=1e-9, err_msg=what)
+    assert r["path_length"] == pytest.approx(py.path_length, abs=1e-9), what
+    if py.headings is None:
+        assert r["headings"] == [], what
+    else:
+        np.testing.assert_allclose(np.array(r["headings"]), py.headings, rtol=0, atol=1e-9, err_msg=what)
+
+
+@pytest.mark.parametrize("preset", ["traditional", "paper", "paper+boundary"])
+def test_a_diff_drive_scene_plans_as_python_with_its_headings_drawn(page, preset):
+    d = apfplan.load("paper-fig3").to_dict()
+    d["robot"].update(UNICYCLE)
+    text = json.dumps(d)
+    assert page.js("(t) => window.apfPlayground.loadText(t, 'unicycle.json')", text)
+    page.js("(p) => window.apfPlayground.setPreset(p)", preset)
+    r = page.plan()
+    py = apfplan.plan(apfplan.Scenario.from_text(text, source="unicycle.json"), planner=preset)
+    assert py.headings is not None
+    _same_plan(r, py, preset)
+    assert page.page.input_value("#kinematics") == "diff-drive"
+    assert page.js("() => window.apfPlayground.state.headingArrows") >= 10
+    assert page.errors == []
+
+
+def test_the_kinematics_picker_switches_the_robot(page):
+    page.page.select_option("#kinematics", "diff-drive")
+    page.page.wait_for_timeout(150)
+    assert page.js("() => window.apfPlayground.state.spec.robot.kinematics") == "diff-drive"
+    unicycle = apfplan.load("paper-fig3").with_settings(["robot.kinematics=diff-drive"])
+    _same_plan(page.plan(), apfplan.plan(unicycle, planner="paper"), "picked diff-drive")
+    assert page.js("() => window.apfPlayground.state.headingArrows") >= 10
+    assert "$ apfplan plan paper-fig3 --planner paper --set robot.kinematics=diff-drive" in page.page.inner_text("#status")
+    # back to holonomic: the scene's own plan, no headings
+    page.page.select_option("#kinematics", "holonomic")
+    page.page.wait_for_timeout(150)
+    assert "kinematics" not in page.js("() => window.apfPlayground.state.spec.robot")
+    _same_plan(page.plan(), apfplan.plan(apfplan.load("paper-fig3"), planner="paper"), "picked holonomic")
+    assert page.js("() => window.apfPlayground.state.headingArrows") == 0
+    assert page.errors == []

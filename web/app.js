@@ -32,7 +32,11 @@ const S = {
   tool: "select", selected: null, drag: null, draft: [], hover: null,
   show: { heat: true, arrows: true, escapes: true },
   view: null, error: null, planMs: null,
+  ddLimits: {}, headingArrows: 0,
 };
+
+// a unicycle's limits in `robot:` (kept aside while the picker says holonomic)
+const DD_LIMITS = ["max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel"];
 
 function hasEscape(p, kind) {
   const k = p.escape.kind;
@@ -101,6 +105,8 @@ function loadText(text, source, { preset = null, overrides = {}, t = 0 } = {}) {
   S.t = t;
   S.playing = false;
   $("preset").value = S.preset;
+  $("kinematics").value = S.loadedKinematics = d.spec.robot.kinematics || "holonomic";
+  S.ddLimits = {};
   $("scene").value = S.catalog.scenes.includes(S.name) ? S.name : "";
   $("scene-desc").textContent = d.spec.description || "";
   rebuildSliders();
@@ -275,6 +281,36 @@ function robotAt(t) {
   return [p[k][0] * (1 - r) + p[k + 1][0] * r, p[k][1] * (1 - r) + p[k + 1][1] * r];
 }
 
+/** The heading (rad) of a unicycle's path at time t (the step's own), or null. */
+function headingAt(t) {
+  const h = S.plan?.headings;
+  if (!h || !h.length) return null;
+  const k = Math.floor(t / (S.plan.time_step || 1));
+  return h[Math.max(0, Math.min(h.length - 1, k))];
+}
+
+/** An arrow of `len` px from (x, y) along heading h (rad, counter-clockwise from +x). */
+function headingArrow(x, y, h, len, colour) {
+  const px = X(x), py = Y(y), c = Math.cos(h), s = -Math.sin(h); // canvas y points down
+  const tx = px + c * len, ty = py + s * len, a = 0.45 * len;
+  ctx.strokeStyle = colour; ctx.lineWidth = 1.8;
+  ctx.beginPath();
+  ctx.moveTo(px, py); ctx.lineTo(tx, ty);
+  ctx.moveTo(tx - a * (c * 0.87 - s * 0.5), ty - a * (s * 0.87 + c * 0.5));
+  ctx.lineTo(tx, ty);
+  ctx.lineTo(tx - a * (c * 0.87 + s * 0.5), ty - a * (s * 0.87 - c * 0.5));
+  ctx.stroke();
+}
+
+/** A unicycle's headings along its path: arrows at about 20 evenly spaced points and the end. */
+function drawHeadings(path, hs) {
+  const n = Math.min(path.length, hs.length), every = Math.max(1, Math.round(n / 20));
+  let count = 0;
+  for (let k = 0; k < n; k += every) { headingArrow(path[k][0], path[k][1], hs[k], 13, "#f4f7fa"); count++; }
+  if ((n - 1) % every) { headingArrow(path[n - 1][0], path[n - 1][1], hs[n - 1], 13, "#f4f7fa"); count++; }
+  return count;
+}
+
 function draw() {
   layout();
   const v = S.view, [lo, hi] = [v.lo, v.hi];
@@ -334,6 +370,7 @@ function draw() {
     polyline(p.path); ctx.stroke();
     ctx.strokeStyle = colour; ctx.lineWidth = 2.5;
     polyline(p.path); ctx.stroke();
+    S.headingArrows = p.headings?.length ? drawHeadings(p.path, p.headings) : 0;
     if (S.show.escapes) {
       for (const e of p.escapes) {
         const end = Math.min(p.path.length - 1, e.released_step ?? p.path.length - 1);
@@ -360,7 +397,11 @@ function draw() {
   disc(gx, gy, Math.max(r, 6), "#ff6b9a", S.selected === "goal", true);
   if (S.t > 0 || S.playing) {
     const q = robotAt(S.t);
-    if (q) disc(q[0], q[1], Math.max(r, 5), "#ffffff", false);
+    if (q) {
+      disc(q[0], q[1], Math.max(r, 5), "#ffffff", false);
+      const h = headingAt(S.t);
+      if (h !== null) headingArrow(q[0], q[1], h, Math.max(r, 5) + 12, "#4fb3ff");
+    }
   }
 
   // the polygon being drawn
@@ -437,6 +478,7 @@ function renderLegend() {
   $("legend").innerHTML =
     `<div><i style="background:${c}"></i>path: ${p ? p.status : "—"}</div>` +
     (p && p.escapes.length ? `<div><i style="background:${ESCAPE_COLOUR}"></i>escape (${p.escapes.length}) ✚ virtual target</div>` : "") +
+    (p && p.headings?.length ? `<div><b>→</b> heading (diff-drive)</div>` : "") +
     `<div><b style="color:#ff5e57">✕</b> stall point</div>` +
     `<div><b style="color:#3ddc84">●</b> start <b style="color:#ff6b9a">◎</b> goal</div>`;
 }
@@ -452,6 +494,9 @@ function cliCommand() {
     }
   };
   walk(S.overrides, "");
+  // the kinematics picked here, when it is not the loaded file's
+  const k = S.spec.robot.kinematics || "holonomic";
+  if (k !== S.loadedKinematics) flat.unshift(`--set robot.kinematics=${k}`);
   return ["apfplan plan", S.source || S.name, "--planner", S.preset, ...flat].join(" ");
 }
 
@@ -873,6 +918,22 @@ async function main() {
     const r = +(+$("radius").value).toPrecision(4);
     $("radius-out").textContent = fmtNum(r);
     editSpec((s) => { s.robot.radius = r; });
+  });
+  $("kinematics").addEventListener("change", () => {
+    const k = $("kinematics").value;
+    const ok = editSpec((s) => {
+      const r = s.robot;
+      if (k === "holonomic") {
+        // the limits apply only to a unicycle: kept aside, back when it is picked again
+        S.ddLimits = Object.fromEntries(DD_LIMITS.filter((n) => n in r).map((n) => [n, r[n]]));
+        for (const n of DD_LIMITS) delete r[n];
+        delete r.kinematics;
+      } else {
+        r.kinematics = k;
+        Object.assign(r, S.ddLimits);
+      }
+    }, { field: false });
+    if (!ok) $("kinematics").value = S.spec.robot.kinematics || "holonomic";
   });
   for (const [id, key] of [["show-heat", "heat"], ["show-arrows", "arrows"], ["show-escapes", "escapes"]]) {
     $(id).addEventListener("change", () => { S.show[key] = $(id).checked; draw(); });

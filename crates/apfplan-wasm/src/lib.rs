@@ -17,7 +17,7 @@
 
 use apfplan::field::evaluate_field_at;
 use apfplan::geometry::Shape;
-use apfplan::planner::{plan_in, PlannerParams, Preset};
+use apfplan::planner::{plan_robot, PlannerParams, Preset};
 use apfplan::scenario::{parse_preset, PlannerSpec};
 use apfplan::{Scenario, ScenarioError, Vec2};
 use serde_json::{json, Value};
@@ -258,7 +258,9 @@ pub mod api {
     /// the resolved parameters (for the sliders).
     pub fn plan_on(sc: &Scenario, req: &Value) -> Result<Value, String> {
         let (preset, p) = params(sc, req)?;
-        let r = plan_in(&sc.world, sc.start, sc.goal, sc.radius, &p);
+        // The robot as the Python bindings plan it: its kinematics and initial heading.
+        let (robot, heading) = sc.robot(&p).map_err(msg)?;
+        let r = plan_robot(&sc.world, sc.start, heading, sc.goal, &robot, &p);
         let collision = r.collision.as_ref().map(|c| {
             let who = match c.contact {
                 apfplan::world::Contact::Obstacle(i) => json!(i),
@@ -279,6 +281,8 @@ pub mod api {
             "time_step": r.time_step,
             "smoothed": r.smoothed,
             "path": r.path.iter().map(|&q| pair(q)).collect::<Vec<_>>(),
+            // A unicycle's heading (rad) at every path point; empty for a holonomic robot.
+            "headings": r.headings,
             "escapes": r.escapes.iter().map(|e| json!({
                 "kind": e.kind.name(), "step": e.step, "stall_point": pair(e.stall_point),
                 "target": pair(e.target), "released_step": e.released_step,
@@ -295,9 +299,10 @@ pub mod api {
         let repeat = req.get("repeat").and_then(Value::as_u64).unwrap_or(1).clamp(1, 10_000);
         with_current(|sc| {
             let (_, p) = params(sc, req)?;
+            let (robot, heading) = sc.robot(&p).map_err(msg)?;
             let mut steps = 0;
             for _ in 0..repeat {
-                steps = plan_in(&sc.world, sc.start, sc.goal, sc.radius, &p).steps;
+                steps = plan_robot(&sc.world, sc.start, heading, sc.goal, &robot, &p).steps;
             }
             Ok(json!({"steps": steps}))
         })
@@ -451,6 +456,21 @@ mod tests {
             assert_eq!(ours.to_string(), want);
             assert!(ours.line.is_none(), "{ours}");
         }
+    }
+
+    #[test]
+    fn a_unicycle_plans_with_its_kinematics_and_headings() {
+        let sc = scene("paper-fig3").with_settings(&["robot.kinematics=diff-drive", "robot.max_yaw_rate=60"]).unwrap();
+        let r = api::plan_on(&sc, &json!({"preset": "paper"})).unwrap();
+        let p = sc.planner_params(Some(Preset::Paper), None).unwrap();
+        let (robot, heading) = sc.robot(&p).unwrap();
+        let core = plan_robot(&sc.world, sc.start, heading, sc.goal, &robot, &p);
+        assert_eq!(r["steps"], json!(core.steps));
+        assert_eq!(r["headings"], json!(core.headings));
+        assert_eq!(core.headings.len(), core.path.len());
+        let holonomic = api::plan_on(&scene("paper-fig3"), &json!({"preset": "paper"})).unwrap();
+        assert_eq!(holonomic["headings"], json!([]));
+        assert_ne!(holonomic["path"], r["path"]);
     }
 
     #[test]
