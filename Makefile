@@ -67,12 +67,15 @@ test-python: $(STAMP)
 
 # The browser playground (web/): the core built for wasm32 (crates/apfplan-wasm, profile
 # `wasm`: opt-level z, fat LTO) and copied into web/ (git-ignored); the bundled scenes are
-# embedded in it (include_str!). Cargo does nothing when nothing changed.
+# embedded in it (include_str!), and the bundled map files copied to web/maps/ (git-ignored) for
+# the scenes on a map. Cargo does nothing when nothing changed.
 WASM_BIN := target/wasm32-unknown-unknown/wasm/apfplan_wasm.wasm
 wasm:
 	@rustup target list --installed 2>/dev/null | grep -q wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown
 	cargo build -q -p apfplan-wasm --target wasm32-unknown-unknown --profile wasm
 	@cp $(WASM_BIN) web/apfplan.wasm
+	@# the bundled map files (not the scenes, which are embedded), fetched by the page: web/maps/
+	@mkdir -p web/maps && for f in python/apfplan/scenarios/maps/*; do case "$$f" in *-map.yaml|*.py|*.scen) ;; *) cp -p "$$f" web/maps/ ;; esac; done
 	@echo "web/apfplan.wasm: $$(wc -c < web/apfplan.wasm) bytes ($$(gzip -9 -c web/apfplan.wasm | wc -c) gzipped)"
 
 # Serve the playground on http://127.0.0.1:8000/ (PORT=...).

@@ -205,7 +205,9 @@ def test_browser_and_python_plans_are_identical_on_every_static_scene(page):
 
 
 def test_browser_and_python_plans_are_identical_on_the_moving_scenes_too(page):
-    names = [n for n in apfplan.scenario.bundled_names() if apfplan.load(n).moving and n in page.js("() => window.apfPlayground.state.catalog.scenes")]
+    maps = apfplan.scenario.bundled_map_names()  # (those fetch their map files: the office test below)
+    scenes = page.js("() => window.apfPlayground.state.catalog.scenes")
+    names = [n for n in apfplan.scenario.bundled_names() if apfplan.load(n).moving and n not in maps and n in scenes]
     assert names
     web = page.js(
         """(names) => { const a = window.apfPlayground.state.apf, out = {};
@@ -296,3 +298,20 @@ def test_the_kinematics_picker_switches_the_robot(page):
     _same_plan(page.plan(), apfplan.plan(apfplan.load("paper-fig3"), planner="paper"), "picked holonomic")
     assert page.js("() => window.apfPlayground.state.headingArrows") == 0
     assert page.errors == []
+
+
+def test_the_office_map_scene_fetches_its_map_and_plans_as_python(page):
+    """office-map: `map: {file: office.yaml}` (a ROS map and its PGM image, fetched from web/maps/)."""
+    assert "office-map" in page.js("() => window.apfPlayground.state.catalog.scenes")
+    assert page.js("() => window.apfPlayground.loadScene('office-map')") is True
+    assert page.js("() => [...window.apfPlayground.state.apf.files.keys()].sort()") == ["office.pgm", "office.yaml"]
+    m = page.js("() => window.apfPlayground.state.desc.map")
+    grid = apfplan.load("office-map").map_info
+    assert (m["width"], m["height"]) == (grid.width, grid.height) and m["cells"].count("1") > 0
+    for preset in ["traditional", "paper", "paper+boundary"]:
+        page.js("(p) => window.apfPlayground.setPreset(p)", preset)
+        _same_plan(page.plan(), apfplan.plan(apfplan.load("office-map"), planner=preset), f"office-map with {preset}")
+    assert "office-map with paper+boundary: " in page.page.inner_text("#status")
+    # an edit re-loads the scene from its spec: the map files are still there
+    page.js("() => window.apfPlayground.update({plan: true})")
+    assert page.page.is_hidden("#error") and page.errors == []

@@ -33,12 +33,40 @@ export class Apf {
   constructor(module) {
     this.module = module;
     this.lastLoad = null;
+    this.files = new Map(); // map files given to the module (path → Uint8Array), kept across a restart
     this._instantiate();
   }
 
   _instantiate() {
     this.instance = new WebAssembly.Instance(this.module, {});
     this.x = this.instance.exports;
+    for (const [path, bytes] of this.files) this._call("apf_file", { path, bytes: Array.from(bytes) });
+  }
+
+  /** Give the module a file that scenarios' `map: {file: ...}` sections name (a ROS map YAML,
+   * its image, a MovingAI `.map`), by the path the scenario uses. */
+  addFile(path, bytes) {
+    this._call("apf_file", { path, bytes: Array.from(bytes) });
+    this.files.set(path, bytes);
+  }
+
+  /** Load `text` as `loadScenario` does, first fetching (relative to the URL `base`) the map
+   * files it asks for that the module does not have yet — the map YAML, then its image. */
+  async loadScenarioFetching(text, base, settings = []) {
+    for (;;) {
+      try {
+        return this.loadScenario(text, settings);
+      } catch (e) {
+        const need = e instanceof ApfError ? this._call("apf_missing").filter((p) => !this.files.has(p)) : [];
+        if (!need.length) throw e;
+        for (const p of need) {
+          const url = new URL(p, base);
+          const r = await fetch(url);
+          if (!r.ok) throw new ApfError(`${p}: cannot fetch ${url}: HTTP ${r.status} (run \`make wasm\`, which copies the maps to web/maps/)`);
+          this.addFile(p, new Uint8Array(await r.arrayBuffer()));
+        }
+      }
+    }
   }
 
   _call(name, request) {
@@ -69,6 +97,12 @@ export class Apf {
   /** The YAML text of a bundled scene. */
   scene(name) {
     return this._call("apf_scene", { name }).text;
+  }
+
+  /** A bundled scene: {name, dir, text}; `dir` is the folder (relative to the page) of its map
+   * files, "" for a scene without them. */
+  sceneInfo(name) {
+    return this._call("apf_scene", { name });
   }
 
   /** Parse and validate YAML/JSON text (and `key.path=value` settings); it becomes the

@@ -116,8 +116,21 @@ function loadText(text, source, { preset = null, overrides = {}, t = 0 } = {}) {
   return true;
 }
 
-function loadScene(name) {
-  return loadText(S.apf.scene(name), name);
+/** A bundled scene; one on a map first fetches its map files from the folder it names (maps/). */
+async function loadScene(name) {
+  const { text, dir } = S.apf.sceneInfo(name);
+  if (dir) {
+    try {
+      await S.apf.loadScenarioFetching(text, new URL(dir, document.baseURI));
+    } catch (e) {
+      if (!(e instanceof ApfError)) throw e;
+      const m = /^line (\d+): (.*)$/s.exec(e.message);
+      showError(m ? `${name}:${m[1]}: ${m[2]}` : `${name}: ${e.message}`);
+      if (S.spec) S.apf.loadScenario(JSON.stringify(S.spec));
+      return false;
+    }
+  }
+  return loadText(text, name);
 }
 
 // --- planning and the field --------------------------------------------------------------
@@ -949,7 +962,7 @@ async function main() {
 
   if (!fromHash()) {
     const err = S.error; // a share link that cannot be read: say so over the default scene
-    loadScene(S.catalog.scenes.includes("paper-fig3") ? "paper-fig3" : S.catalog.scenes[0]);
+    await loadScene(S.catalog.scenes.includes("paper-fig3") ? "paper-fig3" : S.catalog.scenes[0]);
     if (err) showError(err);
   }
   setTimeUi();

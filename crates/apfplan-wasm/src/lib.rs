@@ -18,7 +18,7 @@
 use apfplan::field::evaluate_field_at;
 use apfplan::geometry::Shape;
 use apfplan::planner::{plan_robot, PlannerParams, Preset};
-use apfplan::scenario::{parse_preset, PlannerSpec};
+use apfplan::scenario::{parse_preset, FileSource, MemoryFiles, PlannerSpec};
 use apfplan::{Scenario, ScenarioError, Vec2};
 use serde_json::{json, Value};
 use std::cell::RefCell;
@@ -29,6 +29,19 @@ thread_local! {
     static OUT: RefCell<Vec<u8>> = const { RefCell::new(Vec::new()) };
     static FIELD: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
     static SCENARIO: RefCell<Option<Scenario>> = const { RefCell::new(None) };
+    /// The map files the page has given (`apf_file`), by the path the scenario names.
+    static FILES: RefCell<MemoryFiles> = RefCell::new(MemoryFiles::default());
+    /// The files the last `apf_load` asked for and was not given (`apf_missing`).
+    static MISSING: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
+}
+
+/// The page's files, noting each one asked for that is not there.
+struct Recorded<'a>(&'a MemoryFiles);
+
+impl FileSource for Recorded<'_> {
+    fn read(&self, path: &str) -> Result<Vec<u8>, String> {
+        self.0.read(path).inspect_err(|_| MISSING.with(|m| m.borrow_mut().push(path.to_string())))
+    }
 }
 
 // --- memory -----------------------------------------------------------------------------
@@ -126,18 +139,38 @@ pub mod api {
     pub fn catalog() -> Value {
         let mut c = serde_json::to_value(apfplan::catalogue::catalogue()).expect("the catalogue serialises");
         c["version"] = json!(env!("CARGO_PKG_VERSION"));
-        c["scenes"] = json!(SCENES.iter().map(|(n, _)| *n).collect::<Vec<_>>());
+        c["scenes"] = json!(SCENES.iter().map(|(n, _, _)| *n).collect::<Vec<_>>());
         c
     }
 
-    /// `{"name"}` → `{"name", "text"}`: a bundled scenario's YAML.
+    /// `{"path", "bytes"}` (bytes as a list of numbers): a file for the scenarios' `map:`
+    /// sections (a ROS map YAML, its image, a MovingAI `.map`), kept for every later load.
+    pub fn add_file(req: &Value) -> Result<Value, String> {
+        let path = str_field(req, "path")?.ok_or("path: missing")?;
+        let bytes = match req.get("bytes") {
+            Some(Value::Array(a)) => a.iter().map(|b| b.as_u64().filter(|&b| b < 256).map(|b| b as u8)).collect::<Option<Vec<u8>>>(),
+            _ => None,
+        }
+        .ok_or("bytes: expected a list of numbers 0..=255")?;
+        let n = bytes.len();
+        FILES.with(|f| f.borrow_mut().0.insert(path.to_string(), bytes));
+        Ok(json!({"path": path, "bytes": n}))
+    }
+
+    /// The files the last load asked for and was not given (fetch them, `apf_file`, load again).
+    pub fn missing() -> Value {
+        MISSING.with(|m| json!(*m.borrow()))
+    }
+
+    /// `{"name"}` → `{"name", "dir", "text"}`: a bundled scenario's YAML, and the folder
+    /// (relative to the page) its map files are fetched from (`"maps/"`; `""` without a map).
     pub fn scene(req: &Value) -> Result<Value, String> {
         let name = str_field(req, "name")?.ok_or("name: missing")?;
-        match SCENES.iter().find(|(n, _)| *n == name) {
-            Some((n, text)) => Ok(json!({"name": n, "text": text})),
+        match SCENES.iter().find(|(n, _, _)| *n == name) {
+            Some((n, dir, text)) => Ok(json!({"name": n, "dir": dir, "text": text})),
             None => {
-                let hint = apfplan::scenario::did_you_mean(name, SCENES.iter().map(|(n, _)| *n)).map_or_else(
-                    || format!("; bundled scenarios: {}", SCENES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")),
+                let hint = apfplan::scenario::did_you_mean(name, SCENES.iter().map(|(n, _, _)| *n)).map_or_else(
+                    || format!("; bundled scenarios: {}", SCENES.iter().map(|(n, _, _)| *n).collect::<Vec<_>>().join(", ")),
                     |s| format!(" (did you mean `{s}`?)"),
                 );
                 Err(format!("{name}: no such bundled scenario{hint}"))
@@ -149,7 +182,8 @@ pub mod api {
     /// (`key.path=value`, as `--set`) with the core's `Scenario::with_settings`, as the
     /// Python bindings do.
     pub fn load_scenario(text: &str, settings: &[String]) -> Result<Scenario, String> {
-        let sc = Scenario::from_text(text).map_err(msg)?;
+        MISSING.with(|m| m.borrow_mut().clear());
+        let sc = FILES.with(|f| Scenario::from_text_with(text, &Recorded(&f.borrow()))).map_err(msg)?;
         if settings.is_empty() {
             Ok(sc)
         } else {
@@ -393,6 +427,8 @@ export! {
     apf_shapes => |r| api::shapes(&r);
     apf_field => |r| api::field(&r);
     apf_to_yaml => |r| api::to_yaml(&r);
+    apf_file => |r| api::add_file(&r);
+    apf_missing => |_| Ok(api::missing());
 }
 
 #[cfg(test)]
@@ -402,7 +438,23 @@ mod tests {
     #[test]
     fn every_bundled_scene_loads_and_plans() {
         assert!(!SCENES.is_empty());
-        for (name, text) in SCENES {
+        let maps = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../python/apfplan/scenarios/maps");
+        for (name, dir, text) in SCENES {
+            if !dir.is_empty() {
+                // A scene on a map loads once the files it asks for are given, as the page
+                // does it: load, fetch what is missing, load again (the map YAML, then its image).
+                let mut given = 0;
+                while api::load(&json!({"text": text})).is_err() {
+                    let missing = api::missing().as_array().unwrap().clone();
+                    assert!(!missing.is_empty(), "{name}");
+                    for path in missing {
+                        let bytes = std::fs::read(maps.join(path.as_str().unwrap())).unwrap();
+                        api::add_file(&json!({"path": path, "bytes": bytes})).unwrap();
+                        given += 1;
+                    }
+                }
+                assert_eq!(given, 2, "{name}: the map YAML and its image");
+            }
             api::load(&json!({"text": text})).unwrap_or_else(|e| panic!("{name}: {e}"));
             let r = api::plan(&json!({"preset": "paper"})).unwrap();
             assert!(r["steps"].as_u64().unwrap() > 0, "{name}");
@@ -418,12 +470,12 @@ mod tests {
     }
 
     fn scene(name: &str) -> Scenario {
-        Scenario::from_text(SCENES.iter().find(|(n, _)| *n == name).unwrap().1).unwrap()
+        Scenario::from_text(SCENES.iter().find(|(n, _, _)| *n == name).unwrap().2).unwrap()
     }
 
     #[test]
     fn settings_are_the_cores() {
-        let text = SCENES.iter().find(|(n, _)| *n == "paper-fig3").unwrap().1;
+        let text = SCENES.iter().find(|(n, _, _)| *n == "paper-fig3").unwrap().2;
         let sc = scene("paper-fig3");
         let ok = ["planner.repulsive.gain=5e4", "robot.goal=[390, 290]"].map(String::from);
         assert_eq!(api::load_scenario(text, &ok).unwrap().to_json(), sc.with_settings(&ok).unwrap().to_json());
@@ -475,7 +527,7 @@ mod tests {
 
     #[test]
     fn field_has_three_numbers_per_cell() {
-        api::load(&json!({"text": SCENES[0].1})).unwrap();
+        api::load(&json!({"text": SCENES[0].2})).unwrap();
         let mut out = Vec::new();
         let h = SCENARIO.with(|s| api::field_into(s.borrow().as_ref().unwrap(), &json!({"nx": 20, "ny": 10}), &mut out)).unwrap();
         assert_eq!(out.len(), 600);
