@@ -17,8 +17,8 @@
 
 use apfplan::field::evaluate_field_at;
 use apfplan::geometry::Shape;
-use apfplan::planner::{plan_in, PlannerParams, Preset};
-use apfplan::scenario::{parse_preset, PlannerSpec};
+use apfplan::planner::{plan_robot, PlannerParams, Preset};
+use apfplan::scenario::{parse_preset, FileSource, MemoryFiles, PlannerSpec};
 use apfplan::{Scenario, ScenarioError, Vec2};
 use serde_json::{json, Value};
 use std::cell::RefCell;
@@ -29,6 +29,19 @@ thread_local! {
     static OUT: RefCell<Vec<u8>> = const { RefCell::new(Vec::new()) };
     static FIELD: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
     static SCENARIO: RefCell<Option<Scenario>> = const { RefCell::new(None) };
+    /// The map files the page has given (`apf_file`), by the path the scenario names.
+    static FILES: RefCell<MemoryFiles> = RefCell::new(MemoryFiles::default());
+    /// The files the last `apf_load` asked for and was not given (`apf_missing`).
+    static MISSING: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
+}
+
+/// The page's files, noting each one asked for that is not there.
+struct Recorded<'a>(&'a MemoryFiles);
+
+impl FileSource for Recorded<'_> {
+    fn read(&self, path: &str) -> Result<Vec<u8>, String> {
+        self.0.read(path).inspect_err(|_| MISSING.with(|m| m.borrow_mut().push(path.to_string())))
+    }
 }
 
 // --- memory -----------------------------------------------------------------------------
@@ -126,18 +139,38 @@ pub mod api {
     pub fn catalog() -> Value {
         let mut c = serde_json::to_value(apfplan::catalogue::catalogue()).expect("the catalogue serialises");
         c["version"] = json!(env!("CARGO_PKG_VERSION"));
-        c["scenes"] = json!(SCENES.iter().map(|(n, _)| *n).collect::<Vec<_>>());
+        c["scenes"] = json!(SCENES.iter().map(|(n, _, _)| *n).collect::<Vec<_>>());
         c
     }
 
-    /// `{"name"}` → `{"name", "text"}`: a bundled scenario's YAML.
+    /// `{"path", "bytes"}` (bytes as a list of numbers): a file for the scenarios' `map:`
+    /// sections (a ROS map YAML, its image, a MovingAI `.map`), kept for every later load.
+    pub fn add_file(req: &Value) -> Result<Value, String> {
+        let path = str_field(req, "path")?.ok_or("path: missing")?;
+        let bytes = match req.get("bytes") {
+            Some(Value::Array(a)) => a.iter().map(|b| b.as_u64().filter(|&b| b < 256).map(|b| b as u8)).collect::<Option<Vec<u8>>>(),
+            _ => None,
+        }
+        .ok_or("bytes: expected a list of numbers 0..=255")?;
+        let n = bytes.len();
+        FILES.with(|f| f.borrow_mut().0.insert(path.to_string(), bytes));
+        Ok(json!({"path": path, "bytes": n}))
+    }
+
+    /// The files the last load asked for and was not given (fetch them, `apf_file`, load again).
+    pub fn missing() -> Value {
+        MISSING.with(|m| json!(*m.borrow()))
+    }
+
+    /// `{"name"}` → `{"name", "dir", "text"}`: a bundled scenario's YAML, and the folder
+    /// (relative to the page) its map files are fetched from (`"maps/"`; `""` without a map).
     pub fn scene(req: &Value) -> Result<Value, String> {
         let name = str_field(req, "name")?.ok_or("name: missing")?;
-        match SCENES.iter().find(|(n, _)| *n == name) {
-            Some((n, text)) => Ok(json!({"name": n, "text": text})),
+        match SCENES.iter().find(|(n, _, _)| *n == name) {
+            Some((n, dir, text)) => Ok(json!({"name": n, "dir": dir, "text": text})),
             None => {
-                let hint = apfplan::scenario::did_you_mean(name, SCENES.iter().map(|(n, _)| *n)).map_or_else(
-                    || format!("; bundled scenarios: {}", SCENES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")),
+                let hint = apfplan::scenario::did_you_mean(name, SCENES.iter().map(|(n, _, _)| *n)).map_or_else(
+                    || format!("; bundled scenarios: {}", SCENES.iter().map(|(n, _, _)| *n).collect::<Vec<_>>().join(", ")),
                     |s| format!(" (did you mean `{s}`?)"),
                 );
                 Err(format!("{name}: no such bundled scenario{hint}"))
@@ -145,81 +178,26 @@ pub mod api {
         }
     }
 
-    /// Parse and validate `text` (YAML or JSON) with the core's parser, apply `settings`
-    /// (`key.path=value`, as `--set`), keep it as the current scenario, and describe it.
+    /// Parse and validate `text` (YAML or JSON) with the core's parser and apply `settings`
+    /// (`key.path=value`, as `--set`) with the core's `Scenario::with_settings`, as the
+    /// Python bindings do.
     pub fn load_scenario(text: &str, settings: &[String]) -> Result<Scenario, String> {
-        let sc = Scenario::from_text(text).map_err(msg)?;
+        MISSING.with(|m| m.borrow_mut().clear());
+        let sc = FILES.with(|f| Scenario::from_text_with(text, &Recorded(&f.borrow()))).map_err(msg)?;
         if settings.is_empty() {
             Ok(sc)
         } else {
-            with_settings(&sc, settings).map_err(|e| format!("--set {e}"))
+            sc.with_settings(settings).map_err(|e| format!("--set {e}"))
         }
     }
 
-    /// Re-parse a JSON value with the core's YAML parser (JSON is YAML), reporting the
-    /// field path without the line of the generated text, as `from_json_value` would.
-    fn reparse<T: serde::de::DeserializeOwned>(value: &Value, context: &str) -> Result<T, ScenarioError> {
-        apfplan::scenario::from_yaml_str(&value.to_string()).map_err(|e| {
-            let path = match (context.is_empty(), e.path.is_empty()) {
-                (true, _) => e.path,
-                (false, true) => context.to_string(),
-                (false, false) => format!("{context}.{}", e.path),
-            };
-            ScenarioError::new(path, e.message)
-        })
-    }
-
-    /// `Scenario::with_settings` (`key.path=value`, values read as YAML), with the result
-    /// parsed by the core's YAML parser rather than its serde_json path: the same scenario,
-    /// and the .wasm holds one deserializer per schema type instead of two (half the size).
-    pub fn with_settings(sc: &Scenario, settings: &[String]) -> Result<Scenario, ScenarioError> {
-        let mut root = sc.to_json();
-        for s in settings {
-            let (key, raw) = s.split_once('=').ok_or_else(|| ScenarioError::new(s.as_str(), "an override must look like key.path=value"))?;
-            let key = key.trim();
-            let value: Value =
-                apfplan::scenario::from_yaml_str(raw.trim()).map_err(|e| ScenarioError::new(key, format!("bad value `{raw}`: {}", e.message)))?;
-            let parts: Vec<&str> = key.split('.').collect();
-            let mut node = &mut root;
-            for (i, part) in parts.iter().enumerate() {
-                let Value::Object(obj) = node else { return Err(ScenarioError::new(key, format!("`{}` is not a section", parts[..i].join(".")))) };
-                if i + 1 == parts.len() {
-                    obj.insert(part.to_string(), value.clone());
-                    break;
-                }
-                node = obj.entry(part.to_string()).or_insert_with(|| Value::Object(Default::default()));
-            }
-        }
-        let spec: apfplan::scenario::ScenarioSpec = reparse(&root, "")?;
-        Scenario::from_spec(spec)
-    }
-
-    fn deep_merge(into: &mut Value, from: Value) {
-        match (into, from) {
-            (Value::Object(a), Value::Object(b)) => {
-                for (k, v) in b {
-                    deep_merge(a.entry(k).or_insert(Value::Null), v);
-                }
-            }
-            (slot, v) => *slot = v,
-        }
-    }
-
-    /// `Scenario::planner_params`: `preset` replaces the file's preset, the file's
-    /// `planner:` fields and then `overrides` (a partial `planner:` section) override it.
+    /// The planner as the Python bindings resolve it: `overrides` (a partial `planner:`
+    /// section, as JSON) read by the core's `from_json_value`, then
+    /// `Scenario::planner_params` (`preset` replaces the file's preset, the file's
+    /// `planner:` fields and then the overrides override it).
     pub fn planner_params(sc: &Scenario, preset: Option<Preset>, overrides: Option<&Value>) -> Result<PlannerParams, ScenarioError> {
-        let mut spec = sc.spec.planner.clone().unwrap_or_default();
-        if let Some(p) = preset {
-            spec.preset = Some(p.name().to_string());
-        }
-        if let Some(o) = overrides {
-            // Checked on its own first, so an error names the override's own field.
-            let _: PlannerSpec = reparse(o, "planner")?;
-            let mut merged = serde_json::to_value(&spec).unwrap_or_default();
-            deep_merge(&mut merged, o.clone());
-            spec = reparse(&merged, "planner")?;
-        }
-        spec.resolve(sc.world.diagonal())
+        let spec: Option<PlannerSpec> = overrides.map(|o| apfplan::scenario::from_json_value(o.clone(), "planner")).transpose()?;
+        sc.planner_params(preset, spec.as_ref())
     }
 
     fn settings_of(req: &Value) -> Result<Vec<String>, String> {
@@ -314,7 +292,9 @@ pub mod api {
     /// the resolved parameters (for the sliders).
     pub fn plan_on(sc: &Scenario, req: &Value) -> Result<Value, String> {
         let (preset, p) = params(sc, req)?;
-        let r = plan_in(&sc.world, sc.start, sc.goal, sc.radius, &p);
+        // The robot as the Python bindings plan it: its kinematics and initial heading.
+        let (robot, heading) = sc.robot(&p).map_err(msg)?;
+        let r = plan_robot(&sc.world, sc.start, heading, sc.goal, &robot, &p);
         let collision = r.collision.as_ref().map(|c| {
             let who = match c.contact {
                 apfplan::world::Contact::Obstacle(i) => json!(i),
@@ -335,6 +315,8 @@ pub mod api {
             "time_step": r.time_step,
             "smoothed": r.smoothed,
             "path": r.path.iter().map(|&q| pair(q)).collect::<Vec<_>>(),
+            // A unicycle's heading (rad) at every path point; empty for a holonomic robot.
+            "headings": r.headings,
             "escapes": r.escapes.iter().map(|e| json!({
                 "kind": e.kind.name(), "step": e.step, "stall_point": pair(e.stall_point),
                 "target": pair(e.target), "released_step": e.released_step,
@@ -351,9 +333,10 @@ pub mod api {
         let repeat = req.get("repeat").and_then(Value::as_u64).unwrap_or(1).clamp(1, 10_000);
         with_current(|sc| {
             let (_, p) = params(sc, req)?;
+            let (robot, heading) = sc.robot(&p).map_err(msg)?;
             let mut steps = 0;
             for _ in 0..repeat {
-                steps = plan_in(&sc.world, sc.start, sc.goal, sc.radius, &p).steps;
+                steps = plan_robot(&sc.world, sc.start, heading, sc.goal, &robot, &p).steps;
             }
             Ok(json!({"steps": steps}))
         })
@@ -444,6 +427,8 @@ export! {
     apf_shapes => |r| api::shapes(&r);
     apf_field => |r| api::field(&r);
     apf_to_yaml => |r| api::to_yaml(&r);
+    apf_file => |r| api::add_file(&r);
+    apf_missing => |_| Ok(api::missing());
 }
 
 #[cfg(test)]
@@ -453,7 +438,23 @@ mod tests {
     #[test]
     fn every_bundled_scene_loads_and_plans() {
         assert!(!SCENES.is_empty());
-        for (name, text) in SCENES {
+        let maps = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../python/apfplan/scenarios/maps");
+        for (name, dir, text) in SCENES {
+            if !dir.is_empty() {
+                // A scene on a map loads once the files it asks for are given, as the page
+                // does it: load, fetch what is missing, load again (the map YAML, then its image).
+                let mut given = 0;
+                while api::load(&json!({"text": text})).is_err() {
+                    let missing = api::missing().as_array().unwrap().clone();
+                    assert!(!missing.is_empty(), "{name}");
+                    for path in missing {
+                        let bytes = std::fs::read(maps.join(path.as_str().unwrap())).unwrap();
+                        api::add_file(&json!({"path": path, "bytes": bytes})).unwrap();
+                        given += 1;
+                    }
+                }
+                assert_eq!(given, 2, "{name}: the map YAML and its image");
+            }
             api::load(&json!({"text": text})).unwrap_or_else(|e| panic!("{name}: {e}"));
             let r = api::plan(&json!({"preset": "paper"})).unwrap();
             assert!(r["steps"].as_u64().unwrap() > 0, "{name}");
@@ -469,24 +470,21 @@ mod tests {
     }
 
     fn scene(name: &str) -> Scenario {
-        Scenario::from_text(SCENES.iter().find(|(n, _)| *n == name).unwrap().1).unwrap()
+        Scenario::from_text(SCENES.iter().find(|(n, _, _)| *n == name).unwrap().2).unwrap()
     }
 
     #[test]
     fn settings_are_the_cores() {
+        let text = SCENES.iter().find(|(n, _, _)| *n == "paper-fig3").unwrap().2;
         let sc = scene("paper-fig3");
-        let settings = ["planner.repulsive.gain=5e4", "robot.goal=[390, 290]", "obstacles.0.name=x"].map(String::from);
-        for s in [&settings[..2], &settings[2..]] {
-            match (api::with_settings(&sc, s), sc.with_settings(s)) {
-                (Ok(a), Ok(b)) => assert_eq!(a.to_json(), b.to_json()),
-                (Err(a), Err(b)) => assert_eq!(a.path, b.path, "{a} vs {b}"),
-                (a, b) => panic!("{s:?}: {:?} vs {:?}", a.map(|x| x.to_json()), b.map(|x| x.to_json())),
-            }
-        }
+        let ok = ["planner.repulsive.gain=5e4", "robot.goal=[390, 290]"].map(String::from);
+        assert_eq!(api::load_scenario(text, &ok).unwrap().to_json(), sc.with_settings(&ok).unwrap().to_json());
+        let bad = ["obstacles.0.name=x".to_string()];
+        assert_eq!(api::load_scenario(text, &bad).unwrap_err(), format!("--set {}", sc.with_settings(&bad).unwrap_err()));
     }
 
     #[test]
-    fn overrides_are_the_cores() {
+    fn overrides_are_the_python_bindings() {
         let sc = scene("paper-fig3");
         let cases = [
             json!({"step": 2.5, "repulsive": {"gain": 1e5, "influence": 30.0}, "goal_factor": {"scale": 20.0}}),
@@ -501,17 +499,35 @@ mod tests {
                 assert_eq!(format!("{ours:?}"), format!("{core:?}"), "{preset:?} {o}");
             }
         }
-        for bad in [json!({"stepp": 1}), json!({"repulsive": {"gain": "x"}}), json!({"escape": {"kind": "nope"}})] {
-            let core = apfplan::scenario::from_json_value::<PlannerSpec>(bad.clone(), "planner").and_then(|o| sc.planner_params(None, Some(&o))).unwrap_err();
+        // The same one-line errors as `apfplan.plan(..., overrides)` raises.
+        for (bad, want) in [
+            (json!({"stepp": 1}), "planner.stepp: unknown key `stepp` (did you mean `step`?)"),
+            (json!({"repulsive": {"gain": "x"}}), "planner.repulsive.gain: expected a number, got string \"x\""),
+        ] {
             let ours = api::planner_params(&sc, None, Some(&bad)).unwrap_err();
-            assert_eq!(ours.path, core.path, "{ours} vs {core}");
+            assert_eq!(ours.to_string(), want);
             assert!(ours.line.is_none(), "{ours}");
         }
     }
 
     #[test]
+    fn a_unicycle_plans_with_its_kinematics_and_headings() {
+        let sc = scene("paper-fig3").with_settings(&["robot.kinematics=diff-drive", "robot.max_yaw_rate=60"]).unwrap();
+        let r = api::plan_on(&sc, &json!({"preset": "paper"})).unwrap();
+        let p = sc.planner_params(Some(Preset::Paper), None).unwrap();
+        let (robot, heading) = sc.robot(&p).unwrap();
+        let core = plan_robot(&sc.world, sc.start, heading, sc.goal, &robot, &p);
+        assert_eq!(r["steps"], json!(core.steps));
+        assert_eq!(r["headings"], json!(core.headings));
+        assert_eq!(core.headings.len(), core.path.len());
+        let holonomic = api::plan_on(&scene("paper-fig3"), &json!({"preset": "paper"})).unwrap();
+        assert_eq!(holonomic["headings"], json!([]));
+        assert_ne!(holonomic["path"], r["path"]);
+    }
+
+    #[test]
     fn field_has_three_numbers_per_cell() {
-        api::load(&json!({"text": SCENES[0].1})).unwrap();
+        api::load(&json!({"text": SCENES[0].2})).unwrap();
         let mut out = Vec::new();
         let h = SCENARIO.with(|s| api::field_into(s.borrow().as_ref().unwrap(), &json!({"nx": 20, "ny": 10}), &mut out)).unwrap();
         assert_eq!(out.len(), 600);
