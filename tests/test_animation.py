@@ -320,3 +320,37 @@ def test_the_clock_moves_to_the_corner_that_covers_nothing():
         assert clock.get_position() == (0.01, 0.01) and (clock.get_va(), clock.get_ha()) == ("bottom", "left")
     finally:
         plt.close(fig)
+
+
+def test_a_non_holonomic_robot_is_animated_with_its_heading(monkeypatch, tmp_path) -> None:
+    import matplotlib.pyplot as plt
+
+    from apfplan.plotting import heading_length
+
+    sc = apfplan.load("paper-fig3")
+    dd = sc.with_settings(["robot.kinematics=diff-drive"])
+    figs: list = []
+    real_close = plt.close
+    monkeypatch.setattr(plt, "close", lambda fig=None: figs.append(fig))
+    try:
+        for scene in (dd, sc):
+            r = apfplan.plan(scene)
+            n = animate(scene, [r], str(tmp_path / "h.gif"), fps=2, max_seconds=1.0, size_px=(320, 240))
+            with Image.open(tmp_path / "h.gif") as im:
+                assert im.n_frames == n
+            ax = figs[-1].axes[0]
+            heads = [ln for ln in ax.get_lines() if ln.get_gid() == "heading"]
+            if r.headings is None:
+                assert heads == []
+                continue
+            (head,) = heads
+            # The last frame shows the robot at its last point, the line along its heading there.
+            xs, ys = head.get_data()
+            length = max(2 * scene.robot_radius, heading_length(ax))
+            h = float(r.headings[-1])
+            assert (xs[0], ys[0]) == tuple(r.path[-1])
+            assert xs[1] == pytest.approx(xs[0] + length * math.cos(h)) and ys[1] == pytest.approx(ys[0] + length * math.sin(h))
+        assert len(figs) == 2
+    finally:
+        for f in figs:
+            real_close(f)

@@ -88,11 +88,11 @@ def test_a_diff_drive_robot_keeps_its_limits_every_cycle_and_reaches_fig3(limits
 def test_a_scan_only_robot_escapes_the_u_trap_or_says_why() -> None:
     tr = simulate("u-trap", planner="improved+boundary", sense="scan")
     assert tr.status == "reached"
-    assert tr.escapes and tr.escapes[0][0] == "boundary-following"
+    assert tr.escapes and tr.escapes[0].kind == "boundary-following"
     assert min(tr.clearance) > 0
     tr = simulate("u-trap", planner="paper", sense="scan")
     assert tr.status == "local_minimum"
-    assert tr.escapes and tr.escapes[0][0] == "virtual-target"
+    assert tr.escapes and tr.escapes[0].kind == "virtual-target"
 
 
 def test_sensed_shapes_with_velocities_and_noise_are_seeded() -> None:
@@ -165,8 +165,75 @@ def test_simulate_writes_csv_json_and_a_plot(tmp_path, capsys) -> None:
     ("--set", "robot.max_speed=-1", "--kinematics", "diff-drive"),
     ("--set", "robot.max_accel=1"),
     ("-o", "out.txt"),
+    ("--animation", "out.avi"),
+    ("--plot", "out.gif"),
+    ("--personal-space", "-1"),
+    ("--personal-space", "nan"),
+    ("--personal-space", "wide"),
 ])
 def test_simulate_bad_arguments_are_one_line_errors(capsys, args: tuple[str, ...]) -> None:
     line = assert_usage_error(*run(capsys, "simulate", "paper-fig3", *args))
     if "robot." in " ".join(args):
         assert "robot.max_" in line
+
+
+def test_simulate_writes_a_plot_and_an_animation_as_plot_and_animate_do(tmp_path, capsys) -> None:
+    from PIL import Image
+
+    from apfplan.animation import frame_times
+
+    png, gif = tmp_path / "s.png", tmp_path / "s.gif"
+    rc, out, err = run(capsys, "simulate", "paper-fig3", "--kinematics", "diff-drive", "--plot", png, "--animation", gif)
+    assert rc == 0, err
+    tr = simulate("paper-fig3", kinematics="diff-drive")
+    assert tr.reached and tr.planner == "paper"
+    n = len(frame_times([tr], 20, 10.0))
+    assert n == math.ceil(min(tr.steps * tr.period, 10.0) * 20) + 1
+    with Image.open(gif) as im:
+        assert im.format == "GIF" and im.n_frames == n
+    with Image.open(png) as im:
+        assert im.format == "PNG" and im.size == (1250, 800)
+    assert f"wrote {gif} ({n} frames)" in out and f"wrote {png} (the plot)" in out
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.gif", "s.png"]  # written atomically: no temporary left
+
+
+def test_a_refused_animation_writes_nothing_and_runs_nothing(tmp_path, capsys) -> None:
+    gif = tmp_path / "x.gif"
+    gif.write_bytes(b"old")
+    line = assert_usage_error(*run(capsys, "simulate", "paper-fig3", "--animation", tmp_path / "x.avi", "--plot", tmp_path / "p.png"))
+    assert "--animation" in line and ".gif or .mp4" in line
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["x.gif"] and gif.read_bytes() == b"old"
+
+
+def _intrusions(sc: apfplan.Scenario, path: np.ndarray, dt: float, radius: float) -> int:
+    """Path points with a present agent's disc closer than ``radius`` to the robot's (every
+    obstacle of the crowd scene is an agent disc)."""
+    inside = 0
+    for k, p in enumerate(path):
+        t = k * dt
+        d = min((math.dist(p, g.center) - g.radius - sc.robot_radius for g, here in zip(sc.obstacles_at(t), sc.present_at(t)) if here),
+                default=math.inf)
+        inside += d < radius
+    return inside
+
+
+def test_personal_space_sets_the_simulated_crowd_metrics(capsys) -> None:
+    sc = apfplan.load("crowd")
+    tr = simulate(sc)
+    m = tr.crowd
+    assert m is not None and m.agents == 24 and m.personal_space == apfplan.DEFAULT_PERSONAL_SPACE
+    assert m.intrusion_steps == _intrusions(sc, tr.path, tr.period, 0.5)
+    assert m.intrusion_fraction == pytest.approx(m.intrusion_steps / len(tr.t))
+    assert (m.time_to_goal is not None) == tr.reached
+    wide = _intrusions(sc, tr.path, tr.period, 2.0)
+    assert wide > m.intrusion_steps  # the radius matters on this run
+    rc, out, err = run(capsys, "simulate", "crowd", "--json", "--personal-space", "2")
+    assert rc in (0, 1), err
+    crowd = json.loads(out)["crowd"]
+    assert crowd["personal_space"] == 2.0 and crowd["intrusion_steps"] == wide
+    assert crowd["intrusion_fraction"] == pytest.approx(wide / len(tr.t)) != m.intrusion_fraction
+    rc, out, err = run(capsys, "simulate", "crowd", "--personal-space", "2")
+    assert f"inside 2 personal space {wide * tr.period:.3f} s" in out
+    assert simulate("paper-fig3").crowd is None
+    with pytest.raises(ValueError, match="personal_space"):
+        simulate(sc, personal_space=-1.0)

@@ -259,3 +259,21 @@ def test_the_bundled_crowd_is_the_synthetic_crowd_imported():
     r = apfplan.plan(sc, planner="paper")
     m = r.crowd_metrics()
     assert r.reached and m is not None and m.min_separation is not None and m.min_separation > 0
+
+
+def test_bench_personal_space_sets_the_crowd_columns(tmp_path, capsys):
+    import csv
+
+    m = {ps: apfplan.plan("crowd", planner="paper").crowd_metrics(ps) for ps in (0.5, 2.0)}
+    assert m[0.5] is not None and m[2.0] is not None and m[2.0].intrusion_fraction > m[0.5].intrusion_fraction
+    for ps, args in ((0.5, []), (2.0, ["--personal-space", "2"])):
+        out = tmp_path / f"rows-{ps}.csv"
+        assert main(["bench", "crowd", "-p", "paper", "-o", str(out), *args]) == 0
+        (row,) = list(csv.DictReader(out.open()))
+        assert float(row["intrusion_fraction"]) == pytest.approx(m[ps].intrusion_fraction)
+        assert float(row["intrusion_time"]) == pytest.approx(m[ps].intrusion_time)
+    capsys.readouterr()
+    for bad in ("-0.5", "inf", "x"):
+        assert main(["bench", "crowd", "-p", "paper", "--personal-space", bad]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and "--personal-space" in err

@@ -386,3 +386,40 @@ def test_the_plan_command_names_the_bounds_and_the_robot_when_it_collides_with_t
     line = [ln.strip() for ln in capsys.readouterr().out.splitlines() if "collided" in ln]
     assert line == [f"collided with the workspace bounds [{x0:g}, {y0:g}] to [{x1:g}, {y1:g}] at step {hit.step} "
                     f"(t = {hit.time:.3f} s), robot at ({hit.point[0]:.3f}, {hit.point[1]:.3f})"]
+
+
+def _heading_quivers(ax) -> list:
+    return [c for c in ax.collections if c.get_gid() == "heading"]
+
+
+def test_heading_arrows_only_for_a_non_holonomic_robot() -> None:
+    import matplotlib.pyplot as plt
+
+    from apfplan.plotting import HEADING_ARROWS, heading_length
+    from apfplan.simulation import simulate
+
+    sc = apfplan.load("paper-fig3")
+    dd = sc.with_settings(["robot.kinematics=diff-drive"])
+    holo, uni = apfplan.plan(sc), apfplan.plan(dd)
+    assert holo.headings is None and uni.headings is not None and len(uni.headings) == len(uni.path)
+    for run_ in (uni, simulate(dd)):
+        fig = plot_plans(dd, [run_])
+        try:
+            ax = fig.axes[0]
+            (q,) = _heading_quivers(ax)
+            n = len(run_.path)
+            idx = sorted(set(range(0, n, max(1, n // HEADING_ARROWS))) | {n - 1})
+            assert np.array_equal(q.get_offsets(), run_.path[idx])
+            h = np.asarray(run_.headings)[idx]
+            u, v = np.asarray(q.U), np.asarray(q.V)
+            assert np.allclose(np.hypot(u, v), heading_length(ax))
+            assert np.allclose(np.cos(h), u / np.hypot(u, v)) and np.allclose(np.sin(h), v / np.hypot(u, v))
+            assert "heading" in ax.get_legend_handles_labels()[1]
+        finally:
+            plt.close(fig)
+    for run_ in (holo, simulate(sc)):
+        fig = plot_plans(sc, [run_])
+        try:
+            assert _heading_quivers(fig.axes[0]) == [] and "heading" not in fig.axes[0].get_legend_handles_labels()[1]
+        finally:
+            plt.close(fig)

@@ -10,11 +10,12 @@ from typing import Any, Callable
 
 import numpy as np
 
-from .planning import PlanResult
 from .plotting import (
     MOVING_FACE,
+    Run,
     draw_scenario,
     figure,
+    heading_length,
     plain_text,
     planner_color,
     planner_style,
@@ -30,7 +31,7 @@ class WriterUnavailable(RuntimeError):
     """Neither Pillow (GIF) nor imageio-ffmpeg (MP4) can write the requested file."""
 
 
-def frame_times(results: Sequence[PlanResult], fps: int, max_seconds: float) -> np.ndarray:
+def frame_times(results: Sequence[Run], fps: int, max_seconds: float) -> np.ndarray:
     """World times of the frames: the whole run, in real time when it is shorter than
     ``max_seconds``, otherwise subsampled so the animation lasts ``max_seconds``; one frame
     more to show the end."""
@@ -169,7 +170,7 @@ def place_in_free_corner(text: Any, ax: Any, patches: Sequence[Any], tracks: Ite
 
 def animate(
     scenario: Scenario,
-    results: Sequence[PlanResult],
+    results: Sequence[Run],
     output: str,
     fps: int = 20,
     max_seconds: float = 10.0,
@@ -213,6 +214,9 @@ def animate(
     track_lines = {i: ax.plot([], [], ":", color=MOVING_FACE, lw=1.2, zorder=2)[0] for i in moving}
     dynamic.extend(track_lines.values())
     robots = []
+    # A non-holonomic robot carries a heading line from its centre: a robot diameter long, or
+    # the plots' heading mark where the robot is small on the map.
+    heading_len = max(2.0 * scenario.robot_radius, heading_length(ax))
     for j, r in enumerate(results):
         col = planner_color(r.planner, j)
         line = ax.plot([], [], planner_style(r.planner, j), color=col, lw=max(1.4, 3.0 - 1.0 * j), zorder=4,
@@ -224,7 +228,11 @@ def animate(
         segs = [(e.step, e.released_step if e.released_step is not None else r.steps,
                  ax.plot([], [], ":" if e.kind == "boundary-following" else "-.", color="k", lw=1.6, zorder=5)[0])
                 for e in ([] if r.smoothed else r.escapes) if e.kind in ("boundary-following", "random-walk")]
-        robots.append((r, line, dot, vt, segs))
+        head = None
+        if r.headings is not None:
+            head = ax.plot([], [], "-", color="k", lw=2.2, zorder=6.5, solid_capstyle="round", gid="heading")[0]
+            dynamic.append(head)
+        robots.append((r, line, dot, vt, segs, head))
         dynamic.extend((line, dot, vt, *(g for _, _, g in segs)))
     clock = ax.text(0.01, 0.99, "", transform=ax.transAxes, va="top", ha="left", fontsize=10, zorder=10,
                     family="monospace", multialignment="left", bbox=dict(fc="white", ec="0.7", alpha=0.85))
@@ -261,13 +269,16 @@ def animate(
             for i in moving:
                 track_lines[i].set_data(tracks[i][: frame + 1, 0], tracks[i][: frame + 1, 1])
             lines = []
-            for r, line, dot, vt, segs in robots:
+            for r, line, dot, vt, segs, head in robots:
                 k = min(len(r.path) - 1, int(round(t / r.time_step)))
                 line.set_data(r.path[: k + 1, 0], r.path[: k + 1, 1])
                 for a, b, seg in segs:
                     part = r.path[a : min(b, k) + 1] if k >= a else r.path[:0]
                     seg.set_data(part[:, 0], part[:, 1])
                 dot.set_data([r.path[k, 0]], [r.path[k, 1]])
+                if head is not None and r.headings is not None:
+                    (x, y), h = r.path[k], float(r.headings[k])
+                    head.set_data([x, x + heading_len * math.cos(h)], [y, y + heading_len * math.sin(h)])
                 # Virtual targets while active; virtual obstacles once placed (they stay).
                 active = [e.target for e in r.escapes if e.step <= k and (e.kind == "virtual-obstacle" or (
                     e.kind == "virtual-target" and (e.released_step is None or e.released_step > k)))]

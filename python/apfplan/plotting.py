@@ -3,17 +3,44 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
 from .catalogue import DEFAULT_PRESET, PRESETS
-from .planning import PlanResult, field_at, potential
+from .planning import CollisionInfo, Escape, field_at, potential
 from .scenario import CircleGeometry, Scenario
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
+
+
+class Run(Protocol):
+    """What the pictures draw of a run: a :class:`~apfplan.PlanResult`, or a closed-loop
+    simulation's :class:`~apfplan.simulation.Trajectory` (point k at time k·``time_step``)."""
+
+    @property
+    def planner(self) -> str | None: ...
+    @property
+    def status(self) -> str: ...
+    @property
+    def steps(self) -> int: ...
+    @property
+    def path(self) -> np.ndarray: ...
+    @property
+    def headings(self) -> np.ndarray | None: ...
+    @property
+    def time_step(self) -> float: ...
+    @property
+    def escapes(self) -> Sequence[Escape]: ...
+    @property
+    def smoothed(self) -> bool: ...
+    @property
+    def guide(self) -> np.ndarray: ...
+    @property
+    def collision(self) -> CollisionInfo | None: ...
+    def collision_text(self, scenario: Scenario | None = None) -> str: ...
 
 #: One colour and line style per preset of the core's catalogue, stable across pictures and
 #: distinct for every preset.
@@ -221,7 +248,7 @@ def field_colorbar(ax: Axes, filled: Any, scenario: Scenario, planner: str | Non
     return cb
 
 
-def plan_end_time(results: Sequence[PlanResult]) -> float:
+def plan_end_time(results: Sequence[Run]) -> float:
     """World time (seconds) of the last point of the longest of ``results``."""
     return max(((len(r.path) - 1) * r.time_step for r in results), default=0.0)
 
@@ -258,7 +285,7 @@ ESCAPE_STYLE = {
 }
 
 
-def escape_segments(result: PlanResult) -> list[tuple[str, np.ndarray]]:
+def escape_segments(result: Run) -> list[tuple[str, np.ndarray]]:
     """``[(kind, points)]``: the parts of the path that boundary following and random walks
     walked (empty for a smoothed path, whose steps no longer match the walk)."""
     if result.smoothed:
@@ -281,12 +308,12 @@ def _once(ax: Axes, label: str) -> str | None:
     return label
 
 
-def collision_text(result: PlanResult, scenario: Scenario | None = None) -> str:
+def collision_text(result: Run, scenario: Scenario | None = None) -> str:
     """What the plan collided with: :meth:`PlanResult.collision_text`."""
     return result.collision_text(scenario)
 
 
-def draw_result(ax: Axes, result: PlanResult, color: str, label: str | None = None, index: int = 0, style: str | None = None,
+def draw_result(ax: Axes, result: Run, color: str, label: str | None = None, index: int = 0, style: str | None = None,
                 scenario: Scenario | None = None) -> Any:
     """One plan on ``ax``: the path in ``color`` and line style ``style`` (default the
     preset's own, :func:`planner_style`), labelled ``"<label or planner>: <status> (<n>
@@ -309,6 +336,7 @@ def draw_result(ax: Axes, result: PlanResult, color: str, label: str | None = No
         ax.plot(result.guide[:, 0], result.guide[:, 1], "-", color="0.45", lw=0.9, zorder=3, label=_once(ax, "global path (guided)"))
     (line,) = ax.plot(p[:, 0], p[:, 1], style or planner_style(result.planner, index), color=color, lw=max(1.4, 3.4 - 1.2 * index),
                       zorder=4 + 0.1 * index, label=plain_text(f"{text}: {result.status} ({result.steps} steps)"))
+    draw_headings(ax, result, color)
     for kind, seg in escape_segments(result):
         ax.plot(seg[:, 0], seg[:, 1], ":" if kind == "boundary-following" else "-.", color="k", lw=1.6, zorder=5, label=_once(ax, kind))
     for e in result.escapes:
@@ -322,6 +350,32 @@ def draw_result(ax: Axes, result: PlanResult, color: str, label: str | None = No
         ax.plot(*c.point, marker="X", ms=11, color="#e41a1c", mec="k", zorder=7, ls="none",
                 label=plain_text(f"collision of {text} with {collision_text(result, scenario)} (t = {c.time:.3g} s)"))
     return line
+
+
+#: Heading arrows along a non-holonomic robot's path: about this many per path.
+HEADING_ARROWS = 24
+
+
+def heading_length(ax: Axes) -> float:
+    """The length (data units) of a heading mark on ``ax``: 3 % of the larger side of its view."""
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    return 0.03 * max(abs(x1 - x0), abs(y1 - y0))
+
+
+def draw_headings(ax: Axes, result: Run, color: str, arrows: int = HEADING_ARROWS) -> Any:
+    """Arrows along the path of a non-holonomic robot (``result.headings`` not None) at every
+    ``len(path) // arrows``-th point and at the last, each pointing along the robot's heading
+    there (gid ``"heading"``, one ``heading`` legend entry); None, and nothing drawn, for a
+    holonomic robot."""
+    h, p = result.headings, result.path
+    if h is None or not len(p):
+        return None
+    idx = np.unique(np.append(np.arange(0, len(p), max(1, len(p) // arrows)), len(p) - 1))
+    size = heading_length(ax)
+    q = ax.quiver(p[idx, 0], p[idx, 1], size * np.cos(h[idx]), size * np.sin(h[idx]), color=color, angles="xy", scale_units="xy",
+                  scale=1.0, pivot="tail", width=0.0018, headwidth=5, headlength=6, alpha=0.85, zorder=5.5, label=_once(ax, "heading"))
+    q.set_gid("heading")
+    return q
 
 
 def figure(size_px: tuple[int, int] = (1000, 800), dpi: int = 100, ncols: int = 1) -> tuple[Figure, list[Axes]]:
@@ -346,7 +400,7 @@ LEGEND_OUTSIDE: dict[str, Any] = dict(loc="upper left", bbox_to_anchor=(1.01, 1.
 
 def plot_plans(
     scenario: Scenario,
-    results: Sequence[PlanResult],
+    results: Sequence[Run],
     field_planner: str | None = None,
     show_field: bool = False,
     size_px: tuple[int, int] | None = None,
@@ -398,7 +452,7 @@ def save(fig: Figure, path: str, dpi: int = 100) -> None:
 
 def plot_snapshots(
     scenario: Scenario,
-    results: Sequence[PlanResult],
+    results: Sequence[Run],
     times: Sequence[float],
     size_px: tuple[int, int] = (1500, 520),
     dpi: int = 100,

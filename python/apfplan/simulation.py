@@ -3,19 +3,23 @@ the robot senses the scenario's world at that time (its shapes with their veloci
 simulated laser scan ray-cast in the core), the controller commands a velocity, and the plant
 executes it for one period — exactly (``noise=0``: the pose the controller predicted), or with
 seeded relative actuation noise (speed and yaw rate each × (1 + σ·N(0, 1)), a unicycle's arc
-integrated exactly). The plant checks the real clearance after every cycle."""
+integrated exactly). The plant checks the real clearance after every cycle.
+
+A :class:`Trajectory` draws like a plan: :func:`apfplan.plotting.plot_plans` and
+:func:`apfplan.animation.animate` take it beside or instead of :class:`~apfplan.PlanResult`
+(``apfplan simulate --plot/--animation``)."""
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import asdict, astuple, dataclass, field
 from typing import Any
 
 import numpy as np
 
 from . import _core
 from .control import Controller, Scan
-from .planning import ScenarioLike, as_scenario
+from .planning import DEFAULT_PERSONAL_SPACE, CollisionInfo, CrowdMetrics, Escape, ScenarioLike, _planner_name, as_scenario
 from .scenario import CircleGeometry, Scenario
 
 __all__ = ["SENSE_MODES", "Trajectory", "simulate"]
@@ -31,7 +35,8 @@ _FINAL = ("reached", "collision", "local_minimum", "unreachable", "max_steps")
 class Trajectory:
     """One closed-loop run: per cycle k (time ``t[k]``) the pose, the command executed from
     it (``speed``, ``yaw_rate``), the controller's status and the true clearance; the last row
-    is the final pose (its command zero)."""
+    is the final pose (its command zero). ``planner`` is the preset's name; ``crowd`` the
+    run's :class:`~apfplan.CrowdMetrics` among the moving obstacles (None without any)."""
 
     scenario: str
     planner: str | None
@@ -49,11 +54,44 @@ class Trajectory:
     yaw_rate: list[float] = field(default_factory=list)
     control: list[str] = field(default_factory=list)
     clearance: list[float] = field(default_factory=list)
-    escapes: list[Any] = field(default_factory=list)
+    escapes: list[Escape] = field(default_factory=list)
+    crowd: CrowdMetrics | None = None
 
     @property
     def reached(self) -> bool:
         return self.status == "reached"
+
+    # What the pictures read of a run (apfplan.plotting.Run), as a PlanResult has it.
+    @property
+    def time_step(self) -> float:
+        """Seconds per row: the control period."""
+        return self.period
+
+    @property
+    def steps(self) -> int:
+        return max(len(self.t) - 1, 0)
+
+    @property
+    def headings(self) -> np.ndarray | None:
+        """The heading (rad) at each row of a non-holonomic robot, None for a holonomic one."""
+        return None if self.kinematics == "holonomic" else np.asarray(self.heading, dtype=float)
+
+    smoothed = False
+
+    @property
+    def guide(self) -> np.ndarray:
+        return np.zeros((0, 2))
+
+    @property
+    def collision(self) -> CollisionInfo | None:
+        """Where the plant found the robot in contact (the last row), or None; ``obstacle`` is
+        ``"contact"``: the plant's clearance check does not say with what."""
+        if self.status != "collision" or not self.t:
+            return None
+        return CollisionInfo("contact", self.steps, self.t[-1], (self.x[-1], self.y[-1]))
+
+    def collision_text(self, scenario: Scenario | None = None) -> str:
+        return "" if self.collision is None else "an obstacle or the bounds"
 
     @property
     def path(self) -> np.ndarray:
@@ -78,7 +116,8 @@ class Trajectory:
             "period": self.period, "noise": self.noise, "seed": self.seed, "status": self.status, "reached": self.reached,
             "steps": max(len(self.t) - 1, 0), "time": self.t[-1] if self.t else 0.0, "path_length": self.path_length,
             "min_clearance": num(self.min_clearance),
-            "escapes": [list(e) for e in self.escapes],
+            "escapes": [list(astuple(e)) for e in self.escapes],
+            "crowd": None if self.crowd is None else asdict(self.crowd),
             "trajectory": {"t": self.t, "x": self.x, "y": self.y, "heading": self.heading, "speed": self.speed,
                            "yaw_rate": self.yaw_rate, "status": self.control, "clearance": [num(c) for c in self.clearance]},
         }
@@ -150,13 +189,16 @@ def _arc(p: np.ndarray, h: float, v: float, w: float, tau: float) -> tuple[np.nd
 
 def simulate(scenario: ScenarioLike, *, planner: str | None = None, kinematics: str | None = None, sense: str = "shapes",
              rate: float | None = None, noise: float = 0.0, seed: int = 0, beams: int = 360, range_max: float | None = None,
-             max_cycles: int | None = None) -> Trajectory:
+             max_cycles: int | None = None, personal_space: float = DEFAULT_PERSONAL_SPACE) -> Trajectory:
     """Run the controller closed-loop on ``scenario`` (module doc) until it reaches the goal,
-    gives up, collides, or ``max_cycles`` (default: the planner's ``max_steps`` + 1) pass."""
+    gives up, collides, or ``max_cycles`` (default: the planner's ``max_steps`` + 1) pass; the
+    crowd metrics count intrusions into ``personal_space`` (scene units, default 0.5)."""
     if sense not in SENSE_MODES:
         raise ValueError(f"sense: expected one of {', '.join(SENSE_MODES)}, got {sense!r}")
     if not (noise >= 0.0 and math.isfinite(noise)):
         raise ValueError(f"noise: must be a finite number >= 0, got {noise}")
+    if not (personal_space >= 0.0 and math.isfinite(personal_space)):
+        raise ValueError(f"personal_space: must be a finite number >= 0, got {personal_space}")
     sc = as_scenario(scenario)
     if kinematics is not None:
         sc = sc.with_settings([f"robot.kinematics={kinematics}"])
@@ -168,7 +210,7 @@ def simulate(scenario: ScenarioLike, *, planner: str | None = None, kinematics: 
     dt = ctl.period
     rmax = float(range_max) if range_max is not None else 0.25 * float(np.linalg.norm(sc.bounds[1] - sc.bounds[0]))
     rng = np.random.default_rng(seed)
-    out = Trajectory(sc.name, planner, ctl.kinematics, sense, dt, noise, seed)
+    out = Trajectory(sc.name, _planner_name(sc, planner), ctl.kinematics, sense, dt, noise, seed)
     p, h, vel, w = np.asarray(sc.start, dtype=float), _initial_heading(sc), np.zeros(2), 0.0
     cycles = max_cycles if max_cycles is not None else int(sc.planner_params(planner)["max_steps"]) + 1
     angle_min, inc = -math.pi, 2.0 * math.pi / beams
@@ -202,5 +244,8 @@ def simulate(scenario: ScenarioLike, *, planner: str | None = None, kinematics: 
         # The velocity now: a unicycle's points along its heading at the end of the arc.
         vel = np.asarray(o.velocity, dtype=float) if ctl.kinematics == "holonomic" else o.speed * np.array([math.cos(h), math.sin(h)])
         w = o.yaw_rate
-    out.escapes = ctl.escapes()
+    out.escapes = [Escape(*e) for e in ctl.escapes()]
+    if out.t:
+        d = _core.path_crowd_metrics(sc._core, out.path, dt, out.reached, float(personal_space))
+        out.crowd = None if d is None else CrowdMetrics(**d)
     return out

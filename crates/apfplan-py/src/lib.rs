@@ -520,11 +520,42 @@ fn path_metrics<'py>(py: Python<'py>, scenario: &CoreScenario, path: PyReadonlyA
 #[pyfunction]
 #[pyo3(signature = (scenario, plan, personal_space=0.5))] // apfplan::metrics::DEFAULT_PERSONAL_SPACE
 fn crowd_metrics<'py>(py: Python<'py>, scenario: &CoreScenario, plan: &CorePlan, personal_space: f64) -> PyResult<Option<Bound<'py, pyo3::types::PyDict>>> {
+    check_personal_space(personal_space)?;
+    let sc = &scenario.inner;
+    crowd_dict(py, apfplan::metrics::crowd_metrics(&plan.r, &sc.world, sc.goal, sc.radius, personal_space))
+}
+
+/// The crowd metrics of a run given as its points (N×2, point k at time k·`time_step`: a
+/// closed-loop simulation) in `scenario`'s world; `reached`: whether it ended at the goal.
+/// The dict of `crowd_metrics`, or None in a scenario without moving obstacles.
+#[pyfunction]
+#[pyo3(signature = (scenario, path, time_step, reached, personal_space=0.5))]
+fn path_crowd_metrics<'py>(
+    py: Python<'py>,
+    scenario: &CoreScenario,
+    path: PyReadonlyArray2<'py, f64>,
+    time_step: f64,
+    reached: bool,
+    personal_space: f64,
+) -> PyResult<Option<Bound<'py, pyo3::types::PyDict>>> {
+    check_personal_space(personal_space)?;
+    if !(time_step.is_finite() && time_step > 0.0) {
+        return Err(PyValueError::new_err(format!("time_step must be a finite number > 0, got {time_step}")));
+    }
+    let pts = points_of(&path)?;
+    let sc = &scenario.inner;
+    crowd_dict(py, apfplan::metrics::path_crowd_metrics(&pts, time_step, reached, &sc.world, sc.goal, sc.radius, personal_space))
+}
+
+fn check_personal_space(personal_space: f64) -> PyResult<()> {
     if !(personal_space.is_finite() && personal_space >= 0.0) {
         return Err(PyValueError::new_err(format!("personal_space must be a finite number >= 0, got {personal_space}")));
     }
-    let sc = &scenario.inner;
-    let Some(m) = apfplan::metrics::crowd_metrics(&plan.r, &sc.world, sc.goal, sc.radius, personal_space) else { return Ok(None) };
+    Ok(())
+}
+
+fn crowd_dict(py: Python<'_>, m: Option<apfplan::metrics::CrowdMetrics>) -> PyResult<Option<Bound<'_, pyo3::types::PyDict>>> {
+    let Some(m) = m else { return Ok(None) };
     let d = pyo3::types::PyDict::new(py);
     d.set_item("agents", m.agents)?;
     d.set_item("min_separation", m.min_separation)?;
@@ -665,6 +696,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(path_metrics, m)?)?;
     m.add_function(wrap_pyfunction!(is_free, m)?)?;
     m.add_function(wrap_pyfunction!(crowd_metrics, m)?)?;
+    m.add_function(wrap_pyfunction!(path_crowd_metrics, m)?)?;
     m.add_function(wrap_pyfunction!(present_at, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -2,7 +2,7 @@
 //! ([`crowd`]).
 
 mod crowd;
-pub use crowd::{crowd_metrics, path_irregularity, CrowdMetrics, DEFAULT_PERSONAL_SPACE};
+pub use crowd::{crowd_metrics, path_crowd_metrics, path_irregularity, CrowdMetrics, DEFAULT_PERSONAL_SPACE};
 
 use crate::geometry::Vec2;
 use crate::world::World;

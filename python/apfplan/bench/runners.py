@@ -14,7 +14,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .. import _core
-from ..planning import PlanResult, plan_many
+from ..planning import DEFAULT_PERSONAL_SPACE, PlanResult, plan_many
 from ..scenario import Scenario, ScenarioError
 from .sets import GRID_PLANNERS, MAX_JOBS, OMPL_PLANNERS, Item, check_planners, ompl_available
 from .store import COLUMNS, ResultsStore
@@ -48,9 +48,10 @@ def _num(v: Any) -> Any:
     return "" if v is None or (isinstance(v, float) and not math.isfinite(v)) else v
 
 
-def _crowd(row: Row, r: PlanResult) -> Row:
-    """The row with the plan's crowd metrics (default personal space), where it has agents."""
-    m = r.crowd_metrics()
+def _crowd(row: Row, r: PlanResult, personal_space: float = DEFAULT_PERSONAL_SPACE) -> Row:
+    """The row with the plan's crowd metrics (intrusions into ``personal_space``), where it
+    has agents."""
+    m = r.crowd_metrics(personal_space)
     if m is not None:
         row.update(min_separation=_num(m.min_separation), intrusion_time=_num(m.intrusion_time),
                    intrusion_fraction=_num(m.intrusion_fraction), time_to_goal=_num(m.time_to_goal),
@@ -58,10 +59,10 @@ def _crowd(row: Row, r: PlanResult) -> Row:
     return row
 
 
-def run_apf(items: Sequence[Item], planner: str, jobs: int) -> list[Row]:
+def run_apf(items: Sequence[Item], planner: str, jobs: int, personal_space: float = DEFAULT_PERSONAL_SPACE) -> list[Row]:
     results = plan_many([it.scenario for it in items], planner=planner, jobs=jobs)
     return [_crowd(_row(it, planner, r.status, r.path, r.compute_time_s, r.steps, len(r.escapes),
-                        r.min_clearance if it.scenario.moving else None), r) for it, r in zip(items, results)]
+                        r.min_clearance if it.scenario.moving else None), r, personal_space) for it, r in zip(items, results)]
 
 
 def run_grid(item: Item, planner: str) -> Row:
@@ -122,24 +123,24 @@ def run_ompl(item: Item, planner: str, time_limit: float = 0.1) -> Row:
     return _row(item, planner, "reached" if ok else "collision", path, secs, steps=len(path) - 1)
 
 
-def run_chunk(items: Sequence[Item], planner: str, jobs: int) -> list[Row]:
+def run_chunk(items: Sequence[Item], planner: str, jobs: int, personal_space: float = DEFAULT_PERSONAL_SPACE) -> list[Row]:
     if planner in GRID_PLANNERS:
         return [run_grid(it, planner) for it in items]
     if planner in OMPL_PLANNERS:
         return [run_ompl(it, planner) for it in items]
-    return run_apf(items, planner, jobs)
+    return run_apf(items, planner, jobs, personal_space)
 
 
 def _abs_dir(d: str | None) -> str | None:
     return None if d is None else str(Path(d).resolve())
 
 
-def _dask_task(payload: list[tuple[Any, ...]], planner: str) -> list[Row]:
+def _dask_task(payload: list[tuple[Any, ...]], planner: str, personal_space: float = DEFAULT_PERSONAL_SPACE) -> list[Row]:
     """Runs on a Dask worker: scenarios travel as YAML text with their item fields, and the
     absolute directory their map files are read from (the workers must see those files)."""
     items = [Item(i, fam, Scenario.from_text(text, base_dir=base), seed, index, lo, hi, params)
              for i, fam, text, base, seed, index, lo, hi, params in payload]
-    return run_chunk(items, planner, 1)
+    return run_chunk(items, planner, 1, personal_space)
 
 
 @dataclass(frozen=True)
@@ -161,11 +162,12 @@ def sweep(
     dask: str | None = None,
     chunk: int = 64,
     progress: Callable[[int, int], Any] | None = None,
+    personal_space: float = DEFAULT_PERSONAL_SPACE,
 ) -> SweepResult:
     """Run every planner on every item, streaming rows to ``output`` (CSV, or Parquet when the
     sweep completes) as chunks finish. The output is locked while the sweep runs. With
     ``resume``, runs already in ``output`` are skipped (a row cut by an interruption is run
-    again)."""
+    again). The crowd columns count intrusions into ``personal_space`` (scene units)."""
     planners = check_planners(planners)
     skipped = tuple(p for p in planners if p in OMPL_PLANNERS and not ompl_available())
     planners = [p for p in planners if p not in skipped]
@@ -179,9 +181,9 @@ def sweep(
         tasks = [(p, its[i:i + chunk]) for p, its in todo for i in range(0, len(its), chunk)]
         results: Iterator[tuple[str, list[Row]]]
         if dask:
-            results = _run_dask(tasks, dask)
+            results = _run_dask(tasks, dask, personal_space)
         else:
-            results = ((p, run_chunk(c, p, jobs)) for p, c in tasks)
+            results = ((p, run_chunk(c, p, jobs, personal_space)) for p, c in tasks)
         for _, new in results:
             rows.extend(new)
             if store is not None:
@@ -211,7 +213,7 @@ def dask_workers(address: str) -> int | None:
     return n
 
 
-def _run_dask(tasks: list[tuple[str, list[Item]]], address: str) -> Iterator[tuple[str, list[Row]]]:
+def _run_dask(tasks: list[tuple[str, list[Item]]], address: str, personal_space: float) -> Iterator[tuple[str, list[Row]]]:
     n = dask_workers(address)
     try:
         from dask.distributed import Client, LocalCluster, as_completed
@@ -228,7 +230,7 @@ def _run_dask(tasks: list[tuple[str, list[Item]]], address: str) -> Iterator[tup
         for p, c in tasks:
             payload = [(it.id, it.family, it.scenario.to_yaml(), _abs_dir(it.scenario.base_dir), it.seed, it.index,
                         it.optimal_length, it.optimal_upper, it.params) for it in c]
-            futures[client.submit(_dask_task, payload, p, pure=False)] = p
+            futures[client.submit(_dask_task, payload, p, personal_space, pure=False)] = p
         for fut in as_completed(futures):
             yield futures[fut], fut.result()
     finally:

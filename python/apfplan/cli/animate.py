@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 from ..scenario import ScenarioError
 
 if TYPE_CHECKING:
-    from ..planning import PlanResult
+    from ..plotting import Run
     from ..scenario import Scenario
 
 from ._common import EXIT_OK, UsageError, fps, load_scenario, planner_args, refuse_inputs, safe, scenario_args, scenario_inputs, seconds, size
@@ -30,7 +30,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     q.set_defaults(run=run)
 
 
-def check_duration(sc: Scenario, results: Sequence[PlanResult]) -> None:
+def check_duration(sc: Scenario, results: Sequence[Run]) -> None:
     """The run's world time must be a finite number of seconds (a huge ``time_step`` times the
     steps overflows): frame times are computed from it."""
     for r in results:

@@ -6,7 +6,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from ._common import EXIT_OK, UsageError, count_type, dask_address, jobs_type, planners, safe, seed
+from ..planning import DEFAULT_PERSONAL_SPACE
+from ._common import EXIT_OK, UsageError, bounded_float, count_type, dask_address, jobs_type, planners, safe, seed
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -20,6 +21,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     q.add_argument("-o", "--output", help="results.csv or results.parquet (rows are written as runs finish)")
     q.add_argument("-O", "--report-dir", dest="report_dir", help="with `bench report`: directory for plots and summary.md")
     q.add_argument("--resume", action="store_true", help="continue an interrupted sweep in --output")
+    q.add_argument("--personal-space", type=bounded_float("--personal-space", 0, 1e6), default=DEFAULT_PERSONAL_SPACE, metavar="R",
+                   help=f"personal-space radius of the crowd columns (intrusion_time, intrusion_fraction; default {DEFAULT_PERSONAL_SPACE:g})")
     q.add_argument("--dask", metavar="ADDRESS", type=dask_address, help="run on a Dask cluster (scheduler address, or local:N)")
     q.set_defaults(run=run)
 
@@ -50,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
                   transient=True, console=err, disable=not err.is_terminal) as bar:
         task = bar.add_task("sweep", total=None)
         result = harness.sweep(items, planners_, args.output, jobs=args.jobs, resume=args.resume, dask=args.dask,
-                               progress=lambda i, n: bar.update(task, completed=i, total=n))
+                               progress=lambda i, n: bar.update(task, completed=i, total=n), personal_space=args.personal_space)
     harness.print_summary(harness.summarize(result.rows))
     if args.output:
         print(f"{len(result.rows)} rows in {safe(args.output)}")

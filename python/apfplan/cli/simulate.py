@@ -1,5 +1,7 @@
 """``apfplan simulate``: the online controller closed-loop on a scenario (sensing, control
-rate, kinematics, seeded actuation noise); writes the trajectory (CSV/JSON) and a plot."""
+rate, kinematics, seeded actuation noise); writes the trajectory (CSV/JSON), a plot and an
+animation (drawn as ``apfplan plot`` and ``apfplan animate`` draw a plan), and reports the
+crowd metrics among moving obstacles."""
 
 from __future__ import annotations
 
@@ -10,6 +12,7 @@ import json
 import math
 from pathlib import Path
 
+from ..planning import DEFAULT_PERSONAL_SPACE
 from ._common import (
     EXIT_NOT_REACHED,
     EXIT_OK,
@@ -42,6 +45,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--json", action="store_true", help="print one JSON summary")
     q.add_argument("-o", "--output", help="write the trajectory to a .csv or .json file")
     q.add_argument("--plot", metavar="FILE", help="draw the run to a .png, .svg or .pdf")
+    q.add_argument("--animation", metavar="FILE", help="animate the run to a .gif or .mp4 (20 fps, at most 10 s)")
+    q.add_argument("--personal-space", type=bounded_float("--personal-space", 0, 1e6), default=DEFAULT_PERSONAL_SPACE, metavar="R",
+                   help=f"personal-space radius of the crowd metrics (default {DEFAULT_PERSONAL_SPACE:g})")
     q.set_defaults(run=run)
 
 
@@ -66,46 +72,40 @@ def write_trajectory(path: str, traj: object) -> None:
         raise UsageError(f"-o {path}: the trajectory can be written as .json or .csv")
 
 
-def plot_trajectory(path: str, sc: object, traj: object) -> None:
-    import numpy as np
-
-    from ..plotting import draw_scenario, figure, save
-    from ..simulation import Trajectory
-
-    assert isinstance(traj, Trajectory)
-    fig, (ax,) = figure((1000, 800))
-    draw_scenario(ax, sc, t=traj.t[-1] if traj.t else 0.0)  # type: ignore[arg-type]
-    p = traj.path
-    ax.plot(p[:, 0], p[:, 1], color="tab:blue", lw=1.5, label=f"{traj.kinematics}, {traj.sense}: {traj.status}")
-    if traj.kinematics != "holonomic" and len(p):
-        every = max(1, len(p) // 40)
-        h = np.asarray(traj.heading)[::every]
-        ax.quiver(p[::every, 0], p[::every, 1], np.cos(h), np.sin(h), color="tab:blue", width=0.003, scale=40, label="heading")
-    ax.legend(loc="upper left", fontsize=8)
-    ax.set_title(f"apfplan simulate: {traj.scenario}")
-    save(fig, path)
-
-
 def run(args: argparse.Namespace) -> int:
     from ..simulation import simulate
 
     if args.plot:
         check_image_suffix(args.plot)
+    if args.animation and Path(args.animation).suffix.lower() not in (".gif", ".mp4"):
+        raise UsageError(f"--animation {args.animation}: animations can be written as .gif or .mp4")
     sc = load_scenario(args)
-    for target in (args.output, args.plot):
+    for target in (args.output, args.plot, args.animation):
         if target:
             refuse_inputs(target, scenario_inputs(sc))
     if args.output and Path(args.output).suffix.lower() not in (".json", ".csv"):
         raise UsageError(f"-o {args.output}: the trajectory can be written as .json or .csv")
     try:
         traj = simulate(sc, planner=args.planner, kinematics=args.kinematics, sense=args.sense, rate=args.rate, noise=args.noise,
-                        seed=args.seed, beams=args.beams, range_max=args.range_max)
+                        seed=args.seed, beams=args.beams, range_max=args.range_max, personal_space=args.personal_space)
     except ValueError as e:
         raise UsageError(str(e)) from None
     if args.output:
         write_trajectory(args.output, traj)
     if args.plot:
-        plot_trajectory(args.plot, sc, traj)
+        from ..plotting import plot_plans, save
+
+        save(plot_plans(sc, [traj], title=f"apfplan simulate: {sc.name} ({traj.kinematics}, sensing {traj.sense})"), args.plot)
+    frames = 0
+    if args.animation:
+        from ..animation import WriterUnavailable, animate
+        from .animate import check_duration
+
+        check_duration(sc, [traj])
+        try:
+            frames = animate(sc, [traj], args.animation)
+        except WriterUnavailable as e:
+            raise UsageError(str(e)) from None
     if args.json:
         d = traj.to_dict()
         d.pop("trajectory")
@@ -113,4 +113,12 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(f"{safe(sc.name)}: {traj.status} after {len(traj.t) - 1} cycles ({traj.t[-1] if traj.t else 0.0:.3f} s), "
               f"{traj.kinematics}, sensing {traj.sense}, path length {traj.path_length:.2f}, min clearance {traj.min_clearance:.3f}")
+        m = traj.crowd
+        if m is not None:
+            sep = "none present" if m.min_separation is None else f"{m.min_separation:.3f}"
+            print(f"  crowd of {m.agents}: min separation {sep}, inside {m.personal_space:g} personal space "
+                  f"{m.intrusion_time:.3f} s ({100 * m.intrusion_fraction:.1f} % of cycles)")
+    for target, what in ((args.output, "the trajectory"), (args.plot, "the plot"), (args.animation, f"{frames} frames")):
+        if target and not args.json:
+            print(f"wrote {safe(target)} ({what})")
     return EXIT_OK if traj.reached else EXIT_NOT_REACHED

@@ -61,6 +61,12 @@ pub fn path_irregularity(path: &[Vec2], goal: Vec2) -> f64 {
 /// The crowd metrics of `result` (a plan in `world` toward `goal` for a robot of `radius`)
 /// with the personal-space radius `personal_space`; `None` in a world without agents.
 pub fn crowd_metrics(result: &PlanResult, world: &World, goal: Vec2, radius: f64, personal_space: f64) -> Option<CrowdMetrics> {
+    path_crowd_metrics(&result.path, result.time_step, result.status == Status::Reached, world, goal, radius, personal_space)
+}
+
+/// [`crowd_metrics`] of any run given as its points, point k at world time k·`time_step`
+/// (a closed-loop simulation's trajectory); `reached`: whether it ended at the goal.
+pub fn path_crowd_metrics(path: &[Vec2], time_step: f64, reached: bool, world: &World, goal: Vec2, radius: f64, personal_space: f64) -> Option<CrowdMetrics> {
     let agents: Vec<usize> = (0..world.obstacles.len()).filter(|&i| world.motion(i).is_some()).collect();
     if agents.is_empty() {
         return None;
@@ -68,8 +74,8 @@ pub fn crowd_metrics(result: &PlanResult, world: &World, goal: Vec2, radius: f64
     let mut min_separation: Option<f64> = None;
     let mut intrusion_steps = 0;
     let mut poses = Vec::new();
-    for (k, &p) in result.path.iter().enumerate() {
-        world.poses_at(k as f64 * result.time_step, &mut poses);
+    for (k, &p) in path.iter().enumerate() {
+        world.poses_at(k as f64 * time_step, &mut poses);
         let nearest = agents.iter().map(|&i| world.distance_posed(i, p, &poses).0).fold(f64::INFINITY, f64::min) - radius;
         if nearest.is_finite() {
             min_separation = Some(min_separation.map_or(nearest, |m| m.min(nearest)));
@@ -78,15 +84,15 @@ pub fn crowd_metrics(result: &PlanResult, world: &World, goal: Vec2, radius: f64
             }
         }
     }
-    let points = result.path.len();
+    let points = path.len();
     Some(CrowdMetrics {
         agents: agents.len(),
         min_separation,
         personal_space,
         intrusion_steps,
-        intrusion_time: intrusion_steps as f64 * result.time_step,
+        intrusion_time: intrusion_steps as f64 * time_step,
         intrusion_fraction: if points > 0 { intrusion_steps as f64 / points as f64 } else { 0.0 },
-        time_to_goal: (result.status == Status::Reached).then(|| (points.saturating_sub(1)) as f64 * result.time_step),
-        path_irregularity: if points > 0 { path_irregularity(&result.path, goal) } else { 0.0 },
+        time_to_goal: reached.then(|| (points.saturating_sub(1)) as f64 * time_step),
+        path_irregularity: if points > 0 { path_irregularity(path, goal) } else { 0.0 },
     })
 }
