@@ -1,6 +1,7 @@
 //! Instruction-count helper (callgrind) for `Controller::update`: N cycles on the scene of
 //! `benches/controller.rs` (100 sensed discs, or a 1000-beam scan of them in a walled room),
-//! the robot following its own commands, restarting every 300 cycles or when a run ends.
+//! the robot following its own commands, restarting every 300 cycles or when a run ends
+//! (`scan-turning`: the same scan from a robot whose heading changes every cycle).
 //! `valgrind --tool=callgrind target/release/examples/update_cost shapes 2001` minus the run
 //! with 1, divided by 2000: instructions per update.
 use apfplan::geometry::Vec2;
@@ -35,6 +36,8 @@ fn main() {
             let mut input = Input { position: p, heading: 0.0, velocity: Vec2::ZERO, yaw_rate: 0.0, t: k as f64, obstacles: None, scan: None };
             match mode {
                 "shapes" => input.obstacles = Some(&obstacles),
+                // The scan from a robot that turns every cycle (its beams' directions anew).
+                "scan-turning" => (input.scan, input.heading) = (Some(&scan), k as f64 * 1e-3),
                 _ => input.scan = Some(&scan),
             }
             let o = c.update(&input).unwrap();

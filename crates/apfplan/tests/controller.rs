@@ -230,6 +230,75 @@ proptest! {
     }
 }
 
+/// The grid order of a point cloud as the first implementation computed it (kept here as the
+/// reference of the faster rebuild): bounding box, about one point per cell (at most 128 a
+/// side), cells row-major, each cell's points in their given order.
+fn reference_cell_order(pts: &[Vec2]) -> Vec<Vec2> {
+    let n = pts.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    let (mut lo, mut hi) = (Vec2::new(f64::INFINITY, f64::INFINITY), Vec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY));
+    for q in pts {
+        lo.x = if q.x < lo.x { q.x } else { lo.x };
+        lo.y = if q.y < lo.y { q.y } else { lo.y };
+        hi.x = if q.x > hi.x { q.x } else { hi.x };
+        hi.y = if q.y > hi.y { q.y } else { hi.y };
+    }
+    let (w, h) = ((hi.x - lo.x).max(0.0), (hi.y - lo.y).max(0.0));
+    let cell = ((w * h / n as f64).sqrt()).max(w.max(h) / 128.0).max(1e-9 * (1.0 + w.max(h)));
+    let (nx, ny) = (((w / cell) as i64 + 1).min(128), ((h / cell) as i64 + 1).min(128));
+    let inv = 1.0 / cell;
+    let key = |q: &Vec2| {
+        let i = (((q.x - lo.x) * inv) as i64).min(nx - 1);
+        let j = (((q.y - lo.y) * inv) as i64).min(ny - 1);
+        j * nx + i
+    };
+    let mut out = pts.to_vec();
+    out.sort_by_key(key); // stable: a cell keeps the given order
+    out
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// The rebuild (one cell per point, stable counting sort, buffers reused across
+    /// rebuilds of different sizes) gives the reference grid order bit for bit, and a reused
+    /// cloud equals a fresh one.
+    #[test]
+    fn point_cloud_rebuild_is_the_reference_grid_order(
+        sets in prop::collection::vec(
+            (prop::collection::vec((-50.0f64..50.0, -50.0f64..50.0), 0..400), 0u8..4),
+            1..5,
+        ),
+    ) {
+        let mut reused = PointCloud::default();
+        for (pts, kind) in sets {
+            let pts: Vec<Vec2> = pts
+                .into_iter()
+                .map(|(x, y)| match kind {
+                    // Clustered (many points per cell), collinear (a flat box), duplicated.
+                    0 => Vec2::new(x, y),
+                    1 => Vec2::new(x * 1e-3, y * 1e-3),
+                    2 => Vec2::new(x, 7.0),
+                    _ => Vec2::new((x / 10.0).round(), (y / 10.0).round() * -0.0),
+                })
+                .collect();
+            reused.rebuild(pts.iter().copied());
+            let fresh = PointCloud::new(&pts);
+            prop_assert_eq!(&reused, &fresh);
+            let want = reference_cell_order(&pts);
+            prop_assert_eq!(fresh.points().len(), want.len());
+            for (a, b) in fresh.points().iter().zip(&want) {
+                prop_assert!(a.x.to_bits() == b.x.to_bits() && a.y.to_bits() == b.y.to_bits(), "{:?} vs {:?}", a, b);
+            }
+            let mut with = PointCloud::default();
+            with.rebuild_with(|raw| raw.extend_from_slice(&pts));
+            prop_assert_eq!(&with, &fresh);
+        }
+    }
+}
+
 /// A 360-beam scan of `world` from `p` (heading 0, no offset).
 fn scan_of(world: &World, p: Vec2, range_max: f64) -> Vec<f64> {
     (0..360).map(|k| (k as f64).to_radians() - std::f64::consts::PI).map(|a| world.ray_range(p, Vec2::new(a.cos(), a.sin()), 0.0, range_max)).collect()

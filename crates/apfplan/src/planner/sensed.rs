@@ -100,6 +100,7 @@ pub struct Model {
     /// Obstacles of the known world (the sensed ones follow them).
     known: usize,
     cloud: Arc<PointCloud>,
+    beams: Beams,
     failed: Option<Status>,
     last_t: Option<f64>,
 }
@@ -203,39 +204,47 @@ fn check(input: &Input, last_t: Option<f64>) -> Result<(), ControlError> {
     Ok(())
 }
 
-/// The unit directions of consecutive beams: each the previous one turned by the increment
-/// (one complex product), the angle evaluated exactly every [`Beams::EXACT_EVERY`] beams so
-/// the rounding cannot drift.
+/// The unit directions of a scan's beams, kept between cycles: beam k's is the one before it
+/// turned by the increment (one complex product), the angle evaluated exactly every
+/// [`Beams::EXACT_EVERY`] beams so the rounding cannot drift.
+#[derive(Clone, Debug, Default)]
 struct Beams {
-    first: f64,
-    inc: f64,
-    k: usize,
-    dir: Vec2,
-    turn: Vec2,
+    /// `(first angle, increment, beams)` of `dirs`, bit for bit.
+    key: Option<(u64, u64, usize)>,
+    dirs: Vec<Vec2>,
 }
 
 impl Beams {
     const EXACT_EVERY: usize = 64;
 
-    fn new(first: f64, inc: f64) -> Self {
-        let (s, c) = inc.sin_cos();
-        Beams { first, inc, k: 0, dir: Vec2::ZERO, turn: Vec2::new(c, s) }
-    }
-}
-
-impl Iterator for Beams {
-    type Item = Vec2;
-
-    fn next(&mut self) -> Option<Vec2> {
-        self.dir = if self.k.is_multiple_of(Beams::EXACT_EVERY) {
-            let (s, c) = (self.first + self.k as f64 * self.inc).sin_cos();
-            Vec2::new(c, s)
-        } else {
-            let (d, t) = (self.dir, self.turn);
-            Vec2::new(d.x * t.x - d.y * t.y, d.x * t.y + d.y * t.x)
-        };
-        self.k += 1;
-        Some(self.dir)
+    /// The directions of `n` beams from angle `first` by `inc`: recomputed only when one of
+    /// them changed since the last call (a robot that does not turn, a fixed sensor). The
+    /// blocks of [`EXACT_EVERY`](Self::EXACT_EVERY) beams are independent chains of products,
+    /// computed side by side (the same operations per beam, so the same bits as one beam
+    /// after the other, without the latency of one chain through the whole scan).
+    fn directions(&mut self, first: f64, inc: f64, n: usize) -> &[Vec2] {
+        let key = (first.to_bits(), inc.to_bits(), n);
+        if self.key != Some(key) {
+            self.key = Some(key);
+            let e = Beams::EXACT_EVERY;
+            self.dirs.truncate(n);
+            self.dirs.resize(n, Vec2::ZERO);
+            let (s, c) = inc.sin_cos();
+            let turn = Vec2::new(c, s);
+            for (b, block) in self.dirs.chunks_mut(e).enumerate() {
+                let (s, c) = (first + (b * e) as f64 * inc).sin_cos();
+                block[0] = Vec2::new(c, s);
+            }
+            for m in 1..e {
+                for block in self.dirs.chunks_mut(e) {
+                    if m < block.len() {
+                        let d = block[m - 1];
+                        block[m] = Vec2::new(d.x * turn.x - d.y * turn.y, d.x * turn.y + d.y * turn.x);
+                    }
+                }
+            }
+        }
+        &self.dirs
     }
 }
 
@@ -271,15 +280,55 @@ fn sense(world: &mut World, model: &mut Model, input: &Input) -> Result<(), Cont
         let (c, sn) = (input.heading.cos(), input.heading.sin());
         let origin = input.position + Vec2::new(c * s.offset.x - sn * s.offset.y, sn * s.offset.x + c * s.offset.y);
         let yaw = input.heading + s.offset_yaw;
-        cloud.rebuild(
-            Beams::new(yaw + s.angle_min, s.angle_increment)
-                .zip(s.ranges)
-                .filter(|(_, &r)| r.is_finite() && r > 0.0 && r < s.range_max)
-                .map(|(d, &r)| origin + d * r),
-        );
+        let dirs = model.beams.directions(yaw + s.angle_min, s.angle_increment, s.ranges.len());
+        cloud.rebuild_with(|raw| {
+            raw.reserve(s.ranges.len());
+            for (&d, &r) in dirs.iter().zip(s.ranges) {
+                // A return: 0 < r < range_max (NaN and ±∞ fail one of the two; range_max is finite).
+                if r > 0.0 && r < s.range_max {
+                    raw.push(origin + d * r);
+                }
+            }
+        });
         if !cloud.is_empty() {
             world.points = Some(model.cloud.clone());
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The beam directions one after the other, as the first implementation computed them.
+    fn serial(first: f64, inc: f64, n: usize) -> Vec<Vec2> {
+        let (s, c) = inc.sin_cos();
+        let mut dir = Vec2::ZERO;
+        (0..n)
+            .map(|k| {
+                dir = if k % Beams::EXACT_EVERY == 0 {
+                    let (s, c) = (first + k as f64 * inc).sin_cos();
+                    Vec2::new(c, s)
+                } else {
+                    Vec2::new(dir.x * c - dir.y * s, dir.x * s + dir.y * c)
+                };
+                dir
+            })
+            .collect()
+    }
+
+    #[test]
+    fn beam_directions_are_the_serial_ones_bit_for_bit() {
+        let mut beams = Beams::default();
+        for (first, inc, n) in [(-3.0, 0.00628, 1000), (0.1, -0.3, 1), (2.0, 1e-3, 64), (2.0, 1e-3, 65), (-1.0, 0.017, 360), (0.5, 0.02, 0), (-1.0, 0.017, 360)]
+        {
+            let got = beams.directions(first, inc, n).to_vec();
+            let want = serial(first, inc, n);
+            assert_eq!(got.len(), want.len());
+            for (a, b) in got.iter().zip(&want) {
+                assert!(a.x.to_bits() == b.x.to_bits() && a.y.to_bits() == b.y.to_bits(), "{a:?} vs {b:?}");
+            }
+        }
+    }
 }

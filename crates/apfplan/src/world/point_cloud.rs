@@ -4,8 +4,9 @@
 //! dense wall of returns repels like one wall, not like a thousand obstacles.
 //!
 //! The grid spans the points' bounding box with about one point per cell (at most
-//! [`MAX_CELLS_PER_AXIS`] cells a side); the points are stored cell by cell (counting sort),
-//! so a rebuild per control cycle allocates nothing once the buffers have grown.
+//! [`MAX_CELLS_PER_AXIS`] cells a side); the points are stored cell by cell (a stable counting
+//! sort, scattered backwards through the cells' ends), so a rebuild per control cycle
+//! allocates nothing once the buffers have grown.
 
 use crate::geometry::{distance_point_segment, Vec2};
 
@@ -18,10 +19,9 @@ pub struct PointCloud {
     points: Vec<Vec2>,
     /// `start[c]..start[c + 1]`: the points of cell c (row-major).
     start: Vec<u32>,
-    /// Buffers of a rebuild: the points as given, their cells, the fill positions.
+    /// Buffers of a rebuild: the points as given, their cells.
     raw: Vec<Vec2>,
-    scratch: Vec<u32>,
-    fill: Vec<u32>,
+    scratch: Vec<u16>,
     lo: Vec2,
     hi: Vec2,
     cell: f64,
@@ -40,17 +40,31 @@ impl PointCloud {
 
     /// Replace the points, reusing the buffers.
     pub fn rebuild(&mut self, points: impl Iterator<Item = Vec2>) {
-        self.raw.clear();
+        self.rebuild_with(|raw| raw.extend(points));
+    }
+
+    /// Replace the points with those `fill` pushes onto the (emptied) buffer it is given:
+    /// [`rebuild`](Self::rebuild) for a caller with its own tight loop (a scan's beams).
+    pub fn rebuild_with(&mut self, fill: impl FnOnce(&mut Vec<Vec2>)) {
+        let mut raw = std::mem::take(&mut self.raw);
+        raw.clear();
+        fill(&mut raw);
+        self.index(&raw);
+        self.raw = raw;
+    }
+
+    /// The grid over `raw` (the points as given) and the points cell by cell: a stable
+    /// counting sort, so each cell keeps the points in their given order.
+    fn index(&mut self, raw: &[Vec2]) {
+        let n = raw.len();
         let (mut lo, mut hi) = (Vec2::new(f64::INFINITY, f64::INFINITY), Vec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY));
-        for q in points {
+        for q in raw {
             // Plain comparisons (the points are finite): no NaN-aware min/max.
             lo.x = if q.x < lo.x { q.x } else { lo.x };
             lo.y = if q.y < lo.y { q.y } else { lo.y };
             hi.x = if q.x > hi.x { q.x } else { hi.x };
             hi.y = if q.y > hi.y { q.y } else { hi.y };
-            self.raw.push(q);
         }
-        let n = self.raw.len();
         let (w, h) = ((hi.x - lo.x).max(0.0), (hi.y - lo.y).max(0.0));
         // About one point per cell over the box, at most MAX_CELLS_PER_AXIS a side.
         let cell = if n == 0 { 1.0 } else { ((w * h / n as f64).sqrt()).max(w.max(h) / MAX_CELLS_PER_AXIS as f64).max(1e-9 * (1.0 + w.max(h))) };
@@ -58,28 +72,38 @@ impl PointCloud {
         (self.lo, self.hi, self.cell, self.inv_cell) = (lo, hi, cell, 1.0 / cell);
         (self.nx, self.ny) = (nx.min(MAX_CELLS_PER_AXIS as i64), ny.min(MAX_CELLS_PER_AXIS as i64));
         let cells = (self.nx * self.ny) as usize;
+        // `count[c]`: first the points of cell c, then (prefix sums) the end of cell c, then
+        // (the scatter, backwards) its start; the cells fit u16 (128 × 128).
         self.start.clear();
         self.start.resize(cells + 1, 0);
         self.scratch.clear();
-        let (inv, nx, ny) = (self.inv_cell, self.nx, self.ny);
-        for q in &self.raw {
+        let (inv, nx) = (self.inv_cell, self.nx);
+        // The last column and row as floats: clamping before the cast is the same as after
+        // it (the offsets are ≥ 0, and truncation is monotone).
+        let (last_i, last_j) = ((self.nx - 1) as f64, (self.ny - 1) as f64);
+        let count = &mut self.start[..cells];
+        for q in raw {
             // Inside the box: the offsets are ≥ 0 and truncation is the floor.
-            let i = (((q.x - lo.x) * inv) as i64).min(nx - 1);
-            let j = (((q.y - lo.y) * inv) as i64).min(ny - 1);
+            let (u, v) = ((q.x - lo.x) * inv, (q.y - lo.y) * inv);
+            let i = (if u < last_i { u } else { last_i }) as i64;
+            let j = (if v < last_j { v } else { last_j }) as i64;
             let c = (j * nx + i) as usize;
-            self.scratch.push(c as u32);
-            self.start[c + 1] += 1;
+            self.scratch.push(c as u16);
+            count[c] += 1;
         }
-        for c in 0..cells {
-            self.start[c + 1] += self.start[c];
+        let mut sum = 0;
+        for k in count.iter_mut() {
+            sum += *k;
+            *k = sum;
         }
-        self.points.clear();
+        self.start[cells] = n as u32;
+        // Every slot is written below: growing zeroes only the new tail.
+        self.points.truncate(n);
         self.points.resize(n, Vec2::ZERO);
-        self.fill.clear();
-        self.fill.extend_from_slice(&self.start);
-        for (q, &c) in self.raw.iter().zip(&self.scratch) {
-            self.points[self.fill[c as usize] as usize] = *q;
-            self.fill[c as usize] += 1;
+        for (q, &c) in raw.iter().zip(&self.scratch).rev() {
+            let at = &mut self.start[c as usize];
+            *at -= 1;
+            self.points[*at as usize] = *q;
         }
     }
 
