@@ -423,3 +423,31 @@ def test_heading_arrows_only_for_a_non_holonomic_robot() -> None:
             assert _heading_quivers(fig.axes[0]) == [] and "heading" not in fig.axes[0].get_legend_handles_labels()[1]
         finally:
             plt.close(fig)
+
+
+def test_snapshots_draw_the_heading_of_a_non_holonomic_robot_only() -> None:
+    import matplotlib.pyplot as plt
+
+    from apfplan.plotting import heading_length, plot_snapshots
+
+    sc = apfplan.load("paper-fig3")
+    dd = sc.with_settings(["robot.kinematics=diff-drive"])
+    for scene in (dd, sc):
+        r = apfplan.plan(scene)
+        times = [0.0, 0.5 * r.steps * r.time_step]
+        fig = plot_snapshots(scene, [r], times)
+        try:
+            for ax, t in zip(fig.axes, times):
+                heads = [ln for ln in ax.get_lines() if ln.get_gid() == "heading"]
+                if r.headings is None:
+                    assert heads == []
+                    continue
+                (head,) = heads
+                k = min(len(r.path) - 1, int(round(t / r.time_step)))
+                xs, ys = head.get_data()
+                length = max(2 * scene.robot_radius, heading_length(ax))
+                assert (xs[0], ys[0]) == tuple(r.path[k])
+                assert xs[1] == pytest.approx(xs[0] + length * np.cos(r.headings[k]))
+                assert ys[1] == pytest.approx(ys[0] + length * np.sin(r.headings[k]))
+        finally:
+            plt.close(fig)

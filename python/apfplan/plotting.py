@@ -476,6 +476,9 @@ def plot_snapshots(
             ax.plot(r.path[: k + 1, 0], r.path[: k + 1, 1], planner_style(r.planner, j), color=col, lw=max(1.4, 3.0 - 1.0 * j), zorder=4 + 0.1 * j,
                     label=plain_text(f"{r.planner}: {r.status}") if ax is axes[0] else None)
             ax.plot(*r.path[k], marker="o", ms=7, color=col, mec="k", zorder=6, ls="none")
+            if r.headings is not None:  # a non-holonomic robot's heading then, as in the animation
+                (x, y), h, n = r.path[k], float(r.headings[k]), max(2.0 * scenario.robot_radius, heading_length(ax))
+                ax.plot([x, x + n * np.cos(h)], [y, y + n * np.sin(h)], "-", color="k", lw=2.0, zorder=6.5, gid="heading")
         ax.set_title(plain_text(f"({letter}) t = {t:g} s"))
     # One legend for all panels, under them, where it covers no map.
     handles, labels = axes[0].get_legend_handles_labels()
