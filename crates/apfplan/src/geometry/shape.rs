@@ -15,8 +15,10 @@ pub struct Circle {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Polygon {
     vertices: Vec<Vec2>,
-    /// Edge i runs from vertex i to vertex i+1 (cyclically), precomputed for the queries.
-    edges: Vec<Edge>,
+    /// Edge i runs from vertex i to vertex i+1 (cyclically), precomputed for the queries and
+    /// stored as an array (small polygons) or in chunks of four as structures of arrays (the
+    /// lanes of the nearest-edge kernel).
+    edges: Edges,
     /// Bounding circle, for the cheap lower bound of the distance.
     bound_center: Vec2,
     bound_radius: f64,
@@ -33,21 +35,13 @@ impl Polygon {
         }
         let c = (lo + hi) * 0.5;
         let r = vertices.iter().map(|v| v.distance(c)).fold(0.0, f64::max);
-        let n = vertices.len();
-        let edges = (0..n)
-            .map(|i| {
-                let (a, b) = (vertices[i], vertices[(i + 1) % n]);
-                let ab = b - a;
-                let len_sq = ab.norm_sq();
-                Edge { a, ab, inv_len_sq: if len_sq > 0.0 { 1.0 / len_sq } else { 0.0 } }
-            })
-            .collect();
+        let edges = Edges::new(&vertices);
         Polygon { vertices, edges, bound_center: c, bound_radius: r }
     }
 
     /// The edges, with their start point, direction and 1/|ab|².
     #[inline]
-    pub fn edges(&self) -> &[Edge] {
+    pub fn edges(&self) -> &Edges {
         &self.edges
     }
 
@@ -88,6 +82,91 @@ pub struct Edge {
     pub ab: Vec2,
     /// 1/|ab|² (0 for a degenerate edge).
     pub inv_len_sq: f64,
+}
+
+impl Edge {
+    /// The edge from `a` to `b`.
+    #[inline]
+    pub fn new(a: Vec2, b: Vec2) -> Self {
+        let ab = b - a;
+        let len_sq = ab.norm_sq();
+        Edge { a, ab, inv_len_sq: if len_sq > 0.0 { 1.0 / len_sq } else { 0.0 } }
+    }
+}
+
+/// Edges per [`EdgeChunk`]: the lanes of the nearest-edge kernel (4 f64: one AVX2 register,
+/// two SSE2 or wasm128 ones).
+pub const LANES: usize = 4;
+
+/// [`LANES`] consecutive edges as a structure of arrays: the columns a.x, a.y, ab.x, ab.y and
+/// 1/|ab|² of edges 4k … 4k+3.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EdgeChunk {
+    pub ax: [f64; LANES],
+    pub ay: [f64; LANES],
+    pub abx: [f64; LANES],
+    pub aby: [f64; LANES],
+    pub inv_len_sq: [f64; LANES],
+}
+
+impl EdgeChunk {
+    /// The edges of a polygon of `vertices` in chunks, the last one padded with lanes at
+    /// a = (+∞, +∞), ab = 0: their squared distance is NaN (never the least) and they never
+    /// straddle the ray.
+    pub fn chunks_of(vertices: &[Vec2]) -> Box<[EdgeChunk]> {
+        let n = vertices.len();
+        let zero = [0.0; LANES];
+        let mut chunks = vec![EdgeChunk { ax: zero, ay: zero, abx: zero, aby: zero, inv_len_sq: zero }; n.div_ceil(LANES)].into_boxed_slice();
+        for i in 0..chunks.len() * LANES {
+            let e = if i < n {
+                Edge::new(vertices[i], vertices[(i + 1) % n])
+            } else {
+                Edge { a: Vec2::new(f64::INFINITY, f64::INFINITY), ab: Vec2::ZERO, inv_len_sq: 0.0 }
+            };
+            let (c, l) = (&mut chunks[i / LANES], i % LANES);
+            (c.ax[l], c.ay[l], c.abx[l], c.aby[l], c.inv_len_sq[l]) = (e.a.x, e.a.y, e.ab.x, e.ab.y, e.inv_len_sq);
+        }
+        chunks
+    }
+
+    /// Lane `l` as an [`Edge`].
+    #[inline]
+    pub fn edge(&self, l: usize) -> Edge {
+        Edge { a: Vec2::new(self.ax[l], self.ay[l]), ab: Vec2::new(self.abx[l], self.aby[l]), inv_len_sq: self.inv_len_sq[l] }
+    }
+}
+
+/// Polygons with at least this many edges keep them in [`EdgeChunk`]s, for the vectorised
+/// kernel; smaller ones (triangles, rectangles, hexagons) as an array of [`Edge`]s, for the
+/// scalar loop (there the kernel's set-up and reduction cost more than they save).
+pub const CHUNKED_MIN_EDGES: usize = 2 * LANES;
+
+/// A polygon's edges, edge i from vertex i to vertex i+1 (cyclically): as many bytes as n
+/// [`Edge`]s (rounded up to a whole chunk).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Edges {
+    Array(Box<[Edge]>),
+    Chunks(Box<[EdgeChunk]>),
+}
+
+impl Edges {
+    fn new(vertices: &[Vec2]) -> Self {
+        let n = vertices.len();
+        if n < CHUNKED_MIN_EDGES {
+            Edges::Array((0..n).map(|i| Edge::new(vertices[i], vertices[(i + 1) % n])).collect())
+        } else {
+            Edges::Chunks(EdgeChunk::chunks_of(vertices))
+        }
+    }
+
+    /// Edge `i`.
+    #[inline]
+    pub fn get(&self, i: usize) -> Edge {
+        match self {
+            Edges::Array(e) => e[i],
+            Edges::Chunks(c) => c[i / LANES].edge(i % LANES),
+        }
+    }
 }
 
 /// The shape of an obstacle.
