@@ -3,7 +3,7 @@
 
 use super::{AttractiveParams, GoalFactor, RepulsiveParams, VirtualObstacle, VirtualTarget};
 use crate::geometry::Vec2;
-use crate::world::{Candidates, PoseCache, World};
+use crate::world::{Candidates, PoseCache, SpatialIndex, World};
 
 /// The parameters that define a field (everything but the world and the goal).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -94,64 +94,59 @@ pub fn evaluate_field_at(
     let (mut u, mut grad) = params.attractive.evaluate(p, goal);
     terms.add(p, &mut u, &mut grad);
     let (f, grad_f) = params.goal_factor.evaluate(p, goal);
-    let d0 = params.repulsive.influence;
-    let kappa = params.repulsive.velocity_gain;
-    let mut clearance = f64::INFINITY;
-    let mut nearest = None;
-    let add = |rho: f64, dir: Vec2, scale: f64, u: &mut f64, grad: &mut Vec2| {
-        if rho <= d0 {
-            let (ur, dur) = params.repulsive.evaluate(rho);
-            *u += f * ur * scale;
+    let mut sum = Sum { repulsive: &params.repulsive, f, grad_f, p, radius, u, grad, clearance: f64::INFINITY, nearest: None };
+    obstacle_terms(&mut sum, world, poses, time);
+    boundary_terms(&mut sum, world);
+    FieldSample { potential: sum.u, gradient: sum.grad, clearance: sum.clearance, nearest: sum.nearest }
+}
+
+/// The running sums of one evaluation at `p`: the potential and its gradient, the least
+/// clearance and its obstacle, with what every repulsive term needs (the goal factor f, ∇f).
+struct Sum<'a> {
+    repulsive: &'a RepulsiveParams,
+    f: f64,
+    grad_f: Vec2,
+    p: Vec2,
+    radius: f64,
+    u: f64,
+    grad: Vec2,
+    clearance: f64,
+    nearest: Option<usize>,
+}
+
+impl Sum<'_> {
+    /// One repulsive term f·U_rep(ρ)·scale and its gradient (∇f·U_rep + dir·f·U_rep′)·scale,
+    /// within the influence distance only.
+    #[inline(always)]
+    fn add(&mut self, rho: f64, dir: Vec2, scale: f64) {
+        if rho <= self.repulsive.influence {
+            let (ur, dur) = self.repulsive.evaluate(rho);
+            self.u += self.f * ur * scale;
             if ur.is_finite() {
-                *grad += (grad_f * ur + dir * (f * dur)) * scale;
+                self.grad += (self.grad_f * ur + dir * (self.f * dur)) * scale;
             }
         }
-    };
-    // One obstacle's term (skipped when the cheap bound proves it is out of influence and
-    // farther than the nearest one found so far: the clearance stays exact). A macro, not a
-    // closure, so that the plain loop compiles exactly as a loop (small worlds).
-    macro_rules! visit {
-        ($i:expr) => {
-            'term: {
-                let i: usize = $i;
-                let lb = match poses.stale(world, i, time) {
-                    None => world.obstacles[i].distance_lower_bound(p),
-                    // A rotated pose: the disc of radius `extent` about the moved pivot bounds the
-                    // obstacle whatever its angle, so no rotation is needed to rule it out.
-                    Some((pose, slack)) if pose.sin != 0.0 => match world.motion(i) {
-                        Some(m) => (p - (m.pivot + pose.translation)).norm() - m.extent - slack,
-                        None => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
-                    },
-                    Some((pose, slack)) => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
-                } - radius;
-                if lb > d0 && lb >= clearance {
-                    break 'term;
-                }
-                let (d, q) = match world.motion(i) {
-                    None => world.obstacles[i].distance(p),
-                    // An absent obstacle: +∞, no term.
-                    Some(_) => world.distance_in_pose(i, p, &poses.exact(world, i, time)),
-                };
-                let rho = d - radius;
-                if rho < clearance {
-                    clearance = rho;
-                    nearest = Some(i);
-                }
-                let dir = (p - q).normalized();
-                let dir = if d < 0.0 { -dir } else { dir };
-                let scale = match world.motion(i) {
-                    Some(m) if kappa > 0.0 && rho <= d0 => 1.0 + kappa * m.point_velocity(time, q).dot(dir).max(0.0),
-                    _ => 1.0,
-                };
-                add(rho, dir, scale, &mut u, &mut grad);
-            }
-        };
     }
-    // The static obstacles within reach of the influence come from the spatial index (in
-    // index order, merged with the moving ones, so the sums add the same terms in the same
-    // order as the plain loop); the nearest one beyond, for the exact clearance, from its
-    // outward search.
-    let reach = d0 + radius;
+
+    /// A clearance `rho` of `nearest` (`None`: a wall, the map, a sensed point): the least one
+    /// so far wins.
+    #[inline(always)]
+    fn clearance(&mut self, rho: f64, nearest: Option<usize>) {
+        if rho < self.clearance {
+            self.clearance = rho;
+            self.nearest = nearest;
+        }
+    }
+}
+
+/// Every obstacle's term. The static obstacles within reach of the influence come from the
+/// spatial index (in index order, merged with the moving ones, so the sums add the same terms
+/// in the same order as the plain loop); the nearest one beyond, for the exact clearance,
+/// from its outward search.
+#[inline(always)]
+fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64) {
+    let p = sum.p;
+    let reach = sum.repulsive.influence + sum.radius;
     let mut cands = None;
     let indexed = match world.spatial_index() {
         Some(ix) if reach.is_finite() => {
@@ -162,7 +157,7 @@ pub fn evaluate_field_at(
     match indexed {
         None => {
             for i in 0..world.obstacles.len() {
-                visit!(i);
+                obstacle_term(sum, world, poses, time, i);
             }
         }
         Some((ix, statics)) => {
@@ -170,70 +165,109 @@ pub fn evaluate_field_at(
             let mut m = 0;
             for &s in statics {
                 while m < moving.len() && moving[m] < s {
-                    visit!(moving[m] as usize);
+                    obstacle_term(sum, world, poses, time, moving[m] as usize);
                     m += 1;
                 }
-                visit!(s as usize);
+                obstacle_term(sum, world, poses, time, s as usize);
             }
             for &i in &moving[m..] {
-                visit!(i as usize);
+                obstacle_term(sum, world, poses, time, i as usize);
             }
-            if clearance > d0 {
-                // Nothing within influence: the nearest static obstacle beyond the box (walls
-                // that are nearer cut the search short; they win the report then).
-                let wall = if world.walls { world.wall_distances(p).iter().fold(f64::INFINITY, |m, w| m.min(w.0 - radius)) } else { f64::INFINITY };
-                let lo = p - Vec2::new(reach, reach);
-                let hi = p + Vec2::new(reach, reach);
-                ix.expand(lo, hi, true, clearance.min(wall) + radius - reach, |i| {
-                    let i = i as usize;
-                    if world.obstacles[i].distance_lower_bound(p) - radius <= clearance {
-                        let rho = world.obstacles[i].distance(p).0 - radius;
-                        if rho < clearance || (rho == clearance && nearest.is_some_and(|j| i < j)) {
-                            clearance = rho;
-                            nearest = Some(i);
-                        }
-                    }
-                    // Distance from the box of what still matters (see `expand`: a point at
-                    // distance D from the box is at least reach + D from p).
-                    clearance.min(wall) + radius - reach
-                });
+            if sum.clearance > sum.repulsive.influence {
+                nearest_beyond(sum, world, ix, reach);
             }
         }
     }
+}
+
+/// One obstacle's term (skipped when the cheap bound proves it is out of influence and
+/// farther than the nearest one found so far: the clearance stays exact). Always inlined, so
+/// that the plain loop compiles exactly as a loop (small worlds).
+#[inline(always)]
+fn obstacle_term(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64, i: usize) {
+    let (p, radius, d0) = (sum.p, sum.radius, sum.repulsive.influence);
+    let lb = match poses.stale(world, i, time) {
+        None => world.obstacles[i].distance_lower_bound(p),
+        // A rotated pose: the disc of radius `extent` about the moved pivot bounds the
+        // obstacle whatever its angle, so no rotation is needed to rule it out.
+        Some((pose, slack)) if pose.sin != 0.0 => match world.motion(i) {
+            Some(m) => (p - (m.pivot + pose.translation)).norm() - m.extent - slack,
+            None => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
+        },
+        Some((pose, slack)) => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
+    } - radius;
+    if lb > d0 && lb >= sum.clearance {
+        return;
+    }
+    let (d, q) = match world.motion(i) {
+        None => world.obstacles[i].distance(p),
+        // An absent obstacle: +∞, no term.
+        Some(_) => world.distance_in_pose(i, p, &poses.exact(world, i, time)),
+    };
+    let rho = d - radius;
+    sum.clearance(rho, Some(i));
+    let dir = (p - q).normalized();
+    let dir = if d < 0.0 { -dir } else { dir };
+    let kappa = sum.repulsive.velocity_gain;
+    let scale = match world.motion(i) {
+        Some(m) if kappa > 0.0 && rho <= d0 => 1.0 + kappa * m.point_velocity(time, q).dot(dir).max(0.0),
+        _ => 1.0,
+    };
+    sum.add(rho, dir, scale);
+}
+
+/// Nothing within influence: the nearest static obstacle beyond the box of reach `reach`
+/// (walls that are nearer cut the search short; they win the report then).
+#[inline(always)]
+fn nearest_beyond(sum: &mut Sum, world: &World, ix: &SpatialIndex, reach: f64) {
+    let (p, radius) = (sum.p, sum.radius);
+    let (mut clearance, mut nearest) = (sum.clearance, sum.nearest);
+    let wall = if world.walls { world.wall_distances(p).iter().fold(f64::INFINITY, |m, w| m.min(w.0 - radius)) } else { f64::INFINITY };
+    let lo = p - Vec2::new(reach, reach);
+    let hi = p + Vec2::new(reach, reach);
+    ix.expand(lo, hi, true, clearance.min(wall) + radius - reach, |i| {
+        let i = i as usize;
+        if world.obstacles[i].distance_lower_bound(p) - radius <= clearance {
+            let rho = world.obstacles[i].distance(p).0 - radius;
+            if rho < clearance || (rho == clearance && nearest.is_some_and(|j| i < j)) {
+                clearance = rho;
+                nearest = Some(i);
+            }
+        }
+        // Distance from the box of what still matters (see `expand`: a point at distance D
+        // from the box is at least reach + D from p).
+        clearance.min(wall) + radius - reach
+    });
+    (sum.clearance, sum.nearest) = (clearance, nearest);
+}
+
+/// The map, the sensed points and the walls, in that order.
+#[inline(always)]
+fn boundary_terms(sum: &mut Sum, world: &World) {
+    let (p, radius) = (sum.p, sum.radius);
     if let Some(map) = &world.map {
         // One obstacle through the nearest occupied point: the interpolated distance d and its
         // analytic gradient drive the repulsion; the reported clearance is exact.
-        if map.lower_bound(p) - radius < clearance {
-            let c = map.exact_distance(p) - radius;
-            if c < clearance {
-                clearance = c;
-                nearest = None;
-            }
+        if map.lower_bound(p) - radius < sum.clearance {
+            sum.clearance(map.exact_distance(p) - radius, None);
         }
         let (d, dir) = map.distance(p);
-        add(d - radius, dir, 1.0, &mut u, &mut grad);
+        sum.add(d - radius, dir, 1.0);
     }
     if let Some(points) = &world.points {
         // Sensed points: one obstacle through the nearest point (exact, from the grid),
         // looked up only as far as it can repel or be the nearest thing.
-        if let Some((d, q)) = points.nearest_within(p, (d0 + radius).max(clearance + radius)) {
+        if let Some((d, q)) = points.nearest_within(p, (sum.repulsive.influence + radius).max(sum.clearance + radius)) {
             let rho = d - radius;
-            if rho < clearance {
-                clearance = rho;
-                nearest = None;
-            }
-            add(rho, (p - q).normalized(), 1.0, &mut u, &mut grad);
+            sum.clearance(rho, None);
+            sum.add(rho, (p - q).normalized(), 1.0);
         }
     }
     if world.walls {
         for (d, dir) in world.wall_distances(p) {
             let rho = d - radius;
-            if rho < clearance {
-                clearance = rho;
-                nearest = None;
-            }
-            add(rho, dir, 1.0, &mut u, &mut grad);
+            sum.clearance(rho, None);
+            sum.add(rho, dir, 1.0);
         }
     }
-    FieldSample { potential: u, gradient: grad, clearance, nearest }
 }
