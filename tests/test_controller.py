@@ -95,6 +95,23 @@ def test_a_scan_only_robot_escapes_the_u_trap_or_says_why() -> None:
     assert tr.escapes and tr.escapes[0].kind == "virtual-target"
 
 
+def test_a_guided_controller_follows_its_global_path_out_of_the_u_trap() -> None:
+    sc = apfplan.load("u-trap")
+    pts, status = _loop(sc, "guided")
+    assert status == "reached"
+    assert np.allclose(pts[-1], sc.goal)
+    # The unguided field walks into the U and stalls there; the guided one never enters it.
+    _, unguided = _loop(sc, "paper")
+    assert unguided == "local_minimum"
+    inside = (pts[:, 0] > 45) & (pts[:, 0] < 59) & (np.abs(pts[:, 1] - 30) < 9)
+    assert not inside.any()
+
+
+def test_a_guided_controller_needs_the_world_it_plans_on() -> None:
+    with pytest.raises(ValueError, match='use known="world"'):
+        apfplan.Controller("u-trap", planner="guided", known="bounds")
+
+
 def test_sensed_shapes_with_velocities_and_noise_are_seeded() -> None:
     a = simulate("crossing", rate=5, noise=0.05, seed=3)
     b = simulate("crossing", rate=5, noise=0.05, seed=3)

@@ -62,7 +62,11 @@ class Controller:
     """The APF controller for a scenario's robot (radius, kinematics) and planner toward its
     goal, one cycle per :attr:`period` (the scenario's ``time_step``). ``known``: what of the
     scenario's world it knows beside what it senses — ``"bounds"`` (bounds, walls, map),
-    ``"world"`` (also every static shape) or ``"none"``."""
+    ``"world"`` (also every static shape) or ``"none"``. A planner with a global guide
+    (``guided``) plans its path once, here, on the known world (so it needs
+    ``known="world"``; a ``ValueError`` otherwise, and when the guide proves the goal
+    unreachable) and tracks it with the carrot every cycle; the smoothing stage of ``+smooth``
+    presets is a post-stage of :func:`apfplan.plan`, not of a controller."""
 
     def __init__(self, scenario: ScenarioLike, *, planner: str | None = None, known: str = "bounds", **overrides: Any) -> None:
         sc = as_scenario(scenario)

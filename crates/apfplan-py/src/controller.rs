@@ -37,8 +37,14 @@ impl CoreController {
         let p = params(sc, planner, overrides)?;
         let (robot, _) = sc.robot(&p).map_err(err)?;
         let c = Controller::new(p, robot, sc.goal).with_period(sc.world.time_step);
+        if p.guide.is_some() && known != "world" {
+            return Err(PyValueError::new_err(format!(
+                "planner `{}`: its global path is planned on the known world; use known=\"world\" (got known=\"{known}\")",
+                planner.unwrap_or("guided")
+            )));
+        }
         let inner = match known {
-            "world" => c.with_world(&sc.world),
+            "world" => c.with_guide(&sc.world, sc.start).map_err(|_| PyValueError::new_err("planner `guided`: no path from the start to the goal for the robot radius (proven by the connectivity check)"))?.with_world(&sc.world),
             "bounds" => {
                 let mut w = sc.world.statics();
                 w.obstacles.clear();

@@ -11,7 +11,7 @@
 use super::escape::{Ctx, EscapeChain, EscapeStep};
 use super::followed_field::FollowedField;
 use super::kinematics::{integrate, Command, Kinematics, Robot};
-use super::stages::Carrot;
+use super::stages::{global_guide, Carrot, Guide};
 use super::{EscapeEvent, EscapeKind, Motion, PlannerParams, StallDetector, Status};
 use crate::field::FieldTerms;
 use crate::geometry::{Shape, Vec2};
@@ -81,6 +81,22 @@ impl Controller {
     /// A controller toward `goal` with a period of 1 s (see [`Controller::with_period`]).
     pub fn new(params: PlannerParams, robot: Robot, goal: Vec2) -> Self {
         Controller::with_carrot(params, robot, goal, None)
+    }
+
+    /// The guide stage for an online controller (the `guided` preset): the global path from
+    /// `from` on `world` — what the controller knows of the world — followed with a carrot
+    /// from now on. Without a guide in the parameters, the controller as it is.
+    /// `Err(Status::Unreachable)` when the guide proves that no path exists.
+    pub fn with_guide(mut self, world: &World, from: Vec2) -> Result<Self, Status> {
+        let Some(g) = self.params.guide else { return Ok(self) };
+        match global_guide(world, from, self.goal, self.robot.radius, self.params.step) {
+            Guide::None => Ok(self),
+            Guide::Path(points) => {
+                self.field = FollowedField::new(self.params.field, self.robot.radius, self.goal, Some(Carrot::new(points, g.lookahead)));
+                Ok(self)
+            }
+            Guide::Unreachable => Err(Status::Unreachable),
+        }
     }
 
     pub(super) fn with_carrot(params: PlannerParams, robot: Robot, goal: Vec2, carrot: Option<Carrot>) -> Self {
