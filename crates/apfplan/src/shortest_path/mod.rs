@@ -9,7 +9,6 @@
 //! turn the two differ by a few tenths of a per cent; both are reported.
 
 mod connectivity;
-mod obstacle_grid;
 mod tangent_graph;
 mod visibility_graph;
 

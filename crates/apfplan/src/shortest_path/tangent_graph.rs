@@ -5,18 +5,19 @@
 //! search (A*, Euclidean heuristic) runs over directed bitangents `(disc i, side) → (disc k,
 //! side)`; each one is checked lazily, when it is popped: its tangent points clear, then the
 //! arc on `i` from the arrival point to the departure point and the segment to `k`, under the
-//! exact segment–shape test through [`ObstacleGrid`]. Candidates are pruned to the
-//! nearest circles of each circle in each of [`SECTORS`] directions (a Yao graph) (and the goal from every one), so the path is
-//! near-optimal rather than optimal; [`tangent_path`] then shortcuts it.
+//! exact segment–shape test against the obstacles near it (the world's
+//! [`SpatialIndex`](crate::world::SpatialIndex)). Candidates are pruned to the nearest circles
+//! of each circle in each of [`SECTORS`] directions (a Yao graph, found by the index's ring
+//! search) and the goal from every one, so the path is near-optimal rather than optimal; when
+//! that finds nothing, every circle is a candidate of every other (complete).
 //!
 //! The path's points are strictly clear: the circles carry a margin (1e-6 of the workspace
 //! diagonal) and every segment is tested against the robot radius plus half of it; arcs are
 //! replaced by the tangent polygon around them (points at `R / cos(h/2)`), which is what is
 //! tested.
 
-use super::obstacle_grid::ObstacleGrid;
-use crate::geometry::{Shape, Vec2};
-use crate::world::World;
+use crate::geometry::{distance_segment_shape, Shape, Vec2};
+use crate::world::{SpatialIndex, World};
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashSet};
 use std::f64::consts::{PI, TAU};
@@ -69,8 +70,19 @@ fn bitangent(a: Disc, sa: f64, b: Disc, sb: f64) -> Option<(Vec2, Vec2)> {
 
 /// The angle swept on circle `d` moving on side `s` from point `p` to point `q`, in [0, 2π).
 fn sweep(d: Disc, s: f64, p: Vec2, q: Vec2) -> f64 {
-    let (a, b) = (p - d.c, q - d.c);
-    let t = b.y.atan2(b.x) - a.y.atan2(a.x);
+    sweep_from(d, s, angle(d, p), q)
+}
+
+/// The angle of point `p` around circle `d`'s centre.
+fn angle(d: Disc, p: Vec2) -> f64 {
+    let a = p - d.c;
+    a.y.atan2(a.x)
+}
+
+/// [`sweep`] from the point at angle `from` (its [`angle`]).
+fn sweep_from(d: Disc, s: f64, from: f64, q: Vec2) -> f64 {
+    let b = q - d.c;
+    let t = b.y.atan2(b.x) - from;
     let t = if s > 0.0 { t } else { -t };
     let t = t.rem_euclid(TAU);
     if t > TAU - 1e-9 {
@@ -96,29 +108,6 @@ fn arc_points(d: Disc, s: f64, p: Vec2, theta: f64, out: &mut Vec<Vec2>) {
     }
     let a = a0 + s * theta;
     out.push(d.c + Vec2::new(a.cos(), a.sin()) * d.r);
-}
-
-/// The circles: each disc inflated, each convex corner of a polygon (the robot radius around
-/// it).
-fn discs(world: &World, r: f64) -> Vec<Disc> {
-    let mut out = Vec::new();
-    for s in &world.obstacles {
-        match s {
-            Shape::Circle(c) => out.push(Disc { c: c.center, r: c.radius + r }),
-            Shape::Polygon(p) => {
-                let v = p.vertices();
-                let n = v.len();
-                let orient = if p.signed_area() >= 0.0 { 1.0 } else { -1.0 };
-                for i in 0..n {
-                    let (a, b, c) = (v[(i + n - 1) % n], v[i], v[(i + 1) % n]);
-                    if orient * (b - a).cross(c - b) > 0.0 {
-                        out.push(Disc { c: b, r });
-                    }
-                }
-            }
-        }
-    }
-    out
 }
 
 #[derive(PartialEq)]
@@ -162,156 +151,328 @@ const GOAL: usize = usize::MAX - 1;
 /// search finds none (which proves nothing). The search with pruned candidates first, then,
 /// when it finds nothing, every circle as a candidate of every other.
 pub fn tangent_path(world: &World, start: Vec2, goal: Vec2, radius: f64) -> Option<TangentPath> {
-    search(world, start, goal, radius, false, f64::INFINITY).or_else(|| search(world, start, goal, radius, true, f64::INFINITY))
-}
-
-fn search(world: &World, start: Vec2, goal: Vec2, radius: f64, complete: bool, bound: f64) -> Option<TangentPath> {
     if world.map.is_some() {
         return None;
     }
     let margin = 1e-6 * world.diagonal().max(1.0);
-    let test = radius + 0.5 * margin;
-    let mut grid = ObstacleGrid::new(world, test);
-    if !grid.point_clear(start, test) || !grid.point_clear(goal, test) {
+    let mut clear = Clear::new(world, radius + 0.5 * margin);
+    if !clear.point(start) || !clear.point(goal) {
         return None;
     }
-    // Circles whose whole boundary is covered (inside a cluster of discs) never carry a path.
-    let discs: Vec<Disc> = discs(world, radius + margin)
-        .into_iter()
-        .filter(|d| d.r <= 0.0 || (0..32).any(|k| grid.point_clear(d.c + Vec2::new((k as f64 * TAU / 32.0).cos(), (k as f64 * TAU / 32.0).sin()) * d.r, test)))
-        .collect();
-    // Candidates (a Yao graph): in each of `SECTORS` directions around a point, the
-    // `PER_SECTOR` circles whose surface is nearest; every circle when `complete`.
-    let near = |p: Vec2, skip: usize| -> Vec<usize> {
+    let circles = Circles::new(world, radius + margin, &mut clear);
+    search(&circles, &mut clear, start, goal, false).or_else(|| search(&circles, &mut clear, start, goal, true))
+}
+
+/// The exact tests of the search for a disc of radius `r` against the world's obstacles at
+/// rest and its bounds: through the world's spatial index (the obstacles near a point or a
+/// segment, and the moving ones) where it has one, every obstacle otherwise.
+struct Clear<'a> {
+    world: &'a World,
+    index: Option<&'a SpatialIndex>,
+    r: f64,
+    /// The box a disc centre must stay in (the bounds shrunk by `r`).
+    inner: (Vec2, Vec2),
+    /// Obstacles already tested by the current query (`stamp[o] == tick`).
+    stamp: Vec<u32>,
+    tick: u32,
+}
+
+impl<'a> Clear<'a> {
+    fn new(world: &'a World, r: f64) -> Self {
+        let inner = (world.lo + Vec2::new(r, r), world.hi - Vec2::new(r, r));
+        Clear { world, index: world.spatial_index(), r, inner, stamp: vec![0; world.obstacles.len()], tick: 0 }
+    }
+
+    fn inside(&self, p: Vec2) -> bool {
+        let (a, b) = self.inner;
+        p.x > a.x && p.x < b.x && p.y > a.y && p.y < b.y
+    }
+
+    /// Whether the disc at `p` is clear of every obstacle and inside the workspace.
+    fn point(&mut self, p: Vec2) -> bool {
+        let r = self.r;
+        self.inside(p) && self.none_near(p, p, |s| s.distance(p).0 <= r)
+    }
+
+    /// Whether the disc moving from `a` to `b` in a straight line touches nothing.
+    fn segment(&mut self, a: Vec2, b: Vec2) -> bool {
+        let r = self.r;
+        self.inside(a) && self.inside(b) && self.none_near(a, b, |s| distance_segment_shape(a, b, s) <= r)
+    }
+
+    /// Whether no obstacle within `r` of the segment `[a, b]` is `hit` (each tested once).
+    fn none_near(&mut self, a: Vec2, b: Vec2, hit: impl Fn(&Shape) -> bool) -> bool {
+        let shapes = &self.world.obstacles;
+        let Some(ix) = self.index else {
+            return !shapes.iter().any(hit);
+        };
+        self.tick = self.tick.wrapping_add(1);
+        if self.tick == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.tick = 1;
+        }
+        let (stamp, tick) = (&mut self.stamp, self.tick);
+        ix.moving().iter().all(|&o| !hit(&shapes[o as usize]))
+            && ix.segment_candidates(a, b, self.r, |o| {
+                let o = o as usize;
+                if stamp[o] == tick {
+                    return true;
+                }
+                stamp[o] = tick;
+                !hit(&shapes[o])
+            })
+    }
+}
+
+/// The circles of the search and the Yao-graph candidates among them.
+struct Circles {
+    discs: Vec<Disc>,
+}
+
+impl Circles {
+    /// The circles of `world`'s obstacles for radius `rr`, without those whose whole boundary
+    /// is covered (inside a cluster of discs: they never carry a path).
+    fn new(world: &World, rr: f64, clear: &mut Clear) -> Self {
+        let mut discs = Vec::new();
+        for s in &world.obstacles {
+            discs.extend(
+                discs_of(s, rr).filter(|d| {
+                    d.r <= 0.0 || (0..32).any(|k| clear.point(d.c + Vec2::new((k as f64 * TAU / 32.0).cos(), (k as f64 * TAU / 32.0).sin()) * d.r))
+                }),
+            );
+        }
+        Circles { discs }
+    }
+
+    /// The candidates of a point `p` (circle `skip`'s centre, or `usize::MAX`): every other
+    /// circle when `complete`; otherwise, in each of [`SECTORS`] directions around `p`, the
+    /// [`PER_SECTOR`] circles whose surface is nearest (ties to the lower index), sector by
+    /// sector, nearest first.
+    fn near(&self, p: Vec2, skip: usize, complete: bool) -> Vec<usize> {
         if complete {
-            return (0..discs.len()).filter(|&i| i != skip).collect();
+            return (0..self.discs.len()).filter(|&i| i != skip).collect();
         }
-        let mut best = [[(f64::INFINITY, usize::MAX); PER_SECTOR]; SECTORS];
-        for (i, d) in discs.iter().enumerate() {
-            if i == skip {
-                continue;
-            }
-            let v = d.c - p;
-            let key = v.norm() - d.r;
-            let sector = (((v.y.atan2(v.x) + PI) / TAU * SECTORS as f64) as usize).min(SECTORS - 1);
-            let slot = &mut best[sector];
-            if key < slot[PER_SECTOR - 1].0 {
-                slot[PER_SECTOR - 1] = (key, i);
-                slot.sort_by(|a, b| a.0.total_cmp(&b.0));
-            }
+        let mut yao = Yao::new(p, skip);
+        for (i, &d) in self.discs.iter().enumerate() {
+            yao.offer(i, d);
         }
-        best.iter().flatten().filter(|e| e.1 != usize::MAX).map(|e| e.1).collect()
-    };
-    let mut neighbours: Vec<Option<Vec<usize>>> = vec![None; discs.len()];
-    let point = |p: Vec2| Disc { c: p, r: 0.0 };
-    let mut nodes: Vec<Node> = Vec::new();
-    let mut heap = BinaryHeap::new();
-    let mut closed: HashSet<(usize, usize, i8)> = HashSet::new();
-    let push = |nodes: &mut Vec<Node>, heap: &mut BinaryHeap<Open>, n: Node, g: f64| {
-        let f = g + n.arr.distance(goal);
-        if f < bound {
-            nodes.push(n);
-            heap.push(Open { f, g, node: nodes.len() - 1 });
+        yao.best.iter().flatten().filter(|e| e.1 != usize::MAX).map(|e| e.1).collect()
+    }
+}
+
+/// The circles of one obstacle for radius `rr`: a disc inflated, each convex corner of a
+/// polygon (`rr` around it).
+fn discs_of(s: &Shape, rr: f64) -> impl Iterator<Item = Disc> + '_ {
+    let (circle, corners) = match s {
+        Shape::Circle(c) => (Some(Disc { c: c.center, r: c.radius + rr }), None),
+        Shape::Polygon(p) => {
+            let v = p.vertices();
+            let n = v.len();
+            let orient = if p.signed_area() >= 0.0 { 1.0 } else { -1.0 };
+            let convex = move |i: usize| orient * (v[i] - v[(i + n - 1) % n]).cross(v[(i + 1) % n] - v[i]) > 0.0;
+            (None, Some((0..n).filter(move |&i| convex(i)).map(move |i| Disc { c: v[i], r: rr })))
         }
     };
-    // From the start: to the goal, and to both sides of the nearest circles.
-    push(&mut nodes, &mut heap, Node { parent: START, from: START, to: GOAL, to_side: 1.0, dep: start, arr: goal, checked: false }, start.distance(goal));
-    for k in near(start, usize::MAX) {
-        for sk in [1.0, -1.0] {
-            if let Some((dep, arr)) = bitangent(point(start), 1.0, discs[k], sk) {
-                push(&mut nodes, &mut heap, Node { parent: START, from: START, to: k, to_side: sk, dep, arr, checked: false }, start.distance(arr));
-            }
+    circle.into_iter().chain(corners.into_iter().flatten())
+}
+
+/// The best circles of each sector around a point, as they are offered.
+struct Yao {
+    p: Vec2,
+    skip: usize,
+    /// Per sector: (surface distance, circle), increasing; `(∞, usize::MAX)` when empty.
+    best: [[(f64, usize); PER_SECTOR]; SECTORS],
+    /// The largest of the sectors' worst distances (+∞ while a sector is not full): a circle
+    /// at least this far enters no sector.
+    worst: f64,
+}
+
+impl Yao {
+    fn new(p: Vec2, skip: usize) -> Self {
+        Yao { p, skip, best: [[(f64::INFINITY, usize::MAX); PER_SECTOR]; SECTORS], worst: f64::INFINITY }
+    }
+
+    /// Offer circle `i` (in index order): kept when it is among its sector's best by (surface
+    /// distance, index); a circle farther than every sector's worst is not even binned.
+    fn offer(&mut self, i: usize, d: Disc) {
+        let v = d.c - self.p;
+        let key = v.norm() - d.r;
+        if i == self.skip || key > self.worst {
+            return;
+        }
+        let sector = (((v.y.atan2(v.x) + PI) / TAU * SECTORS as f64) as usize).min(SECTORS - 1);
+        let slot = &mut self.best[sector];
+        let last = slot[PER_SECTOR - 1];
+        if key < last.0 {
+            slot[PER_SECTOR - 1] = (key, i);
+            slot.sort_by(|a, b| a.0.total_cmp(&b.0));
+            self.worst = self.best.iter().map(|s| s[PER_SECTOR - 1].0).fold(f64::NEG_INFINITY, f64::max);
         }
     }
-    let mut expansions = 0;
-    let mut arc = Vec::new();
-    let mut found = None;
-    while let Some(Open { g, node, .. }) = heap.pop() {
-        let n = nodes[node];
-        let key = (node_key(&nodes, node), n.to, n.to_side as i8);
-        if closed.contains(&key) {
-            continue;
-        }
-        // Check lazily: the arc on `from` (from the parent's arrival), the tangent points and
-        // the segment.
-        if !n.checked {
-            if n.to != GOAL && !grid.point_clear(n.arr, test) {
-                continue;
-            }
-            if n.from != START {
-                let p = nodes[n.parent];
-                let d = discs[n.from];
-                arc.clear();
-                arc_points(d, p.to_side, p.arr, sweep(d, p.to_side, p.arr, n.dep), &mut arc);
-                let mut prev = p.arr;
-                let mut ok = true;
-                for &q in &arc {
-                    if !grid.segment_clear(prev, q, test) {
-                        ok = false;
-                        break;
-                    }
-                    prev = q;
-                }
-                if !ok {
-                    continue;
-                }
-            }
-            if !grid.segment_clear(n.dep, n.arr, test) {
-                continue;
-            }
-            nodes[node].checked = true;
-        }
-        closed.insert(key);
-        if n.to == GOAL {
-            found = Some((node, g));
-            break;
-        }
-        expansions += 1;
-        if expansions > MAX_EXPANSIONS {
-            break;
-        }
-        let (d, s) = (discs[n.to], n.to_side);
-        if neighbours[n.to].is_none() {
-            neighbours[n.to] = Some(near(d.c, n.to));
-        }
-        let arc_to = |q: Vec2| d.r * sweep(d, s, n.arr, q);
-        if let Some((dep, arr)) = bitangent(d, s, point(goal), 1.0) {
-            let step = arc_to(dep) + dep.distance(arr);
-            push(&mut nodes, &mut heap, Node { parent: node, from: n.to, to: GOAL, to_side: 1.0, dep, arr, checked: false }, g + step);
-        }
-        for &k in neighbours[n.to].as_ref().into_iter().flatten() {
+}
+
+/// One A* search over the bitangents of `circles` (pruned candidates, or every circle when
+/// `complete`): the path and its length, or `None`.
+fn search(circles: &Circles, clear: &mut Clear, start: Vec2, goal: Vec2, complete: bool) -> Option<TangentPath> {
+    let mut s = Search::new(circles, start, goal, complete);
+    let (node, length) = s.run(clear)?;
+    Some(TangentPath { points: s.points(node, start), length })
+}
+
+/// The state of one search: the node arena, the open heap, the closed set of
+/// `(departure side, circle, side)` and each circle's candidates (computed at its first
+/// expansion).
+struct Search<'c> {
+    circles: &'c Circles,
+    goal: Vec2,
+    complete: bool,
+    neighbours: Vec<Option<Vec<usize>>>,
+    nodes: Vec<Node>,
+    heap: BinaryHeap<Open>,
+    closed: HashSet<(usize, usize, i8)>,
+    /// Scratch: an arc's tangent polygon.
+    arc: Vec<Vec2>,
+}
+
+fn point(p: Vec2) -> Disc {
+    Disc { c: p, r: 0.0 }
+}
+
+impl<'c> Search<'c> {
+    /// The search with its first nodes: from the start to the goal, and to both sides of the
+    /// start's candidates.
+    fn new(circles: &'c Circles, start: Vec2, goal: Vec2, complete: bool) -> Self {
+        let mut s = Search {
+            circles,
+            goal,
+            complete,
+            neighbours: vec![None; circles.discs.len()],
+            nodes: Vec::new(),
+            heap: BinaryHeap::new(),
+            closed: HashSet::new(),
+            arc: Vec::new(),
+        };
+        s.push(Node { parent: START, from: START, to: GOAL, to_side: 1.0, dep: start, arr: goal, checked: false }, start.distance(goal));
+        for k in circles.near(start, usize::MAX, complete) {
             for sk in [1.0, -1.0] {
-                if closed.contains(&(n.to * 2 + usize::from(s < 0.0), k, sk as i8)) {
-                    continue;
-                }
-                if let Some((dep, arr)) = bitangent(d, s, discs[k], sk) {
-                    let step = arc_to(dep) + dep.distance(arr);
-                    push(&mut nodes, &mut heap, Node { parent: node, from: n.to, to: k, to_side: sk, dep, arr, checked: false }, g + step);
+                if let Some((dep, arr)) = bitangent(point(start), 1.0, circles.discs[k], sk) {
+                    s.push(Node { parent: START, from: START, to: k, to_side: sk, dep, arr, checked: false }, start.distance(arr));
                 }
             }
         }
+        s
     }
-    let (mut node, length) = found?;
-    // The points, goal first: each bitangent's arrival and departure, and the arc before it.
-    let mut rev = vec![goal];
-    loop {
-        let n = nodes[node];
-        rev.push(n.dep);
-        if n.from == START {
-            break;
+
+    /// Open node `n` reached at cost `g` (not when its estimate is not finite).
+    fn push(&mut self, n: Node, g: f64) {
+        let f = g + n.arr.distance(self.goal);
+        if f < f64::INFINITY {
+            self.nodes.push(n);
+            self.heap.push(Open { f, g, node: self.nodes.len() - 1 });
         }
-        let p = nodes[n.parent];
-        let d = discs[n.from];
-        arc.clear();
-        arc_points(d, p.to_side, p.arr, sweep(d, p.to_side, p.arr, n.dep), &mut arc);
-        arc.pop(); // the departure point itself
-        rev.extend(arc.iter().rev());
-        node = n.parent;
     }
-    rev.reverse();
-    rev.dedup_by(|a, b| a.distance(*b) <= 1e-12 * (1.0 + a.norm()));
-    rev[0] = start;
-    Some(TangentPath { points: rev, length })
+
+    /// Pop nodes until the goal is reached: the goal's node and the path's length; `None`
+    /// when the open set runs out or after [`MAX_EXPANSIONS`] expansions.
+    fn run(&mut self, clear: &mut Clear) -> Option<(usize, f64)> {
+        let mut expansions = 0;
+        while let Some(Open { g, node, .. }) = self.heap.pop() {
+            let n = self.nodes[node];
+            let key = (node_key(&self.nodes, node), n.to, n.to_side as i8);
+            if self.closed.contains(&key) {
+                continue;
+            }
+            if !n.checked {
+                if !self.edge_clear(node, clear) {
+                    continue;
+                }
+                self.nodes[node].checked = true;
+            }
+            self.closed.insert(key);
+            if n.to == GOAL {
+                return Some((node, g));
+            }
+            expansions += 1;
+            if expansions > MAX_EXPANSIONS {
+                return None;
+            }
+            self.expand(node, g);
+        }
+        None
+    }
+
+    /// The lazy check of a node: its arrival point, the arc on its departure circle (from the
+    /// parent's arrival) and the bitangent itself.
+    fn edge_clear(&mut self, node: usize, clear: &mut Clear) -> bool {
+        let n = self.nodes[node];
+        if n.to != GOAL && !clear.point(n.arr) {
+            return false;
+        }
+        if n.from != START {
+            let p = self.nodes[n.parent];
+            let d = self.circles.discs[n.from];
+            self.arc.clear();
+            arc_points(d, p.to_side, p.arr, sweep(d, p.to_side, p.arr, n.dep), &mut self.arc);
+            let mut prev = p.arr;
+            for &q in &self.arc {
+                if !clear.segment(prev, q) {
+                    return false;
+                }
+                prev = q;
+            }
+        }
+        clear.segment(n.dep, n.arr)
+    }
+
+    /// Open the successors of a node reached at cost `g`: along its circle to the goal, and
+    /// to both sides of each of the circle's candidates not closed from this side.
+    fn expand(&mut self, node: usize, g: f64) {
+        let n = self.nodes[node];
+        let (d, s) = (self.circles.discs[n.to], n.to_side);
+        let near = self.neighbours[n.to].take().unwrap_or_else(|| self.circles.near(d.c, n.to, self.complete));
+        let from = angle(d, n.arr);
+        let arc_to = |q: Vec2| d.r * sweep_from(d, s, from, q);
+        if let Some((dep, arr)) = bitangent(d, s, point(self.goal), 1.0) {
+            let step = arc_to(dep) + dep.distance(arr);
+            self.push(Node { parent: node, from: n.to, to: GOAL, to_side: 1.0, dep, arr, checked: false }, g + step);
+        }
+        for &k in &near {
+            for sk in [1.0, -1.0] {
+                if self.closed.contains(&(n.to * 2 + usize::from(s < 0.0), k, sk as i8)) {
+                    continue;
+                }
+                if let Some((dep, arr)) = bitangent(d, s, self.circles.discs[k], sk) {
+                    let step = arc_to(dep) + dep.distance(arr);
+                    self.push(Node { parent: node, from: n.to, to: k, to_side: sk, dep, arr, checked: false }, g + step);
+                }
+            }
+        }
+        self.neighbours[n.to] = Some(near);
+    }
+
+    /// The path's points, from `start` to the goal node `node`: each bitangent's departure and
+    /// arrival, and the tangent polygon of the arc before it.
+    fn points(&mut self, mut node: usize, start: Vec2) -> Vec<Vec2> {
+        let mut rev = vec![self.goal];
+        loop {
+            let n = self.nodes[node];
+            rev.push(n.dep);
+            if n.from == START {
+                break;
+            }
+            let p = self.nodes[n.parent];
+            let d = self.circles.discs[n.from];
+            self.arc.clear();
+            arc_points(d, p.to_side, p.arr, sweep(d, p.to_side, p.arr, n.dep), &mut self.arc);
+            self.arc.pop(); // the departure point itself
+            rev.extend(self.arc.iter().rev());
+            node = n.parent;
+        }
+        rev.reverse();
+        rev.dedup_by(|a, b| a.distance(*b) <= 1e-12 * (1.0 + a.norm()));
+        rev[0] = start;
+        rev
+    }
 }
 
 /// The closed-set key of a node's departure side: its circle and side (start: `START`).

@@ -18,6 +18,8 @@
 //!   a query box until the visitor's cutoff distance is proved smaller than anything left
 //!   (a nearest-obstacle search: the clearance stays exact). An obstacle may be visited more
 //!   than once, in no particular order.
+//! * [`SpatialIndex::segment_candidates`]: the static obstacles of the cells along a segment
+//!   inflated by a reach (the tangent graph's exact segment and point tests).
 //!
 //! Exactness: an obstacle that is not a candidate of a box lies farther than the box's
 //! half-size from every point in it (its box is binned with a margin larger than the
@@ -125,6 +127,41 @@ fn median(mut v: Vec<f64>) -> f64 {
     *v.select_nth_unstable_by(mid, f64::total_cmp).1
 }
 
+/// The box the grid covers (every box's, grown by the rounding margin) and the margin.
+fn grid_box(boxes: &[(Vec2, Vec2)]) -> (Vec2, Vec2, f64) {
+    let (mut lo, mut hi) = (Vec2::new(f64::INFINITY, f64::INFINITY), Vec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY));
+    for (a, b) in boxes {
+        lo = Vec2::new(lo.x.min(a.x), lo.y.min(a.y));
+        hi = Vec2::new(hi.x.max(b.x), hi.y.max(b.y));
+    }
+    if boxes.is_empty() {
+        (lo, hi) = (Vec2::ZERO, Vec2::ZERO);
+    }
+    // Rounding margin: far above the few ulps by which a computed distance can differ
+    // from the exact one at these coordinates, far below any geometric size.
+    let scale = lo.x.abs().max(lo.y.abs()).max(hi.x.abs()).max(hi.y.abs()).max(1.0);
+    let margin = 1e-9 * scale;
+    (lo - Vec2::new(margin, margin), hi + Vec2::new(margin, margin), margin)
+}
+
+/// The cells' side for `boxes` in a grid of `size`: about one obstacle per cell (density),
+/// no smaller than a typical obstacle (so most sit in one to four cells), and at most about 4
+/// cells per obstacle (a degenerate, elongated cloud).
+fn cell_side(boxes: &[(Vec2, Vec2)], size: Vec2) -> f64 {
+    let (w, h) = (size.x, size.y);
+    let extent = median(boxes.iter().map(|(a, b)| (b.x - a.x).max(b.y - a.y)).collect());
+    let density = (w * h / boxes.len().max(1) as f64).sqrt();
+    let mut cell = extent.max(density);
+    if !(cell.is_finite() && cell > 0.0) {
+        cell = w.max(h).max(1.0);
+    }
+    let max_cells = 4.0 * boxes.len() as f64 + 16.0;
+    if (w / cell).ceil() * (h / cell).ceil() > max_cells {
+        cell = (w * h / max_cells).sqrt().max(w.max(h) / max_cells);
+    }
+    cell
+}
+
 impl SpatialIndex {
     /// The index of `world`'s static obstacles (every obstacle whose motion is `None`).
     pub fn build(world: &World) -> SpatialIndex {
@@ -132,35 +169,10 @@ impl SpatialIndex {
         let statics: Vec<usize> = (0..n).filter(|&i| world.motion(i).is_none()).collect();
         let moving: Vec<u32> = (0..n).filter(|&i| world.motion(i).is_some()).map(|i| i as u32).collect();
         let boxes: Vec<(Vec2, Vec2)> = statics.iter().map(|&i| world.obstacles[i].aabb()).collect();
-        let (mut lo, mut hi) = (Vec2::new(f64::INFINITY, f64::INFINITY), Vec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY));
-        for (a, b) in &boxes {
-            lo = Vec2::new(lo.x.min(a.x), lo.y.min(a.y));
-            hi = Vec2::new(hi.x.max(b.x), hi.y.max(b.y));
-        }
-        if boxes.is_empty() {
-            (lo, hi) = (Vec2::ZERO, Vec2::ZERO);
-        }
-        // Rounding margin: far above the few ulps by which a computed distance can differ
-        // from the exact one at these coordinates, far below any geometric size.
-        let scale = lo.x.abs().max(lo.y.abs()).max(hi.x.abs()).max(hi.y.abs()).max(1.0);
-        let margin = 1e-9 * scale;
-        let (lo, hi) = (lo - Vec2::new(margin, margin), hi + Vec2::new(margin, margin));
-        let (w, h) = (hi.x - lo.x, hi.y - lo.y);
-        // Cell side: about one obstacle per cell (density), and no smaller than a typical
-        // obstacle (so most sit in one to four cells).
-        let extent = median(boxes.iter().map(|(a, b)| (b.x - a.x).max(b.y - a.y)).collect());
-        let density = (w * h / boxes.len().max(1) as f64).sqrt();
-        let mut cell = extent.max(density);
-        if !(cell.is_finite() && cell > 0.0) {
-            cell = w.max(h).max(1.0);
-        }
-        // At most about 4 cells per obstacle (a degenerate, elongated cloud).
-        let max_cells = 4.0 * boxes.len() as f64 + 16.0;
-        if (w / cell).ceil() * (h / cell).ceil() > max_cells {
-            cell = (w * h / max_cells).sqrt().max(w.max(h) / max_cells);
-        }
-        let nx = ((w / cell).ceil() as i64).max(1);
-        let ny = ((h / cell).ceil() as i64).max(1);
+        let (lo, hi, margin) = grid_box(&boxes);
+        let cell = cell_side(&boxes, hi - lo);
+        let nx = (((hi.x - lo.x) / cell).ceil() as i64).max(1);
+        let ny = (((hi.y - lo.y) / cell).ceil() as i64).max(1);
         let mut ix = SpatialIndex {
             origin: lo,
             cell,
@@ -174,17 +186,24 @@ impl SpatialIndex {
             margin,
             built_for: (n, world.motions.len()),
         };
-        // Counting pass, then filling (compressed rows).
+        ix.bin(&boxes, &statics);
+        ix
+    }
+
+    /// Bin each box (obstacle `ids[k]`'s) into the cells it overlaps (inflated by the margin),
+    /// or into `large`: a counting pass, then the compressed rows.
+    fn bin(&mut self, boxes: &[(Vec2, Vec2)], ids: &[usize]) {
+        let (nx, ny, margin) = (self.nx, self.ny, self.margin);
         let ncells = (nx * ny) as usize;
         let mut counts = vec![0u32; ncells + 1];
         let mut ranges = Vec::with_capacity(boxes.len());
         for (k, (a, b)) in boxes.iter().enumerate() {
-            let (x0, y0) = ix.cell_of(*a - Vec2::new(margin, margin));
-            let (x1, y1) = ix.cell_of(*b + Vec2::new(margin, margin));
+            let (x0, y0) = self.cell_of(*a - Vec2::new(margin, margin));
+            let (x1, y1) = self.cell_of(*b + Vec2::new(margin, margin));
             let (x0, x1, y0, y1) = (x0.clamp(0, nx - 1), x1.clamp(0, nx - 1), y0.clamp(0, ny - 1), y1.clamp(0, ny - 1));
             let cells = ((x1 - x0 + 1) * (y1 - y0 + 1)) as usize;
             if cells > MAX_CELLS_PER_OBSTACLE {
-                ix.large.push(statics[k] as u32);
+                self.large.push(ids[k] as u32);
                 ranges.push(None);
                 continue;
             }
@@ -209,15 +228,14 @@ impl SpatialIndex {
                 for y in y0..=y1 {
                     for x in x0..=x1 {
                         let c = (x + y * nx) as usize;
-                        items[fill[c] as usize] = statics[k] as u32;
+                        items[fill[c] as usize] = ids[k] as u32;
                         fill[c] += 1;
                     }
                 }
             }
         }
-        ix.starts = starts;
-        ix.items = items;
-        ix
+        self.starts = starts;
+        self.items = items;
     }
 
     /// Whether this index still describes `world` (same obstacle and motion counts).
@@ -299,10 +317,32 @@ impl SpatialIndex {
     /// box; +∞ to go on). With `skip_box`, the cells meeting the box itself are not visited
     /// (the caller has seen their obstacles, e.g. through [`SpatialIndex::box_candidates`]);
     /// `cutoff` is the cutoff before the first visit.
-    pub fn expand(&self, lo: Vec2, hi: Vec2, skip_box: bool, mut cutoff: f64, mut visit: impl FnMut(u32) -> f64) {
+    pub fn expand(&self, lo: Vec2, hi: Vec2, skip_box: bool, cutoff: f64, mut visit: impl FnMut(u32) -> f64) {
+        let cutoff = std::cell::Cell::new(cutoff);
+        self.rings(
+            lo,
+            hi,
+            skip_box,
+            |i| cutoff.set(visit(i)),
+            |seen_lo, seen_hi| {
+                // Anything not seen lies outside the block of rings seen: at least this far
+                // from the box.
+                let bound = (lo.x - seen_lo.x).min(seen_hi.x - hi.x).min(lo.y - seen_lo.y).min(seen_hi.y - hi.y);
+                bound - 2.0 * self.margin > cutoff.get()
+            },
+        );
+    }
+
+    /// The ring search behind [`SpatialIndex::expand`], its rule to stop apart: visit the
+    /// static obstacles ring of cells by ring of cells outward from the box `[lo, hi]` (the
+    /// large ones first, unless `skip_box`, which also skips the cells meeting the box), and
+    /// after each ring ask `done(seen_lo, seen_hi)`, the block of cells seen so far (every
+    /// obstacle not visited lies outside it, farther than the margin); stops when it says so
+    /// or the whole grid is seen. An obstacle may be visited more than once.
+    fn rings(&self, lo: Vec2, hi: Vec2, skip_box: bool, mut visit: impl FnMut(u32), mut done: impl FnMut(Vec2, Vec2) -> bool) {
         if !skip_box {
             for &i in &self.large {
-                cutoff = visit(i);
+                visit(i);
             }
         }
         let (bx0, by0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
@@ -315,29 +355,25 @@ impl SpatialIndex {
             // The cells of ring k (Chebyshev distance k from the box's cells), within the grid.
             let (rx0, rx1, ry0, ry1) = (bx0 - k, bx1 + k, by0 - k, by1 + k);
             let (cx0, cx1) = (rx0.max(0), rx1.min(gx));
-            let mut ring = |x: i64, y: i64, cutoff: &mut f64| {
-                for &i in self.cell_items(x, y) {
-                    *cutoff = visit(i);
-                }
-            };
+            let mut ring = |x: i64, y: i64| self.cell_items(x, y).iter().for_each(|&i| visit(i));
             if k == 0 {
                 for y in ry0.max(0)..=ry1.min(gy) {
                     for x in cx0..=cx1 {
-                        ring(x, y, &mut cutoff);
+                        ring(x, y);
                     }
                 }
             } else {
                 for y in [ry0, ry1] {
                     if (0..=gy).contains(&y) {
                         for x in cx0..=cx1 {
-                            ring(x, y, &mut cutoff);
+                            ring(x, y);
                         }
                     }
                 }
                 for x in [rx0, rx1] {
                     if (0..=gx).contains(&x) {
                         for y in (ry0 + 1).max(0)..=(ry1 - 1).min(gy) {
-                            ring(x, y, &mut cutoff);
+                            ring(x, y);
                         }
                     }
                 }
@@ -345,19 +381,51 @@ impl SpatialIndex {
             if rx0 <= 0 && ry0 <= 0 && rx1 >= gx && ry1 >= gy {
                 return; // the whole grid is seen
             }
-            // Anything not seen lies outside the block of rings 0..=k: at least this far
-            // from the box.
-            let o = self.origin;
-            let s = self.cell;
-            let bound = (lo.x - (o.x + rx0 as f64 * s))
-                .min(o.x + (rx1 + 1) as f64 * s - hi.x)
-                .min(lo.y - (o.y + ry0 as f64 * s))
-                .min(o.y + (ry1 + 1) as f64 * s - hi.y);
-            if bound - 2.0 * self.margin > cutoff {
+            let (o, s) = (self.origin, self.cell);
+            let seen_lo = Vec2::new(o.x + rx0 as f64 * s, o.y + ry0 as f64 * s);
+            let seen_hi = Vec2::new(o.x + (rx1 + 1) as f64 * s, o.y + (ry1 + 1) as f64 * s);
+            if done(seen_lo, seen_hi) {
                 return;
             }
             k += 1;
         }
+    }
+
+    /// Visit the static obstacles whose box may come within `reach` of the segment `[a, b]`
+    /// (the large ones first, then those of every cell meeting the segment's
+    /// `reach`-neighbourhood, column of cells by column); `visit(i)` returns false to stop,
+    /// and then so does this (false). An obstacle may be visited more than once (once per
+    /// cell); every static obstacle not visited is farther than `reach` plus the margin from
+    /// the segment.
+    pub fn segment_candidates(&self, a: Vec2, b: Vec2, reach: f64, mut visit: impl FnMut(u32) -> bool) -> bool {
+        if !self.large.iter().all(|&i| visit(i)) {
+            return false;
+        }
+        let m = reach + 2.0 * self.margin;
+        let col = |v: f64| self.cell_of(Vec2::new(v, self.origin.y)).0;
+        let row = |v: f64| self.cell_of(Vec2::new(self.origin.x, v)).1;
+        let (x0, x1) = (col(a.x.min(b.x) - m).max(0), col(a.x.max(b.x) + m).min(self.nx - 1));
+        let d = b - a;
+        for x in x0..=x1 {
+            // The part of the segment within `m` of the column (in x), then its rows.
+            let (u0, u1) = (self.origin.x + x as f64 * self.cell - m, self.origin.x + (x + 1) as f64 * self.cell + m);
+            let (t0, t1) = if d.x == 0.0 {
+                (0.0, 1.0)
+            } else {
+                let (u, v) = ((u0 - a.x) / d.x, (u1 - a.x) / d.x);
+                (u.min(v).max(0.0), u.max(v).min(1.0))
+            };
+            if t0 > t1 {
+                continue;
+            }
+            let (ya, yb) = (a.y + d.y * t0, a.y + d.y * t1);
+            for y in row(ya.min(yb) - m).max(0)..=row(ya.max(yb) + m).min(self.ny - 1) {
+                if !self.cell_items(x, y).iter().all(|&i| visit(i)) {
+                    return false;
+                }
+            }
+        }
+        true
     }
 }
 
