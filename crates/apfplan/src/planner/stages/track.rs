@@ -42,16 +42,20 @@ impl Tracker<'_> {
     }
 
     /// Take the straight move to `q` in pieces of at most one step, each swept; false (and no
-    /// move) when some piece is not clear or the budget runs out first.
+    /// move) when some piece is not clear or the budget runs out first. (Swept piece by piece,
+    /// each a short query of the spatial index, not the whole move's box at once.)
     fn walk_to(&mut self, q: Vec2) -> bool {
         let from = self.p();
         let n = (from.distance(q) / self.params.step).ceil().max(1.0) as usize;
-        if self.path.len() + n > self.params.max_steps + 1 || !self.clear(from, q) {
+        if self.path.len() + n > self.params.max_steps + 1 {
+            return false;
+        }
+        let piece = |k: usize| if k == n { q } else { from + (q - from) * (k as f64 / n as f64) };
+        if !(1..=n).all(|k| self.clear(piece(k - 1), piece(k))) {
             return false;
         }
         for k in 1..=n {
-            let b = if k == n { q } else { from + (q - from) * (k as f64 / n as f64) };
-            self.push(b);
+            self.push(piece(k));
         }
         true
     }
@@ -59,6 +63,24 @@ impl Tracker<'_> {
     fn push(&mut self, q: Vec2) {
         self.min_clearance = self.min_clearance.min(self.world.reported_clearance(q, self.radius));
         self.path.push(q);
+    }
+
+    /// The plan's result: the path walked, with `status`; `guide` the first global path.
+    fn result(self, status: Status, guide: Vec<Vec2>) -> PlanResult {
+        PlanResult {
+            status,
+            path_length: path_length(&self.path),
+            final_goal_distance: self.p().distance(self.goal),
+            steps: self.path.len() - 1,
+            min_clearance: self.min_clearance,
+            time_step: self.world.time_step,
+            escapes: Vec::new(),
+            collision: None,
+            guide,
+            smoothed: false,
+            headings: Vec::new(),
+            path: self.path,
+        }
     }
 
     /// Follow `route` from the robot's projection on it to its end, every piece swept; false
@@ -98,17 +120,8 @@ pub fn track(
     route: Vec<Vec2>,
     replan: impl Fn(Vec2) -> Option<Vec<Vec2>>,
 ) -> PlanResult {
-    let lookahead = params.guide.map_or(params.step, |g| g.lookahead).max(params.step);
-    let guide = route.clone();
     let mut t = Tracker { world, goal, radius, params, path: vec![start], min_clearance: world.reported_clearance(start, radius) };
-    let mut carrot = Carrot::new(route, lookahead);
-    // The clearance of the route at its points, for the corridor cap.
-    let mut corridor = corridor_of(world, &carrot, radius);
-    let mut stall = StallDetector::new(params.stall, params.step);
-    let mut poses = PoseCache::at(world, 0.0);
-    let terms = FieldTerms::default();
-    let mut replans = 0;
-    let mut tracking = true;
+    let mut run = Pursuit::new(world, radius, params, route);
     let status = loop {
         let p = t.p();
         if p.distance(goal) <= params.goal_tolerance && (p == goal || t.walk_to(goal)) {
@@ -117,70 +130,95 @@ pub fn track(
         if !t.budget_left() {
             break Status::MaxSteps;
         }
-        if tracking {
-            let c = carrot.update(p);
-            let cap = corridor.cap(carrot.progress(), lookahead);
-            let field = capped(&params.field, cap);
-            let sample = evaluate_field_at(&field, world, &mut poses, 0.0, radius, c, p, &terms);
-            let f = sample.force();
-            let limit = params.step.min(p.distance(c).max(1e-12 * params.step)).min(p.distance(goal));
-            let n = f.norm();
-            let q = if n.is_finite() && n > params.stall.force_threshold { p + f * (limit / n) } else { p };
-            if q != p && q.x.is_finite() && q.y.is_finite() && world.contains_disc(q, radius) && t.clear(p, q) {
-                t.push(q);
-                if !stall.push(q) {
-                    continue;
-                }
-            }
-            // Refused or stalled: the path itself.
-            tracking = false;
+        if run.tracking && run.field_step(&mut t) {
+            continue;
         }
-        let progress = carrot.progress();
-        if t.follow(&carrot, progress) {
+        // Refused or stalled: the path itself.
+        let progress = run.carrot.progress();
+        if t.follow(&run.carrot, progress) {
             continue;
         }
         if !t.budget_left() {
             break Status::MaxSteps;
         }
-        // Stranded beside the path: replan from here, or walk back and follow the route.
+        if let Some(status) = run.recover(&mut t, &replan) {
+            break status;
+        }
+    };
+    t.result(status, run.guide)
+}
+
+/// The tracker's pursuit of the route: the carrot and the corridor of the route followed now,
+/// stall detection, and the replans spent.
+struct Pursuit<'a> {
+    world: &'a World,
+    radius: f64,
+    lookahead: f64,
+    /// The first global path (the route walked back to as the last resort).
+    guide: Vec<Vec2>,
+    carrot: Carrot,
+    corridor: Corridor,
+    stall: StallDetector,
+    poses: PoseCache,
+    replans: usize,
+    tracking: bool,
+}
+
+impl<'a> Pursuit<'a> {
+    fn new(world: &'a World, radius: f64, params: &PlannerParams, route: Vec<Vec2>) -> Self {
+        let lookahead = params.guide.map_or(params.step, |g| g.lookahead).max(params.step);
+        let guide = route.clone();
+        let carrot = Carrot::new(route, lookahead);
+        // The clearance of the route at its points, for the corridor cap.
+        let corridor = corridor_of(world, &carrot, radius);
+        let (stall, poses) = (StallDetector::new(params.stall, params.step), PoseCache::at(world, 0.0));
+        Pursuit { world, radius, lookahead, guide, carrot, corridor, stall, poses, replans: 0, tracking: true }
+    }
+
+    /// One step of the field toward the carrot, repulsion capped by the corridor, swept: true
+    /// when it was taken and the robot does not stall; otherwise tracking ends (false).
+    fn field_step(&mut self, t: &mut Tracker) -> bool {
+        let (p, params, goal) = (t.p(), t.params, t.goal);
+        let c = self.carrot.update(p);
+        let cap = self.corridor.cap(self.carrot.progress(), self.lookahead);
+        let field = capped(&params.field, cap);
+        let sample = evaluate_field_at(&field, self.world, &mut self.poses, 0.0, self.radius, c, p, &FieldTerms::default());
+        let f = sample.force();
+        let limit = params.step.min(p.distance(c).max(1e-12 * params.step)).min(p.distance(goal));
+        let n = f.norm();
+        let q = if n.is_finite() && n > params.stall.force_threshold { p + f * (limit / n) } else { p };
+        if q != p && q.x.is_finite() && q.y.is_finite() && self.world.contains_disc(q, self.radius) && t.clear(p, q) {
+            t.push(q);
+            if !self.stall.push(q) {
+                return true;
+            }
+        }
+        self.tracking = false;
+        false
+    }
+
+    /// Stranded beside the path: replan from here (at most [`MAX_REPLANS`] times), or walk
+    /// back along the track and follow the first route from the start. `None` to go on; the
+    /// final status when that fails too.
+    fn recover(&mut self, t: &mut Tracker, replan: &impl Fn(Vec2) -> Option<Vec<Vec2>>) -> Option<Status> {
         let p = t.p();
-        if replans < MAX_REPLANS {
-            replans += 1;
+        if self.replans < MAX_REPLANS {
+            self.replans += 1;
             if let Some(r) = replan(p).filter(|r| r.len() >= 2) {
-                carrot = Carrot::new(r, lookahead);
-                corridor = corridor_of(world, &carrot, radius);
-                stall.reset();
-                tracking = true;
-                continue;
+                self.carrot = Carrot::new(r, self.lookahead);
+                self.corridor = corridor_of(self.world, &self.carrot, self.radius);
+                self.stall.reset();
+                self.tracking = true;
+                return None;
             }
         }
         let back: Vec<Vec2> = t.path.iter().rev().skip(1).copied().collect();
-        let mut ok = true;
-        for q in back {
-            if !t.walk_to(q) {
-                ok = false;
-                break;
-            }
-        }
-        let home = Carrot::new(guide.clone(), lookahead);
+        let ok = back.into_iter().all(|q| t.walk_to(q));
+        let home = Carrot::new(self.guide.clone(), self.lookahead);
         if !(ok && t.follow(&home, 0.0)) {
-            break if t.budget_left() { Status::LocalMinimum } else { Status::MaxSteps };
+            return Some(if t.budget_left() { Status::LocalMinimum } else { Status::MaxSteps });
         }
-    };
-    let steps = t.path.len() - 1;
-    PlanResult {
-        status,
-        path_length: path_length(&t.path),
-        final_goal_distance: t.p().distance(goal),
-        steps,
-        min_clearance: t.min_clearance,
-        time_step: world.time_step,
-        escapes: Vec::new(),
-        collision: None,
-        guide,
-        smoothed: false,
-        headings: Vec::new(),
-        path: t.path,
+        None
     }
 }
 
