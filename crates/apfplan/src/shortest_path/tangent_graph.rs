@@ -21,6 +21,7 @@ use crate::world::{SpatialIndex, World};
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashSet};
 use std::f64::consts::{PI, TAU};
+use std::hash::{BuildHasherDefault, Hasher};
 
 /// Candidate circles of a circle: the nearest `PER_SECTOR` in each of `SECTORS` directions.
 pub const SECTORS: usize = 24;
@@ -329,7 +330,7 @@ struct Search<'c> {
     neighbours: Vec<Option<Vec<usize>>>,
     nodes: Vec<Node>,
     heap: BinaryHeap<Open>,
-    closed: HashSet<(usize, usize, i8)>,
+    closed: HashSet<(usize, usize, i8), BuildHasherDefault<KeyHasher>>,
     /// Scratch: an arc's tangent polygon.
     arc: Vec<Vec2>,
 }
@@ -349,7 +350,7 @@ impl<'c> Search<'c> {
             neighbours: vec![None; circles.discs.len()],
             nodes: Vec::new(),
             heap: BinaryHeap::new(),
-            closed: HashSet::new(),
+            closed: HashSet::default(),
             arc: Vec::new(),
         };
         s.push(Node { parent: START, from: START, to: GOAL, to_side: 1.0, dep: start, arr: goal, checked: false }, start.distance(goal));
@@ -472,6 +473,32 @@ impl<'c> Search<'c> {
         rev.dedup_by(|a, b| a.distance(*b) <= 1e-12 * (1.0 + a.norm()));
         rev[0] = start;
         rev
+    }
+}
+
+/// The closed set's hasher: a multiply-rotate mix of its small integer keys (the default
+/// SipHash guards against chosen keys, which these are not; the set's contents are the same).
+#[derive(Default)]
+struct KeyHasher(u64);
+
+impl KeyHasher {
+    fn add(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x517c_c1b7_2722_0a95);
+    }
+}
+
+impl Hasher for KeyHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        bytes.iter().for_each(|&b| self.add(u64::from(b)));
+    }
+    fn write_usize(&mut self, n: usize) {
+        self.add(n as u64);
+    }
+    fn write_i8(&mut self, n: i8) {
+        self.add(n as u8 as u64);
     }
 }
 
