@@ -44,7 +44,12 @@ impl CoreController {
             )));
         }
         let inner = match known {
-            "world" => c.with_guide(&sc.world, sc.start).map_err(|_| PyValueError::new_err("planner `guided`: no path from the start to the goal for the robot radius (proven by the connectivity check)"))?.with_world(&sc.world),
+            "world" => c
+                .with_guide(&sc.world, sc.start)
+                .map_err(|_| {
+                    PyValueError::new_err("planner `guided`: no path from the start to the goal for the robot radius (proven by the connectivity check)")
+                })?
+                .with_world(&sc.world),
             "bounds" => {
                 let mut w = sc.world.statics();
                 w.obstacles.clear();

@@ -1,6 +1,6 @@
 //! The tangent-graph global path ([`apfplan::shortest_path::tangent_path`]) on generated scenes
 //! of every family: from the start to the goal, every segment strictly clear for the robot
-//! radius (the world's exact segment clearance, independent of the graph's own grid), never
+//! radius (the world's exact segment clearance over every obstacle, not the spatial index the graph uses), never
 //! shorter than the optimum's lower bound, its reported length the length of an arc path that
 //! its points approximate from outside (so at most the points' length), and found on almost
 //! every scene the strictly clear visibility graph solves (not all: where two polygon corners
