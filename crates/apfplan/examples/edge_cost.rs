@@ -2,7 +2,7 @@
 //! influence 1000, 64 robot points between them. Prints nanoseconds per edge (the least of
 //! 30 rounds, the measurements interleaved) for
 //! - `old`: the nearest-point + gradient work through the scalar loop over an array of
-//!   `Edge` structs (the code before the chunks of edges, copied here verbatim),
+//!   `Edge` structs (`geometry::distance_point_edges`, the code before the chunks of edges),
 //! - `scalar`: the same through `distance_point_polygon_scalar` (the kernel's reference),
 //! - `kernel`: the same through `distance_point_polygon` (the vectorised kernel),
 //! - `field`: a whole `evaluate_field` (attraction, every obstacle, the sums).
@@ -10,7 +10,7 @@
 //! `cargo run --release -p apfplan --example edge_cost [rounds]`;
 //! `benchmarks/bench_edges.py` runs it beside the C reference loop `benchmarks/edge_loop.c`.
 use apfplan::field::{evaluate_field, FieldTerms};
-use apfplan::geometry::{distance_point_polygon, distance_point_polygon_scalar, Edge, Polygon, Shape, Vec2};
+use apfplan::geometry::{distance_point_edges, distance_point_polygon, distance_point_polygon_scalar, Edge, Polygon, Shape, Vec2};
 use apfplan::{Preset, World};
 use std::hint::black_box;
 use std::time::Instant;
@@ -38,35 +38,6 @@ fn polygons() -> Vec<Vec<Vec2>> {
 /// The robot's points, in the free band between the rows.
 fn points() -> Vec<Vec2> {
     (0..64).map(|k| Vec2::new(10.0 + 580.0 * k as f64 / 64.0, 200.0 + 40.0 * (k as f64).sin())).collect()
-}
-
-/// The polygon query before the chunks of edges (an array of `Edge`s), verbatim.
-fn old_distance_point_polygon(p: Vec2, edges: &[Edge]) -> (f64, Vec2) {
-    let mut best_sq = f64::INFINITY;
-    let mut best = 0;
-    let mut inside = false;
-    for (i, e) in edges.iter().enumerate() {
-        let ap = p - e.a;
-        let t = (ap.dot(e.ab) * e.inv_len_sq).clamp(0.0, 1.0);
-        let d = ap - e.ab * t;
-        let d_sq = d.norm_sq();
-        if d_sq < best_sq {
-            best_sq = d_sq;
-            best = i;
-        }
-        let by = e.a.y + e.ab.y;
-        if (e.a.y > p.y) != (by > p.y) {
-            let c = ap.cross(e.ab);
-            if (c > 0.0) == (e.ab.y < 0.0) && c != 0.0 {
-                inside = !inside;
-            }
-        }
-    }
-    let e = &edges[best];
-    let t = ((p - e.a).dot(e.ab) * e.inv_len_sq).clamp(0.0, 1.0);
-    let q = e.a + e.ab * t;
-    let dist = best_sq.sqrt();
-    (if inside && dist > 0.0 { -dist } else { dist }, q)
 }
 
 /// Khatib's repulsion of every polygon at `p` through `query` (the C loop's work).
@@ -97,7 +68,7 @@ fn main() {
     // The three queries agree bit for bit.
     for &p in &pts {
         for (poly, e) in polys.iter().zip(&old) {
-            let a = old_distance_point_polygon(p, e);
+            let a = distance_point_edges(p, e);
             for b in [distance_point_polygon_scalar(p, poly), distance_point_polygon(p, poly)] {
                 assert_eq!((a.0.to_bits(), a.1.x.to_bits(), a.1.y.to_bits()), (b.0.to_bits(), b.1.x.to_bits(), b.1.y.to_bits()));
             }
@@ -111,7 +82,7 @@ fn main() {
         let t = Instant::now();
         for _ in 0..reps {
             for &p in &pts {
-                sink += repulsion(black_box(p), &old, |p, e| old_distance_point_polygon(p, e));
+                sink += repulsion(black_box(p), &old, |p, e| distance_point_edges(p, e));
             }
         }
         best[0] = best[0].min(per_edge(t.elapsed()));

@@ -36,7 +36,8 @@ fn staircase(steps: usize) -> Polygon {
     Polygon::new(v)
 }
 
-/// The polygon query before the chunks (the scalar loop over an array of `Edge`s), verbatim.
+/// The polygon query before the chunks (the scalar loop over an array of `Edge`s), verbatim:
+/// an oracle kept apart from the code it checks (the core's `distance_point_edges` is that loop).
 fn old_distance_point_polygon(p: Vec2, edges: &[Edge]) -> (f64, Vec2) {
     let mut best_sq = f64::INFINITY;
     let mut best = 0;

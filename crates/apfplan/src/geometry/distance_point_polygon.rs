@@ -33,9 +33,10 @@ pub fn distance_point_polygon_scalar(p: Vec2, poly: &Polygon) -> (f64, Vec2) {
     }
 }
 
-/// The scalar loop over an array of edges.
+/// The scalar loop over an array of edges (what polygons of fewer than 8 edges use; the
+/// reference the edge benchmark times for every size).
 #[inline(always)]
-fn distance_point_edges(p: Vec2, edges: &[Edge]) -> (f64, Vec2) {
+pub fn distance_point_edges(p: Vec2, edges: &[Edge]) -> (f64, Vec2) {
     let mut best_sq = f64::INFINITY;
     let mut best = 0;
     let mut inside = false;
