@@ -172,6 +172,7 @@ impl Controller {
 
     /// One cycle in `world` at time `t` (the step rule): the field at the robot's position,
     /// the goal test, stall detection and the escapes, then the move the kinematics allow.
+    #[inline(always)]
     pub fn step(&mut self, world: &World, poses: &mut PoseCache, s: State, t: f64) -> Step {
         let p = s.position;
         if std::mem::take(&mut self.observe) {

@@ -132,6 +132,7 @@ impl<'a> Run<'a> {
 
     /// Execute one move with the exact swept test (a unicycle's arc as chords, see
     /// [`arc_chords`]); true on a collision.
+    #[inline(always)]
     fn advance(&mut self, next: Vec2, heading: f64, command: Command, clearance: f64, t: f64) -> bool {
         let dt = self.world.time_step;
         let hit = if self.headings.is_empty() {
