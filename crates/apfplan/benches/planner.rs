@@ -2,25 +2,14 @@
 //! plans on the paper's scenes. `cargo bench -p apfplan --bench planner`
 
 use apfplan::field::{evaluate_field, FieldTerms};
-use apfplan::geometry::{Circle, Polygon, Shape, Vec2};
+use apfplan::geometry::Vec2;
 use apfplan::{plan, Preset, Scenario, World};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use std::hint::black_box;
 
-/// A regular polygon with `n` edges of circumradius `r` around `c`.
-fn ngon(c: Vec2, r: f64, n: usize) -> Shape {
-    if n == 1 {
-        return Shape::Circle(Circle { center: c, radius: r });
-    }
-    Shape::Polygon(Polygon::new(
-        (0..n)
-            .map(|i| {
-                let a = i as f64 * std::f64::consts::TAU / n as f64;
-                c + Vec2::new(a.cos(), a.sin()) * r
-            })
-            .collect(),
-    ))
-}
+#[path = "common/step_scene.rs"]
+mod step_scene;
+use step_scene::{moving_worlds, ngon};
 
 /// One step as the planner does it: the field at p (all distance queries) and the swept
 /// collision test of the move.
@@ -63,45 +52,15 @@ fn bench_step(c: &mut Criterion) {
 /// The same step with the obstacles static and with every obstacle moving (linear, bouncing
 /// and spinning): the cost of moving obstacles per step.
 fn bench_moving(c: &mut Criterion) {
-    const T: f64 = 3.0;
     use apfplan::field::evaluate_field_at;
-    use apfplan::world::{ObstacleMotion, Path, PoseCache};
+    use apfplan::world::PoseCache;
+    use step_scene::T;
     let mut g = c.benchmark_group("step_moving");
     // `clustered`: every hexagon within a few steps of the robot (each needs the exact swept
     // test); `spread`: hexagons over the whole workspace, a few near the robot.
     for (layout, m) in [("clustered", 10usize), ("clustered", 100), ("spread", 100), ("spread", 1000)] {
-        let obstacles: Vec<Shape> = (0..m)
-            .map(|i| {
-                let (x, y) = if layout == "clustered" {
-                    (190.0 + (i % 10) as f64 * 4.0, 130.0 + (i / 10) as f64 * 4.0)
-                } else {
-                    let k = (m as f64).sqrt().ceil() as usize;
-                    (10.0 + (i % k) as f64 * 430.0 / k as f64, 10.0 + (i / k) as f64 * 340.0 / k as f64)
-                };
-                ngon(Vec2::new(x, y), 1.0, 6)
-            })
-            .collect();
-        let motion = |spin: f64| -> Vec<Option<ObstacleMotion>> {
-            obstacles
-                .iter()
-                .map(|s| {
-                    Some(ObstacleMotion::new(
-                        Path::Linear { velocity: Vec2::new(0.6, -0.4), bounce: true },
-                        spin,
-                        s.bound_center(),
-                        s.bound_radius(),
-                        Vec2::new(5.0, 5.0),
-                        Vec2::new(445.0, 355.0),
-                    ))
-                })
-                .collect()
-        };
-        let mut moving = World::new(Vec2::new(0.0, 0.0), Vec2::new(450.0, 360.0), false, obstacles.clone());
-        moving.motions = motion(0.0);
-        let mut spinning = moving.clone();
-        spinning.motions = motion(0.2);
         // The static reference: the same obstacles frozen where they are at t = T.
-        let still = World::new(Vec2::new(0.0, 0.0), Vec2::new(450.0, 360.0), false, moving.shapes_at(T));
+        let (still, moving, spinning) = moving_worlds(layout, m);
         let params = Preset::Paper.params(still.diagonal());
         let (p, goal) = (Vec2::new(200.0, 120.0), Vec2::new(400.0, 300.0));
         for (label, world) in [("static", &still), ("moving", &moving), ("moving_spinning", &spinning)] {

@@ -1,17 +1,11 @@
 //! callgrind helper: the swept test of one step among 100 spread static hexagons, N times.
-use apfplan::geometry::{Polygon, Shape, Vec2};
+use apfplan::geometry::{Shape, Vec2};
 use apfplan::world::PoseCache;
 use apfplan::World;
 
-fn ngon(c: Vec2, r: f64, n: usize) -> Shape {
-    let v: Vec<Vec2> = (0..n)
-        .map(|k| {
-            let a = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
-            c + Vec2::new(a.cos(), a.sin()) * r
-        })
-        .collect();
-    Shape::Polygon(Polygon::new(v))
-}
+#[path = "../benches/common/step_scene.rs"]
+mod step_scene;
+use step_scene::ngon;
 
 fn main() {
     let n: usize = std::env::args().nth(1).unwrap().parse().unwrap();
