@@ -8,7 +8,7 @@ import csv
 import io
 import json
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -305,22 +305,33 @@ def scenario_inputs(sc: Scenario) -> list[str]:
     return [*own, *sc.input_files()]
 
 
-def write_path(path: str, r: PlanResult) -> None:
+def write_json_or_csv(path: str, what: str, as_dict: Callable[[], Any], header: list[str], rows: Callable[[], Iterable[list[Any]]]) -> None:
+    """Write ``as_dict()`` as JSON or ``header`` + ``rows()`` as CSV, by the suffix of ``path``
+    (atomically); any other suffix is a usage error naming ``what`` is written."""
     from .._io import write_text
 
     suffix = Path(path).suffix.lower()
     if suffix == ".json":
-        write_text(path, json.dumps(r.to_dict(), indent=1, allow_nan=False) + "\n")
+        write_text(path, json.dumps(as_dict(), indent=1, allow_nan=False) + "\n")
     elif suffix == ".csv":
         buf = io.StringIO()
         w = csv.writer(buf)
-        headings = r.headings
-        w.writerow(["step", "t", "x", "y"] + ([] if headings is None else ["heading"]))
-        for i, ((x, y), t) in enumerate(zip(r.path, r.times)):
-            w.writerow([i, repr(float(t)), repr(float(x)), repr(float(y))] + ([] if headings is None else [repr(float(headings[i]))]))
+        w.writerow(header)
+        w.writerows(rows())
         write_text(path, buf.getvalue())
     else:
-        raise UsageError(f"-o {path}: the path can be written as .json or .csv")
+        raise UsageError(f"-o {path}: {what} can be written as .json or .csv")
+
+
+def write_path(path: str, r: PlanResult) -> None:
+    headings = r.headings
+    header = ["step", "t", "x", "y"] + ([] if headings is None else ["heading"])
+
+    def rows() -> Iterable[list[Any]]:
+        for i, ((x, y), t) in enumerate(zip(r.path, r.times)):
+            yield [i, repr(float(t)), repr(float(x)), repr(float(y))] + ([] if headings is None else [repr(float(headings[i]))])
+
+    write_json_or_csv(path, "the path", r.to_dict, header, rows)
 
 
 def check_image_suffix(path: str) -> None:

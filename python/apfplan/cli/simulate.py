@@ -6,11 +6,11 @@ crowd metrics among moving obstacles."""
 from __future__ import annotations
 
 import argparse
-import csv
-import io
 import json
 import math
+from collections.abc import Iterable
 from pathlib import Path
+from typing import Any
 
 from ..planning import DEFAULT_PERSONAL_SPACE
 from ._common import (
@@ -27,6 +27,7 @@ from ._common import (
     scenario_args,
     scenario_inputs,
     seed,
+    write_json_or_csv,
 )
 
 
@@ -52,24 +53,18 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def write_trajectory(path: str, traj: object) -> None:
-    from .._io import write_text
     from ..simulation import Trajectory
 
     assert isinstance(traj, Trajectory)
-    suffix = Path(path).suffix.lower()
-    if suffix == ".json":
-        write_text(path, json.dumps(traj.to_dict(), indent=1, allow_nan=False) + "\n")
-    elif suffix == ".csv":
-        buf = io.StringIO()
-        w = csv.writer(buf)
-        w.writerow(["step", "t", "x", "y", "heading", "speed", "yaw_rate", "status", "clearance"])
+    header = ["step", "t", "x", "y", "heading", "speed", "yaw_rate", "status", "clearance"]
+
+    def rows() -> Iterable[list[Any]]:
         for i in range(len(traj.t)):
             c = traj.clearance[i]
-            w.writerow([i, repr(traj.t[i]), repr(traj.x[i]), repr(traj.y[i]), repr(traj.heading[i]), repr(traj.speed[i]),
-                        repr(traj.yaw_rate[i]), traj.control[i], repr(c) if math.isfinite(c) else ""])
-        write_text(path, buf.getvalue())
-    else:
-        raise UsageError(f"-o {path}: the trajectory can be written as .json or .csv")
+            yield [i, repr(traj.t[i]), repr(traj.x[i]), repr(traj.y[i]), repr(traj.heading[i]), repr(traj.speed[i]),
+                   repr(traj.yaw_rate[i]), traj.control[i], repr(c) if math.isfinite(c) else ""]
+
+    write_json_or_csv(path, "the trajectory", traj.to_dict, header, rows)
 
 
 def run(args: argparse.Namespace) -> int:
