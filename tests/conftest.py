@@ -7,6 +7,7 @@ the core's numbers without trusting the core's own geometry code.
 
 from __future__ import annotations
 
+import math
 import os
 import sys
 import textwrap
@@ -197,7 +198,16 @@ def check_result_invariants(sc: apfplan.Scenario, r: apfplan.PlanResult, planner
     if params["escape"]["kind"] == "none":
         assert r.escapes == []
     else:
-        assert len(r.escapes) <= params["escape"]["max_escapes"]
+        # The budget: at most max_escapes escapes since the last progress (a stall nearer the
+        # goal than every earlier one by more than the influence distance).
+        d0 = params["repulsive"]["influence"]
+        best, since = math.inf, 0
+        for e in r.escapes:
+            dg = float(np.linalg.norm(np.asarray(e.stall_point) - sc.goal))
+            if math.isinf(best) or dg < best - d0:
+                best, since = dg, 0
+            since += 1
+            assert since <= params["escape"]["max_escapes"]
     last = -1
     esc = params["escape"]
     chain = [esc["kind"]] if isinstance(esc["kind"], str) else esc["kind"]
