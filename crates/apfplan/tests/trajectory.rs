@@ -121,7 +121,7 @@ fn a_stale_absent_pose_does_not_hide_the_obstacle_once_it_appears() {
     let params = sc.problem(Some(Preset::Paper), None).unwrap().params.field;
     let p = v(10.0, 52.0);
     let mut cache = PoseCache::at(w, 0.0);
-    for t in [0.0, 1.0, 1.5, 2.0, 2.05, 3.0, 7.0, 3.0, 2.0] {
+    for t in [0.0, 0.0, 1.0, 1.5, 2.0, 2.05, 3.0, 7.0, 7.0, 3.0, 2.0] {
         let s = evaluate_field_at(&params, w, &mut cache, t, 0.5, sc.goal, p, &FieldTerms::NONE);
         let fresh = evaluate_field_at(&params, w, &mut PoseCache::at(w, t), t, 0.5, sc.goal, p, &FieldTerms::NONE);
         assert_eq!(s.clearance, fresh.clearance, "t = {t}");

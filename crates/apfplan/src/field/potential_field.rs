@@ -94,7 +94,9 @@ pub fn evaluate_field_at(
     let (mut u, mut grad) = params.attractive.evaluate(p, goal);
     terms.add(p, &mut u, &mut grad);
     let (f, grad_f) = params.goal_factor.evaluate(p, goal);
-    let mut sum = Sum { repulsive: &params.repulsive, f, grad_f, p, radius, u, grad, clearance: f64::INFINITY, nearest: None };
+    let rep = &params.repulsive;
+    let (influence, velocity_gain) = (rep.influence, rep.velocity_gain);
+    let mut sum = Sum { repulsive: rep, influence, velocity_gain, f, grad_f, p, radius, u, grad, clearance: f64::INFINITY, nearest: None };
     obstacle_terms(&mut sum, world, poses, time);
     boundary_terms(&mut sum, world);
     FieldSample { potential: sum.u, gradient: sum.grad, clearance: sum.clearance, nearest: sum.nearest }
@@ -102,8 +104,12 @@ pub fn evaluate_field_at(
 
 /// The running sums of one evaluation at `p`: the potential and its gradient, the least
 /// clearance and its obstacle, with what every repulsive term needs (the goal factor f, ∇f).
+/// The influence distance and the velocity gain are copies (read for every obstacle: a
+/// value the loop keeps in a register, not a load through `repulsive`).
 struct Sum<'a> {
     repulsive: &'a RepulsiveParams,
+    influence: f64,
+    velocity_gain: f64,
     f: f64,
     grad_f: Vec2,
     p: Vec2,
@@ -119,7 +125,7 @@ impl Sum<'_> {
     /// within the influence distance only.
     #[inline(always)]
     fn add(&mut self, rho: f64, dir: Vec2, scale: f64) {
-        if rho <= self.repulsive.influence {
+        if rho <= self.influence {
             let (ur, dur) = self.repulsive.evaluate(rho);
             self.u += self.f * ur * scale;
             if ur.is_finite() {
@@ -146,7 +152,7 @@ impl Sum<'_> {
 #[inline(always)]
 fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64) {
     let p = sum.p;
-    let reach = sum.repulsive.influence + sum.radius;
+    let reach = sum.influence + sum.radius;
     let mut cands = None;
     let indexed = match world.spatial_index() {
         Some(ix) if reach.is_finite() => {
@@ -155,9 +161,14 @@ fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64
         _ => None,
     };
     match indexed {
+        None if world.motions.is_empty() => {
+            for i in 0..world.obstacles.len() {
+                obstacle_term::<false>(sum, world, poses, time, i);
+            }
+        }
         None => {
             for i in 0..world.obstacles.len() {
-                obstacle_term(sum, world, poses, time, i);
+                obstacle_term::<true>(sum, world, poses, time, i);
             }
         }
         Some((ix, statics)) => {
@@ -165,15 +176,15 @@ fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64
             let mut m = 0;
             for &s in statics {
                 while m < moving.len() && moving[m] < s {
-                    obstacle_term(sum, world, poses, time, moving[m] as usize);
+                    obstacle_term::<true>(sum, world, poses, time, moving[m] as usize);
                     m += 1;
                 }
-                obstacle_term(sum, world, poses, time, s as usize);
+                obstacle_term::<false>(sum, world, poses, time, s as usize);
             }
             for &i in &moving[m..] {
-                obstacle_term(sum, world, poses, time, i as usize);
+                obstacle_term::<true>(sum, world, poses, time, i as usize);
             }
-            if sum.clearance > sum.repulsive.influence {
+            if sum.clearance > sum.influence {
                 nearest_beyond(sum, world, ix, reach);
             }
         }
@@ -182,10 +193,24 @@ fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64
 
 /// One obstacle's term (skipped when the cheap bound proves it is out of influence and
 /// farther than the nearest one found so far: the clearance stays exact). Always inlined, so
-/// that the plain loop compiles exactly as a loop (small worlds).
+/// that the plain loop compiles exactly as a loop (small worlds). `MAY_MOVE` false: obstacle
+/// `i` is known to be static (a world without motions, the index's static candidates), and
+/// the motion lookups are compiled out — the same arithmetic as their `None` arms.
 #[inline(always)]
-fn obstacle_term(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64, i: usize) {
-    let (p, radius, d0) = (sum.p, sum.radius, sum.repulsive.influence);
+fn obstacle_term<const MAY_MOVE: bool>(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64, i: usize) {
+    let (p, radius, d0) = (sum.p, sum.radius, sum.influence);
+    if !MAY_MOVE {
+        let lb = world.obstacles[i].distance_lower_bound(p) - radius;
+        if lb > d0 && lb >= sum.clearance {
+            return;
+        }
+        let (d, q) = world.obstacles[i].distance(p);
+        let rho = d - radius;
+        sum.clearance(rho, Some(i));
+        let dir = (p - q).normalized();
+        sum.add(rho, if d < 0.0 { -dir } else { dir }, 1.0);
+        return;
+    }
     let lb = match poses.stale(world, i, time) {
         None => world.obstacles[i].distance_lower_bound(p),
         // A rotated pose: the disc of radius `extent` about the moved pivot bounds the
@@ -208,7 +233,7 @@ fn obstacle_term(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64,
     sum.clearance(rho, Some(i));
     let dir = (p - q).normalized();
     let dir = if d < 0.0 { -dir } else { dir };
-    let kappa = sum.repulsive.velocity_gain;
+    let kappa = sum.velocity_gain;
     let scale = match world.motion(i) {
         Some(m) if kappa > 0.0 && rho <= d0 => 1.0 + kappa * m.point_velocity(time, q).dot(dir).max(0.0),
         _ => 1.0,
@@ -257,7 +282,7 @@ fn boundary_terms(sum: &mut Sum, world: &World) {
     if let Some(points) = &world.points {
         // Sensed points: one obstacle through the nearest point (exact, from the grid),
         // looked up only as far as it can repel or be the nearest thing.
-        if let Some((d, q)) = points.nearest_within(p, (sum.repulsive.influence + radius).max(sum.clearance + radius)) {
+        if let Some((d, q)) = points.nearest_within(p, (sum.influence + radius).max(sum.clearance + radius)) {
             let rho = d - radius;
             sum.clearance(rho, None);
             sum.add(rho, (p - q).normalized(), 1.0);

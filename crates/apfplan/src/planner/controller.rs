@@ -267,6 +267,7 @@ impl Controller {
 
     /// The field's move from `p` along `force`; `None` when it would leave the workspace and
     /// that counts as a stall, or when the force gives no finite direction.
+    #[inline(always)]
     fn field_step(&self, world: &World, p: Vec2, force: Vec2) -> Option<Vec2> {
         let limit = self.params.step.min(p.distance(self.goal));
         let fnorm = force.norm();

@@ -3,7 +3,7 @@
 //! point of an obstacle moves at most `max_point_speed · Δt`, so a stale pose with that slack
 //! still gives a valid lower bound of the distance.
 
-use super::{Pose, World};
+use super::{ObstacleMotion, Pose, World};
 use crate::geometry::Vec2;
 
 /// Per-obstacle poses with the time each was evaluated at (empty for a static world), and
@@ -24,6 +24,20 @@ pub struct PoseCache {
 /// A straight piece: `(t_lo, t_hi, velocity, time of the base pose, base translation)`.
 type Piece = (f64, f64, Vec2, f64, Vec2);
 
+/// The stamp of a pose evaluated at `t`: `t`, or NaN for an absent obstacle — it may appear
+/// at any later time anywhere, so its cached pose bounds nothing and is evaluated again at
+/// every query (absent obstacles are rare: recorded trajectories outside their samples). This
+/// keeps the check for absence out of [`PoseCache::stale`], which runs for every moving
+/// obstacle at every step.
+#[inline]
+fn stamp(pose: &Pose, t: f64) -> f64 {
+    if pose.is_absent() {
+        f64::NAN
+    } else {
+        t
+    }
+}
+
 /// Incremental rotations between two exact ones.
 const EXACT_EVERY: u32 = 32;
 
@@ -33,7 +47,7 @@ impl PoseCache {
         let mut c = PoseCache::default();
         if world.is_dynamic() {
             world.poses_at(t, &mut c.poses);
-            c.stamps = vec![t; c.poses.len()];
+            c.stamps = c.poses.iter().map(|pose| stamp(pose, t)).collect();
             c.pieces = vec![None; c.poses.len()];
             c.turns = vec![(f64::NAN, 1.0, 0.0, EXACT_EVERY); c.poses.len()];
         }
@@ -41,61 +55,72 @@ impl PoseCache {
     }
 
     /// The pose of obstacle `i` as last evaluated, and how far it may have moved since, at `t`.
-    /// An obstacle absent when last evaluated may have appeared anywhere since: the identity
-    /// with an infinite slack (no bound).
+    /// An obstacle absent when last evaluated may have appeared anywhere since: its stamp is
+    /// NaN (see [`stamp`]), so the slack is NaN and no bound computed from it rules the
+    /// obstacle out (every comparison with NaN is false); [`PoseCache::exact`] evaluates it.
     #[inline]
     pub fn stale(&self, world: &World, i: usize, t: f64) -> Option<(Pose, f64)> {
         let m = world.motion(i)?;
-        let pose = self.poses[i];
-        if pose.is_absent() && self.stamps[i] != t {
-            return Some((Pose::IDENTITY, f64::INFINITY));
-        }
-        Some((pose, m.max_point_speed * (t - self.stamps[i]).abs()))
+        Some((self.poses[i], m.max_point_speed * (t - self.stamps[i]).abs()))
     }
 
     /// The exact pose of obstacle `i` at `t` (identity for a static one), evaluated if needed.
-    #[inline]
+    /// Inlined into the callers' loops: the pose already evaluated at `t`, or moved along the
+    /// cached straight piece (and turned by the cached rotation); the motion model itself is
+    /// evaluated out of line ([`PoseCache::evaluate`]).
+    #[inline(always)]
     pub fn exact(&mut self, world: &World, i: usize, t: f64) -> Pose {
-        match world.motion(i) {
-            None => Pose::IDENTITY,
-            Some(m) => {
-                if self.stamps[i] != t {
-                    let (old, t_old) = (self.poses[i], self.stamps[i]);
-                    let mut pose = match self.pieces[i] {
-                        Some((lo, hi, v, t0, at)) if t >= lo && t <= hi => Pose { translation: at + v * (t - t0), ..old },
-                        _ => {
-                            let pose = m.pose(t);
-                            self.pieces[i] = m.straight_piece(t).map(|(lo, hi, v)| (lo, hi, v, t, pose.translation));
-                            self.turns[i].3 = 0;
-                            self.stamps[i] = t;
-                            self.poses[i] = pose;
-                            return pose;
-                        }
-                    };
-                    let w = m.angular_velocity;
-                    if w != 0.0 {
-                        let d = t - t_old;
-                        let (key, c, s, n) = &mut self.turns[i];
-                        if *n < EXACT_EVERY && *key == d.abs() {
-                            // cos/sin(θ + ωΔt) from the cached angle and the cached turn.
-                            let s = if d < 0.0 { -*s } else { *s };
-                            pose.cos = old.cos * *c - old.sin * s;
-                            pose.sin = old.sin * *c + old.cos * s;
-                            *n += 1;
-                        } else {
-                            let (sn, cs) = (w * t).sin_cos();
-                            pose.cos = cs;
-                            pose.sin = sn;
-                            let (ts, tc) = (w * d.abs()).sin_cos();
-                            *self.turns.get_mut(i).expect("one per obstacle") = (d.abs(), tc, ts, 0);
-                        }
-                    }
-                    self.poses[i] = pose;
-                    self.stamps[i] = t;
-                }
-                self.poses[i]
+        let Some(m) = world.motion(i) else {
+            return Pose::IDENTITY;
+        };
+        if self.stamps[i] == t {
+            return self.poses[i];
+        }
+        let (old, t_old) = (self.poses[i], self.stamps[i]);
+        let mut pose = match self.pieces[i] {
+            Some((lo, hi, v, t0, at)) if t >= lo && t <= hi => Pose { translation: at + v * (t - t0), ..old },
+            _ => return self.evaluate(m, i, t),
+        };
+        let w = m.angular_velocity;
+        if w != 0.0 {
+            let d = t - t_old;
+            let (key, c, s, n) = &mut self.turns[i];
+            if *n < EXACT_EVERY && *key == d.abs() {
+                // cos/sin(θ + ωΔt) from the cached angle and the cached turn.
+                let s = if d < 0.0 { -*s } else { *s };
+                pose.cos = old.cos * *c - old.sin * s;
+                pose.sin = old.sin * *c + old.cos * s;
+                *n += 1;
+            } else {
+                let (sn, cs) = (w * t).sin_cos();
+                pose.cos = cs;
+                pose.sin = sn;
+                let (ts, tc) = (w * d.abs()).sin_cos();
+                *self.turns.get_mut(i).expect("one per obstacle") = (d.abs(), tc, ts, 0);
             }
         }
+        self.poses[i] = pose;
+        self.stamps[i] = t;
+        pose
+    }
+
+    /// [`PoseCache::exact`] as a call, for callers outside a tight loop (the swept test's
+    /// per-obstacle check: inlined there, the loop's registers spill).
+    #[inline(never)]
+    pub fn exact_call(&mut self, world: &World, i: usize, t: f64) -> Pose {
+        self.exact(world, i, t)
+    }
+
+    /// The motion model evaluated at `t` (off the cached straight piece), and the piece
+    /// through `t` cached.
+    #[inline(never)]
+    fn evaluate(&mut self, m: &ObstacleMotion, i: usize, t: f64) -> Pose {
+        let pose = m.pose(t);
+        self.pieces[i] = m.straight_piece(t).map(|(lo, hi, v)| (lo, hi, v, t, pose.translation));
+        self.turns[i].3 = 0;
+        self.stamps[i] = stamp(&pose, t);
+        self.poses[i] = pose;
+        pose
     }
 
     /// Whether obstacle `i` moves at constant velocity (one straight piece, no spin) through

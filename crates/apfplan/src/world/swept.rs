@@ -246,7 +246,7 @@ impl World {
                 if clearance_at_a > len + shift {
                     return None;
                 }
-                let p0 = poses.exact(self, i, t0);
+                let p0 = poses.exact_call(self, i, t0);
                 if ob.distance_lower_bound(p0.to_local(a)) > reach + shift {
                     return None;
                 }
