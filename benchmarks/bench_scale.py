@@ -6,7 +6,7 @@ from corner to corner with influence 10 and step 1 (preset ``traditional``, repu
 the preset's gain, scaled to the workspace, makes local minima between the circles). For each N:
 
 * build: ``Scenario(obstacles=[Circle(...), ...])`` and ``Scenario.from_arrays(circles=...)``
-  (seconds, one run each);
+  (seconds, one run each; ``--build-only``: these columns alone);
 * per planner step: the plan's compute time over its steps (median of ``--repeat`` plans);
 * per ``force()`` point: ``apfplan.force`` on 20,000 random points over the number of points.
 
@@ -109,6 +109,7 @@ def main() -> None:
     ap.add_argument("--moving", type=int, default=0, help="circles of the moving comparison (0: none)")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--no-smooth", action="store_true", help="without the shortcut smoothing of the reached path")
+    ap.add_argument("--build-only", action="store_true", help="only the build columns (no plans, no force() points)")
     a = ap.parse_args()
     if a.no_smooth:
         PLANNER["smooth"] = False
@@ -116,6 +117,9 @@ def main() -> None:
     print("|---|---|---|---|---|---|")
     for n in [int(s) for s in a.sizes.split(",")]:
         sc, t_obj, t_arr = build(n)
+        if a.build_only:
+            print(f"| {n:,} | {t_obj:.2f} s | {t_arr:.2f} s | | | |", flush=True)
+            continue
         s, steps, status = per_step(sc, a.repeat)
         f = per_point(sc)
         print(f"| {n:,} | {t_obj:.2f} s | {t_arr:.2f} s | {fmt(s)} | {steps} ({status}) | {fmt(f)} |", flush=True)
