@@ -61,6 +61,45 @@ def test_arrays_build_the_same_scenario_as_objects() -> None:
     assert apfplan.plan(a).path.tolist() == apfplan.plan(ref).path.tolist()
 
 
+finite = st.one_of(st.floats(5.0, 195.0), st.sampled_from([0.0, -0.0, -1.0, 2e12, -3e12, 1e12]))
+sizes = st.one_of(st.floats(0.1, 4.0), finite)
+angles = st.one_of(st.sampled_from([0.0, -0.0, 30.0]), st.floats(-720.0, 720.0))
+circle_rows = st.lists(st.tuples(finite, finite, sizes), max_size=8)
+rect_rows = st.lists(st.tuples(finite, finite, sizes, sizes, angles), max_size=5)
+# A square, an L, a bow tie (not simple), a repeated vertex, two vertices: about a point.
+SHAPES = [
+    [(0.0, 0.0), (2.0, 0.0), (2.0, 2.0), (0.0, 2.0)],
+    [(0.0, 0.0), (3.0, 0.0), (3.0, 1.0), (1.0, 1.0), (1.0, 3.0), (0.0, 3.0)],
+    [(0.0, 0.0), (2.0, 2.0), (2.0, 0.0), (0.0, 2.0)],
+    [(0.0, 0.0), (2.0, 0.0), (2.0, 0.0), (0.0, 2.0)],
+    [(0.0, 0.0), (2.0, 0.0)],
+]
+poly_rows = st.lists(st.tuples(finite, finite, st.sampled_from(range(len(SHAPES)))), max_size=4)
+
+
+@settings(max_examples=80, deadline=None)
+@given(circle_rows, rect_rows, poly_rows)
+def test_arrays_build_the_scenario_of_the_json_route_or_its_error(cs: list, rs: list, ps: list) -> None:
+    """Rows good and bad (sizes <= 0, beyond the coordinate limit, polygons not simple):
+    the JSON route's scenario (to_yaml byte for byte, to_dict, with_settings) or its error."""
+    polys = [[(x + a, y + b) for a, b in SHAPES[k]] for x, y, k in ps]
+    dicts = [{"shape": "circle", "center": [x, y], "radius": r} for x, y, r in cs]
+    dicts += [{"shape": "rectangle", "center": [x, y], "size": [w, h], **({"angle": a} if a != 0.0 else {})} for x, y, w, h, a in rs]
+    dicts += [{"shape": "polygon", "vertices": [list(v) for v in p]} for p in polys]
+    kw = {"circles": np.array(cs).reshape(-1, 3), "rectangles": np.array(rs).reshape(-1, 5), "polygons": [np.array(p) for p in polys]}
+    try:
+        ref = Scenario(bounds=BOUNDS, start=[1, 1], goal=[199, 199], obstacles=dicts, robot_radius=0.5)
+    except ScenarioError as e:
+        with pytest.raises(ScenarioError) as info:
+            Scenario.from_arrays(BOUNDS, [1, 1], [199, 199], robot_radius=0.5, **kw)
+        assert (info.value.path, info.value.message, info.value.line) == (e.path, e.message, None)
+        return
+    sc = Scenario.from_arrays(BOUNDS, [1, 1], [199, 199], robot_radius=0.5, **kw)
+    assert sc.to_yaml() == ref.to_yaml()
+    assert sc.to_dict() == ref.to_dict()
+    assert sc.with_settings(["robot.radius=0.25"]).to_yaml() == ref.with_settings(["robot.radius=0.25"]).to_yaml()
+
+
 @pytest.mark.parametrize(
     ("kw", "path", "words"),
     [

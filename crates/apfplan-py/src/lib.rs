@@ -129,13 +129,15 @@ impl CoreScenario {
             if v.ncols() != n && v.nrows() > 0 {
                 return Err(PyValueError::new_err(format!("{what} must be an N x {n} array, got {} columns", v.ncols())));
             }
-            Ok(v.iter().copied().collect())
+            // One copy (a memcpy of a C-contiguous array), kept by the scenario.
+            Ok(a.as_slice().map_or_else(|_| v.iter().copied().collect(), <[f64]>::to_vec))
         };
         let (c, r, v) = (cols(&circles, 3, "circles")?, cols(&rectangles, 5, "rectangles")?, cols(&vertices, 2, "vertices")?);
-        let (k, o): (Vec<u8>, Vec<u64>) = (kinds.as_array().iter().copied().collect(), offsets.as_array().iter().copied().collect());
+        let k = kinds.as_slice().map_or_else(|_| kinds.as_array().iter().copied().collect(), <[u8]>::to_vec);
+        let o = offsets.as_slice().map_or_else(|_| offsets.as_array().iter().copied().collect(), <[u64]>::to_vec);
         let files = dir_source(base_dir);
-        let bulk = apfplan::scenario::BulkObstacles { kinds: &k, circles: &c, rectangles: &r, vertices: &v, offsets: &o, names: &names };
-        let inner = py.detach(|| Scenario::from_arrays(spec, &bulk, &files)).map_err(err)?;
+        let bulk = apfplan::scenario::BulkArrays { kinds: k, circles: c, rectangles: r, vertices: v, offsets: o, names };
+        let inner = py.detach(|| Scenario::from_bulk(spec, bulk, &files)).map_err(err)?;
         Ok(CoreScenario { inner })
     }
 

@@ -13,7 +13,7 @@ mod spec_of;
 mod validate;
 
 pub use crate::yaml::{did_you_mean, humanize_serde_message};
-pub use bulk::{BulkObstacles, BULK_CIRCLE, BULK_POLYGON, BULK_RECTANGLE, BULK_TRIANGLE};
+pub use bulk::{BulkArrays, BulkObstacles, BULK_CIRCLE, BULK_POLYGON, BULK_RECTANGLE, BULK_TRIANGLE};
 pub use error::ScenarioError;
 pub use map_source::{join_relative, load_grid, map_format, FileSource, MapFormat, MemoryFiles, NoFiles};
 pub use parse::{from_json_value, from_yaml_str, MAX_ALIASES, MAX_DEPTH, MAX_NODES, MAX_REPLAYED_EVENTS, MAX_TEXT_BYTES};
@@ -28,16 +28,23 @@ use crate::geometry::Vec2;
 use crate::map::DistanceMap;
 use crate::planner::{PlannerParams, Preset, Problem, Robot};
 use crate::world::World;
+use serde_saphyr::Spanned;
+use std::borrow::Cow;
 use std::sync::Arc;
 
 /// A validated scenario: its spec (kept for round trips) and the world built from it.
 #[derive(Clone, Debug)]
 pub struct Scenario {
+    /// The spec; for a scenario built from arrays ([`Scenario::from_arrays`]) its
+    /// `obstacles` are empty and the obstacles' specs come from
+    /// [`Scenario::obstacle_specs`] (or [`Scenario::full_spec`]).
     pub spec: ScenarioSpec,
     pub world: World,
     pub start: Vec2,
     pub goal: Vec2,
     pub radius: f64,
+    /// The obstacle arrays of a scenario built from arrays (shared by clones).
+    bulk: Option<Arc<BulkArrays>>,
 }
 
 impl Scenario {
@@ -69,29 +76,41 @@ impl Scenario {
     /// the spec's `map:` section (it is not read again).
     pub fn from_spec_with(spec: ScenarioSpec, files: &dyn FileSource, reuse: Option<Arc<DistanceMap>>) -> Result<Scenario, ScenarioError> {
         let world = validate::build_world(&spec, files, reuse)?;
+        Scenario::finish(spec, world, None)
+    }
+
+    /// The scenario of a spec and its validated world: the planner and the robot checked.
+    fn finish(spec: ScenarioSpec, world: World, bulk: Option<Arc<BulkArrays>>) -> Result<Scenario, ScenarioError> {
         // Check the planner section now so a bad file fails at load time.
         if let Some(p) = &spec.planner {
             p.resolve(world.diagonal())?;
         }
         let r = &spec.robot;
         r.resolve(&spec.planner.clone().unwrap_or_default().resolve(world.diagonal())?, world.time_step, world.diagonal())?;
-        Ok(Scenario { start: Vec2::from(r.start.value), goal: Vec2::from(r.goal.value), radius: r.radius.as_ref().map_or(0.0, |s| s.value), world, spec })
+        Ok(Scenario { start: Vec2::from(r.start.value), goal: Vec2::from(r.goal.value), radius: r.radius.as_ref().map_or(0.0, |s| s.value), world, spec, bulk })
     }
 
-    /// The scenario as YAML (points and vertex lists in flow style: `[x, y]`).
-    pub fn to_yaml(&self) -> String {
-        serde_saphyr::to_string(&FlowPoints(&self.to_json())).unwrap_or_default()
+    /// The obstacles' specs: the spec's, or those of the arrays the scenario was built from
+    /// (made now, as the file reader would give them).
+    pub fn obstacle_specs(&self) -> Cow<'_, [Spanned<ObstacleSpec>]> {
+        match &self.bulk {
+            None => Cow::Borrowed(&self.spec.obstacles),
+            Some(b) => Cow::Owned(b.view().specs().expect("checked when the scenario was built")),
+        }
     }
 
-    /// The scenario as a JSON value.
-    pub fn to_json(&self) -> serde_json::Value {
-        serde_json::to_value(&self.spec).unwrap_or_default()
+    /// The whole spec, obstacles included (see [`Scenario::obstacle_specs`]).
+    pub fn full_spec(&self) -> Cow<'_, ScenarioSpec> {
+        match &self.bulk {
+            None => Cow::Borrowed(&self.spec),
+            Some(_) => Cow::Owned(ScenarioSpec { obstacles: self.obstacle_specs().into_owned(), ..self.header() }),
+        }
     }
 
-    /// The scenario as a JSON value without its `obstacles` (cheap whatever their number).
-    pub fn header_json(&self) -> serde_json::Value {
+    /// The spec without its obstacles.
+    fn header(&self) -> ScenarioSpec {
         let s = &self.spec;
-        let header = ScenarioSpec {
+        ScenarioSpec {
             version: s.version,
             name: s.name.clone(),
             description: s.description.clone(),
@@ -102,8 +121,22 @@ impl Scenario {
             planner: s.planner.clone(),
             obstacles: Vec::new(),
             benchmark: s.benchmark.clone(),
-        };
-        let mut v = serde_json::to_value(&header).unwrap_or_default();
+        }
+    }
+
+    /// The scenario as YAML (points and vertex lists in flow style: `[x, y]`).
+    pub fn to_yaml(&self) -> String {
+        serde_saphyr::to_string(&FlowPoints(&self.to_json())).unwrap_or_default()
+    }
+
+    /// The scenario as a JSON value.
+    pub fn to_json(&self) -> serde_json::Value {
+        serde_json::to_value(&*self.full_spec()).unwrap_or_default()
+    }
+
+    /// The scenario as a JSON value without its `obstacles` (cheap whatever their number).
+    pub fn header_json(&self) -> serde_json::Value {
+        let mut v = serde_json::to_value(self.header()).unwrap_or_default();
         if let Some(m) = v.as_object_mut() {
             m.remove("obstacles");
         }

@@ -250,6 +250,24 @@ fn trajectory(path: &str, samples: &[serde_saphyr::Spanned<[f64; 3]>], outside: 
 
 /// Validate the whole scenario and build its world.
 pub fn build_world(spec: &ScenarioSpec, files: &dyn FileSource, reuse: Option<Arc<DistanceMap>>) -> Result<World, ScenarioError> {
+    build_world_with(spec, files, reuse, || {
+        let mut obstacles = Vec::with_capacity(spec.obstacles.len());
+        for (i, o) in spec.obstacles.iter().enumerate() {
+            let shape = obstacle_shape(&format!("obstacles[{i}]"), &o.value).map_err(|e| e.at_line(o.referenced.line()))?;
+            obstacles.push(shape);
+        }
+        Ok(obstacles)
+    })
+}
+
+/// [`build_world`] with the obstacles' shapes from `obstacles` (validated by it; called
+/// where the spec's obstacles are validated, after the workspace and before the rest).
+pub(crate) fn build_world_with(
+    spec: &ScenarioSpec,
+    files: &dyn FileSource,
+    reuse: Option<Arc<DistanceMap>>,
+    obstacles: impl FnOnce() -> Result<Vec<Shape>, ScenarioError>,
+) -> Result<World, ScenarioError> {
     if spec.version != 1 {
         return Err(ScenarioError::new("version", format!("unsupported version {} (this apfplan reads version 1)", spec.version)));
     }
@@ -259,12 +277,7 @@ pub fn build_world(spec: &ScenarioSpec, files: &dyn FileSource, reuse: Option<Ar
         (Some(m), None) => Some(Arc::new(DistanceMap::new(load_grid(&m.value, m.referenced.line(), files)?))),
     };
     let (lo, hi, walls) = workspace_of(spec, map.as_deref())?;
-    let mut obstacles = Vec::with_capacity(spec.obstacles.len());
-    for (i, o) in spec.obstacles.iter().enumerate() {
-        let shape = obstacle_shape(&format!("obstacles[{i}]"), &o.value).map_err(|e| e.at_line(o.referenced.line()))?;
-        obstacles.push(shape);
-    }
-    let mut world = World::new(lo, hi, walls, obstacles);
+    let mut world = World::new(lo, hi, walls, obstacles()?);
     world.map = map;
     if let Some(dt) = &spec.time_step {
         let v = positive("time_step", dt.value).map_err(|e| e.at_line(dt.referenced.line()))?;
