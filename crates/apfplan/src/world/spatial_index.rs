@@ -162,6 +162,97 @@ fn cell_side(boxes: &[(Vec2, Vec2)], size: Vec2) -> f64 {
     cell
 }
 
+/// Incidences (obstacle, cell) from which [`bin_sorted`] replaces [`bin_counted`]: beyond
+/// the caches, counting into cells in the obstacles' order is one cache miss per incidence.
+const SORTED_BINNING_MIN: usize = 1 << 16;
+
+/// Cells of each range (`x0, x1, y0, y1`; `None`: not binned) on a grid `nx` wide.
+type Ranges = [Option<(i64, i64, i64, i64)>];
+
+/// The compressed rows (`starts`, `items`) of `ranges` (obstacle `ids[k]`'s): a counting
+/// pass, then each obstacle written into its cells.
+fn bin_counted(ranges: &Ranges, ids: &[usize], nx: i64, ncells: usize) -> (Vec<u32>, Vec<u32>) {
+    let mut counts = vec![0u32; ncells + 1];
+    for &(x0, x1, y0, y1) in ranges.iter().flatten() {
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                counts[(x + y * nx) as usize] += 1;
+            }
+        }
+    }
+    let mut starts = Vec::with_capacity(ncells + 1);
+    let mut acc = 0u32;
+    for c in &counts[..ncells] {
+        starts.push(acc);
+        acc += c;
+    }
+    starts.push(acc);
+    let mut fill = starts.clone();
+    let mut items = vec![0u32; acc as usize];
+    for (k, r) in ranges.iter().enumerate() {
+        if let Some((x0, x1, y0, y1)) = *r {
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    let c = (x + y * nx) as usize;
+                    items[fill[c] as usize] = ids[k] as u32;
+                    fill[c] += 1;
+                }
+            }
+        }
+    }
+    (starts, items)
+}
+
+/// The same rows as [`bin_counted`] (`total` incidences, `ncells` < 2³²) by a stable LSD
+/// radix sort of the (cell, obstacle) pairs, written in the obstacles' order: every pass reads
+/// and writes in sequence (or into one of 2¹⁰ streams), so it stays in the caches where the
+/// counting into a large grid misses once per incidence; stability keeps each cell's
+/// obstacles in their order.
+fn bin_sorted(ranges: &Ranges, ids: &[usize], nx: i64, ncells: usize, total: usize) -> (Vec<u32>, Vec<u32>) {
+    const BITS: u32 = 10;
+    const MASK: u64 = (1 << BITS) - 1;
+    let mut pairs: Vec<u64> = Vec::with_capacity(total);
+    for (k, r) in ranges.iter().enumerate() {
+        if let Some((x0, x1, y0, y1)) = *r {
+            let id = ids[k] as u32 as u64;
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    pairs.push((((x + y * nx) as u64) << 32) | id);
+                }
+            }
+        }
+    }
+    let key_bits = u64::BITS - (ncells.max(2) as u64 - 1).leading_zeros();
+    let mut sorted = vec![0u64; total];
+    let mut shift = 32;
+    while shift < 32 + key_bits {
+        let mut at = vec![0usize; (1 << BITS) + 1];
+        for &p in &pairs {
+            at[((p >> shift) & MASK) as usize + 1] += 1;
+        }
+        for b in 0..1 << BITS {
+            at[b + 1] += at[b];
+        }
+        for &p in &pairs {
+            let b = ((p >> shift) & MASK) as usize;
+            sorted[at[b]] = p;
+            at[b] += 1;
+        }
+        std::mem::swap(&mut pairs, &mut sorted);
+        shift += BITS;
+    }
+    let mut starts = Vec::with_capacity(ncells + 1);
+    let mut j = 0;
+    for c in 0..ncells as u64 {
+        starts.push(j as u32);
+        while j < total && pairs[j] >> 32 == c {
+            j += 1;
+        }
+    }
+    starts.push(total as u32);
+    (starts, pairs.iter().map(|&p| p as u32).collect())
+}
+
 impl SpatialIndex {
     /// The index of `world`'s static obstacles (every obstacle whose motion is `None`).
     pub fn build(world: &World) -> SpatialIndex {
@@ -191,12 +282,12 @@ impl SpatialIndex {
     }
 
     /// Bin each box (obstacle `ids[k]`'s) into the cells it overlaps (inflated by the margin),
-    /// or into `large`: a counting pass, then the compressed rows.
+    /// or into `large`; each cell's obstacles in increasing order, as compressed rows.
     fn bin(&mut self, boxes: &[(Vec2, Vec2)], ids: &[usize]) {
         let (nx, ny, margin) = (self.nx, self.ny, self.margin);
         let ncells = (nx * ny) as usize;
-        let mut counts = vec![0u32; ncells + 1];
         let mut ranges = Vec::with_capacity(boxes.len());
+        let mut total = 0usize;
         for (k, (a, b)) in boxes.iter().enumerate() {
             let (x0, y0) = self.cell_of(*a - Vec2::new(margin, margin));
             let (x1, y1) = self.cell_of(*b + Vec2::new(margin, margin));
@@ -207,35 +298,14 @@ impl SpatialIndex {
                 ranges.push(None);
                 continue;
             }
-            for y in y0..=y1 {
-                for x in x0..=x1 {
-                    counts[(x + y * nx) as usize] += 1;
-                }
-            }
+            total += cells;
             ranges.push(Some((x0, x1, y0, y1)));
         }
-        let mut starts = Vec::with_capacity(ncells + 1);
-        let mut acc = 0u32;
-        for c in &counts[..ncells] {
-            starts.push(acc);
-            acc += c;
-        }
-        starts.push(acc);
-        let mut fill = starts.clone();
-        let mut items = vec![0u32; acc as usize];
-        for (k, r) in ranges.iter().enumerate() {
-            if let Some((x0, x1, y0, y1)) = *r {
-                for y in y0..=y1 {
-                    for x in x0..=x1 {
-                        let c = (x + y * nx) as usize;
-                        items[fill[c] as usize] = ids[k] as u32;
-                        fill[c] += 1;
-                    }
-                }
-            }
-        }
-        self.starts = starts;
-        self.items = items;
+        (self.starts, self.items) = if total >= SORTED_BINNING_MIN && ncells < u32::MAX as usize {
+            bin_sorted(&ranges, ids, nx, ncells, total)
+        } else {
+            bin_counted(&ranges, ids, nx, ncells)
+        };
     }
 
     /// Whether this index still describes `world` (same obstacle and motion counts).
@@ -479,5 +549,37 @@ impl World {
             })
             .as_ref()
             .filter(|ix| ix.fits(self))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{bin_counted, bin_sorted};
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// The radix sort gives the counting pass's rows: random ranges (some not binned) on
+    /// grids of one to 2²⁰ cells, ids increasing with gaps.
+    #[test]
+    fn sorted_binning_is_the_counted_binning() {
+        let mut rng = ChaCha8Rng::seed_from_u64(12);
+        for (nx, ny, n) in [(1i64, 1i64, 5usize), (3, 1, 40), (7, 5, 300), (64, 64, 5000), (1024, 1024, 70_000), (2048, 513, 20_000)] {
+            let mut ids = Vec::with_capacity(n);
+            let mut ranges = Vec::with_capacity(n);
+            let mut total = 0usize;
+            for k in 0..n {
+                ids.push(3 * k + rng.random_range(0..3));
+                if rng.random_range(0..10) == 0 {
+                    ranges.push(None);
+                    continue;
+                }
+                let (x0, y0) = (rng.random_range(0..nx), rng.random_range(0..ny));
+                let (x1, y1) = ((x0 + rng.random_range(0..3)).min(nx - 1), (y0 + rng.random_range(0..3)).min(ny - 1));
+                total += ((x1 - x0 + 1) * (y1 - y0 + 1)) as usize;
+                ranges.push(Some((x0, x1, y0, y1)));
+            }
+            let ncells = (nx * ny) as usize;
+            assert_eq!(bin_sorted(&ranges, &ids, nx, ncells, total), bin_counted(&ranges, &ids, nx, ncells), "{nx} x {ny}, {n} boxes");
+        }
     }
 }
