@@ -8,6 +8,7 @@
 
 use apfplan::geometry::Vec2;
 use apfplan::scenario::{from_yaml_str, obstacle_shape, BulkObstacles, NoFiles, ScenarioSpec};
+use apfplan::world::SpatialIndex;
 use apfplan::{Scenario, World};
 use std::hint::black_box;
 use std::time::Instant;
@@ -66,6 +67,10 @@ fn main() {
     println!("  shapes validated from the arrays   {:8.3} s", t);
     let (t, _) = best(repeat, || black_box(shapes.clone()));
     println!("  (a clone of the shapes             {:8.3} s)", t);
+    let world = World::new(Vec2::new(-5.0, -5.0), Vec2::new(side + 5.0, side + 5.0), false, shapes.clone());
+    let (t, _) = best(repeat, || black_box(SpatialIndex::build(&world)));
+    println!("  its spatial index alone            {:8.3} s", t);
+    drop(world);
     let (t, _) = best(repeat, || {
         let w = World::new(Vec2::new(-5.0, -5.0), Vec2::new(side + 5.0, side + 5.0), false, shapes.clone());
         let _ = w.spatial_index();
