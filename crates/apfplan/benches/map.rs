@@ -11,16 +11,14 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use std::sync::Arc;
 
+#[path = "common/xorshift.rs"]
+mod xorshift;
+use xorshift::uniform;
+
 /// A `n × n` grid: a wall at column n/2 − 3 near the probe, plus random blocks covering
 /// `fill` of the cells away from the probe.
 fn grid(n: usize, fill: f64) -> OccupancyGrid {
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    let mut rnd = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rnd = uniform(0x9e37_79b9_7f4a_7c15);
     let c = n / 2;
     let cells = (0..n * n)
         .map(|k| {

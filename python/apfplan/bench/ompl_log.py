@@ -42,8 +42,11 @@ PROPERTIES: tuple[tuple[str, str, str], ...] = (
 )
 
 
+#: The status of a baseline's row that found no path (the baselines have no other).
+FAILED = "failed"
+
 #: Statuses of the baselines' rows, after the core's catalogue.
-BASELINE_STATUSES = ("failed",)
+BASELINE_STATUSES = (FAILED,)
 
 
 def statuses(rows: Iterable[Row] = ()) -> list[str]:

@@ -16,7 +16,7 @@ import numpy as np
 from .. import _core
 from ..planning import DEFAULT_PERSONAL_SPACE, PlanResult, plan_many
 from ..scenario import Scenario, ScenarioError
-from .ompl_log import smoothness
+from .ompl_log import FAILED, smoothness
 from .sets import GRID_PLANNERS, MAX_JOBS, OMPL_PLANNERS, Item, check_planners, ompl_available
 from .store import COLUMNS, ResultsStore
 
@@ -69,7 +69,7 @@ def run_apf(items: Sequence[Item], planner: str, jobs: int, personal_space: floa
 def run_grid(item: Item, planner: str) -> Row:
     path, secs = _core.grid_astar(item.scenario._core, planner == "astar-smooth")
     if path is None:
-        return _row(item, planner, "failed", None, secs)
+        return _row(item, planner, FAILED, None, secs)
     ok = _core.path_metrics(item.scenario._core, path)["collision_free"]
     return _row(item, planner, "reached" if ok else "collision", path, secs, steps=len(path) - 1)
 
@@ -117,7 +117,7 @@ def run_ompl(item: Item, planner: str, time_limit: float = 0.1) -> Row:
         ss.simplifySolution()
     secs = time.perf_counter() - t
     if not exact:
-        return _row(item, planner, "failed", None, secs)
+        return _row(item, planner, FAILED, None, secs)
     p = ss.getSolutionPath()
     path = np.array([[p.getState(i)[0], p.getState(i)[1]] for i in range(p.getStateCount())])
     ok = _core.path_metrics(core, path)["collision_free"]

@@ -4,16 +4,14 @@
 use apfplan::geometry::{Circle, Shape, Vec2};
 use apfplan::planner::Obstacle;
 
+#[path = "xorshift.rs"]
+mod xorshift;
+use xorshift::uniform;
+
 /// 100 discs of radius 1 off the corridor y ∈ [44, 56] (a fixed pseudo-random layout), each
 /// drifting slowly.
 pub fn discs() -> Vec<Obstacle> {
-    let mut x = 12345u64;
-    let mut next = || {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        (x >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = uniform(12345);
     (0..100)
         .map(|_| {
             let cx = 2.0 + 96.0 * next();
