@@ -167,3 +167,40 @@ fn small_and_changed_worlds_are_not_indexed() {
     assert!(w.spatial_index().is_none());
     assert_eq!(w.clearance(v(250.0, 252.0), 0.0), (1.0, Some(100)));
 }
+
+/// The grid's box candidates hold every static obstacle whose box meets the query box: the
+/// set an R*-tree (`rstar`, bulk-loaded from the boxes) returns, itself checked against the
+/// loop over every box; the grid may return more. Uniform and clustered worlds, boxes of the
+/// field's size and larger, some reaching outside the grid.
+#[test]
+fn box_candidates_hold_the_r_tree_set() {
+    use apfplan::world::Candidates;
+    use rstar::primitives::{GeomWithData, Rectangle};
+    use rstar::{RTree, AABB};
+    for (seed, clustered) in [(3, false), (4, true), (5, true)] {
+        let w = random_world(seed, 600, clustered, 0, false);
+        let ix = w.spatial_index().expect("indexed");
+        let boxes: Vec<(Vec2, Vec2)> = w.obstacles.iter().map(|s| s.aabb()).collect();
+        let tree = RTree::bulk_load(
+            boxes.iter().enumerate().map(|(i, (a, b))| GeomWithData::new(Rectangle::from_corners([a.x, a.y], [b.x, b.y]), i as u32)).collect(),
+        );
+        let mut cands = Candidates::default();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        for p in points(&w, seed, 400) {
+            let h = [10.5, 10.5, rng.random_range(0.0..60.0)][rng.random_range(0..3)];
+            let (lo, hi) = (p - v(h, h), p + v(h, h));
+            let mut rt: Vec<u32> = tree.locate_in_envelope_intersecting(AABB::from_corners([lo.x, lo.y], [hi.x, hi.y])).map(|g| g.data).collect();
+            rt.sort_unstable();
+            let truth: Vec<u32> = (0..boxes.len() as u32)
+                .filter(|&i| {
+                    let (a, b) = boxes[i as usize];
+                    a.x <= hi.x && b.x >= lo.x && a.y <= hi.y && b.y >= lo.y
+                })
+                .collect();
+            assert_eq!(rt, truth, "the R-tree at {p:?}, half-size {h}");
+            if let Some(grid) = ix.box_candidates(lo, hi, &mut cands) {
+                assert!(rt.iter().all(|i| grid.binary_search(i).is_ok()), "a grid candidate missing at {p:?}, half-size {h}");
+            }
+        }
+    }
+}
