@@ -15,7 +15,7 @@ for n in ${*:-1000 10000 100000}; do
         --toggle-collect='*phase_*' --callgrind-out-file="$out" "$bin" "$n" >/dev/null 2>&1
       callgrind_annotate --inclusive=yes --threshold=100 "$out" 2>/dev/null | grep 'phase_' | sed 's/,//g; s/ (.*::/ /; s/ \[.*//' |
         awk -v n="$n" -v l="$layout" -v p="$points" -v q="$q" '{ c[$2] = $1 }
-          END { printf "%s %s %s build_grid=%d build_rtree=%d", n, l, p, c["phase_build_grid"], c["phase_build_rtree"];
+          END { printf "%s %s %s build_grid=%.0f build_rtree=%.0f", n, l, p, c["phase_build_grid"], c["phase_build_rtree"];
                 printf " box_grid=%.0f box_rtree=%.0f box_rtree_sorted=%.0f nearest_grid=%.0f nearest_rtree=%.0f (per query)\n",
                   c["phase_box_grid"]/q, c["phase_box_rtree"]/q, c["phase_box_rtree_sorted"]/q, c["phase_nearest_grid"]/q, c["phase_nearest_rtree"]/q }'
     done
