@@ -234,8 +234,11 @@ impl DistanceMap {
         best * self.grid.resolution()
     }
 
-    /// The occupied cells within `reach` (cells) of the segment `a`–`b` (grid coordinates)'s
-    /// bounding box, with their exact distance to the segment (cells).
+    /// The occupied cells within `reach` (cells) of the segment `a`–`b` (grid coordinates),
+    /// and perhaps a few more, with their exact distance to the segment (cells). Row by row,
+    /// only the cells within `reach` (and a cell for rounding) of the part of the segment
+    /// within `reach` of the row: a band along the segment, not its whole bounding box (a
+    /// long diagonal line of sight on a large map).
     fn cells_near_segment(&self, a: Vec2, b: Vec2, reach: f64, mut visit: impl FnMut(Vec2, Vec2, f64)) {
         let (w, h) = (self.grid.width() as i64, self.grid.height() as i64);
         let i0 = ((a.x.min(b.x) - reach).floor() as i64 - 1).max(0);
@@ -243,8 +246,21 @@ impl DistanceMap {
         let j0 = ((a.y.min(b.y) - reach).floor() as i64 - 1).max(0);
         let j1 = ((a.y.max(b.y) + reach).floor() as i64).min(h - 1);
         let cells = self.grid.cells();
+        let dy = b.y - a.y;
         for j in j0..=j1 {
-            for i in i0..=i1 {
+            // The x range of the segment's points with y in [j − reach, j + 1 + reach]: a cell
+            // of this row within `reach` of the segment is within `reach` of one of them.
+            let (lo_x, hi_x) = if dy.abs() > 1e-12 {
+                let t0 = ((j as f64 - reach - a.y) / dy).clamp(0.0, 1.0);
+                let t1 = ((j as f64 + 1.0 + reach - a.y) / dy).clamp(0.0, 1.0);
+                let (x0, x1) = (a.x + (b.x - a.x) * t0, a.x + (b.x - a.x) * t1);
+                (x0.min(x1), x0.max(x1))
+            } else {
+                (a.x.min(b.x), a.x.max(b.x))
+            };
+            let first = ((lo_x - reach).floor() as i64 - 1).max(i0);
+            let last = ((hi_x + reach).floor() as i64 + 1).min(i1);
+            for i in first..=last {
                 if cells[(j * w + i) as usize] {
                     let lo = Vec2::new(i as f64, j as f64);
                     let hi = lo + Vec2::new(1.0, 1.0);
