@@ -68,6 +68,12 @@ impl Carrot {
         self.point_at(self.progress_at(p) + self.lookahead)
     }
 
+    /// The point of the path at the progress a robot at `p` would have (its projection onto
+    /// the path ahead), without advancing the progress.
+    pub fn projection(&self, p: Vec2) -> Vec2 {
+        self.point_at(self.progress_at(p))
+    }
+
     /// Advance the robot's progress with its position `p` and return the carrot.
     pub fn update(&mut self, p: Vec2) -> Vec2 {
         self.progress = self.progress_at(p);

@@ -6,8 +6,12 @@
 //! along the path in steps; a move the path cannot make either (the robot stranded beside
 //! it) replans from the current pose, and, failing that, walks back along its own clear track
 //! to the start and follows the global path from there. So the plan reaches the goal whenever
-//! the global path does, within the step budget, and is never longer than the global path by
-//! more than the detour back to it.
+//! the global path does, within the step budget. The field's own steps are watched: a robot
+//! whose walked length runs ahead of its progress along the path (it slides along a wall
+//! instead of following) is handed to the path too. And the plan is never much worse than
+//! the global path it follows: a reached plan more than [`MAX_DETOUR`] longer than the global
+//! path, or a plan that does not reach, gives way to the global path itself, walked in swept
+//! steps from the start, when that reaches.
 
 use super::carrot::Carrot;
 use crate::field::{evaluate_field_at, FieldParams, FieldTerms};
@@ -19,12 +23,24 @@ use crate::world::{PoseCache, World};
 /// Replans from the current pose before the tracker gives the field up for good.
 const MAX_REPLANS: usize = 3;
 
+/// The most a reached plan may exceed the length of the global path it follows (a fraction
+/// of it): the price of the clearance the field keeps; beyond it, the global path itself.
+pub const MAX_DETOUR: f64 = 0.02;
+
+/// While the field tracks, its walked length may exceed the progress along the path by this
+/// fraction of the progress plus [`DRIFT_STEPS`] steps; beyond it (the robot oscillates in
+/// place, or slides along a wall), the robot follows the path.
+const DRIFT: f64 = 0.02;
+const DRIFT_STEPS: f64 = 3.0;
+
 struct Tracker<'a> {
     world: &'a World,
     goal: Vec2,
     radius: f64,
     params: &'a PlannerParams,
     path: Vec<Vec2>,
+    /// Length of `path`.
+    walked: f64,
     min_clearance: f64,
 }
 
@@ -62,6 +78,7 @@ impl Tracker<'_> {
 
     fn push(&mut self, q: Vec2) {
         self.min_clearance = self.min_clearance.min(self.world.reported_clearance(q, self.radius));
+        self.walked += self.p().distance(q);
         self.path.push(q);
     }
 
@@ -120,7 +137,8 @@ pub fn track(
     route: Vec<Vec2>,
     replan: impl Fn(Vec2) -> Option<Vec<Vec2>>,
 ) -> PlanResult {
-    let mut t = Tracker { world, goal, radius, params, path: vec![start], min_clearance: world.reported_clearance(start, radius) };
+    let fresh = || Tracker { world, goal, radius, params, path: vec![start], walked: 0.0, min_clearance: world.reported_clearance(start, radius) };
+    let mut t = fresh();
     let mut run = Pursuit::new(world, radius, params, route);
     let status = loop {
         let p = t.p();
@@ -145,6 +163,16 @@ pub fn track(
             break status;
         }
     };
+    // Never much worse than the global path: the path itself when the plan is longer by more
+    // than MAX_DETOUR or does not reach, and the path reaches.
+    let guide_length = path_length(&run.guide);
+    if status != Status::Reached || t.walked > guide_length * (1.0 + MAX_DETOUR) {
+        let mut direct = fresh();
+        let walked_it = run.guide.first() == Some(&start) && run.guide[1..].iter().all(|&v| direct.walk_to(v));
+        if walked_it && direct.p() == goal && (status != Status::Reached || direct.walked < t.walked) {
+            return direct.result(Status::Reached, run.guide);
+        }
+    }
     t.result(status, run.guide)
 }
 
@@ -162,6 +190,8 @@ struct Pursuit<'a> {
     poses: PoseCache,
     replans: usize,
     tracking: bool,
+    /// The walked length and the progress when the field began tracking the current route.
+    since: (f64, f64),
 }
 
 impl<'a> Pursuit<'a> {
@@ -172,7 +202,7 @@ impl<'a> Pursuit<'a> {
         // The clearance of the route at its points, for the corridor cap.
         let corridor = corridor_of(world, &carrot, radius);
         let (stall, poses) = (StallDetector::new(params.stall, params.step), PoseCache::at(world, 0.0));
-        Pursuit { world, radius, lookahead, guide, carrot, corridor, stall, poses, replans: 0, tracking: true }
+        Pursuit { world, radius, lookahead, guide, carrot, corridor, stall, poses, replans: 0, tracking: true, since: (0.0, 0.0) }
     }
 
     /// One step of the field toward the carrot, repulsion capped by the corridor, swept: true
@@ -180,6 +210,12 @@ impl<'a> Pursuit<'a> {
     fn field_step(&mut self, t: &mut Tracker) -> bool {
         let (p, params, goal) = (t.p(), t.params, t.goal);
         let c = self.carrot.update(p);
+        // Sliding instead of following: the walked length runs ahead of the progress.
+        let (walked, progress) = (t.walked - self.since.0, self.carrot.progress() - self.since.1);
+        if walked > progress * (1.0 + DRIFT) + DRIFT_STEPS * params.step {
+            self.tracking = false;
+            return false;
+        }
         let cap = self.corridor.cap(self.carrot.progress(), self.lookahead);
         let field = capped(&params.field, cap);
         let sample = evaluate_field_at(&field, self.world, &mut self.poses, 0.0, self.radius, c, p, &FieldTerms::default());
@@ -187,7 +223,10 @@ impl<'a> Pursuit<'a> {
         let limit = params.step.min(p.distance(c).max(1e-12 * params.step)).min(p.distance(goal));
         let n = f.norm();
         let q = if n.is_finite() && n > params.stall.force_threshold { p + f * (limit / n) } else { p };
-        if q != p && q.x.is_finite() && q.y.is_finite() && self.world.contains_disc(q, self.radius) && t.clear(p, q) {
+        // The step is taken only when the robot still sees the path from there (so that it
+        // can always go back to it in a straight line).
+        let sees_path = |q: Vec2| t.clear(q, self.carrot.projection(q));
+        if q != p && q.x.is_finite() && q.y.is_finite() && self.world.contains_disc(q, self.radius) && t.clear(p, q) && sees_path(q) {
             t.push(q);
             if !self.stall.push(q) {
                 return true;
@@ -209,6 +248,7 @@ impl<'a> Pursuit<'a> {
                 self.corridor = corridor_of(self.world, &self.carrot, self.radius);
                 self.stall.reset();
                 self.tracking = true;
+                self.since = (t.walked, 0.0);
                 return None;
             }
         }
@@ -222,28 +262,31 @@ impl<'a> Pursuit<'a> {
     }
 }
 
-/// The clearance of a route at its points.
+/// The clearance of a route piece by piece.
 struct Corridor {
+    /// Arc length at each point of the route.
     arc: Vec<f64>,
+    /// The least clearance of each piece (the point's own for a one-point route).
     clearance: Vec<f64>,
 }
 
 impl Corridor {
-    /// The least clearance of the route's points within `window` of arc length `s` (and of
-    /// the pieces' ends around it).
+    /// The least clearance of the route's pieces within `window` of arc length `s`.
     fn cap(&self, s: f64, window: f64) -> f64 {
         let i = self.arc.partition_point(|&a| a < s - window).saturating_sub(1);
         let mut best = f64::INFINITY;
-        for k in i..self.arc.len() {
-            best = best.min(self.clearance[k]);
+        for k in i..self.clearance.len() {
             if self.arc[k] > s + window {
                 break;
             }
+            best = best.min(self.clearance[k]);
         }
         best
     }
 }
 
+/// The corridor of a route: the exact clearance of the swept disc along each piece (a piece
+/// passing an obstacle's corner is as narrow as its closest point, not its ends).
 fn corridor_of(world: &World, route: &Carrot, radius: f64) -> Corridor {
     let pts = route.points();
     let mut arc = Vec::with_capacity(pts.len());
@@ -254,5 +297,10 @@ fn corridor_of(world: &World, route: &Carrot, radius: f64) -> Corridor {
         }
         arc.push(s);
     }
-    Corridor { arc, clearance: pts.iter().map(|&q| world.reported_clearance(q, radius)).collect() }
+    let clearance = if pts.len() < 2 {
+        pts.iter().map(|&q| world.reported_clearance(q, radius)).collect()
+    } else {
+        pts.windows(2).map(|w| world.segment_clearance(w[0], w[1], radius, &[])).collect()
+    };
+    Corridor { arc, clearance }
 }
