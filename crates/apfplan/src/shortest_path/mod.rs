@@ -7,11 +7,17 @@
 //! and [`Bound::Upper`] uses tangents plus a margin of 1e-7·L (the polygon contains the true
 //! shape, so a path found is strictly collision-free and its length an upper bound). With `arc_segments` chords per half
 //! turn the two differ by a few tenths of a per cent; both are reported.
+//!
+//! Beside it: the fast tangent-graph path among shapes ([`tangent_path`]), any-angle Lazy
+//! Theta* on a lattice ([`theta_star`], the global path on maps) and the proof behind every
+//! `unreachable` ([`provably_disconnected`]).
 
 mod connectivity;
 mod tangent_graph;
+mod theta_star;
 mod visibility_graph;
 
 pub use connectivity::provably_disconnected;
 pub use tangent_graph::{tangent_path, TangentPath};
+pub use theta_star::{theta_star, ThetaStarParams};
 pub use visibility_graph::{shortest_path, Bound, ShortestPath};

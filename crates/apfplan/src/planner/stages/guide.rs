@@ -2,12 +2,16 @@
 //! step loop — among shapes, the tangent-graph path ([`tangent_path`], pruned candidates,
 //! fast) kept a little off the obstacles where it can be (a quarter step, then a twentieth,
 //! then none), and the complete visibility graph (tangent bound, strictly clear) when that
-//! finds nothing; on a world with an occupancy-grid map, grid A* at half the map's
-//! resolution, shortcut under the exact swept test.
+//! finds nothing; on a world with an occupancy-grid map, any-angle Lazy Theta*
+//! ([`theta_star`]) on the lattice of half the map's resolution (the map's cell centres,
+//! corners and edge midpoints), every line of sight exact for the disc, shortcut; grid A* at
+//! half the resolution (shortcut under the exact swept test) where Theta* finds nothing (a
+//! disc that fits between the lattice's points only). `Unreachable` only with the
+//! independent proof ([`provably_disconnected`]).
 
 use crate::baselines::{grid_astar, shortcut, GridAstarParams};
 use crate::geometry::Vec2;
-use crate::shortest_path::{provably_disconnected, shortest_path, tangent_path, Bound};
+use crate::shortest_path::{provably_disconnected, shortest_path, tangent_path, theta_star, Bound, ThetaStarParams};
 use crate::world::World;
 
 /// What the guide stage found.
@@ -31,7 +35,8 @@ pub fn global_guide(world: &World, start: Vec2, goal: Vec2, radius: f64, step: f
             .or_else(|| shortest_path(world, start, goal, radius, Bound::Upper).map(|sp| sp.points)),
         Some(map) => {
             let cell = 0.5 * map.grid().resolution();
-            grid_astar(world, start, goal, radius, GridAstarParams { cell }).map(|p| shortcut(world, &p, radius))
+            theta_star(world, start, goal, radius, ThetaStarParams { cell })
+                .or_else(|| grid_astar(world, start, goal, radius, GridAstarParams { cell }).map(|p| shortcut(world, &p, radius)))
         }
     };
     match found {
