@@ -224,8 +224,12 @@ impl<'a> Pursuit<'a> {
         let n = f.norm();
         let q = if n.is_finite() && n > params.stall.force_threshold { p + f * (limit / n) } else { p };
         // The step is taken only when the robot still sees the path from there (so that it
-        // can always go back to it in a straight line).
-        let sees_path = |q: Vec2| t.clear(q, self.carrot.projection(q));
+        // can always go back to it in a straight line): at once when the move back lies in the
+        // clear disc around p (the field's exact clearance there), else by the swept test.
+        let sees_path = |q: Vec2| {
+            let back = self.carrot.projection(q);
+            sample.clearance > p.distance(q) + q.distance(back) + 1e-9 * params.step || t.clear(q, back)
+        };
         if q != p && q.x.is_finite() && q.y.is_finite() && self.world.contains_disc(q, self.radius) && t.clear(p, q) && sees_path(q) {
             t.push(q);
             if !self.stall.push(q) {
