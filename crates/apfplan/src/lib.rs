@@ -26,7 +26,8 @@
 //! | boundary following (distance-decrease / Bug2 leave, closed-loop claim) | [`planner::escape::BoundaryFollowing`] | |
 //! | random-walk escape (Barraquand & Latombe) | [`planner::escape::RandomWalk`] | |
 //! | virtual obstacles (placement; the field term) | [`planner::escape::VirtualObstacles`], [`field::VirtualObstacle`] | |
-//! | stages: global guide (visibility graph, A* on maps), carrot, smoothing | [`planner::stages`] | |
+//! | stages: global guide (visibility graph; Lazy Theta* on maps), carrot, smoothing | [`planner::stages`] | |
+//! | any-angle search on a lattice for a disc (Lazy Theta*, exact lines of sight) | [`shortest_path::theta_star`] | Nash et al. 2010 |
 //! | proof of unreachability (connectivity) | [`shortest_path::provably_disconnected`] | |
 //! | world queries: nearest boundary, swept clearance | [`world::World::nearest_boundary`], [`world::World::segment_clearance`] | |
 //! | catalogues (statuses, escapes, presets, families, limits) | [`catalogue::catalogue`] | |

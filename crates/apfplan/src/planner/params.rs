@@ -316,7 +316,7 @@ impl Preset {
             Preset::PaperBoundarySmooth => "paper+boundary, then the reached path shortcut (exact swept test, static worlds)",
             Preset::ImprovedRandomWalk => "improved + seeded random walks of growing length on stalls (Barraquand-Latombe)",
             Preset::ImprovedVirtualObstacle => "improved + a permanent repulsive virtual obstacle at each stall point",
-            Preset::Guided => "NOT pure APF: a global tangent-graph path (or A* on a map) tracked by the improved field via a carrot, repulsion capped to its corridor, the path itself where tracking fails",
+            Preset::Guided => "NOT pure APF: a global tangent-graph path (or Lazy Theta* on a map) tracked by the improved field via a carrot, repulsion capped to its corridor, the path itself where tracking fails",
         }
     }
 
