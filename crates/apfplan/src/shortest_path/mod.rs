@@ -19,5 +19,5 @@ mod visibility_graph;
 
 pub use connectivity::provably_disconnected;
 pub use tangent_graph::{tangent_path, TangentPath};
-pub use theta_star::{theta_star, ThetaStarParams};
+pub use theta_star::{theta_star, ThetaStarParams, MAX_SIGHT_LENGTH};
 pub use visibility_graph::{shortest_path, Bound, ShortestPath};

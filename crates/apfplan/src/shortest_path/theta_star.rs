@@ -15,13 +15,20 @@
 //! The result is shortcut ([`crate::baselines::shortcut`]), never longer than the search's.
 //!
 //! Memory: 21 bytes a vertex, at most [`MAX_GRID_CELLS`] vertices (the cell is coarsened on
-//! a workspace too large for it, as in grid A*).
+//! a workspace too large for it, as in grid A*). Time: the exact line-of-sight tests, whose cost grows with the line's length, are
+//! bounded by their total length, [`MAX_SIGHT_LENGTH`] lattice spacings (long lines through a
+//! wide open workspace around a small map are each expensive); past it the search gives up
+//! (`None`, and the guide stage falls back to grid A*).
 
 use crate::baselines::{shortcut, MAX_GRID_CELLS};
 use crate::geometry::Vec2;
 use crate::world::World;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+
+/// The most total length, in lattice spacings, of the exact line-of-sight tests (those that
+/// the clearance at an end does not settle) a search makes before it gives up.
+pub const MAX_SIGHT_LENGTH: f64 = (1u64 << 21) as f64;
 
 /// Theta* parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -63,6 +70,8 @@ struct Search<'a> {
     /// The lattice vertices that see the start / the goal.
     start_set: Vec<u32>,
     goal_set: Vec<u32>,
+    /// Length (lattice spacings) of exact line-of-sight tests left; at 0 the search gives up.
+    tests_left: f64,
 }
 
 impl Search<'_> {
@@ -110,6 +119,10 @@ impl Search<'_> {
         if self.clear_at(a) > d || self.clear_at(b) > d {
             return true;
         }
+        if self.tests_left <= 0.0 {
+            return false;
+        }
+        self.tests_left -= 1.0 + d / self.cell;
         self.world.segment_is_clear(pa, pb, self.radius)
     }
 
@@ -231,6 +244,7 @@ pub fn theta_star(world: &World, start: Vec2, goal: Vec2, radius: f64, params: T
         closed: vec![false; m],
         start_set: Vec::new(),
         goal_set: Vec::new(),
+        tests_left: MAX_SIGHT_LENGTH,
     };
     let (sn, gn) = (s.n(), s.n() + 1);
     for k in [sn, gn] {
@@ -262,6 +276,9 @@ pub fn theta_star(world: &World, start: Vec2, goal: Vec2, radius: f64, params: T
             continue;
         }
         s.set_vertex(u, &mut scratch);
+        if s.tests_left <= 0.0 {
+            return None;
+        }
         s.closed[u as usize] = true;
         if u == gn {
             found = true;
