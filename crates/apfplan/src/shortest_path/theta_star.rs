@@ -28,7 +28,7 @@ use std::collections::BinaryHeap;
 
 /// The most total length, in lattice spacings, of the exact line-of-sight tests (those that
 /// the clearance at an end does not settle) a search makes before it gives up.
-pub const MAX_SIGHT_LENGTH: f64 = (1u64 << 21) as f64;
+pub const MAX_SIGHT_LENGTH: f64 = (1u64 << 24) as f64;
 
 /// Theta* parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -6,10 +6,12 @@
 //! ([`theta_star`]) on the lattice of half the map's resolution (the map's cell centres,
 //! corners and edge midpoints), every line of sight exact for the disc, shortcut; grid A* at
 //! half the resolution (shortcut under the exact swept test) where Theta* finds nothing (a
-//! disc that fits between the lattice's points only). `Unreachable` only with the
+//! disc that fits between the lattice's points only, or the search's time bound spent) or
+//! where the lattice would be coarser than half a map cell (a workspace far wider than its
+//! map). `Unreachable` only with the
 //! independent proof ([`provably_disconnected`]).
 
-use crate::baselines::{grid_astar, shortcut, GridAstarParams};
+use crate::baselines::{grid_astar, shortcut, GridAstarParams, MAX_GRID_CELLS};
 use crate::geometry::Vec2;
 use crate::shortest_path::{provably_disconnected, shortest_path, tangent_path, theta_star, Bound, ThetaStarParams};
 use crate::world::World;
@@ -35,7 +37,12 @@ pub fn global_guide(world: &World, start: Vec2, goal: Vec2, radius: f64, step: f
             .or_else(|| shortest_path(world, start, goal, radius, Bound::Upper).map(|sp| sp.points)),
         Some(map) => {
             let cell = 0.5 * map.grid().resolution();
-            theta_star(world, start, goal, radius, ThetaStarParams { cell })
+            // Theta* where its lattice keeps half the map's resolution (a workspace far wider
+            // than its map coarsens the lattice past the map's cells: grid A* as before).
+            let size = world.hi - world.lo;
+            let fits = ((size.x / cell).floor() + 1.0) * ((size.y / cell).floor() + 1.0) <= MAX_GRID_CELLS as f64;
+            fits.then(|| theta_star(world, start, goal, radius, ThetaStarParams { cell }))
+                .flatten()
                 .or_else(|| grid_astar(world, start, goal, radius, GridAstarParams { cell }).map(|p| shortcut(world, &p, radius)))
         }
     };
