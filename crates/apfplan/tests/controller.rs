@@ -156,6 +156,24 @@ fn plan_with_a_unicycle_reaches_fig3_with_headings_and_feasible_arcs() {
     assert!(plan(&fig3().problem(None, None).unwrap()).headings.is_empty());
 }
 
+/// Found by the proptest below: one chord for an arc of 1.7 turns (k from the tolerance alone)
+/// with the half-turn sagitta formula, which bounds nothing past a half turn.
+#[test]
+fn an_arc_of_more_than_a_half_turn_is_cut_into_chords_of_at_most_a_half_turn() {
+    let (v, w, tau, tol) = (0.1236, -5.658, 1.918, 0.4167);
+    let (k, sag) = arc_chords(v, w, tau, tol);
+    assert!(k as f64 >= (w * tau).abs() / std::f64::consts::PI, "{k} chords");
+    let p0 = Vec2::new(1.0, -2.0);
+    for j in 0..k {
+        let (a, _) = integrate(p0, 0.0, v, w, tau * j as f64 / k as f64);
+        let (b, _) = integrate(p0, 0.0, v, w, tau * (j + 1) as f64 / k as f64);
+        for m in 0..=200 {
+            let (q, _) = integrate(p0, 0.0, v, w, tau * (j as f64 + m as f64 / 200.0) / k as f64);
+            assert!(distance_point_segment(q, a, b) <= sag + 1e-12, "chord {j}");
+        }
+    }
+}
+
 proptest! {
     #[test]
     fn the_chords_of_an_arc_grown_by_the_sagitta_cover_it(v in 0.0f64..10.0, w in -6.0f64..6.0, tau in 0.01f64..2.0, h in -4.0f64..4.0, tol in 1e-4f64..1.0) {

@@ -13,15 +13,18 @@ pub struct GridAstarParams {
     pub cell: f64,
 }
 
+/// An open-list entry of a best-first search over integer vertices: (estimated total
+/// length, vertex), popped from a [`std::collections::BinaryHeap`] smallest length first, then
+/// lowest vertex (a deterministic order; grid A* and Theta* share it).
 #[derive(PartialEq)]
-struct Node(f64, usize);
-impl Eq for Node {}
-impl PartialOrd for Node {
+pub(crate) struct Node<I>(pub f64, pub I);
+impl<I: Ord> Eq for Node<I> {}
+impl<I: Ord> PartialOrd for Node<I> {
     fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
         Some(self.cmp(o))
     }
 }
-impl Ord for Node {
+impl<I: Ord> Ord for Node<I> {
     fn cmp(&self, o: &Self) -> Ordering {
         o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
     }

@@ -4,5 +4,6 @@
 mod grid_astar;
 mod shortcut;
 
+pub(crate) use grid_astar::Node;
 pub use grid_astar::{grid_astar, GridAstarParams, MAX_GRID_CELLS};
 pub use shortcut::{resample, shortcut};

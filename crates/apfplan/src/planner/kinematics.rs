@@ -127,14 +127,20 @@ pub const MAX_CHORDS: usize = 64;
 /// How the swept test sees one period's arc: `k` chords (equal time slices) and the sagitta
 /// bound `s` (the farthest any arc point is from its chord, R·(1 − cos(φ/2k))); sweeping
 /// each chord with the robot radius grown by `s` covers the real motion (conservative by at
-/// most `s`). `k` is the least count with s ≤ `tol`, at most [`MAX_CHORDS`].
+/// most `s`). `k` is the least count with s ≤ `tol` and no chord turning more than π (the
+/// sagitta bounds an arc's distance from its chord only up to a half turn), at most
+/// [`MAX_CHORDS`]; past that (more than 64 half turns in one period) `s` is the diameter 2R.
 pub fn arc_chords(v: f64, w: f64, tau: f64, tol: f64) -> (usize, f64) {
     let (len, phi) = ((v * tau).abs(), (w * tau).abs());
     if phi == 0.0 || len == 0.0 {
         return (1, 0.0);
     }
     // s_k ≈ len·φ/(8k²) for small angles.
-    let k = ((len * phi / (8.0 * tol.max(f64::MIN_POSITIVE))).sqrt().ceil() as usize).clamp(1, MAX_CHORDS);
+    let by_tol = (len * phi / (8.0 * tol.max(f64::MIN_POSITIVE))).sqrt().ceil();
+    let k = (by_tol.max((phi / std::f64::consts::PI).ceil()) as usize).clamp(1, MAX_CHORDS);
+    if phi > std::f64::consts::PI * k as f64 {
+        return (k, 2.0 * len / phi);
+    }
     let half = phi / (4.0 * k as f64);
     // R·(1 − cos(φ/2k)) = (len/φ)·2·sin²(φ/4k), stable for small φ.
     (k, (len / phi) * 2.0 * half.sin() * half.sin())

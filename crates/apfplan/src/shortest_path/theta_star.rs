@@ -20,10 +20,9 @@
 //! wide open workspace around a small map are each expensive); past it the search gives up
 //! (`None`, and the guide stage falls back to grid A*).
 
-use crate::baselines::{shortcut, MAX_GRID_CELLS};
+use crate::baselines::{shortcut, Node, MAX_GRID_CELLS};
 use crate::geometry::Vec2;
 use crate::world::World;
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 /// The most total length, in lattice spacings, of the exact line-of-sight tests (those that
@@ -36,21 +35,6 @@ pub struct ThetaStarParams {
     /// Lattice spacing; 0 picks the workspace diagonal / 400. Coarsened to keep the lattice
     /// within [`MAX_GRID_CELLS`] points.
     pub cell: f64,
-}
-
-/// A heap entry: estimated total length, vertex (smallest length first, then lowest index).
-#[derive(PartialEq)]
-struct Node(f64, u32);
-impl Eq for Node {}
-impl PartialOrd for Node {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Node {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
-    }
 }
 
 /// The search state: lattice vertices `0..n`, then the start (`n`) and the goal (`n + 1`).
