@@ -82,8 +82,12 @@ fn angle(d: Disc, p: Vec2) -> f64 {
 
 /// [`sweep`] from the point at angle `from` (its [`angle`]).
 fn sweep_from(d: Disc, s: f64, from: f64, q: Vec2) -> f64 {
-    let b = q - d.c;
-    let t = b.y.atan2(b.x) - from;
+    sweep_to(s, from, angle(d, q))
+}
+
+/// [`sweep`] from the point at angle `from` to the point at angle `to` (their [`angle`]s).
+fn sweep_to(s: f64, from: f64, to: f64) -> f64 {
+    let t = to - from;
     let t = if s > 0.0 { t } else { -t };
     let t = t.rem_euclid(TAU);
     if t > TAU - 1e-9 {
@@ -235,12 +239,10 @@ impl Circles {
     /// is covered (inside a cluster of discs: they never carry a path).
     fn new(world: &World, rr: f64, clear: &mut Clear) -> Self {
         let mut discs = Vec::new();
+        // The 32 directions around a circle, once (the same numbers as per circle).
+        let dirs: [Vec2; 32] = std::array::from_fn(|k| Vec2::new((k as f64 * TAU / 32.0).cos(), (k as f64 * TAU / 32.0).sin()));
         for s in &world.obstacles {
-            discs.extend(
-                discs_of(s, rr).filter(|d| {
-                    d.r <= 0.0 || (0..32).any(|k| clear.point(d.c + Vec2::new((k as f64 * TAU / 32.0).cos(), (k as f64 * TAU / 32.0).sin()) * d.r))
-                }),
-            );
+            discs.extend(discs_of(s, rr).filter(|d| d.r <= 0.0 || dirs.iter().any(|&u| clear.point(d.c + u * d.r))));
         }
         Circles { discs }
     }
@@ -301,15 +303,76 @@ impl Yao {
         if i == self.skip || key > self.worst {
             return;
         }
-        let sector = (((v.y.atan2(v.x) + PI) / TAU * SECTORS as f64) as usize).min(SECTORS - 1);
+        let sector = sector_of(v);
         let slot = &mut self.best[sector];
         let last = slot[PER_SECTOR - 1];
         if key < last.0 {
-            slot[PER_SECTOR - 1] = (key, i);
-            slot.sort_by(|a, b| a.0.total_cmp(&b.0));
-            self.worst = self.best.iter().map(|s| s[PER_SECTOR - 1].0).fold(f64::NEG_INFINITY, f64::max);
+            // Into the sorted slot after the equal keys (what a stable sort of it gives).
+            let mut j = PER_SECTOR - 1;
+            while j > 0 && key.total_cmp(&slot[j - 1].0) == Ordering::Less {
+                slot[j] = slot[j - 1];
+                j -= 1;
+            }
+            slot[j] = (key, i);
+            // The largest worst only falls when this sector held it.
+            if last.0 == self.worst {
+                self.worst = self.best.iter().map(|s| s[PER_SECTOR - 1].0).fold(f64::NEG_INFINITY, f64::max);
+            }
         }
     }
+}
+
+/// The Yao sector of direction `v`, [`sector_atan2`]'s index without its `atan2` where `v`
+/// is clear of every sector boundary: the quadrant of `−v` by signs and the sub-sector by the
+/// signs of cross products with the boundaries' directions (15°, 30°, …, 75°). Within a
+/// relative `1e-9` of a boundary (the axes and diagonals included), of zero or not finite, it
+/// is [`sector_atan2`] itself, whose rounding errors (a few ulps of the angle) are far below
+/// that margin, so the two agree everywhere (the unit test checks it, boundaries included).
+#[inline]
+fn sector_of(v: Vec2) -> usize {
+    debug_assert_eq!(SECTORS, 24);
+    // Directions of the boundaries inside a quadrant: (cos, sin) of 15°, 30°, 45°, 60°, 75°.
+    const B: [(f64, f64); 5] = [
+        (0.965_925_826_289_068_3, 0.258_819_045_102_520_76),
+        (0.866_025_403_784_438_6, 0.5),
+        (std::f64::consts::FRAC_1_SQRT_2, std::f64::consts::FRAC_1_SQRT_2),
+        (0.5, 0.866_025_403_784_438_6),
+        (0.258_819_045_102_520_76, 0.965_925_826_289_068_3),
+    ];
+    // atan2(v) + π is the angle of −v in (0, 2π]: rotate −v into the first quadrant.
+    let (wx, wy) = (-v.x, -v.y);
+    let (q, a, b) = if wy >= 0.0 {
+        if wx > 0.0 {
+            (0, wx, wy)
+        } else {
+            (1, wy, -wx)
+        }
+    } else if wx <= 0.0 {
+        (2, -wx, -wy)
+    } else {
+        (3, -wy, wx)
+    };
+    let tol = 1e-9 * (a + b);
+    // Not finite, zero or tiny (products near the subnormals), or near an axis: the formula.
+    if !(a > tol && b > tol && tol > 1e-200) {
+        return sector_atan2(v);
+    }
+    let mut j = 0;
+    for (c, s) in B {
+        // Finite here (a, b and a + b are).
+        let side = b * c - a * s;
+        if side.abs() <= tol {
+            return sector_atan2(v);
+        }
+        j += usize::from(side > 0.0);
+    }
+    6 * q + j
+}
+
+/// The Yao sector of direction `v` by its angle: `⌊(atan2(v) + π) / 2π · SECTORS⌋`, at most
+/// `SECTORS − 1` (the reference of [`sector_of`]).
+fn sector_atan2(v: Vec2) -> usize {
+    (((v.y.atan2(v.x) + PI) / TAU * SECTORS as f64) as usize).min(SECTORS - 1)
 }
 
 /// One A* search over the bitangents of `circles` (pruned candidates, or every circle when
@@ -320,14 +383,29 @@ fn search(circles: &Circles, clear: &mut Clear, start: Vec2, goal: Vec2, complet
     Some(TangentPath { points: s.points(node, start), length })
 }
 
+/// A successor of a circle side, the same at every expansion of that side: the bitangent to
+/// circle `to` (or the goal) on side `to_side`, and the angle of its departure point around
+/// the circle (the [`sweep_from`] target, computed once).
+#[derive(Clone, Copy)]
+struct Succ {
+    to: usize,
+    to_side: f64,
+    dep: Vec2,
+    arr: Vec2,
+    dep_angle: f64,
+}
+
 /// The state of one search: the node arena, the open heap, the closed set of
-/// `(departure side, circle, side)` and each circle's candidates (computed at its first
-/// expansion).
+/// `(departure side, circle, side)`, each circle's candidates (computed at its first
+/// expansion) and each circle side's successors (at that side's first expansion).
 struct Search<'c> {
     circles: &'c Circles,
     goal: Vec2,
     complete: bool,
     neighbours: Vec<Option<Vec<usize>>>,
+    /// Per circle side (`2 · circle + (side < 0)`): the goal's bitangent, if any, first, then
+    /// the candidates' in candidate order, both sides each (`+1` first).
+    succs: Vec<Option<Vec<Succ>>>,
     nodes: Vec<Node>,
     heap: BinaryHeap<Open>,
     closed: HashSet<(usize, usize, i8), BuildHasherDefault<KeyHasher>>,
@@ -348,6 +426,7 @@ impl<'c> Search<'c> {
             goal,
             complete,
             neighbours: vec![None; circles.discs.len()],
+            succs: vec![None; 2 * circles.discs.len()],
             nodes: Vec::new(),
             heap: BinaryHeap::new(),
             closed: HashSet::default(),
@@ -430,25 +509,38 @@ impl<'c> Search<'c> {
     fn expand(&mut self, node: usize, g: f64) {
         let n = self.nodes[node];
         let (d, s) = (self.circles.discs[n.to], n.to_side);
-        let near = self.neighbours[n.to].take().unwrap_or_else(|| self.circles.near(d.c, n.to, self.complete));
+        let side = n.to * 2 + usize::from(s < 0.0);
+        let succs = self.succs[side].take().unwrap_or_else(|| self.successors(n.to, s));
         let from = angle(d, n.arr);
-        let arc_to = |q: Vec2| d.r * sweep_from(d, s, from, q);
-        if let Some((dep, arr)) = bitangent(d, s, point(self.goal), 1.0) {
-            let step = arc_to(dep) + dep.distance(arr);
-            self.push(Node { parent: node, from: n.to, to: GOAL, to_side: 1.0, dep, arr, checked: false }, g + step);
+        for e in &succs {
+            if e.to != GOAL && self.closed.contains(&(side, e.to, e.to_side as i8)) {
+                continue;
+            }
+            let step = d.r * sweep_to(s, from, e.dep_angle) + e.dep.distance(e.arr);
+            self.push(Node { parent: node, from: n.to, to: e.to, to_side: e.to_side, dep: e.dep, arr: e.arr, checked: false }, g + step);
+        }
+        self.succs[side] = Some(succs);
+    }
+
+    /// The successors of circle `i`'s side `s` (see [`Search::succs`]), its candidates found
+    /// at the circle's first expansion.
+    fn successors(&mut self, i: usize, s: f64) -> Vec<Succ> {
+        let d = self.circles.discs[i];
+        let near = self.neighbours[i].take().unwrap_or_else(|| self.circles.near(d.c, i, self.complete));
+        let mut out = Vec::with_capacity(1 + 2 * near.len());
+        let mut add = |to: usize, to_side: f64, (dep, arr): (Vec2, Vec2)| out.push(Succ { to, to_side, dep, arr, dep_angle: angle(d, dep) });
+        if let Some(t) = bitangent(d, s, point(self.goal), 1.0) {
+            add(GOAL, 1.0, t);
         }
         for &k in &near {
             for sk in [1.0, -1.0] {
-                if self.closed.contains(&(n.to * 2 + usize::from(s < 0.0), k, sk as i8)) {
-                    continue;
-                }
-                if let Some((dep, arr)) = bitangent(d, s, self.circles.discs[k], sk) {
-                    let step = arc_to(dep) + dep.distance(arr);
-                    self.push(Node { parent: node, from: n.to, to: k, to_side: sk, dep, arr, checked: false }, g + step);
+                if let Some(t) = bitangent(d, s, self.circles.discs[k], sk) {
+                    add(k, sk, t);
                 }
             }
         }
-        self.neighbours[n.to] = Some(near);
+        self.neighbours[i] = Some(near);
+        out
     }
 
     /// The path's points, from `start` to the goal node `node`: each bitangent's departure and
@@ -510,4 +602,56 @@ fn node_key(nodes: &[Node], node: usize) -> usize {
     }
     let p = nodes[n.parent];
     n.from * 2 + usize::from(p.to_side < 0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{sector_atan2, sector_of, SECTORS};
+    use crate::geometry::Vec2;
+    use proptest::prelude::*;
+    use std::f64::consts::TAU;
+
+    /// Directions on and next to every sector boundary, the axes and diagonals, signed zeros,
+    /// scales from tiny to huge, and the degenerate ones.
+    #[test]
+    fn sector_equals_atan2_on_boundaries() {
+        let mut vs = vec![Vec2::new(0.0, 0.0), Vec2::new(-0.0, 0.0), Vec2::new(0.0, -0.0), Vec2::new(-0.0, -0.0)];
+        for x in [-1.0, -0.0, 0.0, 1.0] {
+            for y in [-1.0, -0.0, 0.0, 1.0] {
+                vs.push(Vec2::new(x, y));
+            }
+        }
+        vs.push(Vec2::new(f64::NAN, 1.0));
+        vs.push(Vec2::new(f64::INFINITY, 1.0));
+        vs.push(Vec2::new(f64::INFINITY, f64::NEG_INFINITY));
+        for k in 0..(4 * SECTORS) {
+            let t = k as f64 * TAU / (4 * SECTORS) as f64;
+            for scale in [1e-300, 1e-9, 1.0, 3.7, 1e9, 1e300] {
+                let v = Vec2::new(t.cos(), t.sin()) * scale;
+                for (dx, dy) in [(0.0, 0.0), (1e-17, 0.0), (0.0, -1e-17), (1e-12, 1e-12), (-1e-9, 0.0), (0.0, 1e-6)] {
+                    vs.push(Vec2::new(v.x + dx * scale, v.y + dy * scale));
+                }
+            }
+        }
+        for v in vs {
+            let x = f64::from_bits(v.x.to_bits().wrapping_add(1));
+            for w in [v, Vec2::new(x, v.y), Vec2::new(v.y, v.x), Vec2::new(-v.x, v.y)] {
+                assert_eq!(sector_of(w), sector_atan2(w), "{w:?}");
+            }
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+        #[test]
+        fn sector_equals_atan2(x in -1e6f64..1e6, y in -1e6f64..1e6) {
+            prop_assert_eq!(sector_of(Vec2::new(x, y)), sector_atan2(Vec2::new(x, y)));
+        }
+
+        #[test]
+        fn sector_equals_atan2_by_angle(t in 0.0f64..TAU, r in 1e-6f64..1e6) {
+            let v = Vec2::new(t.cos(), t.sin()) * r;
+            prop_assert_eq!(sector_of(v), sector_atan2(v));
+        }
+    }
 }
