@@ -7,8 +7,8 @@
 //! arc on `i` from the arrival point to the departure point and the segment to `k`, under the
 //! exact segment–shape test against the obstacles near it (the world's
 //! [`SpatialIndex`](crate::world::SpatialIndex)). Candidates are pruned to the nearest circles
-//! of each circle in each of [`SECTORS`] directions (a Yao graph, found by the index's ring
-//! search) and the goal from every one, so the path is near-optimal rather than optimal; when
+//! of each circle in each of [`SECTORS`] directions (a Yao graph, found by one scan over the
+//! circles per expanded side, cached for the search) and the goal from every one, so the path is near-optimal rather than optimal; when
 //! that finds nothing, every circle is a candidate of every other (complete).
 //!
 //! The path's points are strictly clear: the circles carry a margin (1e-6 of the workspace
