@@ -13,22 +13,14 @@ use apfplan::{Scenario, World};
 use std::hint::black_box;
 use std::time::Instant;
 
+#[path = "common/best_of.rs"]
+mod best_of;
+use best_of::best;
+
 /// A cheap deterministic sequence in [0, 1).
 fn unit(k: u64) -> f64 {
     let x = k.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (k >> 7).wrapping_mul(0xBF58_476D_1CE4_E5B9);
     (x >> 11) as f64 / (1u64 << 53) as f64
-}
-
-fn best<T>(repeat: usize, mut f: impl FnMut() -> T) -> (f64, T) {
-    let mut out = None;
-    let mut t_best = f64::INFINITY;
-    for _ in 0..repeat {
-        let t = Instant::now();
-        let v = f();
-        t_best = t_best.min(t.elapsed().as_secs_f64());
-        out = Some(v);
-    }
-    (t_best, out.expect("repeat >= 1"))
 }
 
 fn main() {

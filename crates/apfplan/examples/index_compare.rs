@@ -27,7 +27,10 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rstar::{PointDistance, RTree, RTreeObject, AABB};
 use std::hint::black_box;
-use std::time::Instant;
+
+#[path = "common/best_of.rs"]
+mod best_of;
+use best_of::best;
 
 #[path = "common/counting_alloc.rs"]
 mod counting_alloc;
@@ -103,18 +106,6 @@ fn discs(world: &World) -> Vec<Disc> {
             Shape::Polygon(_) => unreachable!("circles only"),
         })
         .collect()
-}
-
-fn best<T>(repeat: usize, mut f: impl FnMut() -> T) -> (f64, T) {
-    let mut out = None;
-    let mut t_best = f64::INFINITY;
-    for _ in 0..repeat {
-        let t = Instant::now();
-        let v = f();
-        t_best = t_best.min(t.elapsed().as_secs_f64());
-        out = Some(v);
-    }
-    (t_best, out.expect("repeat >= 1"))
 }
 
 #[inline(never)]
