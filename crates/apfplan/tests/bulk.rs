@@ -5,7 +5,7 @@
 //! equal those of `Scenario::from_spec` on `BulkObstacles::specs`, and a bad row gives the same
 //! error; the header's errors keep coming first.
 
-use apfplan::scenario::{from_yaml_str, BulkObstacles, NoFiles, ScenarioSpec, BULK_CIRCLE, BULK_POLYGON, BULK_RECTANGLE, BULK_TRIANGLE};
+use apfplan::scenario::{from_yaml_str, BulkArrays, NoFiles, ScenarioSpec, BULK_CIRCLE, BULK_POLYGON, BULK_RECTANGLE, BULK_TRIANGLE};
 use apfplan::Scenario;
 use proptest::prelude::*;
 
@@ -67,52 +67,31 @@ fn row() -> impl Strategy<Value = Row> {
     prop_oneof![4 => circle, 2 => rect, 2 => poly]
 }
 
-struct Arrays {
-    kinds: Vec<u8>,
-    circles: Vec<f64>,
-    rectangles: Vec<f64>,
-    vertices: Vec<f64>,
-    offsets: Vec<u64>,
-    names: Vec<(usize, String)>,
-}
-
-impl Arrays {
-    fn of(rows: &[Row], names: &[(usize, String)]) -> Arrays {
-        let mut a = Arrays { kinds: vec![], circles: vec![], rectangles: vec![], vertices: vec![], offsets: vec![0], names: names.to_vec() };
-        for r in rows {
-            match r {
-                Row::Circle(c) => {
-                    a.kinds.push(BULK_CIRCLE);
-                    a.circles.extend(c);
-                }
-                Row::Rectangle(c) => {
-                    a.kinds.push(BULK_RECTANGLE);
-                    a.rectangles.extend(c);
-                }
-                Row::Polygon(k, v) => {
-                    a.kinds.push(*k);
-                    a.vertices.extend(v.iter().flatten());
-                    a.offsets.push((a.vertices.len() / 2) as u64);
-                }
+/// The core's owned arrays of `rows`.
+fn arrays(rows: &[Row], names: &[(usize, String)]) -> BulkArrays {
+    let mut a = BulkArrays { offsets: vec![0], names: names.to_vec(), ..BulkArrays::default() };
+    for r in rows {
+        match r {
+            Row::Circle(c) => {
+                a.kinds.push(BULK_CIRCLE);
+                a.circles.extend(c);
+            }
+            Row::Rectangle(c) => {
+                a.kinds.push(BULK_RECTANGLE);
+                a.rectangles.extend(c);
+            }
+            Row::Polygon(k, v) => {
+                a.kinds.push(*k);
+                a.vertices.extend(v.iter().flatten());
+                a.offsets.push((a.vertices.len() / 2) as u64);
             }
         }
-        a
     }
-
-    fn view(&self) -> BulkObstacles<'_> {
-        BulkObstacles {
-            kinds: &self.kinds,
-            circles: &self.circles,
-            rectangles: &self.rectangles,
-            vertices: &self.vertices,
-            offsets: &self.offsets,
-            names: &self.names,
-        }
-    }
+    a
 }
 
 /// `from_arrays` against the reference: the specs validated as a file's.
-fn check_same(head: &str, a: &Arrays) {
+fn check_same(head: &str, a: &BulkArrays) {
     let bulk = a.view();
     let got = Scenario::from_arrays(header(head), &bulk, &NoFiles);
     let reference = bulk.specs().and_then(|specs| Scenario::from_spec(ScenarioSpec { obstacles: specs, ..header(head) }));
@@ -144,7 +123,7 @@ proptest! {
 
     #[test]
     fn arrays_build_the_scenario_of_their_specs(rows in prop::collection::vec(row(), 0..12), named in prop::collection::vec((0..14usize, "[a-z]{0,3}"), 0..3)) {
-        check_same(HEADER, &Arrays::of(&rows, &named));
+        check_same(HEADER, &arrays(&rows, &named));
     }
 
     #[test]
@@ -152,15 +131,15 @@ proptest! {
         // Only the rows that validate alone: the whole scenario mostly builds.
         let good: Vec<Row> = rows
             .into_iter()
-            .filter(|r| Scenario::from_arrays(header(HEADER), &Arrays::of(std::slice::from_ref(r), &[]).view(), &NoFiles).is_ok())
+            .filter(|r| Scenario::from_arrays(header(HEADER), &arrays(std::slice::from_ref(r), &[]).view(), &NoFiles).is_ok())
             .collect();
-        check_same(HEADER, &Arrays::of(&good, &[]));
+        check_same(HEADER, &arrays(&good, &[]));
     }
 }
 
 #[test]
 fn header_errors_come_before_obstacle_errors() {
-    let bad = Arrays::of(&[Row::Circle([10.0, f64::NAN, 1.0])], &[]);
+    let bad = arrays(&[Row::Circle([10.0, f64::NAN, 1.0])], &[]);
     for head in [
         "{version: 2, workspace: {bounds: [[0, 0], [200, 200]]}, robot: {start: [1, 1], goal: [199, 199]}}",
         "{workspace: {bounds: [[0, 0], [-1, 200]]}, robot: {start: [1, 1], goal: [199, 199]}}",
@@ -170,10 +149,10 @@ fn header_errors_come_before_obstacle_errors() {
         "{workspace: {bounds: [[0, 0], [200, 200]]}, robot: {start: [1, 1], goal: [199, 199]}, planner: {step: -1}}",
     ] {
         check_same(head, &bad);
-        check_same(head, &Arrays::of(&[Row::Circle([10.0, 10.0, 1.0])], &[]));
+        check_same(head, &arrays(&[Row::Circle([10.0, 10.0, 1.0])], &[]));
     }
     // A start inside an obstacle names it.
-    let on_start = Arrays::of(&[Row::Circle([100.0, 100.0, 5.0]), Row::Circle([1.0, 1.0, 2.0])], &[]);
+    let on_start = arrays(&[Row::Circle([100.0, 100.0, 5.0]), Row::Circle([1.0, 1.0, 2.0])], &[]);
     let e = Scenario::from_arrays(header(HEADER), &on_start.view(), &NoFiles).expect_err("start inside");
     assert_eq!((e.path.as_str(), e.message.contains("obstacles[1]")), ("robot.start", true));
     check_same(HEADER, &on_start);
@@ -181,7 +160,7 @@ fn header_errors_come_before_obstacle_errors() {
 
 #[test]
 fn malformed_arrays_are_refused_before_validation() {
-    let mut a = Arrays::of(&[Row::Circle([10.0, 10.0, 1.0]), Row::Polygon(BULK_POLYGON, vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])], &[]);
+    let mut a = arrays(&[Row::Circle([10.0, 10.0, 1.0]), Row::Polygon(BULK_POLYGON, vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])], &[]);
     a.circles.push(1.0);
     let e = Scenario::from_arrays(header("{robot: {start: [1, 1], goal: [2, 2]}}"), &a.view(), &NoFiles).expect_err("bad length");
     assert_eq!(e.message, "circles (cx, cy, r): 4 numbers for 1 circles");

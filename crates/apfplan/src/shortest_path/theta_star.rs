@@ -121,17 +121,20 @@ impl Search<'_> {
         let own = if p == self.start { self.n() } else { self.n() + 1 };
         for dy in -2..=2 {
             for dx in -2..=2 {
-                let (x, y) = (x0 + dx, y0 + dy);
-                if x < 0 || y < 0 || x >= self.nx as isize || y >= self.ny as isize {
-                    continue;
-                }
-                let k = (y as usize * self.nx + x as usize) as u32;
-                if self.clear_at(k) > 0.0 && self.sees(own, k) {
-                    out.push(k);
+                if let Some(k) = self.vertex(x0 + dx, y0 + dy) {
+                    if self.clear_at(k) > 0.0 && self.sees(own, k) {
+                        out.push(k);
+                    }
                 }
             }
         }
         out
+    }
+
+    /// The lattice vertex at column `x`, row `y`, if inside the lattice.
+    #[inline]
+    fn vertex(&self, x: isize, y: isize) -> Option<u32> {
+        (x >= 0 && y >= 0 && x < self.nx as isize && y < self.ny as isize).then(|| (y as usize * self.nx + x as usize) as u32)
     }
 
     /// The vertices one move from `u` that it sees: the free lattice neighbours, and the
@@ -149,13 +152,10 @@ impl Search<'_> {
         }
         let (ux, uy) = ((u as usize % self.nx) as isize, (u as usize / self.nx) as isize);
         for (dx, dy) in [(-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1)] {
-            let (x, y) = (ux + dx, uy + dy);
-            if x < 0 || y < 0 || x >= self.nx as isize || y >= self.ny as isize {
-                continue;
-            }
-            let v = (y as usize * self.nx + x as usize) as u32;
-            if self.clear_at(v) > 0.0 && self.sees(u, v) {
-                out.push(v);
+            if let Some(v) = self.vertex(ux + dx, uy + dy) {
+                if self.clear_at(v) > 0.0 && self.sees(u, v) {
+                    out.push(v);
+                }
             }
         }
         if self.start_set.contains(&u) {
