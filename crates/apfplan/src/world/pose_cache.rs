@@ -11,8 +11,12 @@ use crate::geometry::Vec2;
 /// one moved by velocity × elapsed time (no reflection arithmetic per step).
 #[derive(Clone, Debug, Default)]
 pub struct PoseCache {
-    poses: Vec<Pose>,
-    stamps: Vec<f64>,
+    /// Each obstacle's pose as last evaluated and the time it was evaluated at, side by side:
+    /// [`PoseCache::stale`] reads both for every moving obstacle at every step (one bounds
+    /// check, one cache line).
+    slots: Vec<(Pose, f64)>,
+    /// [`PoseCache::all_exact`]'s answer (the poses alone, as the escapes take them).
+    exact: Vec<Pose>,
     pieces: Vec<Option<Piece>>,
     /// Spinning obstacles: the rotation over the last time difference |Δt| as
     /// `(|Δt|, cos ωΔt, sin ωΔt)`, and how many poses were rotated incrementally since the
@@ -46,10 +50,10 @@ impl PoseCache {
     pub fn at(world: &World, t: f64) -> Self {
         let mut c = PoseCache::default();
         if world.is_dynamic() {
-            world.poses_at(t, &mut c.poses);
-            c.stamps = c.poses.iter().map(|pose| stamp(pose, t)).collect();
-            c.pieces = vec![None; c.poses.len()];
-            c.turns = vec![(f64::NAN, 1.0, 0.0, EXACT_EVERY); c.poses.len()];
+            world.poses_at(t, &mut c.exact);
+            c.slots = c.exact.iter().map(|pose| (*pose, stamp(pose, t))).collect();
+            c.pieces = vec![None; c.slots.len()];
+            c.turns = vec![(f64::NAN, 1.0, 0.0, EXACT_EVERY); c.slots.len()];
         }
         c
     }
@@ -61,7 +65,8 @@ impl PoseCache {
     #[inline]
     pub fn stale(&self, world: &World, i: usize, t: f64) -> Option<(Pose, f64)> {
         let m = world.motion(i)?;
-        Some((self.poses[i], m.max_point_speed * (t - self.stamps[i]).abs()))
+        let (pose, stamp) = self.slots[i];
+        Some((pose, m.max_point_speed * (t - stamp).abs()))
     }
 
     /// The exact pose of obstacle `i` at `t` (identity for a static one), evaluated if needed.
@@ -73,10 +78,10 @@ impl PoseCache {
         let Some(m) = world.motion(i) else {
             return Pose::IDENTITY;
         };
-        if self.stamps[i] == t {
-            return self.poses[i];
+        let (old, t_old) = self.slots[i];
+        if t_old == t {
+            return old;
         }
-        let (old, t_old) = (self.poses[i], self.stamps[i]);
         let mut pose = match self.pieces[i] {
             Some((lo, hi, v, t0, at)) if t >= lo && t <= hi => Pose { translation: at + v * (t - t0), ..old },
             _ => return self.evaluate(m, i, t),
@@ -99,8 +104,7 @@ impl PoseCache {
                 *self.turns.get_mut(i).expect("one per obstacle") = (d.abs(), tc, ts, 0);
             }
         }
-        self.poses[i] = pose;
-        self.stamps[i] = t;
+        self.slots[i] = (pose, t);
         pose
     }
 
@@ -118,8 +122,7 @@ impl PoseCache {
         let pose = m.pose(t);
         self.pieces[i] = m.straight_piece(t).map(|(lo, hi, v)| (lo, hi, v, t, pose.translation));
         self.turns[i].3 = 0;
-        self.stamps[i] = stamp(&pose, t);
-        self.poses[i] = pose;
+        self.slots[i] = (pose, stamp(&pose, t));
         pose
     }
 
@@ -133,9 +136,11 @@ impl PoseCache {
 
     /// Every pose exact at `t` (for the rare queries that look at the whole world).
     pub fn all_exact(&mut self, world: &World, t: f64) -> &[Pose] {
-        for i in 0..self.poses.len() {
-            self.exact(world, i, t);
+        self.exact.clear();
+        for i in 0..self.slots.len() {
+            let pose = self.exact(world, i, t);
+            self.exact.push(pose);
         }
-        &self.poses
+        &self.exact
     }
 }
