@@ -5,7 +5,7 @@ mod controller;
 
 use apfplan::field::{evaluate_field_at, FieldTerms};
 use apfplan::geometry::Shape;
-use apfplan::planner::{plan_robot, PlanResult, PlannerParams, Preset, Problem};
+use apfplan::planner::{plan_robot, PlanResult, PlannerParams, Preset};
 use apfplan::scenario::{parse_preset, PlannerSpec};
 use apfplan::{Scenario, ScenarioError as CoreError, Vec2};
 use numpy::ndarray::Array2;
@@ -240,8 +240,8 @@ impl CoreScenario {
     /// resolves to exactly them.
     #[pyo3(signature = (planner=None, overrides=None))]
     fn planner_params(&self, planner: Option<&str>, overrides: Option<&str>) -> PyResult<String> {
-        let problem = problem(&self.inner, planner, overrides)?;
-        Ok(serde_json::to_string(&PlannerSpec::of(&problem.params)).expect("parameters serialise"))
+        let params = params(&self.inner, planner, overrides)?;
+        Ok(serde_json::to_string(&PlannerSpec::of(&params)).expect("parameters serialise"))
     }
 }
 
@@ -259,12 +259,6 @@ fn params(sc: &Scenario, planner: Option<&str>, overrides: Option<&str>) -> PyRe
     let preset = planner.map(parse_preset).transpose().map_err(err)?;
     let spec = overrides_spec(overrides)?;
     sc.planner_params(preset, spec.as_ref()).map_err(err)
-}
-
-fn problem(sc: &Scenario, planner: Option<&str>, overrides: Option<&str>) -> PyResult<Problem> {
-    let preset = planner.map(parse_preset).transpose().map_err(err)?;
-    let spec = overrides_spec(overrides)?;
-    sc.problem(preset, spec.as_ref()).map_err(err)
 }
 
 /// The result of one plan; the Python `PlanResult` wraps it (scalars are read from it; `path()` copies
@@ -413,7 +407,10 @@ fn field<'py>(
     plan: Option<&CorePlan>,
     step: usize,
 ) -> PyResult<PotentialAndForce<'py>> {
-    let pb = problem(&scenario.inner, planner, overrides)?;
+    // The scenario's own world, not a copy (`Scenario::problem` clones it: 20 ms at 10⁶
+    // circles, per call).
+    let sc = &scenario.inner;
+    let params = params(sc, planner, overrides)?;
     // The escapes' terms of the field that `plan` followed at `step` (none without a plan).
     let terms = plan.map_or(FieldTerms::NONE, |p| p.r.field_terms_at(step));
     let pts = points.as_array();
@@ -424,9 +421,9 @@ fn field<'py>(
     let (u, f) = py.detach(|| {
         let mut u = Vec::with_capacity(pts.len());
         let mut f = Vec::with_capacity(pts.len() * 2);
-        let mut poses = apfplan::world::PoseCache::at(&pb.world, t);
+        let mut poses = apfplan::world::PoseCache::at(&sc.world, t);
         for &p in &pts {
-            let s = evaluate_field_at(&pb.params.field, &pb.world, &mut poses, t, pb.radius, pb.goal, p, &terms);
+            let s = evaluate_field_at(&params.field, &sc.world, &mut poses, t, sc.radius, sc.goal, p, &terms);
             u.push(s.potential);
             f.push(-s.gradient.x);
             f.push(-s.gradient.y);

@@ -11,17 +11,17 @@ use apfplan::World;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use std::hint::black_box;
 
-/// A cheap deterministic sequence in [0, 1).
-fn unit(k: u64) -> f64 {
-    let x = k.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (k >> 7).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    (x >> 11) as f64 / (1u64 << 53) as f64
-}
+/// Uniform numbers in [0, 1) (a hash of the index, used before, put the circles on a few
+/// hundred lines: y − x mod 1 took ~850 values).
+#[path = "common/xorshift.rs"]
+mod xorshift;
 
 /// `n` circles in a square of side √(400 n), none on the diagonal.
 fn world(n: usize) -> (World, f64) {
     let side = (400.0 * n as f64).sqrt();
-    let obstacles = (0..n as u64)
-        .map(|k| (Vec2::new(unit(3 * k) * side, unit(3 * k + 1) * side), 1.0 + 3.0 * unit(3 * k + 2)))
+    let mut u = xorshift::uniform(12);
+    let obstacles = (0..n)
+        .map(|_| (Vec2::new(u() * side, u() * side), 1.0 + 3.0 * u()))
         .filter(|(c, r)| (c.x - c.y).abs() / std::f64::consts::SQRT_2 > r + 1.5)
         .map(|(center, radius)| Shape::Circle(Circle { center, radius }))
         .collect();

@@ -17,19 +17,19 @@ use std::time::Instant;
 mod best_of;
 use best_of::best;
 
-/// A cheap deterministic sequence in [0, 1).
-fn unit(k: u64) -> f64 {
-    let x = k.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (k >> 7).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    (x >> 11) as f64 / (1u64 << 53) as f64
-}
+/// Uniform numbers in [0, 1) (a hash of the index, used before, put the circles on a few
+/// hundred lines: y − x mod 1 took ~850 values).
+#[path = "../benches/common/xorshift.rs"]
+mod xorshift;
 
 fn main() {
     let n: usize = std::env::args().nth(1).map_or(1_000_000, |s| s.parse().expect("a count"));
     let repeat: usize = std::env::var("REPEAT").ok().map_or(3, |s| s.parse().expect("a count"));
     let side = (400.0 * n as f64).sqrt();
     let mut circles = Vec::with_capacity(3 * n);
-    for k in 0..n as u64 {
-        let (x, y, r) = (unit(3 * k) * side, unit(3 * k + 1) * side, 1.0 + 3.0 * unit(3 * k + 2));
+    let mut u = xorshift::uniform(12);
+    for _ in 0..n {
+        let (x, y, r) = (u() * side, u() * side, 1.0 + 3.0 * u());
         let corner = 8.0 + r;
         if (x - y).abs() / std::f64::consts::SQRT_2 > r + 1.5 && x.hypot(y) > corner && (side - x).hypot(side - y) > corner {
             circles.extend([x, y, r]);

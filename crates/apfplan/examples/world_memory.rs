@@ -10,16 +10,16 @@ use apfplan::World;
 mod counting_alloc;
 use counting_alloc::live;
 
-/// A cheap deterministic sequence in [0, 1).
-fn unit(k: u64) -> f64 {
-    let x = k.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (k >> 7).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    (x >> 11) as f64 / (1u64 << 53) as f64
-}
+/// Uniform numbers in [0, 1) (a hash of the index, used before, put the circles on a few
+/// hundred lines: y − x mod 1 took ~850 values).
+#[path = "../benches/common/xorshift.rs"]
+mod xorshift;
 
 fn measure(label: &str, n: usize, edges_per: usize, make: impl Fn(Vec2, f64) -> Shape) {
     let side = (400.0 * n as f64).sqrt();
     let before = live();
-    let obstacles: Vec<Shape> = (0..n as u64).map(|k| make(Vec2::new(unit(3 * k) * side, unit(3 * k + 1) * side), 1.0 + 3.0 * unit(3 * k + 2))).collect();
+    let mut u = xorshift::uniform(12);
+    let obstacles: Vec<Shape> = (0..n).map(|_| make(Vec2::new(u() * side, u() * side), 1.0 + 3.0 * u())).collect();
     let world = World::new(Vec2::ZERO, Vec2::new(side, side), false, obstacles);
     let shapes = live() - before;
     let built = world.spatial_index().is_some();
