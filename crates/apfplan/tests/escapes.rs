@@ -273,3 +273,51 @@ fn escape_chains_parse_from_the_scenario_file() {
     assert!(p.smooth.is_some());
     assert_eq!(p.guide.unwrap().lookahead, 4.0);
 }
+
+/// Issue 11: on three `cylinders` scenes (seed 1) the robot stalled in a free pocket whose exits
+/// are narrower than the followed level set; boundary following went round the pocket, left at
+/// its tip toward the goal, and the field brought the robot back, about twenty times, until the
+/// escape budget ended the plan `local_minimum`. A leave point that led back is not taken
+/// again: the plans reach, every piece swept clear.
+#[test]
+fn boundary_following_does_not_leave_again_where_the_field_brought_it_back() {
+    use apfplan::generate::{generate, Family};
+    for index in [21, 72, 110] {
+        let sc = generate(Family::Cylinders, 1, index).unwrap();
+        for preset in [Preset::PaperBoundary, Preset::PaperBoundarySmooth] {
+            let problem = sc.problem(Some(preset), None).unwrap();
+            let r = plan(&problem);
+            let name = format!("cylinders-1-{index:04} {}", preset.name());
+            assert_eq!(r.status, Status::Reached, "{name}");
+            assert_eq!(*r.path.last().unwrap(), sc.goal, "{name}");
+            assert!(r.min_clearance >= 0.0, "{name}");
+            for k in 0..r.path.len() - 1 {
+                assert!(sc.world.swept_contact(r.path[k], r.path[k + 1], sc.radius).is_none(), "{name}: piece {k}");
+            }
+            if !r.smoothed {
+                assert_escape_budget(&r, sc.goal, &problem.params);
+            }
+            // Between two stalls nearer the goal (the escape budget's progress), no follower
+            // from within d0 of an earlier one's hit point ends where that one ended (the old
+            // behaviour: the same false exit every time).
+            let (d0, s) = (problem.params.field.repulsive.influence, problem.params.step);
+            let (mut best, mut epoch, mut bf) = (f64::INFINITY, 0, Vec::new());
+            for e in &r.escapes {
+                let dg = e.stall_point.distance(sc.goal);
+                if best.is_infinite() || dg < best - d0 {
+                    best = dg;
+                    epoch += 1;
+                }
+                if e.kind == EscapeKind::BoundaryFollowing {
+                    bf.push((epoch, e));
+                }
+            }
+            for (i, (ea, a)) in bf.iter().enumerate() {
+                for (eb, b) in &bf[i + 1..] {
+                    let same = ea == eb && a.stall_point.distance(b.stall_point) <= d0 && a.target.distance(b.target) <= s;
+                    assert!(!same, "{name}: left at {:?} twice", b.target);
+                }
+            }
+        }
+    }
+}

@@ -123,9 +123,13 @@ fn a_long_way_through_a_cylinder_field_is_not_cut_off_by_the_escape_budget() {
     // boundary following crossed the first band of cylinders and stalled again 5 m further
     // on, where the 21st escape of the plan was refused (`local_minimum` after 1180 steps).
     // The budget now counts escapes since the last progress toward the goal, and the first
-    // band's gaps (clearance 0.029 m) are passed at the narrowed clearance.
+    // band's gaps (clearance 0.029 m) are passed at the narrowed clearance. Since boundary
+    // following no longer leaves twice where the field brought it back, the way takes 16
+    // escapes, so the budget is set below that here.
     let sc = generate(Family::Cylinders, 1, 5).unwrap();
-    let r = plan(&sc.problem(Some(Preset::PaperBoundary), None).unwrap());
+    let mut problem = sc.problem(Some(Preset::PaperBoundary), None).unwrap();
+    problem.params.escape.max_escapes = 10;
+    let r = plan(&problem);
     assert_eq!(r.status, Status::Reached, "{} escapes, {} steps", r.escapes.len(), r.steps);
-    assert!(r.escapes.len() > 20, "the way takes more escapes than the old total budget: {}", r.escapes.len());
+    assert!(r.escapes.len() > 10, "the way takes more escapes than the budget: {}", r.escapes.len());
 }

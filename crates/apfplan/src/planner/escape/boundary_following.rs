@@ -9,6 +9,14 @@
 //! A full loop around the hit point without a leave point relaxes the leave rule's clear
 //! line to one step; a second loop proves that, at this clearance, the goal cannot be reached
 //! around this boundary (status `unreachable`).
+//!
+//! Between escapes the field moves the robot, and it can carry the robot from a leave point
+//! straight back to where it stalled (a free pocket whose exits are narrower than the followed
+//! level set: the follower leaves at the pocket's tip toward the goal each time). The escape
+//! therefore remembers its hit and leave points since the last progress toward the goal; on a
+//! stall within d0 of an earlier hit point that earlier leave point is false: no follower
+//! leaves within d0/2 of it again, and the next way out is looked for on both sides and at
+//! every clearance down to the smallest at once (the first follower to reach a leave point).
 
 use super::{Ctx, Escape, EscapeStep, Stall, Takeover};
 use crate::field::FieldTerms;
@@ -47,6 +55,10 @@ pub struct BoundaryFollower {
     anchor: Option<Vec2>,
     /// Net progress over the last steps: a follower that chatters in place is stuck.
     watch: StallDetector,
+    /// Leave points from which the field brought the robot back to where it stalled, and the
+    /// radius around each within which the follower does not leave again.
+    false_leaves: Vec<Vec2>,
+    refuse_radius: f64,
 }
 
 impl BoundaryFollower {
@@ -74,7 +86,17 @@ impl BoundaryFollower {
             near_bound: false,
             anchor: None,
             watch: StallDetector::new(StallParams { force_threshold: 0.0, window: 40, fraction: 0.05 }, 1.0),
+            false_leaves: Vec::new(),
+            refuse_radius: 0.0,
         }
+    }
+
+    /// A follower that does not leave within `radius` of these points (leave points from
+    /// which the field brought the robot back).
+    pub fn refusing(mut self, points: &[Vec2], radius: f64) -> Self {
+        self.false_leaves = points.to_vec();
+        self.refuse_radius = radius;
+        self
     }
 
     /// The `auto` side by look-ahead: follow both sides on copies, with the obstacles frozen
@@ -93,8 +115,9 @@ impl BoundaryFollower {
         s: f64,
         budget: usize,
         force_at: &mut dyn FnMut(Vec2) -> Vec2,
+        refuse: (&[Vec2], f64),
     ) -> (Self, Option<Vec<Vec2>>) {
-        let rule = Self::start(params, world, poses, r, goal, p, None);
+        let rule = Self::start(params, world, poses, r, goal, p, None).refusing(refuse.0, refuse.1);
         if params.side != TurnSide::Auto {
             return (rule, None);
         }
@@ -121,6 +144,43 @@ impl BoundaryFollower {
             }
         }
         (rule, None)
+    }
+
+    /// Look-ahead over several followers (other sides, other clearances): follow each on a
+    /// copy, one step each in turn, for at most `budget` steps each, and return the index of
+    /// the first that reaches a leave point with its moves up to there.
+    #[allow(clippy::too_many_arguments)]
+    pub fn probe_first(
+        followers: &[BoundaryFollower],
+        world: &World,
+        poses: &[Pose],
+        r: f64,
+        goal: Vec2,
+        p: Vec2,
+        s: f64,
+        budget: usize,
+        force_at: &mut dyn FnMut(Vec2) -> Vec2,
+    ) -> Option<(usize, Vec<Vec2>)> {
+        let mut runs: Vec<_> = followers.iter().map(|f| (f.clone(), p, true, Vec::new())).collect();
+        for _ in 0..budget {
+            for (i, (f, q, alive, moves)) in runs.iter_mut().enumerate() {
+                if !*alive {
+                    continue;
+                }
+                match f.step(world, poses, r, goal, *q, s, force_at) {
+                    FollowStep::Move(n) => {
+                        *q = n;
+                        moves.push(n);
+                    }
+                    FollowStep::Leave => return Some((i, std::mem::take(moves))),
+                    FollowStep::Stuck | FollowStep::Loop => *alive = false,
+                }
+            }
+            if runs.iter().all(|r| !r.2) {
+                break;
+            }
+        }
+        None
     }
 
     /// A follower on a given side (+1 left, −1 right).
@@ -181,10 +241,16 @@ impl BoundaryFollower {
                 }
             };
             let look = if self.loops > 0 { s } else { self.params.lookahead };
-            if on_line && dg > 0.0 {
+            let refused = self.false_leaves.iter().any(|q| q.distance(p) < self.refuse_radius);
+            if on_line && dg > 0.0 && !refused {
                 let end = p + (goal - p) * (look.min(dg) / dg);
-                if world.segment_clearance(p, end, r, poses) > 0.0 && force_at(p).dot(goal - p) > 0.0 {
-                    return FollowStep::Leave;
+                if world.segment_clearance(p, end, r, poses) > 0.0 {
+                    // The field takes over here: its first step (at most one step length along
+                    // the force) must be free too, or the robot would collide at once.
+                    let f = force_at(p);
+                    if f.dot(goal - p) > 0.0 && world.segment_clearance(p, p + f.normalized() * s.min(dg), r, poses) > 0.0 {
+                        return FollowStep::Leave;
+                    }
                 }
             }
         }
@@ -251,19 +317,27 @@ enum Following {
 }
 
 /// The boundary-following escape: the side chosen by look-ahead on a fresh stall (kept on a
-/// repeated one), the clearance halved up to three times for passages narrower
-/// than it, a closed loop at the smallest clearance claimed as unreachable.
+/// repeated one at the same place), the clearance halved up to five times for passages
+/// narrower than it, a closed loop at the smallest clearance claimed as unreachable, and no
+/// leave again near a leave point from which the field brought the robot back.
 #[derive(Clone, Debug)]
 pub struct BoundaryFollowing {
     params: BoundaryParams,
     narrowed: u32,
     last_side: Option<f64>,
     mode: Following,
+    /// The radius of a stall place (the influence distance d0, as the chain's).
+    radius: f64,
+    /// The hit (stall) point and the leave point of each escape that left since the last
+    /// progress toward the goal, the last escape's hit point, and the progress epoch.
+    left: Vec<(Vec2, Vec2)>,
+    hit: Vec2,
+    epoch: Option<usize>,
 }
 
 impl BoundaryFollowing {
-    pub fn new(params: BoundaryParams) -> Self {
-        BoundaryFollowing { params, narrowed: 0, last_side: None, mode: Following::Idle }
+    pub fn new(params: BoundaryParams, radius: f64) -> Self {
+        BoundaryFollowing { params, narrowed: 0, last_side: None, mode: Following::Idle, radius, left: Vec::new(), hit: Vec2::ZERO, epoch: None }
     }
 }
 
@@ -276,17 +350,59 @@ impl Escape for BoundaryFollowing {
         if stall.level == 0 {
             self.narrowed = 0;
         }
+        // The leave points of earlier escapes from (within d0 of) here, since the last
+        // progress: the field brought the robot back from each, so none is a way out.
+        if self.epoch != Some(stall.epoch) {
+            self.left.clear();
+        }
+        self.epoch = Some(stall.epoch);
+        // The side is kept at the same place only (the chain's level also counts the virtual
+        // target's stall before it).
+        let here = self.last_side.is_some() && self.hit.distance(ctx.p) <= self.radius;
+        self.hit = ctx.p;
+        let false_leaves: Vec<Vec2> = self.left.iter().filter(|(h, _)| h.distance(ctx.p) <= self.radius).map(|&(_, l)| l).collect();
+        let came_back = !false_leaves.is_empty();
+        let refuse = (&false_leaves[..], 0.5 * self.radius);
+        let (world, poses, r, goal, p) = (ctx.world, ctx.poses, ctx.radius, ctx.goal, ctx.p);
+        if came_back {
+            // The way out taken before led back: look for the nearest other one, on both sides
+            // and at every clearance from the one in use down to the smallest (an exit
+            // narrower than the level set, which the follower would otherwise pass by).
+            let mut followers = Vec::new();
+            for k in self.narrowed..=MAX_NARROWING {
+                let mut bp = self.params;
+                bp.clearance *= 0.5f64.powi(k as i32);
+                let f = BoundaryFollower::start(bp, world, poses, r, goal, p, None).refusing(refuse.0, refuse.1);
+                let side = f.side();
+                followers.push((k, f.clone()));
+                followers.push((k, f.with_side(-side)));
+            }
+            let budget = ctx.steps_left.min(4000);
+            let mut probe_poses = PoseCache::at(world, ctx.t);
+            let terms = &*terms;
+            let mut force_at = |q: Vec2| ctx.field.force_peek(&mut probe_poses, ctx.t, q, terms);
+            let only: Vec<_> = followers.iter().map(|(_, f)| f.clone()).collect();
+            if let Some((i, moves)) = BoundaryFollower::probe_first(&only, world, poses, r, goal, p, ctx.step, budget, &mut force_at) {
+                let (k, f) = followers.swap_remove(i);
+                self.narrowed = k;
+                self.last_side = Some(f.side());
+                self.mode = match moves {
+                    m if ctx.replay && !world.is_dynamic() && !ctx.field.is_guided() => Following::Replay(m, 0),
+                    _ => Following::Follow(f),
+                };
+                return Takeover::Steps;
+            }
+        }
         let mut bp = self.params;
         bp.clearance *= 0.5f64.powi(self.narrowed as i32);
-        let (world, poses, r, goal, p) = (ctx.world, ctx.poses, ctx.radius, ctx.goal, ctx.p);
         let (f, moves) = match (stall.fresh, self.last_side) {
-            (false, Some(side)) => (BoundaryFollower::start(bp, world, poses, r, goal, p, Some(side)), None),
+            (false, Some(side)) if here => (BoundaryFollower::start(bp, world, poses, r, goal, p, Some(side)).refusing(refuse.0, refuse.1), None),
             _ => {
                 let budget = ctx.steps_left.min(4000);
                 let mut probe_poses = PoseCache::at(world, ctx.t);
                 let terms = &*terms;
                 let mut force_at = |q: Vec2| ctx.field.force_peek(&mut probe_poses, ctx.t, q, terms);
-                BoundaryFollower::start_probing(bp, world, poses, r, goal, p, ctx.step, budget, &mut force_at)
+                BoundaryFollower::start_probing(bp, world, poses, r, goal, p, ctx.step, budget, &mut force_at, refuse)
             }
         };
         self.last_side = Some(f.side());
@@ -308,11 +424,17 @@ impl Escape for BoundaryFollowing {
                     *next += 1;
                     EscapeStep::Move(q)
                 }
-                None => EscapeStep::HandBack,
+                None => {
+                    self.left.push((self.hit, ctx.p));
+                    EscapeStep::HandBack
+                }
             },
             Following::Follow(f) => match f.step(ctx.world, ctx.poses, ctx.radius, ctx.goal, ctx.p, ctx.step, &mut |_| force) {
                 FollowStep::Move(q) => EscapeStep::Move(q),
-                FollowStep::Leave => EscapeStep::HandBack,
+                FollowStep::Leave => {
+                    self.left.push((self.hit, ctx.p));
+                    EscapeStep::HandBack
+                }
                 // Perhaps a passage narrower than the clearance: try again at half of it, as a
                 // continuation of the same stall.
                 FollowStep::Stuck | FollowStep::Loop if self.narrowed < MAX_NARROWING => {

@@ -84,6 +84,10 @@ pub struct Stall {
     pub previous: Option<Vec2>,
     /// A new place, or a retry the previous strategy asked for (a fresh look is due).
     pub fresh: bool,
+    /// How many times a stall came nearer the goal than every earlier one by more than the
+    /// influence distance (the escape budget's progress): an escape's memory of the places it
+    /// left is kept within one epoch.
+    pub epoch: usize,
 }
 
 /// An escape strategy.
@@ -118,6 +122,7 @@ pub struct EscapeChain {
     best_goal_distance: f64,
     since_progress: usize,
     level: usize,
+    epoch: usize,
     same_place: bool,
     stepping: Option<usize>,
     pub events: Vec<EscapeEvent>,
@@ -147,6 +152,7 @@ impl EscapeChain {
             best_goal_distance: f64::INFINITY,
             since_progress: 0,
             level: 0,
+            epoch: 0,
             same_place: false,
             stepping: None,
             events: Vec::new(),
@@ -167,6 +173,7 @@ impl EscapeChain {
         if dg < self.best_goal_distance - self.repeat_radius || self.best_goal_distance.is_infinite() {
             self.best_goal_distance = dg;
             self.since_progress = 0;
+            self.epoch += 1;
         }
         let previous = self.events.last().map(|e| e.stall_point);
         let repeated = self.same_place || previous.is_some_and(|q| q.distance(ctx.p) <= self.repeat_radius);
@@ -186,7 +193,7 @@ impl EscapeChain {
         }
         let s = &mut self.strategies[i];
         let mut event = EscapeEvent { kind: s.kind(), step: ctx.steps, stall_point: ctx.p, target: ctx.p, released_step: None, term: None };
-        match s.on_stall(ctx, Stall { level: self.level, previous, fresh }, terms) {
+        match s.on_stall(ctx, Stall { level: self.level, previous, fresh, epoch: self.epoch }, terms) {
             Takeover::Reshaped { target, done } => {
                 event.target = target;
                 event.released_step = done.then_some(ctx.steps);
@@ -244,7 +251,7 @@ fn strategy(kind: EscapeKind, params: &PlannerParams) -> Box<dyn Escape> {
     let esc = &params.escape;
     match kind {
         EscapeKind::VirtualTarget => Box::new(VirtualTargetEscape::new(esc.virtual_target, params.field.attractive.gain)),
-        EscapeKind::BoundaryFollowing => Box::new(BoundaryFollowing::new(esc.boundary)),
+        EscapeKind::BoundaryFollowing => Box::new(BoundaryFollowing::new(esc.boundary, params.field.repulsive.influence)),
         EscapeKind::RandomWalk => Box::new(RandomWalk::new(esc.random_walk, params.max_steps)),
         EscapeKind::VirtualObstacle => Box::new(VirtualObstacles::new(esc.virtual_obstacle, params.field.attractive)),
     }
