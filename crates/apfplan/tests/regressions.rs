@@ -133,3 +133,20 @@ fn a_long_way_through_a_cylinder_field_is_not_cut_off_by_the_escape_budget() {
     assert_eq!(r.status, Status::Reached, "{} escapes, {} steps", r.escapes.len(), r.steps);
     assert!(r.escapes.len() > 10, "the way takes more escapes than the budget: {}", r.escapes.len());
 }
+
+#[test]
+fn a_plan_within_the_goal_tolerance_at_its_last_step_does_not_walk_past_the_step_budget() {
+    // The conformance suite's proptest (seed 718655, index 88 of `lattice`,
+    // `improved+random-walk`) found a plan `reached` after 5001 steps of 5000: the robot came
+    // within the goal tolerance at its last step and the final leg to the goal went on.
+    let sc = generate(Family::Lattice, 718655, 88).unwrap();
+    let problem = sc.problem(Some(Preset::from_name("improved+random-walk").unwrap()), None).unwrap();
+    let r = plan(&problem);
+    assert!(r.steps <= problem.params.max_steps, "{:?} after {} steps of {}", r.status, r.steps, problem.params.max_steps);
+    assert_eq!(r.path.len(), r.steps + 1);
+    if r.reached() {
+        assert_eq!(*r.path.last().unwrap(), sc.goal);
+    } else {
+        assert_eq!(r.status, Status::MaxSteps);
+    }
+}

@@ -294,7 +294,8 @@ impl Controller {
 
     /// Within the goal tolerance: a holonomic robot's last leg to the goal itself, swept like
     /// any step (in pieces of at most one step length, one period each), with its least
-    /// clearance; `None` (the controller goes on) when it is not clear. A unicycle stops here.
+    /// clearance; `None` (the controller goes on) when it is not clear or does not fit in the
+    /// steps left (a plan ends within `max_steps`). A unicycle stops here.
     fn arrive(&mut self, world: &World, poses: &mut PoseCache, from: Vec2, clearance: f64, t: f64) -> Option<(Vec<Vec2>, f64)> {
         if matches!(self.robot.kinematics, Kinematics::DiffDrive(_)) {
             return Some((Vec::new(), f64::INFINITY));
@@ -304,6 +305,10 @@ impl Controller {
             return Some((Vec::new(), f64::INFINITY));
         }
         let n = (d / self.params.step).ceil().max(1.0) as usize;
+        if self.steps + n > self.params.max_steps {
+            // The leg does not fit in the step budget: not reached within it.
+            return None;
+        }
         let (dt, radius) = (self.period, self.robot.radius);
         let mut leg_poses = poses.clone();
         let (mut c, mut least) = (clearance, f64::INFINITY);
