@@ -3,7 +3,7 @@
 
 use super::{AttractiveParams, GoalFactor, RepulsiveParams, VirtualObstacle, VirtualTarget};
 use crate::geometry::Vec2;
-use crate::world::{Candidates, PoseCache, SpatialIndex, World};
+use crate::world::{Candidates, PoseCache, SpatialIndex, World, MIN_MOVING_INDEXED};
 
 /// The parameters that define a field (everything but the world and the goal).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -153,10 +153,20 @@ impl Sum<'_> {
 fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64) {
     let p = sum.p;
     let reach = sum.influence + sum.radius;
-    let mut cands = None;
+    let (mut cands, mut binned) = (None, None);
     let indexed = match world.spatial_index() {
         Some(ix) if reach.is_finite() => {
-            ix.box_candidates(p - Vec2::new(reach, reach), p + Vec2::new(reach, reach), cands.insert(Candidates::default())).map(|c| (ix, c))
+            let (lo, hi) = (p - Vec2::new(reach, reach), p + Vec2::new(reach, reach));
+            let moving = if ix.moving().len() < MIN_MOVING_INDEXED {
+                None
+            } else {
+                poses.moving_candidates(world, ix, lo, hi, time, time, binned.insert(Candidates::default()))
+            };
+            match moving {
+                // Few static obstacles and the moving ones not binned: the plain loop.
+                None if !ix.bins_statics() => None,
+                moving => ix.box_candidates(lo, hi, cands.insert(Candidates::default())).map(|c| (ix, c, moving)),
+            }
         }
         _ => None,
     };
@@ -171,21 +181,37 @@ fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64
                 obstacle_term::<true>(sum, world, poses, time, i);
             }
         }
-        Some((ix, statics)) => {
-            let moving = ix.moving();
-            let mut m = 0;
-            for &s in statics {
-                while m < moving.len() && moving[m] < s {
-                    obstacle_term::<true>(sum, world, poses, time, moving[m] as usize);
-                    m += 1;
-                }
-                obstacle_term::<false>(sum, world, poses, time, s as usize);
-            }
-            for &i in &moving[m..] {
-                obstacle_term::<true>(sum, world, poses, time, i as usize);
-            }
-            if sum.clearance > sum.influence {
-                nearest_beyond(sum, world, ix, reach);
+        Some((ix, statics, moving)) => indexed_terms(sum, world, poses, time, ix, statics, moving),
+    }
+}
+
+/// [`obstacle_terms`] through the spatial index: its static candidates merged with the
+/// moving ones (`binned`: those of the pose cache's window near p; `None`: every moving
+/// one), in index order, then the nearest ones beyond. Inlined, as everything that takes the
+/// running sums: a call taking `&mut Sum` would keep them in memory rather than registers in
+/// every loop (+5 % on a 10-obstacle step, measured).
+#[inline(always)]
+fn indexed_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64, ix: &SpatialIndex, statics: &[u32], binned: Option<&[u32]>) {
+    let reach = sum.influence + sum.radius;
+    let moving = binned.unwrap_or(ix.moving());
+    let mut m = 0;
+    for &s in statics {
+        while m < moving.len() && moving[m] < s {
+            obstacle_term::<true>(sum, world, poses, time, moving[m] as usize);
+            m += 1;
+        }
+        obstacle_term::<false>(sum, world, poses, time, s as usize);
+    }
+    for &i in &moving[m..] {
+        obstacle_term::<true>(sum, world, poses, time, i as usize);
+    }
+    if sum.clearance > sum.influence {
+        nearest_beyond(sum, world, ix, reach);
+        if binned.is_some() {
+            if let Some(movers) = poses.take_movers(time) {
+                let found = nearest_moving_beyond(world, poses, movers.grid(), (sum.p, sum.radius, reach, time), (sum.clearance, sum.nearest));
+                (sum.clearance, sum.nearest) = found;
+                poses.put_movers(movers);
             }
         }
     }
@@ -211,16 +237,7 @@ fn obstacle_term<const MAY_MOVE: bool>(sum: &mut Sum, world: &World, poses: &mut
         sum.add(rho, if d < 0.0 { -dir } else { dir }, 1.0);
         return;
     }
-    let lb = match poses.stale(world, i, time) {
-        None => world.obstacles[i].distance_lower_bound(p),
-        // A rotated pose: the disc of radius `extent` about the moved pivot bounds the
-        // obstacle whatever its angle, so no rotation is needed to rule it out.
-        Some((pose, slack)) if pose.sin != 0.0 => match world.motion(i) {
-            Some(m) => (p - (m.pivot + pose.translation)).norm() - m.extent - slack,
-            None => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
-        },
-        Some((pose, slack)) => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
-    } - radius;
+    let lb = stale_lower_bound(world, poses, i, p, time) - radius;
     if lb > d0 && lb >= sum.clearance {
         return;
     }
@@ -239,6 +256,23 @@ fn obstacle_term<const MAY_MOVE: bool>(sum: &mut Sum, world: &World, poses: &mut
         _ => 1.0,
     };
     sum.add(rho, dir, scale);
+}
+
+/// A lower bound of obstacle `i`'s distance from `p` at `time` from its last evaluated pose
+/// (no motion evaluated): that pose's bound less how far the obstacle may have moved since
+/// (NaN for an absent pose: it rules nothing out).
+#[inline(always)]
+fn stale_lower_bound(world: &World, poses: &PoseCache, i: usize, p: Vec2, time: f64) -> f64 {
+    match poses.stale(world, i, time) {
+        None => world.obstacles[i].distance_lower_bound(p),
+        // A rotated pose: the disc of radius `extent` about the moved pivot bounds the
+        // obstacle whatever its angle, so no rotation is needed to rule it out.
+        Some((pose, slack)) if pose.sin != 0.0 => match world.motion(i) {
+            Some(m) => (p - (m.pivot + pose.translation)).norm() - m.extent - slack,
+            None => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
+        },
+        Some((pose, slack)) => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
+    }
 }
 
 /// Nothing within influence: the nearest static obstacle beyond the box of reach `reach`
@@ -264,6 +298,38 @@ fn nearest_beyond(sum: &mut Sum, world: &World, ix: &SpatialIndex, reach: f64) {
         clearance.min(wall) + radius - reach
     });
     (sum.clearance, sum.nearest) = (clearance, nearest);
+}
+
+/// Nothing within influence, the moving obstacles binned for a window of time: the nearest
+/// moving one beyond the box of reach `reach` about `p`, outward through their grid (each
+/// ruled out by its stale bound where it can be, else evaluated), as [`nearest_beyond`] does
+/// for the static ones; the clearance and nearest obstacle so far in, the new ones out (by
+/// value: see [`indexed_terms`]).
+#[inline(never)]
+fn nearest_moving_beyond(
+    world: &World,
+    poses: &mut PoseCache,
+    grid: &SpatialIndex,
+    (p, radius, reach, time): (Vec2, f64, f64, f64),
+    (mut clearance, mut nearest): (f64, Option<usize>),
+) -> (f64, Option<usize>) {
+    let wall = if world.walls { world.wall_distances(p).iter().fold(f64::INFINITY, |m, w| m.min(w.0 - radius)) } else { f64::INFINITY };
+    let lo = p - Vec2::new(reach, reach);
+    let hi = p + Vec2::new(reach, reach);
+    grid.expand(lo, hi, true, clearance.min(wall) + radius - reach, |i| {
+        let i = i as usize;
+        let lb = stale_lower_bound(world, poses, i, p, time) - radius;
+        // NaN (an absent pose's stamp) rules nothing out.
+        if lb <= clearance || lb.is_nan() {
+            let rho = world.distance_in_pose(i, p, &poses.exact(world, i, time)).0 - radius;
+            if rho < clearance || (rho == clearance && nearest.is_some_and(|j| i < j)) {
+                clearance = rho;
+                nearest = Some(i);
+            }
+        }
+        clearance.min(wall) + radius - reach
+    });
+    (clearance, nearest)
 }
 
 /// The map, the sensed points and the walls, in that order.

@@ -2,6 +2,7 @@
 //! obstacles, some of which may move, and optionally a static occupancy-grid map.
 
 mod motion;
+mod moving_index;
 mod point_cloud;
 mod pose_cache;
 mod queries;
@@ -11,6 +12,7 @@ mod swept;
 
 pub use crate::geometry::Pose;
 pub use motion::{ObstacleMotion, Path};
+pub use moving_index::{MovingIndex, MIN_MOVING_INDEXED};
 pub use point_cloud::PointCloud;
 pub use pose_cache::PoseCache;
 pub use queries::Nearest;

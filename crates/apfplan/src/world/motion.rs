@@ -276,6 +276,34 @@ impl ObstacleMotion {
         (lo + eps < hi - eps && t >= lo && t <= hi).then_some((lo + eps, hi - eps, Vec2::new(vx, vy)))
     }
 
+    /// A box holding every point of the obstacle at every time, where the motion bounds it:
+    /// the reference point's reach grown by `extent` (an orbit's circle, a polyline's or a
+    /// trajectory's samples' box); `None` for a linear motion (bounded only by its bounce
+    /// range, usually the whole workspace).
+    pub fn support(&self) -> Option<(Vec2, Vec2)> {
+        let bbox = |points: &[Vec2], shift: Vec2| {
+            points.iter().fold((Vec2::new(f64::INFINITY, f64::INFINITY), Vec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY)), |(lo, hi), &q| {
+                let q = q + shift;
+                (Vec2::new(lo.x.min(q.x), lo.y.min(q.y)), Vec2::new(hi.x.max(q.x), hi.y.max(q.y)))
+            })
+        };
+        let (lo, hi) = match &self.path {
+            Path::Linear { .. } => return None,
+            Path::Orbit { center, .. } => {
+                let r = self.pivot.distance(*center);
+                (*center - Vec2::new(r, r), *center + Vec2::new(r, r))
+            }
+            Path::Waypoints { points, .. } => match points.first() {
+                Some(&first) => bbox(points, self.pivot - first),
+                None => (self.pivot, self.pivot),
+            },
+            Path::Trajectory { points, .. } if !points.is_empty() => bbox(points, Vec2::ZERO),
+            Path::Trajectory { .. } => return None,
+        };
+        let e = Vec2::new(self.extent, self.extent);
+        Some((lo - e, hi + e))
+    }
+
     /// An upper bound of the speed of the reference point (for the swept test's cheap
     /// rejection).
     pub fn max_speed(&self) -> f64 {

@@ -3,7 +3,7 @@
 //! point of an obstacle moves at most `max_point_speed · Δt`, so a stale pose with that slack
 //! still gives a valid lower bound of the distance.
 
-use super::{ObstacleMotion, Pose, World};
+use super::{Candidates, MovingIndex, ObstacleMotion, Pose, SpatialIndex, World, MIN_MOVING_INDEXED};
 use crate::geometry::Vec2;
 
 /// Per-obstacle poses with the time each was evaluated at (empty for a static world), and
@@ -23,6 +23,15 @@ pub struct PoseCache {
     /// last exact one (a robot steps at a constant Δt, so one `sin_cos` serves every step;
     /// an exact angle every [`EXACT_EVERY`] poses bounds the rounding drift).
     turns: Vec<(f64, f64, f64, u32)>,
+    /// The moving obstacles binned for a window of time (built when a query needs it, for
+    /// worlds of [`MIN_MOVING_INDEXED`] moving obstacles or more).
+    movers: Option<MovingIndex>,
+    /// Windows built and queries asked of them: a caller jumping about in time (a window
+    /// per query or two) is given the plain list instead.
+    windows: u32,
+    window_queries: u32,
+    /// Never bin the moving obstacles (the tests' oracle: the plain loop).
+    unbinned: bool,
 }
 
 /// A straight piece: `(t_lo, t_hi, velocity, time of the base pose, base translation)`.
@@ -56,6 +65,71 @@ impl PoseCache {
             c.turns = vec![(f64::NAN, 1.0, 0.0, EXACT_EVERY); c.slots.len()];
         }
         c
+    }
+
+    /// The same cache that never bins the moving obstacles: every query loops over them
+    /// (the oracle of the tests of [`MovingIndex`]).
+    pub fn unbinned(mut self) -> Self {
+        self.unbinned = true;
+        self
+    }
+
+    /// The moving obstacles that may meet the box `[lo, hi]` at some time of `[t0, t1]`,
+    /// increasing, from the window's grid (built or rebuilt if the times leave it); `None`:
+    /// not binned, every moving obstacle of `ix` is a candidate — they are few, the times are
+    /// not ordered, the box meets a crowd of them, or windows are rebuilt about as often as
+    /// they are asked. Out of line: the callers' loops (the field's, the swept test's) stay
+    /// as they were for the worlds that never bin.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
+    pub fn moving_candidates<'a>(
+        &mut self,
+        world: &World,
+        ix: &SpatialIndex,
+        lo: Vec2,
+        hi: Vec2,
+        t0: f64,
+        t1: f64,
+        out: &'a mut Candidates,
+    ) -> Option<&'a [u32]> {
+        let all = ix.moving();
+        if all.len() < MIN_MOVING_INDEXED || self.unbinned || t0.partial_cmp(&t1).is_none_or(|o| o.is_gt()) {
+            return None;
+        }
+        if !self.movers.as_ref().is_some_and(|m| m.covers(t0, t1)) {
+            if self.windows > 8 && self.windows.saturating_mul(4) > self.window_queries {
+                return None;
+            }
+            self.movers = Some(MovingIndex::build(world, all, t0));
+            self.windows += 1;
+        }
+        self.window_queries = self.window_queries.saturating_add(1);
+        match &self.movers {
+            Some(m) if m.covers(t0, t1) => m.box_candidates(lo, hi, out),
+            _ => None,
+        }
+    }
+
+    /// The window's index if the last [`PoseCache::moving_candidates`] used it for time `t`
+    /// (taken out, for a search that evaluates poses; put it back with
+    /// [`PoseCache::put_movers`]).
+    #[inline]
+    pub fn take_movers(&mut self, t: f64) -> Option<MovingIndex> {
+        match &self.movers {
+            Some(m) if m.covers(t, t) && !self.unbinned => self.movers.take(),
+            _ => None,
+        }
+    }
+
+    #[inline]
+    pub fn put_movers(&mut self, m: MovingIndex) {
+        self.movers = Some(m);
+    }
+
+    /// How many windows of binned moving obstacles were built, and how many queries they
+    /// answered (a diagnostic: the tests check that the grid is used).
+    pub fn windows(&self) -> (u32, u32) {
+        (self.windows, self.window_queries)
     }
 
     /// The pose of obstacle `i` as last evaluated, and how far it may have moved since, at `t`.

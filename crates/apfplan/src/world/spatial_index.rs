@@ -53,6 +53,10 @@ pub struct SpatialIndex {
     margin: f64,
     /// Obstacle and motion counts the index was built for (a changed world is not indexed).
     built_for: (usize, usize),
+    /// Whether the static obstacles are many enough to be binned ([`MIN_INDEXED`]); an index
+    /// built for many moving obstacles alone answers for them only when they are binned (the
+    /// pose cache's window), and the queries loop over everything otherwise.
+    bins_statics: bool,
 }
 
 /// Candidate obstacle indices: a short inline buffer that spills to the heap.
@@ -119,7 +123,7 @@ impl Candidates {
 }
 
 /// The typical size of a list of positive numbers: its median (0 when empty).
-fn median(mut v: Vec<f64>) -> f64 {
+pub(crate) fn median(mut v: Vec<f64>) -> f64 {
     if v.is_empty() {
         return 0.0;
     }
@@ -147,7 +151,7 @@ fn grid_box(boxes: &[(Vec2, Vec2)]) -> (Vec2, Vec2, f64) {
 /// The cells' side for `boxes` in a grid of `size`: about one obstacle per cell (density),
 /// no smaller than a typical obstacle (so most sit in one to four cells), and at most about 4
 /// cells per obstacle (a degenerate, elongated cloud).
-fn cell_side(boxes: &[(Vec2, Vec2)], size: Vec2) -> f64 {
+pub(crate) fn cell_side(boxes: &[(Vec2, Vec2)], size: Vec2) -> f64 {
     let (w, h) = (size.x, size.y);
     let extent = median(boxes.iter().map(|(a, b)| (b.x - a.x).max(b.y - a.y)).collect());
     let density = (w * h / boxes.len().max(1) as f64).sqrt();
@@ -258,10 +262,30 @@ impl SpatialIndex {
     pub fn build(world: &World) -> SpatialIndex {
         let n = world.obstacles.len();
         let statics: Vec<usize> = (0..n).filter(|&i| world.motion(i).is_none()).collect();
-        let moving: Vec<u32> = (0..n).filter(|&i| world.motion(i).is_some()).map(|i| i as u32).collect();
         let boxes: Vec<(Vec2, Vec2)> = statics.iter().map(|&i| world.obstacles[i].aabb()).collect();
-        let (lo, hi, margin) = grid_box(&boxes);
-        let cell = cell_side(&boxes, hi - lo);
+        let mut ix = SpatialIndex::of_boxes(&boxes, &statics);
+        ix.moving = (0..n).filter(|&i| world.motion(i).is_some()).map(|i| i as u32).collect();
+        ix.built_for = (n, world.motions.len());
+        ix.bins_statics = statics.len() >= MIN_INDEXED;
+        ix
+    }
+
+    /// A grid over the boxes `boxes` of the obstacles `ids` (no moving list): the static
+    /// obstacles' ([`SpatialIndex::build`]) or the moving ones' over a window of time
+    /// (`world/moving_index.rs`). A box that is not finite is not binned: its obstacle is a
+    /// candidate of every query (`large`).
+    pub(crate) fn of_boxes(boxes: &[(Vec2, Vec2)], ids: &[usize]) -> SpatialIndex {
+        let finite = |(a, b): &(Vec2, Vec2)| a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite();
+        let unbounded: Vec<u32> = boxes.iter().zip(ids).filter(|(b, _)| !finite(b)).map(|(_, &i)| i as u32).collect();
+        let kept: (Vec<(Vec2, Vec2)>, Vec<usize>);
+        let (boxes, ids) = if unbounded.is_empty() {
+            (boxes, ids)
+        } else {
+            kept = boxes.iter().zip(ids).filter(|(b, _)| finite(b)).map(|(b, &i)| (*b, i)).unzip();
+            (&kept.0[..], &kept.1[..])
+        };
+        let (lo, hi, margin) = grid_box(boxes);
+        let cell = cell_side(boxes, hi - lo);
         let nx = (((hi.x - lo.x) / cell).ceil() as i64).max(1);
         let ny = (((hi.y - lo.y) / cell).ceil() as i64).max(1);
         let mut ix = SpatialIndex {
@@ -273,11 +297,16 @@ impl SpatialIndex {
             starts: Vec::new(),
             items: Vec::new(),
             large: Vec::new(),
-            moving,
+            moving: Vec::new(),
             margin,
-            built_for: (n, world.motions.len()),
+            built_for: (0, 0),
+            bins_statics: true,
         };
-        ix.bin(&boxes, &statics);
+        ix.bin(boxes, ids);
+        if !unbounded.is_empty() {
+            ix.large.extend(unbounded);
+            ix.large.sort_unstable();
+        }
         ix
     }
 
@@ -314,10 +343,17 @@ impl SpatialIndex {
         self.built_for == (world.obstacles.len(), world.motions.len())
     }
 
-    /// The moving obstacles, increasing (not binned: every query loops over them).
+    /// The moving obstacles, increasing (not binned here: see the pose cache's window).
     #[inline]
     pub fn moving(&self) -> &[u32] {
         &self.moving
+    }
+
+    /// Whether the static obstacles are binned (false for an index of many moving obstacles
+    /// and few static ones: a query that cannot bin the moving ones loops over everything).
+    #[inline]
+    pub fn bins_statics(&self) -> bool {
+        self.bins_statics
     }
 
     /// The rounding margin: distances within it of a bound count as within the bound.
@@ -350,6 +386,23 @@ impl SpatialIndex {
     fn cell_items(&self, x: i64, y: i64) -> &[u32] {
         let c = (x + y * self.nx) as usize;
         &self.items[self.starts[c] as usize..self.starts[c + 1] as usize]
+    }
+
+    /// How many entries the cells meeting the box `[lo, hi]` list, with the large obstacles
+    /// (an obstacle in several cells counts once per cell): what
+    /// [`SpatialIndex::box_candidates`] would gather before sorting.
+    pub fn box_incidences(&self, lo: Vec2, hi: Vec2) -> usize {
+        let (x0, y0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
+        let (x1, y1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
+        let (x0, x1, y0, y1) = (x0.max(0), x1.min(self.nx - 1), y0.max(0), y1.min(self.ny - 1));
+        let mut n = self.large.len();
+        if x0 <= x1 {
+            for y in y0..=y1 {
+                let row = (y * self.nx) as usize;
+                n += (self.starts[row + x1 as usize + 1] - self.starts[row + x0 as usize]) as usize;
+            }
+        }
+        n
     }
 
     /// The static obstacles whose bounding box may meet the box `[lo, hi]`, increasing, each
@@ -544,8 +597,11 @@ impl World {
         self.index
             .0
             .get_or_init(|| {
+                // Many static obstacles, or many moving ones (binned per window of time by the
+                // pose cache, through this index's moving list).
                 let statics = (0..self.obstacles.len()).filter(|&i| self.motion(i).is_none()).count();
-                (statics >= MIN_INDEXED).then(|| SpatialIndex::build(self))
+                let moving = self.obstacles.len() - statics;
+                (statics >= MIN_INDEXED || moving >= super::MIN_MOVING_INDEXED).then(|| SpatialIndex::build(self))
             })
             .as_ref()
             .filter(|ix| ix.fits(self))

@@ -27,7 +27,7 @@
 //! is the earliest instant found where the separation is ≤ r (no earlier instant is
 //! unproved, to the tolerance).
 
-use super::{Candidates, Contact, Hit, ObstacleMotion, Path, PoseCache, SpatialIndex, World};
+use super::{Candidates, Contact, Hit, ObstacleMotion, Path, PoseCache, SpatialIndex, World, MIN_MOVING_INDEXED};
 use crate::geometry::{distance_segment_shape, Shape, Vec2};
 
 /// Distance evaluations per moving obstacle and step before the adaptive test gives up and
@@ -318,24 +318,42 @@ impl World {
             return if statics_clear { None } else { self.static_contact(a, b, r, reach, t0, dt) };
         }
         let Some(ix) = self.spatial_index() else {
-            // A small world: every obstacle, a tight loop.
-            for i in 0..self.obstacles.len() {
-                if let Some(hit) = self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt) {
-                    return Some(hit);
-                }
-            }
-            return None;
+            return self.plain_contact_during(a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt);
         };
-        self.indexed_contact_during(ix, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt)
+        // The moving obstacles that may meet the step's box at some time of the step, when
+        // the pose cache bins them (`None`: every moving one).
+        let mut cands = None;
+        let binned = if ix.moving().len() < MIN_MOVING_INDEXED { None } else { self.binned_near_step(ix, a, b, r, poses, t0, dt, &mut cands) };
+        if binned.is_none() && !ix.bins_statics() {
+            // Few static obstacles and the moving ones not binned: the plain loop.
+            return self.plain_contact_during(a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt);
+        }
+        self.indexed_contact_during(ix, binned.unwrap_or(ix.moving()), a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt)
     }
 
-    /// [`World::swept_contact_during`] with the spatial index: the static obstacles near the
-    /// step merged with the moving ones, in index order (the same first hit as the plain loop).
+    /// The moving obstacles binned near the step (the pose cache's window), or `None`.
     #[allow(clippy::too_many_arguments)]
     #[inline(never)]
-    fn indexed_contact_during(
+    fn binned_near_step<'a>(
         &self,
         ix: &SpatialIndex,
+        a: Vec2,
+        b: Vec2,
+        r: f64,
+        poses: &mut PoseCache,
+        t0: f64,
+        dt: f64,
+        cands: &'a mut Option<Candidates>,
+    ) -> Option<&'a [u32]> {
+        let (lo, hi) = step_box(a, b, r);
+        poses.moving_candidates(self, ix, lo, hi, t0.min(t0 + dt), t0.max(t0 + dt), cands.insert(Candidates::default()))
+    }
+
+    /// [`World::swept_contact_during`] in a small world: every obstacle, a tight loop.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn plain_contact_during(
+        &self,
         a: Vec2,
         b: Vec2,
         r: f64,
@@ -346,9 +364,36 @@ impl World {
         t0: f64,
         dt: f64,
     ) -> Option<Hit> {
+        for i in 0..self.obstacles.len() {
+            if let Some(hit) = self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt) {
+                return Some(hit);
+            }
+        }
+        None
+    }
+
+    /// [`World::swept_contact_during`] with the spatial index: the static obstacles near the
+    /// step merged with the moving ones (`moving`: those the pose cache bins near the step,
+    /// or all), in index order (the same first hit as the plain loop).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
+    fn indexed_contact_during(
+        &self,
+        ix: &SpatialIndex,
+        moving: &[u32],
+        a: Vec2,
+        b: Vec2,
+        r: f64,
+        len: f64,
+        clearance_at_a: f64,
+        statics_clear: bool,
+        poses: &mut PoseCache,
+        t0: f64,
+        dt: f64,
+    ) -> Option<Hit> {
+        let (lo, hi) = step_box(a, b, r);
         let mut test = |i: usize| self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt);
         let mut cands = Candidates::default();
-        let (lo, hi) = step_box(a, b, r);
         let statics: &[u32] = if statics_clear {
             &[]
         } else {
@@ -357,7 +402,6 @@ impl World {
                 None => return (0..self.obstacles.len()).find_map(&mut test),
             }
         };
-        let moving = ix.moving();
         let mut m = 0;
         for &s in statics {
             while m < moving.len() && moving[m] < s {

@@ -1,0 +1,186 @@
+//! The moving obstacles binned for a window of time (`world/moving_index.rs`): every window
+//! box holds its obstacle at every time of the window (against dense sampling), and the field
+//! and the swept test give what the plain loop over every moving obstacle gives (the pose
+//! cache's `unbinned` oracle), on worlds of every motion kind, with time stepping forward,
+//! jumping back and far ahead.
+
+use apfplan::field::{evaluate_field_at, FieldTerms};
+use apfplan::geometry::{Circle, Polygon, Shape, Vec2};
+use apfplan::planner::Preset;
+use apfplan::world::{Candidates, MovingIndex, ObstacleMotion, Path, PoseCache, World, MIN_MOVING_INDEXED};
+use proptest::prelude::*;
+
+fn v(x: f64, y: f64) -> Vec2 {
+    Vec2::new(x, y)
+}
+
+/// A world of `n` obstacles (circles and triangles, 0.5–2 across) in 200 × 200, every one
+/// moving; the motion kind of obstacle k is `kinds[k % kinds.len()]`: 0 linear bouncing, 1
+/// orbit, 2 waypoints, 3 a trajectory held at its ends, 4 a trajectory absent outside its
+/// samples, 5 linear and spinning.
+fn world(n: usize, kinds: &[u8], seed: u64) -> World {
+    let mut x = seed | 1;
+    let mut u = move || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        (x >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut shapes = Vec::new();
+    let mut motions = Vec::new();
+    for k in 0..n {
+        let c = v(5.0 + 190.0 * u(), 5.0 + 190.0 * u());
+        let r = 0.5 + 1.5 * u();
+        let shape = if k % 3 == 0 {
+            Shape::Polygon(Polygon::new(vec![c + v(-r, -r), c + v(r, -r * 0.5), c + v(0.0, r)]))
+        } else {
+            Shape::Circle(Circle { center: c, radius: r })
+        };
+        let (pivot, extent) = (shape.bound_center(), shape.bound_radius());
+        let dir = v(u() - 0.5, u() - 0.5) * (2.0 * u());
+        let (path, spin) = match kinds[k % kinds.len()] {
+            0 => (Path::Linear { velocity: dir, bounce: true }, 0.0),
+            1 => (Path::Orbit { center: pivot + v(3.0 * u(), 3.0 * u()), angular_speed: 4.0 * (u() - 0.5) }, 0.0),
+            2 => (Path::waypoints(vec![pivot, pivot + v(20.0 * u(), 0.0), pivot + v(10.0, 15.0 * u())], 0.5 + u(), k % 2 == 0), 0.0),
+            3 | 4 => {
+                let times = vec![1.0 + u(), 4.0 + u(), 8.0 + u()];
+                let points = vec![pivot, pivot + v(10.0 * u(), -10.0 * u()), pivot + v(-5.0, 5.0)];
+                (Path::Trajectory { times, points, hold: kinds[k % kinds.len()] == 3 }, 0.0)
+            }
+            _ => (Path::Linear { velocity: dir, bounce: true }, 1.5 * (u() - 0.5)),
+        };
+        motions.push(Some(ObstacleMotion::new(path, spin, pivot, extent, v(1.0, 1.0), v(199.0, 199.0))));
+        shapes.push(shape);
+    }
+    let mut w = World::new(v(0.0, 0.0), v(200.0, 200.0), false, shapes);
+    w.motions = motions;
+    w
+}
+
+/// The times of a walk: forward by `dt`, with a jump back and one far ahead.
+fn times(steps: usize, dt: f64) -> Vec<f64> {
+    (0..steps)
+        .map(|k| match k {
+            k if k == steps / 3 => 0.5,
+            k if k == 2 * steps / 3 => 500.0,
+            k => k as f64 * dt,
+        })
+        .collect()
+}
+
+fn close(a: f64, b: f64) -> bool {
+    a == b || (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+}
+
+#[test]
+fn a_window_box_holds_its_obstacle_at_every_time_of_the_window() {
+    for kinds in [&[0u8][..], &[1], &[2], &[3], &[4], &[5], &[0, 1, 2, 3, 4, 5]] {
+        let w = world(MIN_MOVING_INDEXED * 2, kinds, 7);
+        let moving: Vec<u32> = (0..w.obstacles.len() as u32).collect();
+        for t0 in [0.0, 2.5, 37.0] {
+            let ix = MovingIndex::build(&w, &moving, t0);
+            let mut seen = 0;
+            // Dense times across the window (it covers at least [t0, t0 + a little]).
+            for j in 0..400 {
+                let t = t0 + j as f64 * 0.05;
+                if !ix.covers(t, t) {
+                    break;
+                }
+                seen += 1;
+                let present = w.present_at(t);
+                for (i, shape) in w.shapes_at(t).iter().enumerate() {
+                    if !present[i] {
+                        continue;
+                    }
+                    let (lo, hi) = shape.aabb();
+                    let mut c = Candidates::default();
+                    let found = ix.box_candidates(lo, hi, &mut c).is_none_or(|s| s.contains(&(i as u32)));
+                    assert!(found, "kinds {kinds:?}: obstacle {i} at t = {t} outside its window box (window from {t0})");
+                }
+            }
+            assert!(seen > 0, "the window built at {t0} does not cover it");
+        }
+    }
+}
+
+#[test]
+fn the_field_among_binned_moving_obstacles_is_the_plain_loops() {
+    // The preset's influence, and a short one: nothing within it at most points, so the
+    // clearance comes from the outward search of the binned moving obstacles.
+    for (kinds, seed, influence) in [
+        (&[0u8, 1, 2, 3, 4, 5][..], 3u64, None),
+        (&[0], 11, None),
+        (&[1, 5], 5, None),
+        (&[3, 4], 9, None),
+        (&[0, 1, 2, 3, 4, 5], 3, Some(1.5)),
+        (&[0, 5], 6, Some(1.0)),
+    ] {
+        let w = world(150, kinds, seed);
+        let mut params = Preset::Paper.params(w.diagonal()).field;
+        if let Some(d) = influence {
+            params.repulsive.influence = d;
+        }
+        let goal = v(190.0, 190.0);
+        let (mut binned, mut plain) = (PoseCache::at(&w, 0.0), PoseCache::at(&w, 0.0).unbinned());
+        for (k, &t) in times(300, 0.2).iter().enumerate() {
+            let p = v(10.0 + 0.6 * k as f64 % 180.0, 10.0 + 0.45 * k as f64 % 180.0);
+            let a = evaluate_field_at(&params, &w, &mut binned, t, 0.5, goal, p, &FieldTerms::NONE);
+            let b = evaluate_field_at(&params, &w, &mut plain, t, 0.5, goal, p, &FieldTerms::NONE);
+            let what = format!("kinds {kinds:?}, step {k}, t = {t}, p = {p:?}: {a:?} vs {b:?}");
+            assert!(close(a.potential, b.potential), "{what}");
+            assert!(close(a.gradient.x, b.gradient.x) && close(a.gradient.y, b.gradient.y), "{what}");
+            assert!(close(a.clearance, b.clearance), "{what}");
+            assert!(a.nearest == b.nearest || close(a.clearance, b.clearance), "{what}");
+        }
+        let (windows, queries) = binned.windows();
+        assert!(windows >= 2 && queries >= 250 && windows * 10 < queries, "kinds {kinds:?}: {windows} windows for {queries} queries");
+        assert_eq!(plain.windows(), (0, 0));
+    }
+}
+
+#[test]
+fn the_swept_test_among_binned_moving_obstacles_is_the_plain_loops() {
+    for (kinds, seed) in [(&[0u8, 1, 2, 3, 4, 5][..], 4u64), (&[0, 5], 8)] {
+        let w = world(200, kinds, seed);
+        let (mut binned, mut plain) = (PoseCache::at(&w, 0.0), PoseCache::at(&w, 0.0).unbinned());
+        let (mut hits, dt) = (0, 0.2);
+        for (k, &t) in times(600, dt).iter().enumerate() {
+            let a = v(5.0 + (k as f64 * 0.7) % 190.0, 5.0 + (k as f64 * 1.3) % 190.0);
+            let b = a + v(1.5, 0.8);
+            let x = w.swept_contact_during(a, b, 0.6, 0.0, &mut binned, t, dt);
+            let y = w.swept_contact_during(a, b, 0.6, 0.0, &mut plain, t, dt);
+            match (x, y) {
+                (None, None) => {}
+                (Some(x), Some(y)) => {
+                    hits += 1;
+                    assert_eq!(x.contact, y.contact, "step {k}, t = {t}");
+                    assert!(close(x.time, y.time) && close(x.clearance, y.clearance), "step {k}, t = {t}: {x:?} vs {y:?}");
+                }
+                (x, y) => panic!("kinds {kinds:?}, step {k}, t = {t}: {x:?} vs {y:?}"),
+            }
+        }
+        assert!(hits > 10, "the walk should hit something now and then ({hits})");
+        let (windows, queries) = binned.windows();
+        assert!(windows >= 2 && windows * 10 < queries, "kinds {kinds:?}: {windows} windows for {queries} queries");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// Random worlds, points and times: the field and its clearance as the plain loop's.
+    #[test]
+    fn binned_and_plain_fields_agree(seed in 1u64..u64::MAX, kind in 0u8..6, n in MIN_MOVING_INDEXED..200, influence in prop::sample::select(vec![1.0, 4.0, 30.0]), pts in prop::collection::vec((0.0..200.0f64, 0.0..200.0f64, 0.0..30.0f64), 1..40)) {
+        let w = world(n, &[kind, (kind + 1) % 6], seed);
+        let mut params = Preset::Paper.params(w.diagonal()).field;
+        params.repulsive.influence = influence;
+        let (mut binned, mut plain) = (PoseCache::at(&w, 0.0), PoseCache::at(&w, 0.0).unbinned());
+        for (x, y, t) in pts {
+            let p = v(x, y);
+            let a = evaluate_field_at(&params, &w, &mut binned, t, 0.3, v(100.0, 100.0), p, &FieldTerms::NONE);
+            let b = evaluate_field_at(&params, &w, &mut plain, t, 0.3, v(100.0, 100.0), p, &FieldTerms::NONE);
+            prop_assert!(close(a.potential, b.potential) && close(a.clearance, b.clearance), "{:?} vs {:?}", a, b);
+            prop_assert!(close(a.gradient.x, b.gradient.x) && close(a.gradient.y, b.gradient.y), "{:?} vs {:?}", a, b);
+        }
+    }
+}
