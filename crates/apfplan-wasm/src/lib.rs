@@ -192,11 +192,11 @@ pub mod api {
     }
 
     /// The planner as the Python bindings resolve it: `overrides` (a partial `planner:`
-    /// section, as JSON) read by the core's `from_json_value`, then
+    /// section, as JSON) read by the core's `from_json_schema`, then
     /// `Scenario::planner_params` (`preset` replaces the file's preset, the file's
     /// `planner:` fields and then the overrides override it).
     pub fn planner_params(sc: &Scenario, preset: Option<Preset>, overrides: Option<&Value>) -> Result<PlannerParams, ScenarioError> {
-        let spec: Option<PlannerSpec> = overrides.map(|o| apfplan::scenario::from_json_value(o.clone(), "planner")).transpose()?;
+        let spec: Option<PlannerSpec> = overrides.map(|o| apfplan::scenario::from_json_schema(o.clone(), "planner")).transpose()?;
         sc.planner_params(preset, spec.as_ref())
     }
 
@@ -493,7 +493,7 @@ mod tests {
         ];
         for preset in [None, Some(Preset::Traditional), Some(Preset::Paper), Some(Preset::Guided)] {
             for o in &cases {
-                let spec: PlannerSpec = apfplan::scenario::from_json_value(o.clone(), "planner").unwrap();
+                let spec: PlannerSpec = apfplan::scenario::from_json_schema(o.clone(), "planner").unwrap();
                 let core = sc.planner_params(preset, Some(&spec)).unwrap();
                 let ours = api::planner_params(&sc, preset, Some(o)).unwrap();
                 assert_eq!(format!("{ours:?}"), format!("{core:?}"), "{preset:?} {o}");

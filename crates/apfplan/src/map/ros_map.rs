@@ -14,7 +14,8 @@
 
 use super::{DecodedImage, MapError};
 use crate::geometry::Vec2;
-use crate::yaml::from_yaml_str;
+use crate::yaml::compact::{Kind, Schema, Val};
+use crate::yaml::from_yaml_schema;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 
@@ -42,14 +43,16 @@ pub struct RosMapMeta {
     pub image_line: u64,
 }
 
-#[derive(Deserialize)]
+#[derive(Debug, Deserialize)]
 #[serde(untagged)]
 enum Flag {
     Bool(bool),
     Int(i64),
 }
 
-#[derive(Deserialize)]
+/// The file's keys (others are ignored). The derived `Deserialize` is the compact reader's
+/// oracle in the tests below.
+#[derive(Debug, Deserialize)]
 struct RosYaml {
     image: Spanned<String>,
     resolution: Spanned<f64>,
@@ -62,6 +65,28 @@ struct RosYaml {
     mode: Option<Spanned<String>>,
 }
 
+// Read through the compact reader (crate::yaml::compact): the same fields and defaults.
+crate::schema_struct!(RosYaml (allow_unknown) {
+    image: Spanned<String> = req,
+    resolution: Spanned<f64> = req,
+    origin: Spanned<Vec<f64>> = req,
+    negate: Option<Spanned<Flag>> = def,
+    occupied_thresh: Spanned<f64> = req,
+    free_thresh: Spanned<f64> = req,
+    mode: Option<Spanned<String>> = def,
+});
+
+impl Schema for Flag {
+    const KIND: &'static Kind = &Kind::Flag;
+    fn from_val(v: Val) -> Self {
+        match v {
+            Val::Bool(b) => Flag::Bool(b),
+            Val::I64(x) => Flag::Int(x),
+            v => unreachable!("a flag: {v:?}"),
+        }
+    }
+}
+
 /// Smallest cell size accepted: below it coordinates lose their meaning in f64 (squared
 /// distances of a few cells underflow).
 pub const MIN_RESOLUTION: f64 = 1e-6;
@@ -70,7 +95,7 @@ pub const MAX_RESOLUTION: f64 = 1e9;
 
 /// Parse and check the metadata of a map_server YAML file.
 pub fn parse_ros_yaml(text: &str) -> Result<RosMapMeta, MapError> {
-    let y: RosYaml = from_yaml_str(text).map_err(|e| MapError::new(e.line.unwrap_or(0), e.path, e.message))?;
+    let y: RosYaml = from_yaml_schema(text).map_err(|e| MapError::new(e.line.unwrap_or(0), e.path, e.message))?;
     let line = |s: &Spanned<f64>| s.referenced.line();
     let res = y.resolution.value;
     if !(res.is_finite() && (MIN_RESOLUTION..=MAX_RESOLUTION).contains(&res)) {
@@ -170,4 +195,75 @@ pub fn ros_occupancy(meta: &RosMapMeta, img: &DecodedImage, unknown_free: bool) 
             }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod compact_oracle {
+    //! The compact reader against the derived `Deserialize` (through serde_path_to_error):
+    //! the same value or the same error on every one-value mutation of a map_server file.
+    use super::RosYaml;
+    use crate::yaml::{from_yaml_schema, from_yaml_str};
+
+    const FILE: &str = "image: office.pgm\nresolution: 0.05\norigin: [-1.0, -0.5, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n";
+
+    fn same(text: &str) {
+        let old = from_yaml_str::<RosYaml>(text);
+        let new = from_yaml_schema::<RosYaml>(text);
+        match (&old, &new) {
+            (Ok(a), Ok(b)) => assert_eq!(format!("{a:?}"), format!("{b:?}"), "{text}"),
+            (Err(a), Err(b)) => assert_eq!(a, b, "{text}"),
+            _ => panic!("one reader failed:\n{text}\nold {old:?}\nnew {new:?}"),
+        }
+    }
+
+    #[test]
+    fn every_one_value_mutation_reads_the_same() {
+        let tokens = [
+            "x",
+            "'1'",
+            "1",
+            "-1",
+            "2",
+            "1.5",
+            "true",
+            "false",
+            "null",
+            "",
+            "[]",
+            "[1, 2, 3]",
+            "[1, x]",
+            "{a: 1}",
+            "9223372036854775808",
+            "-9223372036854775809",
+            "!t 1",
+            "*nope",
+            "[1",
+            "{a: [1, {b: 2}]}",
+        ];
+        same(FILE);
+        let lines: Vec<&str> = FILE.lines().collect();
+        for i in 0..lines.len() {
+            let (head, _) = lines[i].split_once(": ").unwrap();
+            for t in tokens {
+                let mut l = lines.clone();
+                let new = format!("{head}: {t}");
+                l[i] = &new;
+                same(&l.join("\n"));
+            }
+            for key in ["bogus", "1", "true", "[a]", "image", "negate"] {
+                let mut l = lines.clone();
+                let new = format!("{key}: 1");
+                l[i] = &new;
+                same(&l.join("\n"));
+                l.insert(i, &new);
+                same(&l.join("\n"));
+            }
+            let mut l = lines.clone();
+            l.remove(i);
+            same(&l.join("\n"));
+        }
+        for text in ["", "~", "[1, 2]", "x", "{}", "[image.pgm, 1, [0, 0, 0], 0, 0.5, 0.1]", "[image.pgm, 1]"] {
+            same(text);
+        }
+    }
 }

@@ -3,9 +3,9 @@
 //! the YAML library's own spans, not by searching the text.
 //!
 //! The text is read once more into a tree of spanned nodes (keys and positions only; every
-//! scalar is skipped), and the path is followed through it.
+//! scalar is skipped: [`Kind::Tree`]), and the path is followed through it.
 
-use serde::de::{self, Deserialize, Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
+use crate::yaml::compact::{Kind, Schema, Val};
 use serde_saphyr::Spanned;
 
 /// A YAML node with the spans of its children.
@@ -15,92 +15,21 @@ enum Node {
     Leaf,
 }
 
-/// A mapping key as text (scalars of any type).
-struct Key(String);
-
-impl<'de> Deserialize<'de> for Key {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct KeyVisitor;
-        impl Visitor<'_> for KeyVisitor {
-            type Value = Key;
-            fn expecting(&self, f: &mut core::fmt::Formatter) -> core::fmt::Result {
-                f.write_str("a mapping key")
-            }
-            fn visit_str<E: de::Error>(self, v: &str) -> Result<Key, E> {
-                Ok(Key(v.to_string()))
-            }
-            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Key, E> {
-                Ok(Key(v.to_string()))
-            }
-            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Key, E> {
-                Ok(Key(v.to_string()))
-            }
-            fn visit_f64<E: de::Error>(self, v: f64) -> Result<Key, E> {
-                Ok(Key(v.to_string()))
-            }
-            fn visit_bool<E: de::Error>(self, v: bool) -> Result<Key, E> {
-                Ok(Key(v.to_string()))
-            }
+impl Schema for Node {
+    const KIND: &'static Kind = &Kind::Tree;
+    fn from_val(v: Val) -> Self {
+        match v {
+            Val::Tree(entries) => Node::Map(entries.into_iter().map(|(k, v)| (k, Spanned::from_val(v))).collect()),
+            Val::List(items) => Node::Seq(items.into_iter().map(Spanned::from_val).collect()),
+            _ => Node::Leaf,
         }
-        d.deserialize_any(KeyVisitor)
-    }
-}
-
-impl<'de> Deserialize<'de> for Node {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct NodeVisitor;
-        impl<'de> Visitor<'de> for NodeVisitor {
-            type Value = Node;
-            fn expecting(&self, f: &mut core::fmt::Formatter) -> core::fmt::Result {
-                f.write_str("any YAML node")
-            }
-            fn visit_map<A: MapAccess<'de>>(self, mut a: A) -> Result<Node, A::Error> {
-                let mut out = Vec::new();
-                while let Some(Key(k)) = a.next_key()? {
-                    out.push((k, a.next_value()?));
-                }
-                Ok(Node::Map(out))
-            }
-            fn visit_seq<A: SeqAccess<'de>>(self, mut a: A) -> Result<Node, A::Error> {
-                let mut out = Vec::new();
-                while let Some(v) = a.next_element()? {
-                    out.push(v);
-                }
-                Ok(Node::Seq(out))
-            }
-            fn visit_bool<E: de::Error>(self, _: bool) -> Result<Node, E> {
-                Ok(Node::Leaf)
-            }
-            fn visit_i64<E: de::Error>(self, _: i64) -> Result<Node, E> {
-                Ok(Node::Leaf)
-            }
-            fn visit_u64<E: de::Error>(self, _: u64) -> Result<Node, E> {
-                Ok(Node::Leaf)
-            }
-            fn visit_f64<E: de::Error>(self, _: f64) -> Result<Node, E> {
-                Ok(Node::Leaf)
-            }
-            fn visit_str<E: de::Error>(self, _: &str) -> Result<Node, E> {
-                Ok(Node::Leaf)
-            }
-            fn visit_unit<E: de::Error>(self) -> Result<Node, E> {
-                Ok(Node::Leaf)
-            }
-            fn visit_none<E: de::Error>(self) -> Result<Node, E> {
-                Ok(Node::Leaf)
-            }
-            fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Node, D::Error> {
-                IgnoredAny::deserialize(d).map(|_| Node::Leaf)
-            }
-        }
-        d.deserialize_any(NodeVisitor)
     }
 }
 
 /// 1-based line of the deepest key of `path` (`planner.escape.clearance`, `obstacles[3].radius`,
 /// `planner.escape.kind[1]`) that the text has; `None` when not even its first key is there.
 pub fn key_line(text: &str, path: &str) -> Option<u64> {
-    let root: Spanned<Node> = crate::yaml::from_yaml_str(text).ok()?;
+    let root: Spanned<Node> = crate::yaml::from_yaml_schema(text).ok()?;
     let mut node = &root;
     let mut line = None;
     for part in path.split('.') {

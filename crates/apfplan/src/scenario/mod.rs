@@ -16,7 +16,7 @@ pub use crate::yaml::{did_you_mean, humanize_serde_message};
 pub use bulk::{BulkArrays, BulkObstacles, BULK_CIRCLE, BULK_POLYGON, BULK_RECTANGLE, BULK_TRIANGLE};
 pub use error::ScenarioError;
 pub use map_source::{join_relative, load_grid, map_format, FileSource, MapFormat, MemoryFiles, NoFiles};
-pub use parse::{from_json_value, from_yaml_str, MAX_ALIASES, MAX_DEPTH, MAX_NODES, MAX_REPLAYED_EVENTS, MAX_TEXT_BYTES};
+pub use parse::{from_json_schema, from_json_value, from_yaml_schema, from_yaml_str, MAX_ALIASES, MAX_DEPTH, MAX_NODES, MAX_REPLAYED_EVENTS, MAX_TEXT_BYTES};
 pub use resolve::{parse_preset, GAIN_FACTOR_LIMIT, MAX_ESCAPES_LIMIT, MAX_STEPS_LIMIT, STALL_WINDOW_LIMIT};
 pub use schema::{MapSpec, ObstacleSpec, PlannerSpec, ScenarioSpec, ShapeKind, UnknownCells};
 pub use validate::obstacle_shape;
@@ -55,7 +55,7 @@ impl Scenario {
 
     /// Parse and validate YAML or JSON text, reading the map files it refers to from `files`.
     pub fn from_text_with(text: &str, files: &dyn FileSource) -> Result<Scenario, ScenarioError> {
-        Scenario::from_spec_with(from_yaml_str(text)?, files, None).map_err(|e| {
+        Scenario::from_spec_with(from_yaml_schema(text)?, files, None).map_err(|e| {
             // Errors found after parsing (planner fields after the merge with the preset,
             // `version`): the line of the field itself, from the text's spans.
             if e.line.is_none() && (e.path.starts_with("planner") || e.path == "version") {
@@ -151,7 +151,8 @@ impl Scenario {
             let s = s.as_ref();
             let (key, raw) = s.split_once('=').ok_or_else(|| ScenarioError::new(s, "an override must look like key.path=value"))?;
             let key = key.trim();
-            let value: serde_json::Value = from_yaml_str(raw.trim()).map_err(|e| ScenarioError::new(key, format!("bad value `{raw}`: {}", e.message)))?;
+            let value: serde_json::Value =
+                crate::yaml::from_yaml_schema(raw.trim()).map_err(|e| ScenarioError::new(key, format!("bad value `{raw}`: {}", e.message)))?;
             let mut node = &mut root;
             let parts: Vec<&str> = key.split('.').collect();
             for (i, part) in parts.iter().enumerate() {
@@ -166,7 +167,7 @@ impl Scenario {
                 node = obj.entry(part.to_string()).or_insert_with(|| serde_json::Value::Object(Default::default()));
             }
         }
-        let spec: ScenarioSpec = from_json_value(root, "")?;
+        let spec: ScenarioSpec = from_json_schema(root, "")?;
         // The map is static data: an unchanged `map:` section keeps the map already built.
         let same_map = spec.map.as_ref().map(|m| &m.value) == self.spec.map.as_ref().map(|m| &m.value);
         let reuse = if same_map { self.world.map.clone() } else { None };
@@ -183,7 +184,7 @@ impl Scenario {
         if let Some(o) = overrides {
             let mut merged = serde_json::to_value(&spec).unwrap_or_default();
             deep_merge(&mut merged, serde_json::to_value(o).unwrap_or_default());
-            spec = from_json_value(merged, "planner")?;
+            spec = from_json_schema(merged, "planner")?;
         }
         spec.resolve(self.world.diagonal())
     }

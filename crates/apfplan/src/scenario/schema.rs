@@ -3,6 +3,7 @@
 
 use crate::field::RepulsiveKind;
 use crate::planner::{LeaveRule, Placement, TurnSide};
+use crate::yaml::compact::{Kind, Schema, Val};
 use serde::{Deserialize, Serialize};
 use serde_saphyr::Spanned;
 
@@ -441,4 +442,166 @@ pub struct StallSpec {
     pub window: Option<u64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fraction: Option<f64>,
+}
+
+// The schema for the compact reader (crate::yaml::compact): the same fields, kinds and
+// defaults as the serde attributes above.
+crate::schema_struct!(ScenarioSpec {
+    version: u32 = (one()),
+    name: Option<String> = def,
+    description: Option<String> = def,
+    workspace: Option<WorkspaceSpec> = def,
+    robot: RobotSpec = req,
+    map: Option<Spanned<MapSpec>> = def,
+    time_step: Option<Spanned<f64>> = def,
+    planner: Option<PlannerSpec> = def,
+    obstacles: Vec<Spanned<ObstacleSpec>> = def,
+    benchmark: Option<BenchmarkSpec> = def,
+});
+crate::schema_struct!(BenchmarkSpec {
+    family: String = req,
+    seed: u64 = req,
+    index: u64 = req,
+    optimal_length: Option<f64> = def,
+    optimal_upper: Option<f64> = def,
+    params: Option<serde_json::Map<String, serde_json::Value>> = def,
+});
+crate::schema_struct!(MapSpec {
+    file: Option<String> = def,
+    rows: Option<Vec<String>> = def,
+    resolution: Option<f64> = def,
+    origin: Option<[f64; 2]> = def,
+    unknown: Option<UnknownCells> = def,
+});
+crate::schema_struct!(WorkspaceSpec {
+    bounds: Spanned<[[f64; 2]; 2]> = req,
+    walls: bool = def,
+});
+crate::schema_struct!(RobotSpec {
+    start: Spanned<[f64; 2]> = req,
+    goal: Spanned<[f64; 2]> = req,
+    radius: Option<Spanned<f64>> = def,
+    kinematics: Option<Spanned<KinematicsKind>> = def,
+    heading: Option<Spanned<f64>> = def,
+    max_speed: Option<Spanned<f64>> = def,
+    max_yaw_rate: Option<Spanned<f64>> = def,
+    max_accel: Option<Spanned<f64>> = def,
+    max_yaw_accel: Option<Spanned<f64>> = def,
+});
+crate::schema_struct!(ObstacleSpec {
+    shape: ShapeKind = req,
+    name: Option<String> = def,
+    center: Option<[f64; 2]> = def,
+    radius: Option<f64> = def,
+    size: Option<[f64; 2]> = def,
+    angle: Option<f64> = def,
+    vertices: Option<Vec<[f64; 2]>> = def,
+    motion: Option<MotionModelSpec> = def,
+});
+crate::schema_struct!(MotionModelSpec {
+    kind: MotionModelKind = req,
+    velocity: Option<[f64; 2]> = def,
+    bounce: Option<bool> = def,
+    points: Option<Vec<[f64; 2]>> = def,
+    speed: Option<f64> = def,
+    mode: Option<WaypointMode> = def,
+    center: Option<[f64; 2]> = def,
+    angular_speed: Option<f64> = def,
+    angular_velocity: Option<f64> = def,
+    samples: Option<Vec<Spanned<[f64; 3]>>> = def,
+    outside: Option<TrajectoryOutside> = def,
+});
+crate::schema_struct!(PlannerSpec {
+    preset: Option<String> = def,
+    step: Option<f64> = def,
+    max_steps: Option<u64> = def,
+    goal_tolerance: Option<f64> = def,
+    motion: Option<MotionSpec> = def,
+    attractive: Option<AttractiveSpec> = def,
+    repulsive: Option<RepulsiveSpec> = def,
+    goal_factor: Option<GoalFactorSpec> = def,
+    escape: Option<EscapeSpec> = def,
+    guide: Option<GuideSpec> = def,
+    smooth: Option<SmoothSpec> = def,
+    stall: Option<StallSpec> = def,
+});
+crate::schema_struct!(MotionSpec {
+    kind: Option<MotionKind> = def,
+    alpha: Option<f64> = def,
+});
+crate::schema_struct!(AttractiveSpec {
+    kind: Option<AttractiveKindSpec> = def,
+    gain: Option<f64> = def,
+    switch_distance: Option<f64> = def,
+});
+crate::schema_struct!(RepulsiveSpec {
+    kind: Option<RepulsiveKind> = def,
+    gain: Option<f64> = def,
+    influence: Option<f64> = def,
+    velocity_gain: Option<f64> = def,
+});
+crate::schema_struct!(GoalFactorSpec {
+    kind: Option<GoalFactorKindSpec> = def,
+    scale: Option<f64> = def,
+    exponent: Option<f64> = def,
+});
+crate::schema_struct!(EscapeSpec {
+    kind: Option<NameOrList> = def,
+    max_escapes: Option<u64> = def,
+    placement: Option<Placement> = def,
+    offset: Option<f64> = def,
+    lateral: Option<f64> = def,
+    gain: Option<f64> = def,
+    hold_steps: Option<u64> = def,
+    release_distance: Option<f64> = def,
+    clearance: Option<f64> = def,
+    leave: Option<LeaveRule> = def,
+    side: Option<TurnSide> = def,
+    lookahead: Option<f64> = def,
+    walk_steps: Option<u64> = def,
+    walk_growth: Option<f64> = def,
+    seed: Option<u64> = def,
+    obstacle_radius: Option<f64> = def,
+    obstacle_gain: Option<f64> = def,
+});
+crate::schema_struct!(GuideSpec {
+    lookahead: Option<f64> = def,
+});
+crate::schema_struct!(StallSpec {
+    force_threshold: Option<f64> = def,
+    window: Option<u64> = def,
+    fraction: Option<f64> = def,
+});
+crate::schema_enum!(UnknownCells, "UnknownCells" { Occupied = "occupied", Free = "free" });
+crate::schema_enum!(KinematicsKind, "KinematicsKind" { Holonomic = "holonomic", DiffDrive = "diff-drive" });
+crate::schema_enum!(ShapeKind, "ShapeKind" { Circle = "circle", Rectangle = "rectangle", Triangle = "triangle", Polygon = "polygon" });
+crate::schema_enum!(MotionModelKind, "MotionModelKind" { Linear = "linear", Waypoints = "waypoints", Orbit = "orbit", Spin = "spin", Trajectory = "trajectory" });
+crate::schema_enum!(TrajectoryOutside, "TrajectoryOutside" { Absent = "absent", Hold = "hold" });
+crate::schema_enum!(WaypointMode, "WaypointMode" { Loop = "loop", Pingpong = "pingpong" });
+crate::schema_enum!(MotionKind, "MotionKind" { Step = "step", Gradient = "gradient" });
+crate::schema_enum!(AttractiveKindSpec, "AttractiveKindSpec" { Quadratic = "quadratic", Conic = "conic" });
+crate::schema_enum!(GoalFactorKindSpec, "GoalFactorKindSpec" { None = "none", Exponential = "exponential", Power = "power" });
+crate::schema_enum!(RepulsiveKind, "RepulsiveKind" { Paper = "paper", Khatib = "khatib" });
+crate::schema_enum!(Placement, "Placement" { GoalOffset = "goal-offset", Lateral = "lateral" });
+crate::schema_enum!(LeaveRule, "LeaveRule" { Distance = "distance", Bug2 = "bug2" });
+crate::schema_enum!(TurnSide, "TurnSide" { Auto = "auto", Left = "left", Right = "right" });
+
+impl Schema for SmoothSpec {
+    const KIND: &'static Kind = &Kind::Smooth;
+    fn from_val(v: Val) -> Self {
+        match v {
+            Val::Bool(b) => SmoothSpec::On(b),
+            v => SmoothSpec::Margin(f64::from_val(v)),
+        }
+    }
+}
+
+impl Schema for NameOrList {
+    const KIND: &'static Kind = &Kind::NameOrList;
+    fn from_val(v: Val) -> Self {
+        match v {
+            Val::Str(s) => NameOrList::One(s),
+            v => NameOrList::Many(Vec::from_val(v)),
+        }
+    }
 }

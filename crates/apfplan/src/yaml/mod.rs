@@ -9,6 +9,8 @@
 //! events replayed from them. A breached limit is reported in apfplan's words ("scenario too
 //! large: 60000001 nodes, the limit is 50000000").
 
+pub mod compact;
+
 use serde::de::DeserializeOwned;
 use serde_saphyr::budget::BudgetBreach;
 
@@ -118,13 +120,9 @@ fn message_of(e: &serde_saphyr::Error) -> String {
     }
 }
 
-/// Deserialize YAML or JSON text into `T`, reporting the field path and line of an error.
-pub fn from_yaml_str<T: DeserializeOwned>(text: &str) -> Result<T, YamlError> {
-    if text.len() > MAX_TEXT_BYTES {
-        return Err(YamlError::new("", format!("scenario too large: {} of text, the limit is {}", bytes(text.len()), bytes(MAX_TEXT_BYTES)), 0));
-    }
-    let mut path = String::new();
-    let options = serde_saphyr::options! {
+/// The reader's options: no snippets, apfplan's limits.
+fn options() -> serde_saphyr::Options {
+    serde_saphyr::options! {
         with_snippet: false,
         budget: serde_saphyr::budget! {
             max_reader_input_bytes: Some(MAX_TEXT_BYTES),
@@ -139,8 +137,22 @@ pub fn from_yaml_str<T: DeserializeOwned>(text: &str) -> Result<T, YamlError> {
         alias_limits: serde_saphyr::alias_limits! {
             max_total_replayed_events: MAX_REPLAYED_EVENTS,
         },
-    };
-    let result = serde_saphyr::with_deserializer_from_str_with_options(text, options, |de| {
+    }
+}
+
+/// Text over [`MAX_TEXT_BYTES`].
+fn too_large(text: &str) -> Option<YamlError> {
+    (text.len() > MAX_TEXT_BYTES)
+        .then(|| YamlError::new("", format!("scenario too large: {} of text, the limit is {}", bytes(text.len()), bytes(MAX_TEXT_BYTES)), 0))
+}
+
+/// Deserialize YAML or JSON text into `T`, reporting the field path and line of an error.
+pub fn from_yaml_str<T: DeserializeOwned>(text: &str) -> Result<T, YamlError> {
+    if let Some(e) = too_large(text) {
+        return Err(e);
+    }
+    let mut path = String::new();
+    let result = serde_saphyr::with_deserializer_from_str_with_options(text, options(), |de| {
         serde_path_to_error::deserialize(de).map_err(|e| {
             path = e.path().to_string();
             e.into_inner()
@@ -152,19 +164,53 @@ pub fn from_yaml_str<T: DeserializeOwned>(text: &str) -> Result<T, YamlError> {
     })
 }
 
+/// [`from_yaml_str`] for a schema type (read through [`compact`]'s few visitors: the same
+/// values and errors, a fraction of the code).
+pub fn from_yaml_schema<T: compact::Schema>(text: &str) -> Result<T, YamlError> {
+    read_yaml(text, T::KIND).map(T::from_val)
+}
+
+fn read_yaml(text: &str, kind: &'static compact::Kind) -> Result<compact::Val, YamlError> {
+    if let Some(e) = too_large(text) {
+        return Err(e);
+    }
+    let mut path = String::new();
+    let result = serde_saphyr::with_deserializer_from_str_with_options(text, options(), |de| {
+        let track = compact::Track::default();
+        compact::read(kind, de, &track).inspect_err(|_| path = track.path())
+    });
+    result.map_err(|e| {
+        let line = e.location().map_or(0, |l| l.line());
+        YamlError::new(clean_path(&path), message_of(&e), line)
+    })
+}
+
+/// The path of a JSON value's error under `context`.
+fn json_path(path: &str, context: &str) -> String {
+    let p = clean_path(path);
+    let p = if p.is_empty() { ".".to_string() } else { p };
+    match (context.is_empty(), p.as_str()) {
+        (true, ".") => String::new(),
+        (true, _) => p.clone(),
+        (false, ".") => context.to_string(),
+        (false, _) => format!("{context}.{p}"),
+    }
+}
+
 /// Deserialize a JSON value into `T`, reporting the field path of an error.
 pub fn from_json_value<T: DeserializeOwned>(value: serde_json::Value, context: &str) -> Result<T, YamlError> {
-    serde_path_to_error::deserialize(value).map_err(|e| {
-        let p = clean_path(&e.path().to_string());
-        let p = if p.is_empty() { ".".to_string() } else { p };
-        let path = match (context.is_empty(), p.as_str()) {
-            (true, ".") => String::new(),
-            (true, _) => p.clone(),
-            (false, ".") => context.to_string(),
-            (false, _) => format!("{context}.{p}"),
-        };
-        YamlError::new(path, humanize_serde_message(&e.into_inner().to_string()), 0)
-    })
+    serde_path_to_error::deserialize(value)
+        .map_err(|e| YamlError::new(json_path(&e.path().to_string(), context), humanize_serde_message(&e.into_inner().to_string()), 0))
+}
+
+/// [`from_json_value`] for a schema type (see [`from_yaml_schema`]).
+pub fn from_json_schema<T: compact::Schema>(value: serde_json::Value, context: &str) -> Result<T, YamlError> {
+    read_json(value, T::KIND, context).map(T::from_val)
+}
+
+fn read_json(value: serde_json::Value, kind: &'static compact::Kind, context: &str) -> Result<compact::Val, YamlError> {
+    let track = compact::Track::default();
+    compact::read(kind, value, &track).map_err(|e| YamlError::new(json_path(&track.path(), context), humanize_serde_message(&e.to_string()), 0))
 }
 
 /// The user's view of a serde path: no `.value` of the span wrappers, nothing for the root
