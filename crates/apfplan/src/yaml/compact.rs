@@ -89,9 +89,10 @@ pub enum Val {
     /// A struct's fields, in declaration order.
     Fields(Vec<Val>),
     Variant(usize),
-    Spanned(Box<Val>, Location, Location),
-    Json(serde_json::Map<String, serde_json::Value>),
-    Value(serde_json::Value),
+    /// A value and its two locations (boxed: `Val` stays small).
+    Spanned(Box<(Val, Location, Location)>),
+    Json(Box<serde_json::Map<String, serde_json::Value>>),
+    Value(Box<serde_json::Value>),
     /// A mapping of [`Kind::Tree`]: its keys as text and their spanned nodes.
     Tree(Vec<(String, Val)>),
 }
@@ -194,7 +195,10 @@ impl<T: Schema> Schema for Spanned<T> {
     const KIND: &'static Kind = &Kind::Spanned(T::KIND);
     fn from_val(v: Val) -> Self {
         match v {
-            Val::Spanned(inner, referenced, defined) => Spanned::new(T::from_val(*inner), referenced, defined),
+            Val::Spanned(b) => {
+                let (inner, referenced, defined) = *b;
+                Spanned::new(T::from_val(inner), referenced, defined)
+            }
             v => bad(&v),
         }
     }
@@ -204,7 +208,7 @@ impl Schema for serde_json::Map<String, serde_json::Value> {
     const KIND: &'static Kind = &Kind::JsonMap;
     fn from_val(v: Val) -> Self {
         match v {
-            Val::Json(m) => m,
+            Val::Json(m) => *m,
             v => bad(&v),
         }
     }
@@ -214,7 +218,7 @@ impl Schema for serde_json::Value {
     const KIND: &'static Kind = &Kind::Json;
     fn from_val(v: Val) -> Self {
         match v {
-            Val::Value(x) => x,
+            Val::Value(x) => *x,
             v => bad(&v),
         }
     }
@@ -444,7 +448,7 @@ impl<'de> DeserializeSeed<'de> for Seed<'_> {
                 _ => Err(D::Error::custom("data did not match any variant of untagged enum Flag")),
             }),
             Kind::JsonMap => d.deserialize_map(JsonMapV { cx }),
-            Kind::Json => d.deserialize_any(JsonV { cx }).map(Val::Value),
+            Kind::Json => d.deserialize_any(JsonV { cx }).map(|v| Val::Value(Box::new(v))),
             Kind::Tree => d.deserialize_any(TreeV { cx }),
         };
         r.map_err(|e| self.track.trigger(self.chain, e))
@@ -825,7 +829,7 @@ impl ReprV<'_> {
         // The value itself is not tracked: its errors are the Spanned's.
         Seed { kind: self.kind, chain: self.cx.chain, track: self.cx.track, prepended: false }
             .deserialize(d)
-            .map(|v| Val::Spanned(Box::new(v), Location::UNKNOWN, Location::UNKNOWN))
+            .map(|v| Val::Spanned(Box::new((v, Location::UNKNOWN, Location::UNKNOWN))))
     }
 }
 
@@ -946,7 +950,7 @@ impl<'de> Visitor<'de> for ReprV<'_> {
             let (kind, cx) = (self.kind, self.cx);
             return Seed { kind, chain: cx.chain, track: cx.track, prepended: true }
                 .deserialize(de::value::MapAccessDeserializer::new(Prepend { first_key: Some(first_key), tail: map }))
-                .map(|v| Val::Spanned(Box::new(v), Location::UNKNOWN, Location::UNKNOWN));
+                .map(|v| Val::Spanned(Box::new((v, Location::UNKNOWN, Location::UNKNOWN))));
         }
         next_plain::<A, IgnoredAny>(&mut map, cx, key)?;
         let mut value = None;
@@ -986,7 +990,7 @@ impl<'de> Visitor<'de> for ReprV<'_> {
         let value = value.ok_or_else(|| A::Error::missing_field("value"))?;
         let referenced = referenced.ok_or_else(|| A::Error::missing_field("referenced"))?;
         let defined = defined.ok_or_else(|| A::Error::missing_field("defined"))?;
-        Ok(Val::Spanned(Box::new(value), referenced, defined))
+        Ok(Val::Spanned(Box::new((value, referenced, defined))))
     }
 
     plain!(visit_bool: bool, visit_i8: i8, visit_i16: i16, visit_i32: i32, visit_i64: i64, visit_u8: u8, visit_u16: u16, visit_u32: u32, visit_u64: u64, visit_f32: f32, visit_f64: f64, visit_char: char, visit_string: String);
@@ -1141,7 +1145,7 @@ impl<'de> Visitor<'de> for JsonMapV<'_> {
         f.write_str("a map")
     }
     fn visit_unit<E: de::Error>(self) -> Result<Val, E> {
-        Ok(Val::Json(serde_json::Map::new()))
+        Ok(Val::Json(Box::default()))
     }
     fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Val, A::Error> {
         let cx = self.cx;
@@ -1153,7 +1157,7 @@ impl<'de> Visitor<'de> for JsonMapV<'_> {
             let v = map.next_value_seed(JsonSeed { cx: Ctx { chain: &chain, track: cx.track } }).map_err(|e| cx.track.trigger(cx.chain, e))?;
             values.insert(k, v);
         }
-        Ok(Val::Json(values))
+        Ok(Val::Json(Box::new(values)))
     }
 }
 
