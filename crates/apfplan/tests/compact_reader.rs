@@ -115,9 +115,12 @@ fn every_one_value_mutation_of_the_scenes_reads_the_same() {
     for (name, text) in scenes() {
         assert!(same_yaml(&text) || name.contains("worlds") || name.ends_with("office.yaml"), "{name} reads");
         let lines: Vec<&str> = text.lines().collect();
-        // At most about 60 lines per scene (the crowds have hundreds of obstacles alike).
-        let stride = lines.len().div_ceil(60);
-        for (i, line) in lines.iter().enumerate().step_by(stride) {
+        if lines.len() > 200 {
+            // The crowd (a thousand obstacles alike): read whole only, its mutations cost
+            // minutes in a debug build and add nothing the small scenes do not have.
+            continue;
+        }
+        for (i, line) in lines.iter().enumerate() {
             let Some(colon) = line.find(": ").or_else(|| line.ends_with(':').then(|| line.len() - 1)) else { continue };
             let (head, _) = line.split_at(colon);
             for token in TOKENS {
@@ -236,12 +239,13 @@ fn every_one_value_mutation_of_the_scenes_as_json_reads_the_same() {
         let Ok(spec) = from_yaml_str::<ScenarioSpec>(&text) else { continue };
         let v = serde_json::to_value(&spec).unwrap();
         same_json(&v);
+        if text.lines().count() > 200 {
+            continue; // the crowd: whole only (as above)
+        }
         let mut out = Vec::new();
         mutations(&v, &with, &mut out);
         assert!(!out.is_empty(), "{name}");
-        // At most about 1500 per scene (the crowds have hundreds of obstacles alike).
-        let stride = out.len().div_ceil(1500);
-        for m in out.iter().step_by(stride) {
+        for m in &out {
             same_json(m);
             cases += 1;
         }
