@@ -132,8 +132,11 @@ fn the_field_among_binned_moving_obstacles_is_the_plain_loops() {
             assert!(close(a.clearance, b.clearance), "{what}");
             assert!(a.nearest == b.nearest || close(a.clearance, b.clearance), "{what}");
         }
+        // Linear motions need a window every few dozen steps (and one after each jump); a
+        // world of supported motions alone (orbits, waypoints, trajectories) needs one.
         let (windows, queries) = binned.windows();
-        assert!(windows >= 2 && queries >= 250 && windows * 10 < queries, "kinds {kinds:?}: {windows} windows for {queries} queries");
+        let linear = kinds.iter().any(|&k| k == 0 || k == 5);
+        assert!(queries >= 250 && windows * 10 < queries && (windows >= 2 || !linear) && windows >= 1, "kinds {kinds:?}: {windows} windows for {queries} queries");
         assert_eq!(plain.windows(), (0, 0));
     }
 }

@@ -4,8 +4,9 @@
 //! trajectory's samples). A query whose times lie in the window then needs only the moving
 //! obstacles of the cells it meets, as the static ones come from the spatial index. The pose
 //! cache keeps one and builds the next when a query leaves the window; the window is as long
-//! as the typical moving obstacle takes to cross about one cell, so a planner stepping
-//! forward rebuilds it every few dozen steps.
+//! as the typical moving obstacle without a support (a linear motion) takes to cross about one
+//! cell, so a planner stepping forward rebuilds it every few dozen steps — never when every
+//! motion has a support (orbits, waypoints, trajectories: their boxes hold for all time).
 
 use super::spatial_index::{cell_side, median};
 use super::{Candidates, SpatialIndex, World};
@@ -33,7 +34,10 @@ impl MovingIndex {
         // about one such cell in a window.
         let rest: Vec<(Vec2, Vec2)> = ids.iter().map(|&i| world.obstacles[i].aabb()).collect();
         let cell = cell_side(&rest, world.hi - world.lo);
-        let speeds = ids.iter().filter_map(|&i| world.motion(i)).map(|m| m.max_point_speed).filter(|&v| v > 0.0).collect::<Vec<_>>();
+        // Only the obstacles that nothing else bounds count: one whose motion has a support
+        // (an orbit, waypoints, a trajectory) is held by it at every time, however fast.
+        let speeds =
+            ids.iter().filter_map(|&i| world.motion(i)).filter(|m| m.support().is_none()).map(|m| m.max_point_speed).filter(|&v| v > 0.0).collect::<Vec<_>>();
         let speed = median(speeds);
         let window = if speed > 0.0 && cell > 0.0 { cell / speed } else { f64::INFINITY };
         let (lo, hi) = if window.is_finite() { (t - 0.1 * window, t + 0.9 * window) } else { (f64::NEG_INFINITY, f64::INFINITY) };
