@@ -136,7 +136,10 @@ fn the_field_among_binned_moving_obstacles_is_the_plain_loops() {
         // world of supported motions alone (orbits, waypoints, trajectories) needs one.
         let (windows, queries) = binned.windows();
         let linear = kinds.iter().any(|&k| k == 0 || k == 5);
-        assert!(queries >= 250 && windows * 10 < queries && (windows >= 2 || !linear) && windows >= 1, "kinds {kinds:?}: {windows} windows for {queries} queries");
+        assert!(
+            queries >= 250 && windows * 10 < queries && (windows >= 2 || !linear) && windows >= 1,
+            "kinds {kinds:?}: {windows} windows for {queries} queries"
+        );
         assert_eq!(plain.windows(), (0, 0));
     }
 }
