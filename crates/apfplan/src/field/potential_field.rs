@@ -275,13 +275,24 @@ fn stale_lower_bound(world: &World, poses: &PoseCache, i: usize, p: Vec2, time: 
     }
 }
 
+/// The clearance of a disc of radius `radius` at `p` to the repelling walls (+∞ without them),
+/// the cutoff the outward searches start from.
+#[inline(always)]
+fn wall_clearance(world: &World, p: Vec2, radius: f64) -> f64 {
+    if world.walls {
+        world.wall_distances(p).iter().fold(f64::INFINITY, |m, w| m.min(w.0 - radius))
+    } else {
+        f64::INFINITY
+    }
+}
+
 /// Nothing within influence: the nearest static obstacle beyond the box of reach `reach`
 /// (walls that are nearer cut the search short; they win the report then).
 #[inline(always)]
 fn nearest_beyond(sum: &mut Sum, world: &World, ix: &SpatialIndex, reach: f64) {
     let (p, radius) = (sum.p, sum.radius);
     let (mut clearance, mut nearest) = (sum.clearance, sum.nearest);
-    let wall = if world.walls { world.wall_distances(p).iter().fold(f64::INFINITY, |m, w| m.min(w.0 - radius)) } else { f64::INFINITY };
+    let wall = wall_clearance(world, p, radius);
     let lo = p - Vec2::new(reach, reach);
     let hi = p + Vec2::new(reach, reach);
     ix.expand(lo, hi, true, clearance.min(wall) + radius - reach, |i| {
@@ -313,7 +324,7 @@ fn nearest_moving_beyond(
     (p, radius, reach, time): (Vec2, f64, f64, f64),
     (mut clearance, mut nearest): (f64, Option<usize>),
 ) -> (f64, Option<usize>) {
-    let wall = if world.walls { world.wall_distances(p).iter().fold(f64::INFINITY, |m, w| m.min(w.0 - radius)) } else { f64::INFINITY };
+    let wall = wall_clearance(world, p, radius);
     let lo = p - Vec2::new(reach, reach);
     let hi = p + Vec2::new(reach, reach);
     grid.expand(lo, hi, true, clearance.min(wall) + radius - reach, |i| {
