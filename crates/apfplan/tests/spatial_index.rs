@@ -106,7 +106,13 @@ proptest! {
         prop_assert!(plain.spatial_index().is_none());
         let fp = params(influence, 0.0, khatib);
         let goal = v(480.0, 470.0);
-        for p in points(&w, seed, 60) {
+        // The least clearance along a walk (Lipschitz skips) is the plain minimum's number.
+        let pts = points(&w, seed, 60);
+        let walk: Vec<Vec2> = pts.windows(2).take(8).flat_map(|s| (0..400).map(move |k| s[0] + (s[1] - s[0]) * (k as f64 / 400.0))).collect();
+        let plain_least = walk.iter().map(|&q| plain.reported_clearance(q, radius)).fold(f64::INFINITY, f64::min);
+        prop_assert_eq!(w.least_reported_clearance(&walk, radius).to_bits(), plain_least.to_bits());
+        prop_assert_eq!(plain.least_reported_clearance(&walk, radius).to_bits(), plain_least.to_bits());
+        for p in pts {
             let (a, b) = (evaluate_field(&fp, &w, radius, goal, p, &FieldTerms::NONE), evaluate_field(&fp, &plain, radius, goal, p, &FieldTerms::NONE));
             prop_assert_eq!(bits(&a), bits(&b), "field at {:?}", p);
             prop_assert_eq!(w.clearance(p, radius), plain.clearance(p, radius));
@@ -114,6 +120,13 @@ proptest! {
             prop_assert_eq!(w.reported_clearance(p, radius).to_bits(), plain.reported_clearance(p, radius).to_bits());
             let q = p + Vec2::new(3.0, -1.5).rotated(p.x);
             prop_assert_eq!(w.segment_clearance(p, q, radius, &[]).to_bits(), plain.segment_clearance(p, q, radius, &[]).to_bits());
+            // The early-exit test agrees with the clearance, indexed or not, short or long.
+            let far = p + Vec2::new(37.0, 21.0).rotated(p.y);
+            for end in [q, far] {
+                let clear = plain.segment_clearance(p, end, radius, &[]) > 0.0;
+                prop_assert_eq!(w.segment_is_clear(p, end, radius), clear, "segment {:?} -> {:?}", p, end);
+                prop_assert_eq!(plain.segment_is_clear(p, end, radius), clear, "segment {:?} -> {:?}", p, end);
+            }
             prop_assert_eq!(w.swept_contact(p, q, radius), plain.swept_contact(p, q, radius));
             let c = w.clearance(p, radius).0;
             let mut pc = PoseCache::at(&w, 0.0);

@@ -62,7 +62,7 @@ fn smoothed(world: &World, radius: f64, params: &PlannerParams, mut result: Plan
     if let (Some(margin), Status::Reached, true) = (params.smooth, result.status, result.headings.is_empty()) {
         if let Some(path) = smooth(world, &result.path, radius, margin, params.step) {
             result.steps = path.len() - 1;
-            result.min_clearance = path.iter().map(|&q| world.reported_clearance(q, radius)).fold(f64::INFINITY, f64::min);
+            result.min_clearance = world.least_reported_clearance(&path, radius);
             result.path_length = path_length(&path);
             result.path = path;
             result.smoothed = true;

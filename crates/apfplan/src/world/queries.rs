@@ -4,7 +4,7 @@
 //! their own variants.
 
 use super::{Pose, World};
-use crate::geometry::{distance_segment_shape, Vec2};
+use crate::geometry::{distance_point_segment, distance_segment_shape, Vec2};
 
 /// What is nearest to a point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -103,10 +103,31 @@ impl World {
     }
 
     /// Whether a disc of radius `r` moves from `a` to `b` in a straight line without touching
-    /// anything at rest (obstacles, map, bounds).
-    #[inline]
+    /// anything at rest (obstacles, map, bounds): `segment_clearance(a, b, r, &[]) > 0`, but
+    /// only the obstacles within `r` of the segment are searched, and the first one touched
+    /// ends the search (the shortcuts and the tightening of the smoothing stage, the theta*
+    /// line of sight).
     pub fn segment_is_clear(&self, a: Vec2, b: Vec2, r: f64) -> bool {
-        self.segment_clearance(a, b, r, &[]) > 0.0
+        let (lo, hi) = (self.lo, self.hi);
+        let bounds = [a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y, b.x - lo.x, hi.x - b.x, b.y - lo.y, hi.y - b.y].into_iter().fold(f64::INFINITY, f64::min);
+        if bounds - r <= 0.0 {
+            return false;
+        }
+        // Whether obstacle `i` at rest touches the swept disc: its bounding circle first (with
+        // a slack far above rounding, so that only shapes clearly out of reach are skipped).
+        let touches = |i: usize| {
+            let ob = &self.obstacles[i];
+            let c = ob.bound_center();
+            let slack = 1e-9 * (1.0 + c.x.abs().max(c.y.abs()) + ob.bound_radius() + r);
+            distance_point_segment(c, a, b) - ob.bound_radius() - r <= slack && distance_segment_shape(a, b, ob) - r <= 0.0
+        };
+        let obstacles_clear = match self.spatial_index() {
+            None => !(0..self.obstacles.len()).any(touches),
+            Some(ix) => ix.moving().iter().all(|&i| !touches(i as usize)) && ix.segment_candidates(a, b, r, |i| !touches(i as usize)),
+        };
+        obstacles_clear
+            && self.points.as_ref().is_none_or(|p| p.segment_distance(a, b) - r > 0.0)
+            && self.map.as_ref().is_none_or(|m| m.segment_distance(a, b) - r > 0.0)
     }
 
     /// The clearance the planner reports at `p` for obstacles at rest: obstacles and the map,
@@ -118,5 +139,27 @@ impl World {
         } else {
             c
         }
+    }
+
+    /// The least [`World::reported_clearance`] over `points`: the plain minimum's number, with
+    /// the points that cannot lower it skipped. Without a map the clearance is 1-Lipschitz (the
+    /// distances to shapes, points and bounds are), so a point within `c - best` of one whose
+    /// clearance is `c` is not below `best`; the skip keeps a slack far above rounding. A map's
+    /// interpolated distance is not 1-Lipschitz: with one, every point is evaluated.
+    pub fn least_reported_clearance(&self, points: &[Vec2], r: f64) -> f64 {
+        let mut best = f64::INFINITY;
+        let mut anchor: Option<(Vec2, f64)> = None;
+        for &q in points {
+            if let (None, Some((p, c))) = (&self.map, anchor) {
+                let slack = 1e-9 * (1.0 + q.x.abs().max(q.y.abs()) + c.abs());
+                if c - p.distance(q) - best > slack {
+                    continue;
+                }
+            }
+            let c = self.reported_clearance(q, r);
+            best = best.min(c);
+            anchor = Some((q, c));
+        }
+        best
     }
 }
