@@ -61,6 +61,17 @@ fn main() {
             let r = plan(&problem);
             times.push(t.elapsed().as_secs_f64() * 1e3);
             let opt = sc.spec.benchmark.as_ref().and_then(|b| b.optimal_length).unwrap_or(f64::NAN);
+            if std::env::var_os("VERBOSE").is_some() {
+                let ms = times.last().copied().unwrap_or(f64::NAN);
+                println!(
+                    "  {} {} {} obstacles {} steps {} {ms:.3} ms",
+                    sc.spec.name.as_deref().unwrap_or("?"),
+                    preset.name(),
+                    r.status.as_str(),
+                    sc.world.obstacles.len(),
+                    r.steps
+                );
+            }
             match r.status {
                 Status::Reached => {
                     reached += 1;

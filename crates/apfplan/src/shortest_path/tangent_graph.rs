@@ -16,7 +16,7 @@
 //! replaced by the tangent polygon around them (points at `R / cos(h/2)`), which is what is
 //! tested.
 
-use crate::geometry::{distance_segment_shape, Shape, Vec2};
+use crate::geometry::{distance_point_segment, distance_segment_shape, Shape, Vec2};
 use crate::world::{SpatialIndex, World};
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashSet};
@@ -180,12 +180,14 @@ struct Clear<'a> {
     /// Obstacles already tested by the current query (`stamp[o] == tick`).
     stamp: Vec<u32>,
     tick: u32,
+    /// Scratch: the obstacles near a circle.
+    near: Vec<u32>,
 }
 
 impl<'a> Clear<'a> {
     fn new(world: &'a World, r: f64) -> Self {
         let inner = (world.lo + Vec2::new(r, r), world.hi - Vec2::new(r, r));
-        Clear { world, index: world.spatial_index(), r, inner, stamp: vec![0; world.obstacles.len()], tick: 0 }
+        Clear { world, index: world.spatial_index(), r, inner, stamp: vec![0; world.obstacles.len()], tick: 0, near: Vec::new() }
     }
 
     fn inside(&self, p: Vec2) -> bool {
@@ -196,13 +198,62 @@ impl<'a> Clear<'a> {
     /// Whether the disc at `p` is clear of every obstacle and inside the workspace.
     fn point(&mut self, p: Vec2) -> bool {
         let r = self.r;
-        self.inside(p) && self.none_near(p, p, |s| s.distance(p).0 <= r)
+        self.inside(p) && self.none_near(p, p, |s| point_hits(s, p, r))
     }
 
     /// Whether the disc moving from `a` to `b` in a straight line touches nothing.
     fn segment(&mut self, a: Vec2, b: Vec2) -> bool {
         let r = self.r;
-        self.inside(a) && self.inside(b) && self.none_near(a, b, |s| distance_segment_shape(a, b, s) <= r)
+        self.inside(a) && self.inside(b) && self.none_near(a, b, |s| segment_hits(s, a, b, r))
+    }
+
+    /// Whether any of the points `c + u·rad` (for `u` in `dirs`) passes [`Clear::point`]: the
+    /// same tests, against the obstacles near the circle gathered once (every obstacle within
+    /// `r` of one of the points is within `rad + r` of `c`), the one that covered the last
+    /// point tested first (neighbouring points are mostly covered by the same obstacle).
+    fn any_on_circle(&mut self, c: Vec2, rad: f64, dirs: &[Vec2]) -> bool {
+        let (r, shapes) = (self.r, &self.world.obstacles);
+        let mut near = std::mem::take(&mut self.near);
+        near.clear();
+        match self.index {
+            None => near.extend(0..shapes.len() as u32),
+            Some(ix) => {
+                self.tick = self.tick.wrapping_add(1);
+                if self.tick == 0 {
+                    self.stamp.iter_mut().for_each(|s| *s = 0);
+                    self.tick = 1;
+                }
+                let (stamp, tick) = (&mut self.stamp, self.tick);
+                near.extend_from_slice(ix.moving());
+                ix.segment_candidates(c, c, rad + r, |o| {
+                    if stamp[o as usize] != tick {
+                        stamp[o as usize] = tick;
+                        near.push(o);
+                    }
+                    true
+                });
+            }
+        }
+        let mut last = 0;
+        let found = dirs.iter().any(|&u| {
+            let p = c + u * rad;
+            if !self.inside(p) {
+                return false;
+            }
+            let covers = |o: u32| point_hits(&shapes[o as usize], p, r);
+            if near.get(last).is_some_and(|&o| covers(o)) {
+                return false;
+            }
+            match near.iter().position(|&o| covers(o)) {
+                Some(k) => {
+                    last = k;
+                    false
+                }
+                None => true,
+            }
+        });
+        self.near = near;
+        found
     }
 
     /// Whether no obstacle within `r` of the segment `[a, b]` is `hit` (each tested once).
@@ -229,6 +280,31 @@ impl<'a> Clear<'a> {
     }
 }
 
+/// Whether the disc of radius `r > 0` at `p` touches `s` (`s.distance(p).0 <= r`; a circle's
+/// distance without its nearest point, the same number).
+#[inline]
+fn point_hits(s: &Shape, p: Vec2, r: f64) -> bool {
+    match s {
+        Shape::Circle(_) => s.distance_lower_bound(p) <= r,
+        Shape::Polygon(_) => s.distance(p).0 <= r,
+    }
+}
+
+/// Whether the disc of radius `r > 0` swept from `a` to `b` touches `s`
+/// (`distance_segment_shape(a, b, s) <= r`): a circle by its centre's distance to the segment
+/// (the same test: with an end inside, that distance is within rounding of at most the
+/// circle's radius, below it plus `r`); a polygon after its bounding circle (with a slack far
+/// above rounding).
+#[inline]
+fn segment_hits(s: &Shape, a: Vec2, b: Vec2, r: f64) -> bool {
+    let (c, rad) = (s.bound_center(), s.bound_radius());
+    let reach = distance_point_segment(c, a, b) - rad;
+    match s {
+        Shape::Circle(_) => reach <= r,
+        Shape::Polygon(_) => reach - r <= 1e-9 * (1.0 + c.x.abs().max(c.y.abs()) + rad + r) && distance_segment_shape(a, b, s) <= r,
+    }
+}
+
 /// The circles of the search and the Yao-graph candidates among them.
 struct Circles {
     discs: Vec<Disc>,
@@ -242,7 +318,7 @@ impl Circles {
         // The 32 directions around a circle, once (the same numbers as per circle).
         let dirs: [Vec2; 32] = std::array::from_fn(|k| Vec2::new((k as f64 * TAU / 32.0).cos(), (k as f64 * TAU / 32.0).sin()));
         for s in &world.obstacles {
-            discs.extend(discs_of(s, rr).filter(|d| d.r <= 0.0 || dirs.iter().any(|&u| clear.point(d.c + u * d.r))));
+            discs.extend(discs_of(s, rr).filter(|d| d.r <= 0.0 || clear.any_on_circle(d.c, d.r, &dirs)));
         }
         Circles { discs }
     }
@@ -639,6 +715,43 @@ mod tests {
                 assert_eq!(sector_of(w), sector_atan2(w), "{w:?}");
             }
         }
+    }
+
+    /// The search's touch tests against the distances they stand for: a circle and a concave
+    /// polygon, discs and swept discs of every size around them, ends inside, outside and on
+    /// the boundary's neighbourhood.
+    #[test]
+    fn touch_tests_equal_the_distances() {
+        use super::{point_hits, segment_hits};
+        use crate::geometry::{distance_segment_shape, Circle, Polygon, Shape};
+        let shapes = [
+            Shape::Circle(Circle { center: Vec2::new(3.0, -2.0), radius: 1.5 }),
+            Shape::Polygon(Polygon::new(vec![Vec2::new(0.0, 0.0), Vec2::new(4.0, 0.0), Vec2::new(4.0, 3.0), Vec2::new(2.0, 1.0), Vec2::new(0.0, 3.0)])),
+        ];
+        let mut state = 0x9e3779b97f4a7c15u64;
+        let mut unit = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut hits, mut misses) = (0, 0);
+        for s in &shapes {
+            for _ in 0..20_000 {
+                let r = 1e-6 + 2.0 * unit();
+                let a = Vec2::new(-4.0 + 12.0 * unit(), -6.0 + 12.0 * unit());
+                let b = if unit() < 0.2 { a } else { Vec2::new(-4.0 + 12.0 * unit(), -6.0 + 12.0 * unit()) };
+                assert_eq!(point_hits(s, a, r), s.distance(a).0 <= r, "{s:?} {a:?} {r}");
+                let hit = distance_segment_shape(a, b, s) <= r;
+                assert_eq!(segment_hits(s, a, b, r), hit, "{s:?} {a:?} {b:?} {r}");
+                if hit {
+                    hits += 1;
+                } else {
+                    misses += 1;
+                }
+            }
+        }
+        assert!(hits > 5_000 && misses > 5_000, "{hits} hits, {misses} misses");
     }
 
     proptest! {

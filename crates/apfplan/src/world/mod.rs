@@ -15,7 +15,7 @@ pub use motion::{ObstacleMotion, Path};
 pub use moving_index::{MovingIndex, MIN_MOVING_INDEXED};
 pub use point_cloud::PointCloud;
 pub use pose_cache::PoseCache;
-pub use queries::Nearest;
+pub use queries::{LeastClearance, Nearest};
 pub use raycast::{ray_shape, MAP_EPSILON, MAP_MARCHES};
 pub use spatial_index::{Candidates, SpatialIndex, MAX_CELLS_PER_OBSTACLE, MIN_INDEXED};
 pub use swept::{MAX_EVALUATIONS, TOLERANCE};

@@ -141,25 +141,54 @@ impl World {
         }
     }
 
-    /// The least [`World::reported_clearance`] over `points`: the plain minimum's number, with
-    /// the points that cannot lower it skipped. Without a map the clearance is 1-Lipschitz (the
-    /// distances to shapes, points and bounds are), so a point within `c - best` of one whose
-    /// clearance is `c` is not below `best`; the skip keeps a slack far above rounding. A map's
-    /// interpolated distance is not 1-Lipschitz: with one, every point is evaluated.
+    /// The least [`World::reported_clearance`] over `points` (see [`LeastClearance`]).
     pub fn least_reported_clearance(&self, points: &[Vec2], r: f64) -> f64 {
-        let mut best = f64::INFINITY;
-        let mut anchor: Option<(Vec2, f64)> = None;
-        for &q in points {
-            if let (None, Some((p, c))) = (&self.map, anchor) {
-                let slack = 1e-9 * (1.0 + q.x.abs().max(q.y.abs()) + c.abs());
-                if c - p.distance(q) - best > slack {
-                    continue;
-                }
+        let mut least = LeastClearance::new();
+        points.iter().for_each(|&q| least.add(self, q, r));
+        least.value()
+    }
+}
+
+/// The least [`World::reported_clearance`] of the points added so far: the plain minimum's
+/// number, with the points that cannot lower it skipped. Without a map the clearance is
+/// 1-Lipschitz (the distances to shapes, points and bounds are), so a point within `c − least`
+/// of one whose clearance is `c` is not below `least`; the skip keeps a slack far above
+/// rounding. A map's interpolated distance is not 1-Lipschitz: with one, every point is
+/// evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct LeastClearance {
+    least: f64,
+    /// The last point evaluated and its clearance.
+    anchor: Option<(Vec2, f64)>,
+}
+
+impl Default for LeastClearance {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl LeastClearance {
+    /// Nothing added (+∞).
+    pub fn new() -> Self {
+        LeastClearance { least: f64::INFINITY, anchor: None }
+    }
+
+    /// Add the point `q` for a robot of radius `r` in `world`.
+    pub fn add(&mut self, world: &World, q: Vec2, r: f64) {
+        if let (None, Some((p, c))) = (&world.map, self.anchor) {
+            let slack = 1e-9 * (1.0 + q.x.abs().max(q.y.abs()) + c.abs());
+            if c - p.distance(q) - self.least > slack {
+                return;
             }
-            let c = self.reported_clearance(q, r);
-            best = best.min(c);
-            anchor = Some((q, c));
         }
-        best
+        let c = world.reported_clearance(q, r);
+        self.least = self.least.min(c);
+        self.anchor = Some((q, c));
+    }
+
+    /// The least clearance added (+∞ when none).
+    pub fn value(&self) -> f64 {
+        self.least
     }
 }

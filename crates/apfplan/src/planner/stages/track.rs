@@ -18,7 +18,7 @@ use crate::field::{evaluate_field_at, FieldParams, FieldTerms};
 use crate::geometry::Vec2;
 use crate::metrics::path_length;
 use crate::planner::{PlanResult, PlannerParams, StallDetector, Status};
-use crate::world::{PoseCache, World};
+use crate::world::{LeastClearance, PoseCache, World};
 
 /// Replans from the current pose before the tracker gives the field up for good.
 const MAX_REPLANS: usize = 3;
@@ -41,7 +41,7 @@ struct Tracker<'a> {
     path: Vec<Vec2>,
     /// Length of `path`.
     walked: f64,
-    min_clearance: f64,
+    min_clearance: LeastClearance,
 }
 
 impl Tracker<'_> {
@@ -77,7 +77,7 @@ impl Tracker<'_> {
     }
 
     fn push(&mut self, q: Vec2) {
-        self.min_clearance = self.min_clearance.min(self.world.reported_clearance(q, self.radius));
+        self.min_clearance.add(self.world, q, self.radius);
         self.walked += self.p().distance(q);
         self.path.push(q);
     }
@@ -89,7 +89,7 @@ impl Tracker<'_> {
             path_length: path_length(&self.path),
             final_goal_distance: self.p().distance(self.goal),
             steps: self.path.len() - 1,
-            min_clearance: self.min_clearance,
+            min_clearance: self.min_clearance.value(),
             time_step: self.world.time_step,
             escapes: Vec::new(),
             collision: None,
@@ -137,7 +137,11 @@ pub fn track(
     route: Vec<Vec2>,
     replan: impl Fn(Vec2) -> Option<Vec<Vec2>>,
 ) -> PlanResult {
-    let fresh = || Tracker { world, goal, radius, params, path: vec![start], walked: 0.0, min_clearance: world.reported_clearance(start, radius) };
+    let fresh = || {
+        let mut min_clearance = LeastClearance::new();
+        min_clearance.add(world, start, radius);
+        Tracker { world, goal, radius, params, path: vec![start], walked: 0.0, min_clearance }
+    };
     let mut t = fresh();
     let mut run = Pursuit::new(world, radius, params, route);
     let status = loop {
