@@ -123,7 +123,7 @@ impl CoreScenario {
         names: Vec<(usize, String)>,
         base_dir: Option<&str>,
     ) -> PyResult<Self> {
-        let spec = apfplan::scenario::from_yaml_str(header).map_err(err)?;
+        let spec: apfplan::scenario::ScenarioSpec = apfplan::scenario::from_yaml_schema(header).map_err(err)?;
         let cols = |a: &PyReadonlyArray2<'_, f64>, n: usize, what: &str| -> PyResult<Vec<f64>> {
             let v = a.as_array();
             if v.ncols() != n && v.nrows() > 0 {
@@ -250,7 +250,7 @@ fn overrides_spec(overrides: Option<&str>) -> PyResult<Option<PlannerSpec>> {
         None => Ok(None),
         Some(text) => {
             let value: serde_json::Value = serde_json::from_str(text).map_err(|e| bad(format!("planner overrides: {e}")))?;
-            Ok(Some(apfplan::scenario::from_json_value(value, "planner").map_err(err)?))
+            Ok(Some(apfplan::scenario::from_json_schema(value, "planner").map_err(err)?))
         }
     }
 }

@@ -190,3 +190,62 @@ proptest! {
         }
     }
 }
+
+/// The windows lie on a lattice of times and the world keeps those built: the same time, or
+/// another time of the same window, gives the window already built; a clone starts without
+/// them (a clone whose motions are replaced bins its own); the field over a walk is the same
+/// with the kept windows, with fresh ones (a new world) and unbinned.
+#[test]
+fn a_world_keeps_its_windows_and_its_clones_do_not_share_them() {
+    let w = world(MIN_MOVING_INDEXED * 2, &[0], 3);
+    let moving: Vec<u32> = (0..w.obstacles.len() as u32).collect();
+    let a = MovingIndex::build(&w, &moving, 1.0);
+    assert!(a.covers(1.0, 1.0));
+    assert!(std::sync::Arc::ptr_eq(&a, &MovingIndex::build(&w, &moving, 1.0)));
+    // Another time of the same lattice window (k = ⌊t / stride⌋ equal): the same window.
+    assert!(std::sync::Arc::ptr_eq(&a, &MovingIndex::build(&w, &moving, 1.0 + 1e-9)));
+    let mut spun = w.clone();
+    spun.motions = w
+        .obstacles
+        .iter()
+        .map(|s| {
+            Some(ObstacleMotion::new(
+                Path::Linear { velocity: v(1.5, -0.5), bounce: true },
+                1.2,
+                s.bound_center(),
+                s.bound_radius(),
+                v(1.0, 1.0),
+                v(199.0, 199.0),
+            ))
+        })
+        .collect();
+    let b = MovingIndex::build(&spun, &moving, 1.0);
+    assert!(!std::sync::Arc::ptr_eq(&a, &b));
+    // The spinning clone's windows hold its own obstacles (the original's would not).
+    for j in 0..200 {
+        let t = 1.0 + j as f64 * 0.05;
+        if !b.covers(t, t) {
+            break;
+        }
+        for (i, shape) in spun.shapes_at(t).iter().enumerate() {
+            let (lo, hi) = shape.aabb();
+            let mut c = Candidates::default();
+            assert!(b.box_candidates(lo, hi, &mut c).is_none_or(|s| s.contains(&(i as u32))), "obstacle {i} at t = {t}");
+        }
+    }
+    let params = Preset::Paper.params(w.diagonal()).field;
+    let walk = |w: &World, unbinned: bool| -> Vec<u64> {
+        let mut poses = if unbinned { PoseCache::at(w, 0.0).unbinned() } else { PoseCache::at(w, 0.0) };
+        (0..300)
+            .map(|k| {
+                let p = v(10.0 + 0.6 * k as f64 % 180.0, 10.0 + 0.45 * k as f64 % 180.0);
+                evaluate_field_at(&params, w, &mut poses, 0.3 * k as f64, 0.5, v(190.0, 190.0), p, &FieldTerms::NONE).potential.to_bits()
+            })
+            .collect()
+    };
+    let (first, again) = (walk(&w, false), walk(&w, false));
+    assert_eq!(first, again, "the kept windows give the same field");
+    assert_eq!(first, walk(&w.clone(), false), "a fresh world's windows give the same field");
+    let plain = walk(&w, true);
+    assert!(first.iter().zip(&plain).all(|(a, b)| close(f64::from_bits(*a), f64::from_bits(*b))), "binned vs plain");
+}

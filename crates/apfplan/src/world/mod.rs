@@ -50,6 +50,9 @@ pub struct World {
     /// `obstacles` or `motions` of one that was queried (a world whose counts no longer
     /// match its index is queried without it).
     index: spatial_index::IndexCache,
+    /// The windows of the moving obstacles built so far and the poses at t = 0
+    /// ([`moving_index::WindowCache`]; a clone starts without them).
+    windows: moving_index::WindowCache,
 }
 
 /// A contact found by the swept test.
@@ -78,7 +81,7 @@ pub enum Contact {
 impl World {
     /// A world of static obstacles.
     pub fn new(lo: Vec2, hi: Vec2, walls: bool, obstacles: Vec<Shape>) -> Self {
-        World { lo, hi, walls, obstacles, motions: Vec::new(), time_step: 1.0, map: None, points: None, index: Default::default() }
+        World { lo, hi, walls, obstacles, motions: Vec::new(), time_step: 1.0, map: None, points: None, index: Default::default(), windows: Default::default() }
     }
 
     /// The same world with an occupancy-grid map.
@@ -104,6 +107,7 @@ impl World {
             map: self.map.clone(),
             points: self.points.clone(),
             index: Default::default(),
+            windows: Default::default(),
         }
     }
 

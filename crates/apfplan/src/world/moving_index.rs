@@ -9,8 +9,9 @@
 //! motion has a support (orbits, waypoints, trajectories: their boxes hold for all time).
 
 use super::spatial_index::{cell_side, median};
-use super::{Candidates, SpatialIndex, World};
+use super::{Candidates, Pose, SpatialIndex, World};
 use crate::geometry::Vec2;
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// Moving obstacles from which they are binned (fewer: every query loops over them).
 pub const MIN_MOVING_INDEXED: usize = 64;
@@ -26,24 +27,42 @@ pub struct MovingIndex {
 }
 
 impl MovingIndex {
-    /// The moving obstacles `moving` binned for a window that starts just before `t` (a tenth
-    /// of it lies before: the swept test and the escapes look back a little).
-    pub fn build(world: &World, moving: &[u32], t: f64) -> MovingIndex {
+    /// The window of the moving obstacles `moving` that holds time `t`: window `k` covers
+    /// `[k·S − W/10, k·S + 9W/10]` for the window length `W` ([`window_length`]) and the stride
+    /// `S = 4W/5`, with `k = ⌊t/S⌋` (so `t` lies at least `W/10` inside it, and a query a little
+    /// before `t` is covered too). Windows are a function of the world alone: the world keeps the
+    /// ones built ([`WindowCache`]), so a second plan of the same world (a benchmark's repeats,
+    /// a sweep's planners) bins nothing again.
+    pub fn build(world: &World, moving: &[u32], t: f64) -> Arc<MovingIndex> {
+        let cache = &world.windows.0;
+        let w = *cache.window.get_or_init(|| window_length(world, moving));
+        let stride = 0.8 * w;
+        let k = if w.is_finite() { (t / stride).floor() } else { 0.0 };
+        // A time too far out for an exact window number: built, not kept.
+        let keep = k.is_finite() && k.abs() < 1e15 && cache.count.get().is_none_or(|&n| n == moving.len());
+        if keep {
+            cache.count.get_or_init(|| moving.len());
+            if let Some((_, m)) = cache.lock().iter().find(|(key, _)| *key == k as i64) {
+                return Arc::clone(m);
+            }
+        }
+        let (lo, hi, mid, half) = if w.is_finite() {
+            (k * stride - 0.1 * w, k * stride + 0.9 * w, k * stride + 0.4 * w, 0.5 * w)
+        } else {
+            (f64::NEG_INFINITY, f64::INFINITY, 0.0, f64::INFINITY)
+        };
         let ids: Vec<usize> = moving.iter().map(|&i| i as usize).collect();
-        // The cell the obstacles would get at rest sets the window: the median speed crosses
-        // about one such cell in a window.
-        let rest: Vec<(Vec2, Vec2)> = ids.iter().map(|&i| world.obstacles[i].aabb()).collect();
-        let cell = cell_side(&rest, world.hi - world.lo);
-        // Only the obstacles that nothing else bounds count: one whose motion has a support
-        // (an orbit, waypoints, a trajectory) is held by it at every time, however fast.
-        let speeds =
-            ids.iter().filter_map(|&i| world.motion(i)).filter(|m| m.support().is_none()).map(|m| m.max_point_speed).filter(|&v| v > 0.0).collect::<Vec<_>>();
-        let speed = median(speeds);
-        let window = if speed > 0.0 && cell > 0.0 { cell / speed } else { f64::INFINITY };
-        let (lo, hi) = if window.is_finite() { (t - 0.1 * window, t + 0.9 * window) } else { (f64::NEG_INFINITY, f64::INFINITY) };
-        let (mid, half) = if window.is_finite() { (t + 0.4 * window, 0.5 * window) } else { (t, f64::INFINITY) };
         let boxes: Vec<(Vec2, Vec2)> = ids.iter().map(|&i| window_box(world, i, mid, half)).collect();
-        MovingIndex { lo, hi, grid: SpatialIndex::of_boxes(&boxes, &ids), count: ids.len() }
+        let m = Arc::new(MovingIndex { lo, hi, grid: SpatialIndex::of_boxes(&boxes, &ids), count: ids.len() });
+        if keep {
+            let mut built = cache.lock();
+            // Bounded: the oldest windows go first.
+            while !built.is_empty() && (built.len() >= MAX_WINDOWS_KEPT || (built.len() + 1) * ids.len() > MAX_BINNED_KEPT) {
+                built.remove(0);
+            }
+            built.push((k as i64, Arc::clone(&m)));
+        }
+        m
     }
 
     /// Whether the window holds every time of `[t0, t1]`.
@@ -67,6 +86,86 @@ impl MovingIndex {
     #[inline]
     pub fn grid(&self) -> &SpatialIndex {
         &self.grid
+    }
+}
+
+/// The length of a window of `world`'s moving obstacles `moving`: as long as the median moving
+/// obstacle without a support takes to cross one cell of the obstacles at rest (their grid's
+/// cell); +∞ when every motion has a support (an orbit, waypoints, a trajectory: the support
+/// holds it at every time, however fast) or nothing without one moves.
+fn window_length(world: &World, moving: &[u32]) -> f64 {
+    let rest: Vec<(Vec2, Vec2)> = moving.iter().map(|&i| world.obstacles[i as usize].aabb()).collect();
+    let cell = cell_side(&rest, world.hi - world.lo);
+    let speeds = moving
+        .iter()
+        .filter_map(|&i| world.motion(i as usize))
+        .filter(|m| m.support().is_none())
+        .map(|m| m.max_point_speed)
+        .filter(|&v| v > 0.0)
+        .collect::<Vec<_>>();
+    let speed = median(speeds);
+    if speed > 0.0 && cell > 0.0 {
+        cell / speed
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// Windows kept per world, at most; and binned obstacles in them, summed, at most (about 8
+/// bytes each and their cells).
+const MAX_WINDOWS_KEPT: usize = 64;
+const MAX_BINNED_KEPT: usize = 4_000_000;
+
+/// The windows of a world's moving obstacles built so far, its window length and its poses at
+/// t = 0: derived from the obstacles and their motions alone, so equal for any two worlds. Not
+/// shared by clones (a clone starts empty: a clone whose motions are then replaced, as the
+/// benchmarks' spinning scene does, must not see the original's windows). Build a new world
+/// rather than replacing the motions of one that was queried.
+#[derive(Default)]
+pub struct WindowCache(WindowCacheInner);
+
+impl Clone for WindowCache {
+    fn clone(&self) -> Self {
+        WindowCache::default()
+    }
+}
+
+#[derive(Default)]
+struct WindowCacheInner {
+    window: OnceLock<f64>,
+    /// The number of moving obstacles the windows were built for.
+    count: OnceLock<usize>,
+    built: Mutex<Vec<(i64, Arc<MovingIndex>)>>,
+    poses_at_zero: OnceLock<Vec<Pose>>,
+}
+
+impl WindowCacheInner {
+    fn lock(&self) -> std::sync::MutexGuard<'_, Vec<(i64, Arc<MovingIndex>)>> {
+        // A panic while holding it leaves a valid list (pushes and removes only).
+        self.built.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+}
+
+impl WindowCache {
+    /// The poses of every obstacle of `world` at t = 0 (computed once).
+    pub fn poses_at_zero(&self, world: &World) -> &[Pose] {
+        self.0.poses_at_zero.get_or_init(|| {
+            let mut out = Vec::new();
+            world.poses_at(0.0, &mut out);
+            out
+        })
+    }
+}
+
+impl PartialEq for WindowCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for WindowCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "WindowCache({} windows)", self.0.lock().len())
     }
 }
 

@@ -5,6 +5,7 @@
 
 use super::{Candidates, MovingIndex, ObstacleMotion, Pose, SpatialIndex, World, MIN_MOVING_INDEXED};
 use crate::geometry::Vec2;
+use std::sync::Arc;
 
 /// Per-obstacle poses with the time each was evaluated at (empty for a static world), and
 /// for obstacles translating on a straight piece, that piece: within it a pose is the cached
@@ -25,7 +26,7 @@ pub struct PoseCache {
     turns: Vec<(f64, f64, f64, u32)>,
     /// The moving obstacles binned for a window of time (built when a query needs it, for
     /// worlds of [`MIN_MOVING_INDEXED`] moving obstacles or more).
-    movers: Option<MovingIndex>,
+    movers: Option<Arc<MovingIndex>>,
     /// Windows built and queries asked of them: a caller jumping about in time (a window
     /// per query or two) is given the plain list instead.
     windows: u32,
@@ -59,7 +60,11 @@ impl PoseCache {
     pub fn at(world: &World, t: f64) -> Self {
         let mut c = PoseCache::default();
         if world.is_dynamic() {
-            world.poses_at(t, &mut c.exact);
+            // At t = +0 (every plan's start) the world's own copy of its poses.
+            match world.windows.poses_at_zero(world) {
+                at_zero if t.to_bits() == 0 && at_zero.len() == world.obstacles.len() => c.exact.extend_from_slice(at_zero),
+                _ => world.poses_at(t, &mut c.exact),
+            }
             c.slots = c.exact.iter().map(|pose| (*pose, stamp(pose, t))).collect();
             c.pieces = vec![None; c.slots.len()];
             c.turns = vec![(f64::NAN, 1.0, 0.0, EXACT_EVERY); c.slots.len()];
@@ -114,7 +119,7 @@ impl PoseCache {
     /// (taken out, for a search that evaluates poses; put it back with
     /// [`PoseCache::put_movers`]).
     #[inline]
-    pub fn take_movers(&mut self, t: f64) -> Option<MovingIndex> {
+    pub fn take_movers(&mut self, t: f64) -> Option<Arc<MovingIndex>> {
         match &self.movers {
             Some(m) if m.covers(t, t) && !self.unbinned => self.movers.take(),
             _ => None,
@@ -122,7 +127,7 @@ impl PoseCache {
     }
 
     #[inline]
-    pub fn put_movers(&mut self, m: MovingIndex) {
+    pub fn put_movers(&mut self, m: Arc<MovingIndex>) {
         self.movers = Some(m);
     }
 
