@@ -51,8 +51,10 @@ pub struct World {
     /// match its index is queried without it).
     index: spatial_index::IndexCache,
     /// The windows of the moving obstacles built so far and the poses at t = 0
-    /// ([`moving_index::WindowCache`]; a clone starts without them).
-    windows: moving_index::WindowCache,
+    /// ([`moving_index::WindowCache`]; a clone starts without them). Boxed: a `World` kept
+    /// small compiles the field's plain loop tighter (paper-fig4 +6.5 % instructions with the
+    /// cache inline).
+    windows: Box<moving_index::WindowCache>,
 }
 
 /// A contact found by the swept test.

@@ -137,6 +137,7 @@ struct WindowCacheInner {
     count: OnceLock<usize>,
     built: Mutex<Vec<(i64, Arc<MovingIndex>)>>,
     poses_at_zero: OnceLock<Vec<Pose>>,
+    spins: OnceLock<bool>,
 }
 
 impl WindowCacheInner {
@@ -154,6 +155,13 @@ impl WindowCache {
             world.poses_at(0.0, &mut out);
             out
         })
+    }
+}
+
+impl WindowCache {
+    /// Whether some obstacle of `world` spins (computed once).
+    pub fn spins(&self, world: &World) -> bool {
+        *self.0.spins.get_or_init(|| world.motions.iter().flatten().any(|m| m.angular_velocity != 0.0))
     }
 }
 

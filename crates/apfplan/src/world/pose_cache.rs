@@ -21,7 +21,7 @@ pub struct PoseCache {
     pieces: Vec<Option<Piece>>,
     /// Spinning obstacles: the rotation over the last time difference |Δt| as
     /// `(|Δt|, cos ωΔt, sin ωΔt)`, and how many poses were rotated incrementally since the
-    /// last exact one (a robot steps at a constant Δt, so one `sin_cos` serves every step;
+    /// last exact one (empty when no obstacle spins) (a robot steps at a constant Δt, so one `sin_cos` serves every step;
     /// an exact angle every [`EXACT_EVERY`] poses bounds the rounding drift).
     turns: Vec<(f64, f64, f64, u32)>,
     /// The moving obstacles binned for a window of time (built when a query needs it, for
@@ -60,14 +60,21 @@ impl PoseCache {
     pub fn at(world: &World, t: f64) -> Self {
         let mut c = PoseCache::default();
         if world.is_dynamic() {
-            // At t = +0 (every plan's start) the world's own copy of its poses.
-            match world.windows.poses_at_zero(world) {
-                at_zero if t.to_bits() == 0 && at_zero.len() == world.obstacles.len() => c.exact.extend_from_slice(at_zero),
-                _ => world.poses_at(t, &mut c.exact),
-            }
-            c.slots = c.exact.iter().map(|pose| (*pose, stamp(pose, t))).collect();
+            // At t = +0 (every plan's start) from the world's own copy of its poses.
+            let at_zero = if t.to_bits() == 0 { Some(world.windows.poses_at_zero(world)).filter(|p| p.len() == world.obstacles.len()) } else { None };
+            let poses = match at_zero {
+                Some(p) => p,
+                None => {
+                    world.poses_at(t, &mut c.exact);
+                    &c.exact
+                }
+            };
+            c.slots = poses.iter().map(|pose| (*pose, stamp(pose, t))).collect();
             c.pieces = vec![None; c.slots.len()];
-            c.turns = vec![(f64::NAN, 1.0, 0.0, EXACT_EVERY); c.slots.len()];
+            // Only a world with a spinning obstacle turns poses.
+            if world.windows.spins(world) {
+                c.turns = vec![(f64::NAN, 1.0, 0.0, EXACT_EVERY); c.slots.len()];
+            }
         }
         c
     }
@@ -168,6 +175,11 @@ impl PoseCache {
         let w = m.angular_velocity;
         if w != 0.0 {
             let d = t - t_old;
+            if i >= self.turns.len() {
+                // No turns kept (the world's motions changed after it was asked whether one
+                // spins): the motion model itself.
+                return self.evaluate(m, i, t);
+            }
             let (key, c, s, n) = &mut self.turns[i];
             if *n < EXACT_EVERY && *key == d.abs() {
                 // cos/sin(θ + ωΔt) from the cached angle and the cached turn.
@@ -200,7 +212,9 @@ impl PoseCache {
     fn evaluate(&mut self, m: &ObstacleMotion, i: usize, t: f64) -> Pose {
         let pose = m.pose(t);
         self.pieces[i] = m.straight_piece(t).map(|(lo, hi, v)| (lo, hi, v, t, pose.translation));
-        self.turns[i].3 = 0;
+        if let Some(turn) = self.turns.get_mut(i) {
+            turn.3 = 0;
+        }
         self.slots[i] = (pose, stamp(&pose, t));
         pose
     }
