@@ -130,7 +130,7 @@ impl CoreController {
                 return Err(PyValueError::new_err(format!("polygons[{i}]: vertices must be finite")));
             }
             check_simple(&pts).map_err(|d| PyValueError::new_err(format!("polygons[{i}]: {d}")))?;
-            self.obstacles.push(Obstacle { shape: Shape::Polygon(Polygon::new(pts)), velocity: Vec2::new(vel.0, vel.1) });
+            self.obstacles.push(Obstacle { shape: Shape::Polygon(Box::new(Polygon::new(pts))), velocity: Vec2::new(vel.0, vel.1) });
         }
         let ranges = scan.as_ref().map(|s| s.0.as_slice().map(<[f64]>::to_vec).unwrap_or_else(|_| s.0.as_array().to_vec()));
         let scan = match (&scan, &ranges) {

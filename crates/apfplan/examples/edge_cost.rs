@@ -60,7 +60,7 @@ fn main() {
     let verts = polygons();
     let polys: Vec<Polygon> = verts.iter().map(|v| Polygon::new(v.clone())).collect();
     let old: Vec<Vec<Edge>> = verts.iter().map(|v| (0..v.len()).map(|i| Edge::new(v[i], v[(i + 1) % v.len()])).collect()).collect();
-    let world = World::new(Vec2::new(-100.0, -100.0), Vec2::new(700.0, 500.0), false, polys.iter().cloned().map(Shape::Polygon).collect());
+    let world = World::new(Vec2::new(-100.0, -100.0), Vec2::new(700.0, 500.0), false, polys.iter().cloned().map(Shape::from).collect());
     let mut params = Preset::Traditional.params(world.diagonal());
     params.field.repulsive.influence = 1000.0;
     let pts = points();

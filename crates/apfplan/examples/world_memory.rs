@@ -39,8 +39,8 @@ fn measure(label: &str, n: usize, edges_per: usize, make: impl Fn(Vec2, f64) -> 
 fn main() {
     let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(1_000_000);
     measure("circles", n, 1, |c, r| Shape::Circle(Circle { center: c, radius: r }));
-    measure("rectangles", n, 4, |c, r| Shape::Polygon(Polygon::rectangle(c, [r, 2.0 * r], 30.0)));
+    measure("rectangles", n, 4, |c, r| Shape::Polygon(Box::new(Polygon::rectangle(c, [r, 2.0 * r], 30.0))));
     measure("12-gons", n / 4, 12, |c, r| {
-        Shape::Polygon(Polygon::new((0..12).map(|j| c + Vec2::new(r, 0.0).rotated(j as f64 * std::f64::consts::TAU / 12.0)).collect()))
+        Shape::Polygon(Box::new(Polygon::new((0..12).map(|j| c + Vec2::new(r, 0.0).rotated(j as f64 * std::f64::consts::TAU / 12.0)).collect())))
     });
 }

@@ -12,7 +12,7 @@ fn world(obstacles: Vec<Shape>) -> World {
 }
 
 fn bar(cx: f64, cy: f64, w: f64, h: f64) -> Shape {
-    Shape::Polygon(Polygon::rectangle(Vec2::new(cx, cy), [w, h], 0.0))
+    Shape::Polygon(Box::new(Polygon::rectangle(Vec2::new(cx, cy), [w, h], 0.0)))
 }
 
 /// A U opening toward the start, the goal behind it.

@@ -13,8 +13,8 @@ fn world() -> World {
         true,
         vec![
             Shape::Circle(Circle { center: Vec2::new(40.0, 50.0), radius: 8.0 }),
-            Shape::Polygon(Polygon::rectangle(Vec2::new(70.0, 30.0), [12.0, 6.0], 30.0)),
-            Shape::Polygon(Polygon::new(vec![Vec2::new(20.0, 75.0), Vec2::new(35.0, 80.0), Vec2::new(25.0, 90.0)])),
+            Shape::Polygon(Box::new(Polygon::rectangle(Vec2::new(70.0, 30.0), [12.0, 6.0], 30.0))),
+            Shape::Polygon(Box::new(Polygon::new(vec![Vec2::new(20.0, 75.0), Vec2::new(35.0, 80.0), Vec2::new(25.0, 90.0)]))),
         ],
     )
 }

@@ -93,7 +93,7 @@ fn simple_polygon_validation() {
 
 #[test]
 fn swept_segment_detects_a_thin_obstacle_between_end_points() {
-    let wall = Shape::Polygon(Polygon::rectangle(Vec2::new(0.0, 0.0), [0.1, 10.0], 0.0));
+    let wall = Shape::Polygon(Box::new(Polygon::rectangle(Vec2::new(0.0, 0.0), [0.1, 10.0], 0.0)));
     let (a, b) = (Vec2::new(-1.0, 0.0), Vec2::new(1.0, 0.0));
     assert!(wall.distance(a).0 > 0.5 && wall.distance(b).0 > 0.5);
     assert_eq!(distance_segment_shape(a, b, &wall), 0.0);
@@ -160,7 +160,7 @@ proptest! {
     #[test]
     fn segment_distance_is_min_over_samples(poly in star_polygon(), ax in -6.0f64..6.0, ay in -6.0f64..6.0, bx in -6.0f64..6.0, by in -6.0f64..6.0) {
         let (a, b) = (Vec2::new(ax, ay), Vec2::new(bx, by));
-        let shape = Shape::Polygon(poly);
+        let shape = Shape::Polygon(Box::new(poly));
         let d = distance_segment_shape(a, b, &shape);
         let sampled = (0..=400).map(|k| shape.distance(a + (b - a) * (k as f64 / 400.0)).0).fold(f64::INFINITY, f64::min);
         if sampled <= 0.0 {

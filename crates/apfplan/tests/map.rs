@@ -162,7 +162,7 @@ proptest! {
         let shapes: Vec<Shape> = polys.iter().map(|p| {
             assert!(check_simple(p).is_ok(), "not simple: {p:?}");
             assert!(p.len() <= 24);
-            Shape::Polygon(apfplan::geometry::Polygon::new(p.clone()))
+            Shape::Polygon(Box::new(apfplan::geometry::Polygon::new(p.clone())))
         }).collect();
         // every occupied cell centre is covered (within the tolerance); with tolerance 0 the
         // pieces tile exactly the occupied cells
@@ -425,7 +425,7 @@ fn map_and_polygons_give_the_same_plan_outcome() {
     let grid = block_grid();
     let polys = trace_polygons(&grid, TraceParams::default());
     assert_eq!(polys.len(), 1);
-    let shapes: Vec<Shape> = polys.into_iter().map(|p| Shape::Polygon(apfplan::geometry::Polygon::new(p))).collect();
+    let shapes: Vec<Shape> = polys.into_iter().map(|p| Shape::Polygon(Box::new(apfplan::geometry::Polygon::new(p)))).collect();
     let (lo, hi) = (Vec2::ZERO, Vec2::new(40.0, 30.0));
     let map_world = World::new(lo, hi, false, vec![]).with_map(Arc::new(DistanceMap::new(grid)));
     let poly_world = World::new(lo, hi, false, shapes);

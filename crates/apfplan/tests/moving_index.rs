@@ -32,7 +32,7 @@ fn world(n: usize, kinds: &[u8], seed: u64) -> World {
         let c = v(5.0 + 190.0 * u(), 5.0 + 190.0 * u());
         let r = 0.5 + 1.5 * u();
         let shape = if k % 3 == 0 {
-            Shape::Polygon(Polygon::new(vec![c + v(-r, -r), c + v(r, -r * 0.5), c + v(0.0, r)]))
+            Shape::Polygon(Box::new(Polygon::new(vec![c + v(-r, -r), c + v(r, -r * 0.5), c + v(0.0, r)])))
         } else {
             Shape::Circle(Circle { center: c, radius: r })
         };

@@ -110,10 +110,10 @@ fn empty_world_goes_straight_to_the_goal() {
 fn a_goal_enclosed_by_an_obstacle_ring_never_reports_reached() {
     // The goal sits inside a closed square ring: no path exists.
     let bars = vec![
-        Shape::Polygon(Polygon::rectangle(Vec2::new(50.0, 41.0), [20.0, 2.0], 0.0)),
-        Shape::Polygon(Polygon::rectangle(Vec2::new(50.0, 59.0), [20.0, 2.0], 0.0)),
-        Shape::Polygon(Polygon::rectangle(Vec2::new(41.0, 50.0), [2.0, 20.0], 0.0)),
-        Shape::Polygon(Polygon::rectangle(Vec2::new(59.0, 50.0), [2.0, 20.0], 0.0)),
+        Shape::Polygon(Box::new(Polygon::rectangle(Vec2::new(50.0, 41.0), [20.0, 2.0], 0.0))),
+        Shape::Polygon(Box::new(Polygon::rectangle(Vec2::new(50.0, 59.0), [20.0, 2.0], 0.0))),
+        Shape::Polygon(Box::new(Polygon::rectangle(Vec2::new(41.0, 50.0), [2.0, 20.0], 0.0))),
+        Shape::Polygon(Box::new(Polygon::rectangle(Vec2::new(59.0, 50.0), [2.0, 20.0], 0.0))),
     ];
     let world = open_world(bars);
     for preset in Preset::ALL {
@@ -132,7 +132,7 @@ fn a_goal_enclosed_by_an_obstacle_ring_never_reports_reached() {
 
 #[test]
 fn a_huge_step_collides_instead_of_tunnelling_through_a_thin_wall() {
-    let wall = Shape::Polygon(Polygon::rectangle(Vec2::new(50.0, 50.0), [0.5, 80.0], 0.0));
+    let wall = Shape::Polygon(Box::new(Polygon::rectangle(Vec2::new(50.0, 50.0), [0.5, 80.0], 0.0)));
     let world = open_world(vec![wall]);
     let mut params = Preset::Traditional.params(world.diagonal());
     params.step = 30.0;

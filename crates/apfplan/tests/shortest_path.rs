@@ -22,7 +22,7 @@ fn empty_scene_is_the_straight_line() {
 fn one_square_between_start_and_goal_with_a_point_robot() {
     // Square [40, 60]²; start (20, 50), goal (80, 50): over a corner pair, by symmetry
     // 2·|(20,50)-(40,60)| + 20.
-    let w = world(vec![Shape::Polygon(Polygon::rectangle(Vec2::new(50.0, 50.0), [20.0, 20.0], 0.0))]);
+    let w = world(vec![Shape::Polygon(Box::new(Polygon::rectangle(Vec2::new(50.0, 50.0), [20.0, 20.0], 0.0)))]);
     let expected = 2.0 * 20f64.hypot(10.0) + 20.0;
     let lower = shortest_path(&w, Vec2::new(20.0, 50.0), Vec2::new(80.0, 50.0), 0.0, Bound::Lower).unwrap();
     assert!((lower.length - expected).abs() < 1e-9, "{} vs {expected}", lower.length);
@@ -35,7 +35,7 @@ fn one_square_between_start_and_goal_with_a_point_robot() {
 fn a_disc_robot_goes_around_the_inflated_square_within_the_stated_bounds() {
     // Exact answer for radius r around the square: tangent segments to the rounded corner arcs.
     let r = 3.0;
-    let w = world(vec![Shape::Polygon(Polygon::rectangle(Vec2::new(50.0, 50.0), [20.0, 20.0], 0.0))]);
+    let w = world(vec![Shape::Polygon(Box::new(Polygon::rectangle(Vec2::new(50.0, 50.0), [20.0, 20.0], 0.0)))]);
     let (s, g) = (Vec2::new(20.0, 50.0), Vec2::new(80.0, 50.0));
     // Exact: from s tangent to the circle of radius r at corner (40, 60), arc to the top
     // edge, the top edge (20), arc, tangent to g.
@@ -72,8 +72,8 @@ fn a_disc_obstacle_gives_tangent_arc_tangent() {
 fn a_closed_wall_has_no_path_and_a_gap_narrower_than_the_robot_is_closed() {
     // A wall across the whole workspace with a gap of width 4.
     let walls = vec![
-        Shape::Polygon(Polygon::rectangle(Vec2::new(50.0, 24.0), [4.0, 48.0], 0.0)),
-        Shape::Polygon(Polygon::rectangle(Vec2::new(50.0, 76.0), [4.0, 48.0], 0.0)),
+        Shape::Polygon(Box::new(Polygon::rectangle(Vec2::new(50.0, 24.0), [4.0, 48.0], 0.0))),
+        Shape::Polygon(Box::new(Polygon::rectangle(Vec2::new(50.0, 76.0), [4.0, 48.0], 0.0))),
     ];
     let w = world(walls);
     let (s, g) = (Vec2::new(20.0, 50.0), Vec2::new(80.0, 50.0));
@@ -90,7 +90,7 @@ fn a_non_convex_u_is_handled_through_its_triangles() {
             .map(|&(x, y)| Vec2::new(x, y))
             .collect(),
     );
-    let w = World::new(Vec2::new(0.0, 0.0), Vec2::new(100.0, 80.0), false, vec![Shape::Polygon(cup)]);
+    let w = World::new(Vec2::new(0.0, 0.0), Vec2::new(100.0, 80.0), false, vec![Shape::Polygon(Box::new(cup))]);
     let (s, g) = (Vec2::new(10.0, 40.0), Vec2::new(90.0, 40.0));
     let p = shortest_path(&w, s, g, 0.0, Bound::Lower).unwrap();
     // Over the outer corners (45, 60) and (66, 60) (or the mirror pair below).

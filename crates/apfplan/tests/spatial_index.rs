@@ -30,16 +30,18 @@ fn random_world(seed: u64, n: usize, clustered: bool, moving: usize, walls: bool
         };
         let shape = match rng.random_range(0..10) {
             0..=4 => Shape::Circle(Circle { center: c, radius: rng.random_range(0.1..5.0) }),
-            5 | 6 => Shape::Polygon(Polygon::rectangle(c, [rng.random_range(0.2..12.0), rng.random_range(0.2..12.0)], rng.random_range(0.0..180.0))),
+            5 | 6 => Shape::Polygon(Box::new(Polygon::rectangle(c, [rng.random_range(0.2..12.0), rng.random_range(0.2..12.0)], rng.random_range(0.0..180.0)))),
             7 => {
                 // A long wall, now and then one spanning the world (the index's large list).
                 let len = if rng.random_range(0..6) == 0 { 480.0 } else { rng.random_range(20.0..120.0) };
-                Shape::Polygon(Polygon::rectangle(c, [len, 1.0], [0.0, 90.0, 30.0][rng.random_range(0..3)]))
+                Shape::Polygon(Box::new(Polygon::rectangle(c, [len, 1.0], [0.0, 90.0, 30.0][rng.random_range(0..3)])))
             }
             _ => {
                 let k = rng.random_range(3..9);
                 let (r, a0) = (rng.random_range(0.5..8.0), rng.random_range(0.0..6.3));
-                Shape::Polygon(Polygon::new((0..k).map(|j| c + Vec2::new(r, 0.0).rotated(a0 + j as f64 * std::f64::consts::TAU / k as f64)).collect()))
+                Shape::Polygon(Box::new(Polygon::new(
+                    (0..k).map(|j| c + Vec2::new(r, 0.0).rotated(a0 + j as f64 * std::f64::consts::TAU / k as f64)).collect(),
+                )))
             }
         };
         obstacles.push(shape);

@@ -157,8 +157,8 @@ fn the_resonant_cases_are_caught_by_the_swept_test_directly() {
 fn world_with(kind: u8, c: Vec2, size: f64, motion: u8, speed: f64, spin: f64) -> World {
     let shape = match kind % 3 {
         0 => Shape::Circle(Circle { center: c, radius: size }),
-        1 => Shape::Polygon(Polygon::rectangle(c, [size * 4.0, size * 0.5], 20.0)),
-        _ => Shape::Polygon(Polygon::new(vec![c + v(-size, -size), c + v(size * 1.5, -size * 0.5), c + v(0.0, size)])),
+        1 => Shape::Polygon(Box::new(Polygon::rectangle(c, [size * 4.0, size * 0.5], 20.0))),
+        _ => Shape::Polygon(Box::new(Polygon::new(vec![c + v(-size, -size), c + v(size * 1.5, -size * 0.5), c + v(0.0, size)]))),
     };
     let pivot = match &shape {
         Shape::Circle(ci) => ci.center,

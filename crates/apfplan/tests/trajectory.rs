@@ -290,8 +290,8 @@ fn dense_min(w: &World, a: Vec2, b: Vec2, t0: f64, dt: f64, n: usize) -> (f64, f
 fn trajectory_world(kind: u8, c: Vec2, size: f64, times: &[f64], offsets: &[(f64, f64)], hold: bool) -> World {
     let shape = match kind % 3 {
         0 => Shape::Circle(Circle { center: c, radius: size }),
-        1 => Shape::Polygon(Polygon::rectangle(c, [size * 4.0, size * 0.5], 20.0)),
-        _ => Shape::Polygon(Polygon::new(vec![c + v(-size, -size), c + v(size * 1.5, -size * 0.5), c + v(0.0, size)])),
+        1 => Shape::Polygon(Box::new(Polygon::rectangle(c, [size * 4.0, size * 0.5], 20.0))),
+        _ => Shape::Polygon(Box::new(Polygon::new(vec![c + v(-size, -size), c + v(size * 1.5, -size * 0.5), c + v(0.0, size)]))),
     };
     let pivot = match &shape {
         Shape::Circle(ci) => ci.center,

@@ -15,14 +15,14 @@ pub fn ngon(c: Vec2, r: f64, n: usize) -> Shape {
     if n == 1 {
         return Shape::Circle(Circle { center: c, radius: r });
     }
-    Shape::Polygon(Polygon::new(
+    Shape::Polygon(Box::new(Polygon::new(
         (0..n)
             .map(|i| {
                 let a = i as f64 * std::f64::consts::TAU / n as f64;
                 c + Vec2::new(a.cos(), a.sin()) * r
             })
             .collect(),
-    ))
+    )))
 }
 
 /// `m` hexagons of radius 1 in a 450 × 360 workspace: `clustered` (all within a few steps of

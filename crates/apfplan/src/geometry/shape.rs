@@ -169,11 +169,19 @@ impl Edges {
     }
 }
 
-/// The shape of an obstacle.
+/// The shape of an obstacle. A polygon is boxed: a circle then takes 32 bytes, not the 72 of
+/// the polygon inline — half the memory of a world of circles, and one cache line per circle
+/// for a query among millions of them.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Shape {
     Circle(Circle),
-    Polygon(Polygon),
+    Polygon(Box<Polygon>),
+}
+
+impl From<Polygon> for Shape {
+    fn from(p: Polygon) -> Shape {
+        Shape::Polygon(Box::new(p))
+    }
 }
 
 impl Shape {
@@ -215,7 +223,7 @@ impl Shape {
     pub fn posed(&self, pose: &super::Pose) -> Shape {
         match self {
             Shape::Circle(c) => Shape::Circle(Circle { center: pose.to_world(c.center), radius: c.radius }),
-            Shape::Polygon(p) => Shape::Polygon(Polygon::new(p.vertices.iter().map(|&v| pose.to_world(v)).collect())),
+            Shape::Polygon(p) => Shape::Polygon(Box::new(Polygon::new(p.vertices.iter().map(|&v| pose.to_world(v)).collect()))),
         }
     }
 

@@ -184,14 +184,14 @@ impl<'a> BulkObstacles<'a> {
             BULK_RECTANGLE => {
                 let angle = rectangle_angle(v[4]).unwrap_or(0.0);
                 let ok = coordinate_ok(v[0]) && coordinate_ok(v[1]) && length_ok(v[2]) && length_ok(v[3]) && angle.is_finite();
-                ok.then(|| Shape::Polygon(Polygon::rectangle(Vec2::new(v[0], v[1]), [v[2], v[3]], angle)))
+                ok.then(|| Shape::Polygon(Box::new(Polygon::rectangle(Vec2::new(v[0], v[1]), [v[2], v[3]], angle))))
             }
             _ => {
                 if (k == BULK_TRIANGLE && v.len() != 6) || !v.iter().all(|&x| coordinate_ok(x)) {
                     return None;
                 }
                 let pts: Vec<Vec2> = v.chunks_exact(2).map(|q| Vec2::new(q[0], q[1])).collect();
-                check_simple(&pts).is_ok().then(|| Shape::Polygon(Polygon::new(pts)))
+                check_simple(&pts).is_ok().then(|| Shape::Polygon(Box::new(Polygon::new(pts))))
             }
         }
     }

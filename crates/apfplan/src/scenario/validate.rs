@@ -89,7 +89,7 @@ pub fn obstacle_shape(path: &str, o: &ObstacleSpec) -> Result<Shape, ScenarioErr
             length(&format!("{path}.size[0]"), size[0])?;
             length(&format!("{path}.size[1]"), size[1])?;
             let angle = finite(&format!("{path}.angle"), o.angle.unwrap_or(0.0))?;
-            Shape::Polygon(Polygon::rectangle(center, size, angle))
+            Shape::Polygon(Box::new(Polygon::rectangle(center, size, angle)))
         }
         ShapeKind::Triangle | ShapeKind::Polygon => {
             let vpath = format!("{path}.vertices");
@@ -102,7 +102,7 @@ pub fn obstacle_shape(path: &str, o: &ObstacleSpec) -> Result<Shape, ScenarioErr
                 v.push(point(&format!("{vpath}[{i}]"), p)?);
             }
             check_simple(&v).map_err(|d| ScenarioError::new(vpath, d.to_string()))?;
-            Shape::Polygon(Polygon::new(v))
+            Shape::Polygon(Box::new(Polygon::new(v)))
         }
     })
 }

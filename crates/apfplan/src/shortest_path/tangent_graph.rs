@@ -726,7 +726,13 @@ mod tests {
         use crate::geometry::{distance_segment_shape, Circle, Polygon, Shape};
         let shapes = [
             Shape::Circle(Circle { center: Vec2::new(3.0, -2.0), radius: 1.5 }),
-            Shape::Polygon(Polygon::new(vec![Vec2::new(0.0, 0.0), Vec2::new(4.0, 0.0), Vec2::new(4.0, 3.0), Vec2::new(2.0, 1.0), Vec2::new(0.0, 3.0)])),
+            Shape::Polygon(Box::new(Polygon::new(vec![
+                Vec2::new(0.0, 0.0),
+                Vec2::new(4.0, 0.0),
+                Vec2::new(4.0, 3.0),
+                Vec2::new(2.0, 1.0),
+                Vec2::new(0.0, 3.0),
+            ]))),
         ];
         let mut state = 0x9e3779b97f4a7c15u64;
         let mut unit = || {
