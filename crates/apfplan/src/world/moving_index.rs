@@ -114,7 +114,7 @@ fn window_length(world: &World, moving: &[u32]) -> f64 {
 /// Windows kept per world, at most; and binned obstacles in them, summed, at most (about 8
 /// bytes each and their cells).
 const MAX_WINDOWS_KEPT: usize = 64;
-const MAX_BINNED_KEPT: usize = 4_000_000;
+const MAX_BINNED_KEPT: usize = 2_000_000;
 
 /// The windows of a world's moving obstacles built so far, its window length and its poses at
 /// t = 0: derived from the obstacles and their motions alone, so equal for any two worlds. Not
