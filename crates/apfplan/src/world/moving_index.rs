@@ -156,9 +156,7 @@ impl WindowCache {
             out
         })
     }
-}
 
-impl WindowCache {
     /// Whether some obstacle of `world` spins (computed once).
     pub fn spins(&self, world: &World) -> bool {
         *self.0.spins.get_or_init(|| world.motions.iter().flatten().any(|m| m.angular_velocity != 0.0))

@@ -21,8 +21,9 @@ pub struct PoseCache {
     pieces: Vec<Option<Piece>>,
     /// Spinning obstacles: the rotation over the last time difference |Δt| as
     /// `(|Δt|, cos ωΔt, sin ωΔt)`, and how many poses were rotated incrementally since the
-    /// last exact one (empty when no obstacle spins) (a robot steps at a constant Δt, so one `sin_cos` serves every step;
-    /// an exact angle every [`EXACT_EVERY`] poses bounds the rounding drift).
+    /// last exact one (a robot steps at a constant Δt, so one `sin_cos` serves every step; an
+    /// exact angle every [`EXACT_EVERY`] poses bounds the rounding drift). Empty when no
+    /// obstacle spins.
     turns: Vec<(f64, f64, f64, u32)>,
     /// The moving obstacles binned for a window of time (built when a query needs it, for
     /// worlds of [`MIN_MOVING_INDEXED`] moving obstacles or more).
