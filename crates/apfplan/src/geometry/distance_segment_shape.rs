@@ -28,3 +28,21 @@ pub fn distance_segment_shape(a: Vec2, b: Vec2, shape: &Shape) -> f64 {
         }
     }
 }
+
+/// Whether the segment `a`–`b` comes within `r ≥ 0` of the shape — exactly
+/// `distance_segment_shape(a, b, shape) <= r` — with the cheap tests first: the bounding
+/// circle (shapes out of reach by more than a slack far above rounding are out), and a circle
+/// by its centre's distance alone when that proves it (the exact distance equals it, or an
+/// end lies inside).
+#[inline]
+pub fn segment_within_shape(a: Vec2, b: Vec2, shape: &Shape, r: f64) -> bool {
+    let (c, rad) = (shape.bound_center(), shape.bound_radius());
+    let reach = distance_point_segment(c, a, b) - rad;
+    if reach - r > 1e-9 * (1.0 + c.x.abs().max(c.y.abs()) + rad + r) {
+        return false;
+    }
+    match shape {
+        Shape::Circle(_) if reach <= r => true,
+        _ => distance_segment_shape(a, b, shape) <= r,
+    }
+}

@@ -16,7 +16,7 @@
 //! replaced by the tangent polygon around them (points at `R / cos(h/2)`), which is what is
 //! tested.
 
-use crate::geometry::{distance_point_segment, distance_segment_shape, Shape, Vec2};
+use crate::geometry::{segment_within_shape, Shape, Vec2};
 use crate::world::{SpatialIndex, World};
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashSet};
@@ -204,7 +204,7 @@ impl<'a> Clear<'a> {
     /// Whether the disc moving from `a` to `b` in a straight line touches nothing.
     fn segment(&mut self, a: Vec2, b: Vec2) -> bool {
         let r = self.r;
-        self.inside(a) && self.inside(b) && self.none_near(a, b, |s| segment_hits(s, a, b, r))
+        self.inside(a) && self.inside(b) && self.none_near(a, b, |s| segment_within_shape(a, b, s, r))
     }
 
     /// Whether any of the points `c + u·rad` (for `u` in `dirs`) passes [`Clear::point`]: the
@@ -287,21 +287,6 @@ fn point_hits(s: &Shape, p: Vec2, r: f64) -> bool {
     match s {
         Shape::Circle(_) => s.distance_lower_bound(p) <= r,
         Shape::Polygon(_) => s.distance(p).0 <= r,
-    }
-}
-
-/// Whether the disc of radius `r > 0` swept from `a` to `b` touches `s`
-/// (`distance_segment_shape(a, b, s) <= r`): a circle by its centre's distance to the segment
-/// (the same test: with an end inside, that distance is within rounding of at most the
-/// circle's radius, below it plus `r`); a polygon after its bounding circle (with a slack far
-/// above rounding).
-#[inline]
-fn segment_hits(s: &Shape, a: Vec2, b: Vec2, r: f64) -> bool {
-    let (c, rad) = (s.bound_center(), s.bound_radius());
-    let reach = distance_point_segment(c, a, b) - rad;
-    match s {
-        Shape::Circle(_) => reach <= r,
-        Shape::Polygon(_) => reach - r <= 1e-9 * (1.0 + c.x.abs().max(c.y.abs()) + rad + r) && distance_segment_shape(a, b, s) <= r,
     }
 }
 
@@ -722,8 +707,8 @@ mod tests {
     /// the boundary's neighbourhood.
     #[test]
     fn touch_tests_equal_the_distances() {
-        use super::{point_hits, segment_hits};
-        use crate::geometry::{distance_segment_shape, Circle, Polygon, Shape};
+        use super::point_hits;
+        use crate::geometry::{distance_segment_shape, segment_within_shape, Circle, Polygon, Shape};
         let shapes = [
             Shape::Circle(Circle { center: Vec2::new(3.0, -2.0), radius: 1.5 }),
             Shape::Polygon(Box::new(Polygon::new(vec![
@@ -749,7 +734,7 @@ mod tests {
                 let b = if unit() < 0.2 { a } else { Vec2::new(-4.0 + 12.0 * unit(), -6.0 + 12.0 * unit()) };
                 assert_eq!(point_hits(s, a, r), s.distance(a).0 <= r, "{s:?} {a:?} {r}");
                 let hit = distance_segment_shape(a, b, s) <= r;
-                assert_eq!(segment_hits(s, a, b, r), hit, "{s:?} {a:?} {b:?} {r}");
+                assert_eq!(segment_within_shape(a, b, s, r), hit, "{s:?} {a:?} {b:?} {r}");
                 if hit {
                     hits += 1;
                 } else {

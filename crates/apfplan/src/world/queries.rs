@@ -4,7 +4,7 @@
 //! their own variants.
 
 use super::{Pose, World};
-use crate::geometry::{distance_point_segment, distance_segment_shape, Vec2};
+use crate::geometry::{distance_segment_shape, segment_within_shape, Vec2};
 
 /// What is nearest to a point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,9 +56,7 @@ impl World {
     /// the given poses, the map and the workspace bounds (exact segment–shape and segment–cell
     /// distances).
     pub fn segment_clearance(&self, a: Vec2, b: Vec2, r: f64, poses: &[Pose]) -> f64 {
-        let (lo, hi) = (self.lo, self.hi);
-        let mut best =
-            [a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y, b.x - lo.x, hi.x - b.x, b.y - lo.y, hi.y - b.y].into_iter().fold(f64::INFINITY, f64::min) - r;
+        let mut best = self.bounds_margin(a, b) - r;
         if let Some(map) = &self.map {
             best = best.min(map.segment_distance(a, b) - r);
         }
@@ -102,25 +100,25 @@ impl World {
         best
     }
 
+    /// How far the segment `[a, b]` stays inside the workspace bounds (the least distance of
+    /// an end to a bound: the bounds are a box, so an end is the nearest point).
+    #[inline]
+    fn bounds_margin(&self, a: Vec2, b: Vec2) -> f64 {
+        let (lo, hi) = (self.lo, self.hi);
+        [a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y, b.x - lo.x, hi.x - b.x, b.y - lo.y, hi.y - b.y].into_iter().fold(f64::INFINITY, f64::min)
+    }
+
     /// Whether a disc of radius `r` moves from `a` to `b` in a straight line without touching
     /// anything at rest (obstacles, map, bounds): `segment_clearance(a, b, r, &[]) > 0`, but
     /// only the obstacles within `r` of the segment are searched, and the first one touched
     /// ends the search (the shortcuts and the tightening of the smoothing stage, the theta*
     /// line of sight).
     pub fn segment_is_clear(&self, a: Vec2, b: Vec2, r: f64) -> bool {
-        let (lo, hi) = (self.lo, self.hi);
-        let bounds = [a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y, b.x - lo.x, hi.x - b.x, b.y - lo.y, hi.y - b.y].into_iter().fold(f64::INFINITY, f64::min);
-        if bounds - r <= 0.0 {
+        if self.bounds_margin(a, b) - r <= 0.0 {
             return false;
         }
-        // Whether obstacle `i` at rest touches the swept disc: its bounding circle first (with
-        // a slack far above rounding, so that only shapes clearly out of reach are skipped).
-        let touches = |i: usize| {
-            let ob = &self.obstacles[i];
-            let c = ob.bound_center();
-            let slack = 1e-9 * (1.0 + c.x.abs().max(c.y.abs()) + ob.bound_radius() + r);
-            distance_point_segment(c, a, b) - ob.bound_radius() - r <= slack && distance_segment_shape(a, b, ob) - r <= 0.0
-        };
+        // Whether obstacle `i` at rest touches the swept disc.
+        let touches = |i: usize| segment_within_shape(a, b, &self.obstacles[i], r);
         let obstacles_clear = match self.spatial_index() {
             None => !(0..self.obstacles.len()).any(touches),
             Some(ix) => ix.moving().iter().all(|&i| !touches(i as usize)) && ix.segment_candidates(a, b, r, |i| !touches(i as usize)),

@@ -108,54 +108,29 @@ fn bad(v: &Val) -> ! {
     unreachable!("a value read for another kind: {v:?}")
 }
 
-impl Schema for f64 {
-    const KIND: &'static Kind = &Kind::F64;
-    fn from_val(v: Val) -> Self {
-        match v {
-            Val::F64(x) => x,
-            v => bad(&v),
+/// The leaf kinds, each read into one [`Val`] variant (the JSON ones boxed).
+macro_rules! leaf_schema {
+    ($($t:ty: $kind:ident, $val:ident $(, $deref:tt)?;)*) => {$(
+        impl Schema for $t {
+            const KIND: &'static Kind = &Kind::$kind;
+            fn from_val(v: Val) -> Self {
+                match v {
+                    Val::$val(x) => $($deref)? x,
+                    v => bad(&v),
+                }
+            }
         }
-    }
+    )*};
 }
 
-impl Schema for u64 {
-    const KIND: &'static Kind = &Kind::U64;
-    fn from_val(v: Val) -> Self {
-        match v {
-            Val::U64(x) => x,
-            v => bad(&v),
-        }
-    }
-}
-
-impl Schema for u32 {
-    const KIND: &'static Kind = &Kind::U32;
-    fn from_val(v: Val) -> Self {
-        match v {
-            Val::U32(x) => x,
-            v => bad(&v),
-        }
-    }
-}
-
-impl Schema for bool {
-    const KIND: &'static Kind = &Kind::Bool;
-    fn from_val(v: Val) -> Self {
-        match v {
-            Val::Bool(x) => x,
-            v => bad(&v),
-        }
-    }
-}
-
-impl Schema for String {
-    const KIND: &'static Kind = &Kind::Str;
-    fn from_val(v: Val) -> Self {
-        match v {
-            Val::Str(x) => x,
-            v => bad(&v),
-        }
-    }
+leaf_schema! {
+    f64: F64, F64;
+    u64: U64, U64;
+    u32: U32, U32;
+    bool: Bool, Bool;
+    String: Str, Str;
+    serde_json::Map<String, serde_json::Value>: JsonMap, Json, *;
+    serde_json::Value: Json, Value, *;
 }
 
 impl<T: Schema> Schema for Option<T> {
@@ -199,26 +174,6 @@ impl<T: Schema> Schema for Spanned<T> {
                 let (inner, referenced, defined) = *b;
                 Spanned::new(T::from_val(inner), referenced, defined)
             }
-            v => bad(&v),
-        }
-    }
-}
-
-impl Schema for serde_json::Map<String, serde_json::Value> {
-    const KIND: &'static Kind = &Kind::JsonMap;
-    fn from_val(v: Val) -> Self {
-        match v {
-            Val::Json(m) => *m,
-            v => bad(&v),
-        }
-    }
-}
-
-impl Schema for serde_json::Value {
-    const KIND: &'static Kind = &Kind::Json;
-    fn from_val(v: Val) -> Self {
-        match v {
-            Val::Value(x) => *x,
             v => bad(&v),
         }
     }

@@ -121,34 +121,17 @@ impl BoundaryFollower {
         if params.side != TurnSide::Auto {
             return (rule, None);
         }
-        let mut sides = [(rule.clone(), p, true, Vec::new()), (rule.clone().with_side(-rule.side), p, true, Vec::new())];
-        for _ in 0..budget {
-            for (f, q, alive, moves) in sides.iter_mut() {
-                if !*alive {
-                    continue;
-                }
-                match f.step(world, poses, r, goal, *q, s, force_at) {
-                    FollowStep::Move(n) => {
-                        *q = n;
-                        moves.push(n);
-                    }
-                    FollowStep::Leave => {
-                        let side = if f.reversed { -f.side } else { f.side };
-                        return (rule.with_side(side), Some(std::mem::take(moves)));
-                    }
-                    FollowStep::Stuck | FollowStep::Loop => *alive = false,
-                }
-            }
-            if !sides[0].2 && !sides[1].2 {
-                break;
-            }
+        let both = [rule.clone(), rule.clone().with_side(-rule.side)];
+        match Self::probe_first(&both, world, poses, r, goal, p, s, budget, force_at) {
+            Some((_, side, moves)) => (rule.with_side(side), Some(moves)),
+            None => (rule, None),
         }
-        (rule, None)
     }
 
     /// Look-ahead over several followers (other sides, other clearances): follow each on a
     /// copy, one step each in turn, for at most `budget` steps each, and return the index of
-    /// the first that reaches a leave point with its moves up to there.
+    /// the first that reaches a leave point, the side it follows there (a copy that turned
+    /// back at a bound follows the other) and its moves up to there.
     #[allow(clippy::too_many_arguments)]
     pub fn probe_first(
         followers: &[BoundaryFollower],
@@ -160,7 +143,7 @@ impl BoundaryFollower {
         s: f64,
         budget: usize,
         force_at: &mut dyn FnMut(Vec2) -> Vec2,
-    ) -> Option<(usize, Vec<Vec2>)> {
+    ) -> Option<(usize, f64, Vec<Vec2>)> {
         let mut runs: Vec<_> = followers.iter().map(|f| (f.clone(), p, true, Vec::new())).collect();
         for _ in 0..budget {
             for (i, (f, q, alive, moves)) in runs.iter_mut().enumerate() {
@@ -172,7 +155,7 @@ impl BoundaryFollower {
                         *q = n;
                         moves.push(n);
                     }
-                    FollowStep::Leave => return Some((i, std::mem::take(moves))),
+                    FollowStep::Leave => return Some((i, if f.reversed { -f.side } else { f.side }, std::mem::take(moves))),
                     FollowStep::Stuck | FollowStep::Loop => *alive = false,
                 }
             }
@@ -381,9 +364,9 @@ impl Escape for BoundaryFollowing {
             let mut probe_poses = PoseCache::at(world, ctx.t);
             let terms = &*terms;
             let mut force_at = |q: Vec2| ctx.field.force_peek(&mut probe_poses, ctx.t, q, terms);
-            let only: Vec<_> = followers.iter().map(|(_, f)| f.clone()).collect();
-            if let Some((i, moves)) = BoundaryFollower::probe_first(&only, world, poses, r, goal, p, ctx.step, budget, &mut force_at) {
-                let (k, f) = followers.swap_remove(i);
+            let (levels, mut only): (Vec<u32>, Vec<BoundaryFollower>) = followers.into_iter().unzip();
+            if let Some((i, _, moves)) = BoundaryFollower::probe_first(&only, world, poses, r, goal, p, ctx.step, budget, &mut force_at) {
+                let (k, f) = (levels[i], only.swap_remove(i));
                 self.narrowed = k;
                 self.last_side = Some(f.side());
                 self.mode = match moves {
