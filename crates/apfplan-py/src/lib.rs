@@ -3,7 +3,7 @@
 
 mod controller;
 
-use apfplan::field::{evaluate_field_at, FieldTerms};
+use apfplan::field::{evaluate_field_batch, FieldTerms};
 use apfplan::geometry::Shape;
 use apfplan::planner::{plan_robot, PlanResult, PlannerParams, Preset};
 use apfplan::scenario::{parse_preset, PlannerSpec};
@@ -422,12 +422,13 @@ fn field<'py>(
         let mut u = Vec::with_capacity(pts.len());
         let mut f = Vec::with_capacity(pts.len() * 2);
         let mut poses = apfplan::world::PoseCache::at(&sc.world, t);
-        for &p in &pts {
-            let s = evaluate_field_at(&params.field, &sc.world, &mut poses, t, sc.radius, sc.goal, p, &terms);
+        // In order; the cells and obstacles of the points a few ahead prefetched (points at
+        // random places of a world larger than the caches).
+        evaluate_field_batch(&params.field, &sc.world, &mut poses, t, sc.radius, sc.goal, &pts, &terms, |_, s| {
             u.push(s.potential);
             f.push(-s.gradient.x);
             f.push(-s.gradient.y);
-        }
+        });
         (u, f)
     });
     let n = u.len();

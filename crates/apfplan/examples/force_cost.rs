@@ -1,9 +1,9 @@
 //! The field at random points of a world of N circles (issue 12's `force()` column; radius
 //! 1–4 at one per 400 unit², as `benchmarks/bench_scale.py`): M points, wall clock per point,
-//! best of 3. `cargo run --release -p apfplan --example force_cost -- 1000000 20000` (N, M).
+//! best of 3, one call a point and through `evaluate_field_batch` (the bindings' path). `cargo run --release -p apfplan --example force_cost -- 1000000 20000` (N, M).
 //! Under callgrind, M = 1 subtracted from M = 20001 gives the instructions per point.
 
-use apfplan::field::{evaluate_field_at, FieldTerms};
+use apfplan::field::{evaluate_field_at, evaluate_field_batch, FieldTerms};
 use apfplan::geometry::{Circle, Shape, Vec2};
 use apfplan::world::PoseCache;
 use apfplan::{Preset, World};
@@ -33,5 +33,11 @@ fn main() {
         let mut poses = PoseCache::at(&world, 0.0);
         points.iter().map(|&p| black_box(evaluate_field_at(&params, &world, &mut poses, 0.0, 0.5, goal, p, &FieldTerms::NONE)).potential).sum::<f64>()
     });
-    println!("{n} circles, {m} random points: {:.0} ns a point", t / m as f64 * 1e9);
+    let (tb, _) = best(3, || {
+        let mut poses = PoseCache::at(&world, 0.0);
+        let mut sum = 0.0;
+        evaluate_field_batch(&params, &world, &mut poses, 0.0, 0.5, goal, &points, &FieldTerms::NONE, |_, s| sum += black_box(s).potential);
+        sum
+    });
+    println!("{n} circles, {m} random points: {:.0} ns a point one by one, {:.0} ns in a batch", t / m as f64 * 1e9, tb / m as f64 * 1e9);
 }

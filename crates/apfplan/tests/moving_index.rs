@@ -249,3 +249,39 @@ fn a_world_keeps_its_windows_and_its_clones_do_not_share_them() {
     let plain = walk(&w, true);
     assert!(first.iter().zip(&plain).all(|(a, b)| close(f64::from_bits(*a), f64::from_bits(*b))), "binned vs plain");
 }
+
+/// A pose cache of a world of many obstacles gives slots only to the obstacles its queries
+/// evaluate, reading the others' poses from the world's shared copy at t = 0; it answers as
+/// the dense cache of a small world: the same 150 movers alone (dense) and with 3,000 static
+/// obstacles far away (sparse; outside the workspace, so that the windows are the same), the field and the swept test bit for bit over a walk in time
+/// (with a jump back and one far ahead), every motion kind, spinning ones included.
+#[test]
+fn a_sparse_pose_cache_answers_as_the_dense_one() {
+    for (kinds, seed) in [(&[0u8, 1, 2, 3, 4, 5][..], 3u64), (&[5], 8), (&[0], 2)] {
+        let small = world(150, kinds, seed);
+        let far = (0..3000).map(|k| Shape::Circle(Circle { center: v(5e4 + (k % 60) as f64 * 10.0, 5e4 + (k / 60) as f64 * 10.0), radius: 1.0 }));
+        let mut big = World::new(small.lo, small.hi, false, small.obstacles.iter().cloned().chain(far).collect());
+        big.motions = small.motions.clone();
+        big.motions.resize(big.obstacles.len(), None);
+        let params = Preset::Paper.params(small.diagonal()).field;
+        let goal = v(190.0, 190.0);
+        let (mut dense, mut sparse) = (PoseCache::at(&small, 0.0), PoseCache::at(&big, 0.0));
+        for (k, &t) in times(400, 0.2).iter().enumerate() {
+            let p = v(10.0 + 0.6 * k as f64 % 180.0, 10.0 + 0.45 * k as f64 % 180.0);
+            let a = evaluate_field_at(&params, &small, &mut dense, t, 0.5, goal, p, &FieldTerms::NONE);
+            let b = evaluate_field_at(&params, &big, &mut sparse, t, 0.5, goal, p, &FieldTerms::NONE);
+            assert_eq!(
+                (a.potential.to_bits(), a.gradient.x.to_bits(), a.gradient.y.to_bits(), a.clearance.to_bits(), a.nearest),
+                (b.potential.to_bits(), b.gradient.x.to_bits(), b.gradient.y.to_bits(), b.clearance.to_bits(), b.nearest),
+                "kinds {kinds:?}, step {k}, t = {t}"
+            );
+            let q = p + v(1.5, 0.8);
+            assert_eq!(
+                small.swept_contact_during(p, q, 0.6, 0.0, &mut dense, t, 0.2),
+                big.swept_contact_during(p, q, 0.6, 0.0, &mut sparse, t, 0.2),
+                "step {k}"
+            );
+        }
+        assert_eq!(dense.all_exact(&small, 3.3), &sparse.all_exact(&big, 3.3)[..150]);
+    }
+}

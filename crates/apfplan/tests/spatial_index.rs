@@ -219,3 +219,23 @@ fn box_candidates_hold_the_r_tree_set() {
         }
     }
 }
+
+/// The batch evaluation (the bindings' `field`; it prefetches the cells and obstacles of the
+/// points ahead in a world of at least `BATCH_PREFETCH_MIN` obstacles) gives every point's
+/// sample bit for bit, in order: a world above the threshold (static, then with moving
+/// obstacles at a time t) and one below it, with and without walls, the escapes' terms on.
+#[test]
+fn the_batch_field_is_the_field_point_by_point() {
+    let terms = FieldTerms::with_target(VirtualTarget { point: v(300.0, 120.0), gain: 2.0 });
+    for (n, moving, walls, t) in [(BATCH_PREFETCH_MIN + 100, 0, false, 0.0), (BATCH_PREFETCH_MIN + 7, 40, true, 3.5), (300, 5, true, 1.0)] {
+        let w = random_world(n as u64, n, false, moving, walls);
+        let fp = params(12.0, 0.0, false);
+        let goal = v(480.0, 470.0);
+        let pts = points(&w, 7, 3000);
+        let mut got = Vec::new();
+        evaluate_field_batch(&fp, &w, &mut PoseCache::at(&w, t), t, 0.5, goal, &pts, &terms, |k, s| got.push((k, bits(&s))));
+        let want: Vec<_> =
+            pts.iter().enumerate().map(|(k, &p)| (k, bits(&evaluate_field_at(&fp, &w, &mut PoseCache::at(&w, t), t, 0.5, goal, p, &terms)))).collect();
+        assert_eq!(got, want, "{n} obstacles, {moving} moving");
+    }
+}

@@ -3,7 +3,7 @@
 
 use super::{AttractiveParams, GoalFactor, RepulsiveParams, VirtualObstacle, VirtualTarget};
 use crate::geometry::Vec2;
-use crate::world::{Candidates, PoseCache, SpatialIndex, World, MIN_MOVING_INDEXED};
+use crate::world::{prefetch, Candidates, PoseCache, SpatialIndex, World, MIN_MOVING_INDEXED};
 
 /// The parameters that define a field (everything but the world and the goal).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -100,6 +100,48 @@ pub fn evaluate_field_at(
     obstacle_terms(&mut sum, world, poses, time);
     boundary_terms(&mut sum, world);
     FieldSample { potential: sum.u, gradient: sum.grad, clearance: sum.clearance, nearest: sum.nearest }
+}
+
+/// Obstacles from which [`evaluate_field_batch`] prefetches (a world whose shapes and index
+/// outgrow the processor's caches: at 32 bytes a circle, 2¹⁵ of them fill a megabyte).
+pub const BATCH_PREFETCH_MIN: usize = 1 << 15;
+
+/// [`evaluate_field_at`] at each of `points`, in order (`out(k, sample)` for the k-th): the
+/// same samples bit for bit. In a world of at least [`BATCH_PREFETCH_MIN`] obstacles with a
+/// spatial index, the index rows, cell lists and static obstacles near the points a few
+/// ahead are prefetched while the current one is evaluated (the cells within reach of the
+/// influence and one ring beyond, where the exact clearance's search goes first), so points
+/// at unrelated places of a world larger than the caches overlap their cache misses instead
+/// of paying them one after another.
+#[allow(clippy::too_many_arguments)]
+pub fn evaluate_field_batch(
+    params: &FieldParams,
+    world: &World,
+    poses: &mut PoseCache,
+    time: f64,
+    radius: f64,
+    goal: Vec2,
+    points: &[Vec2],
+    terms: &FieldTerms,
+    mut out: impl FnMut(usize, FieldSample),
+) {
+    let reach = params.repulsive.influence + radius;
+    let ix = world.spatial_index().filter(|ix| world.obstacles.len() >= BATCH_PREFETCH_MIN && ix.bins_statics() && reach.is_finite());
+    let boxed = |k: usize| points.get(k).map(|&p| (p - Vec2::new(reach, reach), p + Vec2::new(reach, reach)));
+    for (k, &p) in points.iter().enumerate() {
+        if let Some(ix) = ix {
+            if let Some((lo, hi)) = boxed(k + 3) {
+                ix.prefetch_rows(lo, hi, 1);
+            }
+            if let Some((lo, hi)) = boxed(k + 2) {
+                ix.prefetch_lists(lo, hi, 1);
+            }
+            if let Some((lo, hi)) = boxed(k + 1) {
+                ix.listed(lo, hi, 1, |i| prefetch(&world.obstacles[i as usize]));
+            }
+        }
+        out(k, evaluate_field_at(params, world, poses, time, radius, goal, p, terms));
+    }
 }
 
 /// The running sums of one evaluation at `p`: the potential and its gradient, the least
@@ -327,7 +369,16 @@ fn nearest_moving_beyond(
     let wall = wall_clearance(world, p, radius);
     let lo = p - Vec2::new(reach, reach);
     let hi = p + Vec2::new(reach, reach);
+    // A moving obstacle's window box spans several cells (its path over the window): the
+    // ones just seen are skipped (a small direct-mapped table; a second visit would find the
+    // same distance, so skipping changes nothing).
+    let mut seen = [u32::MAX; 32];
     grid.expand(lo, hi, true, clearance.min(wall) + radius - reach, |i| {
+        let slot = &mut seen[i as usize % 32];
+        if *slot == i {
+            return clearance.min(wall) + radius - reach;
+        }
+        *slot = i;
         let i = i as usize;
         let lb = stale_lower_bound(world, poses, i, p, time) - radius;
         // NaN (an absent pose's stamp) rules nothing out.

@@ -17,7 +17,7 @@ pub use point_cloud::PointCloud;
 pub use pose_cache::PoseCache;
 pub use queries::{LeastClearance, Nearest};
 pub use raycast::{ray_shape, MAP_EPSILON, MAP_MARCHES};
-pub use spatial_index::{Candidates, SpatialIndex, MAX_CELLS_PER_OBSTACLE, MIN_INDEXED};
+pub use spatial_index::{prefetch, Candidates, SpatialIndex, MAX_CELLS_PER_OBSTACLE, MIN_INDEXED, PREFETCH_MAX_CELLS};
 pub use swept::{MAX_EVALUATIONS, TOLERANCE};
 
 use crate::geometry::{Shape, Vec2};

@@ -136,7 +136,7 @@ struct WindowCacheInner {
     /// The number of moving obstacles the windows were built for.
     count: OnceLock<usize>,
     built: Mutex<Vec<(i64, Arc<MovingIndex>)>>,
-    poses_at_zero: OnceLock<Vec<Pose>>,
+    poses_at_zero: OnceLock<Arc<[(Pose, f64)]>>,
     spins: OnceLock<bool>,
 }
 
@@ -148,12 +148,13 @@ impl WindowCacheInner {
 }
 
 impl WindowCache {
-    /// The poses of every obstacle of `world` at t = 0 (computed once).
-    pub fn poses_at_zero(&self, world: &World) -> &[Pose] {
+    /// The poses of every obstacle of `world` at t = 0 with the pose cache's stamps (computed
+    /// once; every plan's pose cache starts from this copy without copying it).
+    pub fn poses_at_zero(&self, world: &World) -> &Arc<[(Pose, f64)]> {
         self.0.poses_at_zero.get_or_init(|| {
             let mut out = Vec::new();
             world.poses_at(0.0, &mut out);
-            out
+            super::pose_cache::stamped(&out, 0.0)
         })
     }
 

@@ -10,21 +10,35 @@ use std::sync::Arc;
 /// Per-obstacle poses with the time each was evaluated at (empty for a static world), and
 /// for obstacles translating on a straight piece, that piece: within it a pose is the cached
 /// one moved by velocity × elapsed time (no reflection arithmetic per step).
+///
+/// A cache starts from the poses at its start time (`base`, shared: at t = +0 the world's own
+/// copy, so a plan in a world of 10⁴ moving obstacles does not copy 10⁴ poses to start); an
+/// obstacle gets a slot of its own (`place`) when its pose is first evaluated again, so the
+/// cost of a cache is that of the obstacles its queries evaluate.
 #[derive(Clone, Debug, Default)]
 pub struct PoseCache {
-    /// Each obstacle's pose as last evaluated and the time it was evaluated at, side by side:
-    /// [`PoseCache::stale`] reads both for every moving obstacle at every step (one bounds
-    /// check, one cache line).
+    /// Each obstacle's pose at the start time and its stamp ([`stamp`]).
+    base: Arc<[(Pose, f64)]>,
+    /// Per obstacle: 0 while its pose is the base's, else 1 + its slot; empty when `dense`.
+    place: Vec<u32>,
+    /// Every obstacle has its slot from the start, slot `i` for obstacle `i` (a world of fewer
+    /// than [`DENSE_MAX`] obstacles: no indirection in the queries' loops).
+    dense: bool,
+    /// The slots: each obstacle's pose as last evaluated and the time it was evaluated at,
+    /// side by side ([`PoseCache::stale`] reads both for every moving candidate at every step:
+    /// one cache line).
     slots: Vec<(Pose, f64)>,
     /// [`PoseCache::all_exact`]'s answer (the poses alone, as the escapes take them).
     exact: Vec<Pose>,
+    /// Per slot: the straight piece through its pose, if any.
     pieces: Vec<Option<Piece>>,
-    /// Spinning obstacles: the rotation over the last time difference |Δt| as
-    /// `(|Δt|, cos ωΔt, sin ωΔt)`, and how many poses were rotated incrementally since the
-    /// last exact one (a robot steps at a constant Δt, so one `sin_cos` serves every step; an
-    /// exact angle every [`EXACT_EVERY`] poses bounds the rounding drift). Empty when no
-    /// obstacle spins.
+    /// Per slot, when an obstacle of the world spins (`turning`; empty otherwise): the rotation
+    /// over the last time difference |Δt| as `(|Δt|, cos ωΔt, sin ωΔt)`, and how many poses
+    /// were rotated incrementally since the last exact one (a robot steps at a constant Δt, so
+    /// one `sin_cos` serves every step; an exact angle every [`EXACT_EVERY`] poses bounds the
+    /// rounding drift).
     turns: Vec<(f64, f64, f64, u32)>,
+    turning: bool,
     /// The moving obstacles binned for a window of time (built when a query needs it, for
     /// worlds of [`MIN_MOVING_INDEXED`] moving obstacles or more).
     movers: Option<Arc<MovingIndex>>,
@@ -53,6 +67,14 @@ fn stamp(pose: &Pose, t: f64) -> f64 {
     }
 }
 
+/// `poses` at time `t` with their stamps (a cache's base).
+pub(crate) fn stamped(poses: &[Pose], t: f64) -> Arc<[(Pose, f64)]> {
+    poses.iter().map(|pose| (*pose, stamp(pose, t))).collect()
+}
+
+/// Obstacles from which a cache gives slots only to the obstacles its queries evaluate.
+const DENSE_MAX: usize = 2048;
+
 /// Incremental rotations between two exact ones.
 const EXACT_EVERY: u32 = 32;
 
@@ -61,23 +83,72 @@ impl PoseCache {
     pub fn at(world: &World, t: f64) -> Self {
         let mut c = PoseCache::default();
         if world.is_dynamic() {
-            // At t = +0 (every plan's start) from the world's own copy of its poses.
+            // At t = +0 (every plan's start) the world's own copy of its poses, shared.
             let at_zero = if t.to_bits() == 0 { Some(world.windows.poses_at_zero(world)).filter(|p| p.len() == world.obstacles.len()) } else { None };
-            let poses = match at_zero {
-                Some(p) => p,
+            c.base = match at_zero {
+                Some(p) => Arc::clone(p),
                 None => {
                     world.poses_at(t, &mut c.exact);
-                    &c.exact
+                    stamped(&c.exact, t)
                 }
             };
-            c.slots = poses.iter().map(|pose| (*pose, stamp(pose, t))).collect();
-            c.pieces = vec![None; c.slots.len()];
             // Only a world with a spinning obstacle turns poses.
-            if world.windows.spins(world) {
-                c.turns = vec![(f64::NAN, 1.0, 0.0, EXACT_EVERY); c.slots.len()];
+            c.turning = world.windows.spins(world);
+            let n = c.base.len();
+            c.dense = n < DENSE_MAX;
+            if c.dense {
+                c.slots = c.base.to_vec();
+                c.pieces = vec![None; n];
+                if c.turning {
+                    c.turns = vec![(f64::NAN, 1.0, 0.0, EXACT_EVERY); n];
+                }
+            } else {
+                c.place = vec![0; n];
             }
         }
         c
+    }
+
+    /// Obstacle `i`'s pose as last evaluated and its stamp.
+    #[inline(always)]
+    fn get(&self, i: usize) -> (Pose, f64) {
+        if self.dense {
+            return self.slots[i];
+        }
+        match self.place[i] {
+            0 => self.base[i],
+            k => self.slots[k as usize - 1],
+        }
+    }
+
+    /// Obstacle `i`'s slot, if it has one.
+    #[inline]
+    fn slot_of(&self, i: usize) -> Option<usize> {
+        if self.dense {
+            (i < self.slots.len()).then_some(i)
+        } else {
+            self.place.get(i).filter(|&&k| k > 0).map(|&k| k as usize - 1)
+        }
+    }
+
+    /// Obstacle `i`'s slot, made (from its base pose) if it has none yet.
+    #[inline]
+    fn slot(&mut self, i: usize) -> usize {
+        if self.dense {
+            return i;
+        }
+        match self.place[i] {
+            0 => {
+                self.slots.push(self.base[i]);
+                self.pieces.push(None);
+                if self.turning {
+                    self.turns.push((f64::NAN, 1.0, 0.0, EXACT_EVERY));
+                }
+                self.place[i] = self.slots.len() as u32;
+                self.slots.len() - 1
+            }
+            k => k as usize - 1,
+        }
     }
 
     /// The same cache that never bins the moving obstacles: every query loops over them
@@ -152,7 +223,7 @@ impl PoseCache {
     #[inline]
     pub fn stale(&self, world: &World, i: usize, t: f64) -> Option<(Pose, f64)> {
         let m = world.motion(i)?;
-        let (pose, stamp) = self.slots[i];
+        let (pose, stamp) = self.get(i);
         Some((pose, m.max_point_speed * (t - stamp).abs()))
     }
 
@@ -165,23 +236,35 @@ impl PoseCache {
         let Some(m) = world.motion(i) else {
             return Pose::IDENTITY;
         };
-        let (old, t_old) = self.slots[i];
+        let k = if self.dense {
+            i
+        } else {
+            match self.place[i] {
+                // Still at its base pose: no piece yet, the motion model.
+                0 => {
+                    let (old, t_old) = self.base[i];
+                    return if t_old == t { old } else { self.evaluate(m, i, t) };
+                }
+                k => k as usize - 1,
+            }
+        };
+        let (old, t_old) = self.slots[k];
         if t_old == t {
             return old;
         }
-        let mut pose = match self.pieces[i] {
+        let mut pose = match self.pieces[k] {
             Some((lo, hi, v, t0, at)) if t >= lo && t <= hi => Pose { translation: at + v * (t - t0), ..old },
             _ => return self.evaluate(m, i, t),
         };
         let w = m.angular_velocity;
         if w != 0.0 {
             let d = t - t_old;
-            if i >= self.turns.len() {
+            if !self.turning {
                 // No turns kept (the world's motions changed after it was asked whether one
                 // spins): the motion model itself.
                 return self.evaluate(m, i, t);
             }
-            let (key, c, s, n) = &mut self.turns[i];
+            let (key, c, s, n) = &mut self.turns[k];
             if *n < EXACT_EVERY && *key == d.abs() {
                 // cos/sin(θ + ωΔt) from the cached angle and the cached turn.
                 let s = if d < 0.0 { -*s } else { *s };
@@ -193,10 +276,10 @@ impl PoseCache {
                 pose.cos = cs;
                 pose.sin = sn;
                 let (ts, tc) = (w * d.abs()).sin_cos();
-                *self.turns.get_mut(i).expect("one per obstacle") = (d.abs(), tc, ts, 0);
+                self.turns[k] = (d.abs(), tc, ts, 0);
             }
         }
-        self.slots[i] = (pose, t);
+        self.slots[k] = (pose, t);
         pose
     }
 
@@ -212,11 +295,12 @@ impl PoseCache {
     #[inline(never)]
     fn evaluate(&mut self, m: &ObstacleMotion, i: usize, t: f64) -> Pose {
         let pose = m.pose(t);
-        self.pieces[i] = m.straight_piece(t).map(|(lo, hi, v)| (lo, hi, v, t, pose.translation));
-        if let Some(turn) = self.turns.get_mut(i) {
+        let k = self.slot(i);
+        self.pieces[k] = m.straight_piece(t).map(|(lo, hi, v)| (lo, hi, v, t, pose.translation));
+        if let Some(turn) = self.turns.get_mut(k) {
             turn.3 = 0;
         }
-        self.slots[i] = (pose, stamp(&pose, t));
+        self.slots[k] = (pose, stamp(&pose, t));
         pose
     }
 
@@ -225,13 +309,13 @@ impl PoseCache {
     #[inline]
     pub fn straight_through(&self, world: &World, i: usize, t0: f64, t1: f64) -> bool {
         world.motion(i).is_some_and(|m| m.angular_velocity == 0.0)
-            && matches!(self.pieces.get(i), Some(Some((lo, hi, ..))) if t0.min(t1) >= *lo && t0.max(t1) <= *hi)
+            && matches!(self.slot_of(i).and_then(|k| self.pieces.get(k)), Some(Some((lo, hi, ..))) if t0.min(t1) >= *lo && t0.max(t1) <= *hi)
     }
 
     /// Every pose exact at `t` (for the rare queries that look at the whole world).
     pub fn all_exact(&mut self, world: &World, t: f64) -> &[Pose] {
         self.exact.clear();
-        for i in 0..self.slots.len() {
+        for i in 0..self.base.len() {
             let pose = self.exact(world, i, t);
             self.exact.push(pose);
         }

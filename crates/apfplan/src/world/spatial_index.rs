@@ -34,6 +34,23 @@ pub const MIN_INDEXED: usize = 32;
 /// Most cells one obstacle is binned into; a larger one joins the list every query checks.
 pub const MAX_CELLS_PER_OBSTACLE: usize = 1024;
 
+/// Most cells of a block a prefetch stage covers (a larger block is not prefetched: a query
+/// that big reads enough to keep the processor busy).
+pub const PREFETCH_MAX_CELLS: i64 = 64;
+
+/// A hint that the cache line holding `*p` will be read soon (x86-64: `prefetcht0`; nothing
+/// on other targets). Never faults, changes no result.
+#[inline(always)]
+pub fn prefetch<T>(p: *const T) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: a prefetch is a hint; it reads nothing and cannot fault, whatever the address.
+    unsafe {
+        std::arch::x86_64::_mm_prefetch::<{ std::arch::x86_64::_MM_HINT_T0 }>(p.cast::<i8>());
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = p;
+}
+
 /// The grid.
 #[derive(Clone, Debug)]
 pub struct SpatialIndex {
@@ -120,6 +137,20 @@ impl Candidates {
             self.heap.dedup();
         }
     }
+}
+
+/// Cells farther than this from the grid are this far (so that ring arithmetic cannot
+/// overflow).
+const FAR: i64 = 1 << 40;
+
+/// `(v.floor() as i64).clamp(-FAR, FAR)` (NaN: 0) without a call to libm's `floor`, which is
+/// what `f64::floor` is on x86-64's baseline (no rounding instruction): truncation toward
+/// zero (saturating), less one where that rounded up.
+#[inline(always)]
+fn floor_clamped(v: f64) -> i64 {
+    let t = v as i64;
+    let t = if (t as f64) > v { t.saturating_sub(1) } else { t };
+    t.clamp(-FAR, FAR)
 }
 
 /// The typical size of a list of positive numbers: its median (0 when empty).
@@ -375,10 +406,7 @@ impl SpatialIndex {
 
     #[inline]
     fn cell_of(&self, p: Vec2) -> (i64, i64) {
-        // Far-away points give far-away cells (clamped so that ring arithmetic cannot
-        // overflow; `as` maps NaN to 0).
-        const FAR: i64 = 1 << 40;
-        let c = |v: f64| ((v * self.inv_cell).floor() as i64).clamp(-FAR, FAR);
+        let c = |v: f64| floor_clamped(v * self.inv_cell);
         (c(p.x - self.origin.x), c(p.y - self.origin.y))
     }
 
@@ -514,6 +542,63 @@ impl SpatialIndex {
         }
     }
 
+    /// The cells meeting the box `[lo, hi]` (inflated by the margin) grown by `grow` cells on
+    /// every side, clamped to the grid: `(x0, x1, y0, y1)`, or `None` when that block misses
+    /// the grid or has more than [`PREFETCH_MAX_CELLS`] cells.
+    fn block(&self, lo: Vec2, hi: Vec2, grow: i64) -> Option<(i64, i64, i64, i64)> {
+        let (x0, y0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
+        let (x1, y1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
+        let (x0, x1, y0, y1) = ((x0 - grow).max(0), (x1 + grow).min(self.nx - 1), (y0 - grow).max(0), (y1 + grow).min(self.ny - 1));
+        (x0 <= x1 && y0 <= y1 && (x1 - x0 + 1) * (y1 - y0 + 1) <= PREFETCH_MAX_CELLS).then_some((x0, x1, y0, y1))
+    }
+
+    /// Prefetch, stage 1 of 3: hint the processor to load the row starts of the cells of
+    /// [`SpatialIndex::block`]`(lo, hi, grow)`. The three stages, issued for a query a few
+    /// queries ahead of the one being answered (stage 1 for the third next, 2 for the second,
+    /// 3 for the next), let queries at unrelated places of a world larger than the caches
+    /// overlap their cache misses (each stage reads only what the one before loaded); they
+    /// change no result.
+    #[inline]
+    pub fn prefetch_rows(&self, lo: Vec2, hi: Vec2, grow: i64) {
+        if let Some((x0, x1, y0, y1)) = self.block(lo, hi, grow) {
+            for y in y0..=y1 {
+                let row = (y * self.nx) as usize;
+                prefetch(&self.starts[row + x0 as usize]);
+                prefetch(&self.starts[row + x1 as usize + 1]);
+            }
+        }
+    }
+
+    /// Prefetch, stage 2 of 3 (after [`SpatialIndex::prefetch_rows`] for the same block): hint
+    /// the processor to load those cells' lists.
+    #[inline]
+    pub fn prefetch_lists(&self, lo: Vec2, hi: Vec2, grow: i64) {
+        if let Some((x0, x1, y0, y1)) = self.block(lo, hi, grow) {
+            for y in y0..=y1 {
+                let row = (y * self.nx) as usize;
+                let (a, b) = (self.starts[row + x0 as usize] as usize, self.starts[row + x1 as usize + 1] as usize);
+                // One hint per cache line of the row's lists (16 entries of 4 bytes).
+                for k in (a..b).step_by(16).chain((b > a).then_some(b - 1)) {
+                    prefetch(&self.items[k]);
+                }
+            }
+        }
+    }
+
+    /// Prefetch, stage 3 of 3 (after [`SpatialIndex::prefetch_lists`] for the same block):
+    /// every obstacle those cells list (the large ones too), for the caller to hint (an
+    /// obstacle in several cells comes once per cell).
+    #[inline]
+    pub fn listed(&self, lo: Vec2, hi: Vec2, grow: i64, mut visit: impl FnMut(u32)) {
+        if let Some((x0, x1, y0, y1)) = self.block(lo, hi, grow) {
+            for y in y0..=y1 {
+                let row = (y * self.nx) as usize;
+                let (a, b) = (self.starts[row + x0 as usize] as usize, self.starts[row + x1 as usize + 1] as usize);
+                self.items[a..b].iter().for_each(|&i| visit(i));
+            }
+        }
+    }
+
     /// Visit the static obstacles whose box may come within `reach` of the segment `[a, b]`
     /// (the large ones first, then those of every cell meeting the segment's
     /// `reach`-neighbourhood, column of cells by column); `visit(i)` returns false to stop,
@@ -610,7 +695,25 @@ impl World {
 
 #[cfg(test)]
 mod tests {
-    use super::{bin_counted, bin_sorted};
+    use super::{bin_counted, bin_sorted, floor_clamped, FAR};
+
+    /// The cell arithmetic's floor is `f64::floor`'s, clamped: random values at every scale,
+    /// integers and their neighbours, both zeros, the extremes, NaN.
+    #[test]
+    fn floor_clamped_is_floor() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut values =
+            vec![0.0, -0.0, 0.5, -0.5, 1.0, -1.0, f64::MIN_POSITIVE, -f64::MIN_POSITIVE, f64::MAX, f64::MIN, f64::INFINITY, f64::NEG_INFINITY, f64::NAN];
+        for e in -60..80 {
+            let x = 2f64.powi(e);
+            values.extend([x, -x, x.next_up(), x.next_down(), -x.next_up(), -x.next_down(), (FAR as f64) * x]);
+        }
+        values.extend((0..100_000).map(|_| rng.random_range(-1e6..1e6) * 10f64.powi(rng.random_range(-8..16))));
+        values.extend((0..10_000).map(|_| rng.random_range(-1000i64..1000) as f64));
+        for v in values {
+            assert_eq!(floor_clamped(v), (v.floor() as i64).clamp(-FAR, FAR), "{v:e}");
+        }
+    }
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
