@@ -176,6 +176,28 @@ impl std::fmt::Debug for WindowCache {
     }
 }
 
+/// The box of obstacle `i` over the window `[t0, t1]` when it translates along one straight
+/// piece through the whole window without turning (a linear motion between two bounces, a
+/// trajectory between two samples): the union of its boxes at the two ends, which holds it at
+/// every time between (each coordinate moves linearly) and is tighter than a box grown by the
+/// speed in every direction (by about half, for random headings); `None` otherwise.
+fn straight_window_box(world: &World, i: usize, m: &super::ObstacleMotion, t0: f64, t1: f64) -> Option<(Vec2, Vec2)> {
+    if m.angular_velocity != 0.0 || !(t0.is_finite() && t1.is_finite()) {
+        return None;
+    }
+    let (_, hi, v) = m.straight_piece(t0)?;
+    let p0 = m.pose(t0);
+    if hi < t1 || p0.is_absent() || p0.sin != 0.0 || p0.cos != 1.0 {
+        return None;
+    }
+    // The translation at t1 along the piece (the motion model's own differs by rounding, far
+    // below the index's margin).
+    let (s0, s1) = (p0.translation, p0.translation + v * (t1 - t0));
+    let (a, b) = world.obstacles[i].aabb();
+    let (a0, a1, b0, b1) = (a + s0, a + s1, b + s0, b + s1);
+    Some((Vec2::new(a0.x.min(a1.x), a0.y.min(a1.y)), Vec2::new(b0.x.max(b1.x), b0.y.max(b1.y))))
+}
+
 /// A box holding obstacle `i` at every time within `half` of `mid`: its box at `mid` grown by
 /// its greatest point speed times `half`, cut by its motion's support. Not finite when
 /// nothing bounds it (the grid then lists it for every query).
@@ -184,6 +206,9 @@ fn window_box(world: &World, i: usize, mid: f64, half: f64) -> (Vec2, Vec2) {
     let Some(m) = world.motion(i) else {
         return world.obstacles[i].aabb();
     };
+    if let Some(b) = straight_window_box(world, i, m, mid - half, mid + half) {
+        return b;
+    }
     let pose = m.pose(mid);
     let grown = if pose.is_absent() {
         inf

@@ -544,8 +544,9 @@ impl SpatialIndex {
 
     /// The cells meeting the box `[lo, hi]` (inflated by the margin) grown by `grow` cells on
     /// every side, clamped to the grid: `(x0, x1, y0, y1)`, or `None` when that block misses
-    /// the grid or has more than [`PREFETCH_MAX_CELLS`] cells.
+    /// the grid or has more than [`PREFETCH_MAX_CELLS`] cells (`grow` is taken in 0..=16).
     fn block(&self, lo: Vec2, hi: Vec2, grow: i64) -> Option<(i64, i64, i64, i64)> {
+        let grow = grow.clamp(0, 16);
         let (x0, y0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
         let (x1, y1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
         let (x0, x1, y0, y1) = ((x0 - grow).max(0), (x1 + grow).min(self.nx - 1), (y0 - grow).max(0), (y1 + grow).min(self.ny - 1));
@@ -586,8 +587,8 @@ impl SpatialIndex {
     }
 
     /// Prefetch, stage 3 of 3 (after [`SpatialIndex::prefetch_lists`] for the same block):
-    /// every obstacle those cells list (the large ones too), for the caller to hint (an
-    /// obstacle in several cells comes once per cell).
+    /// every obstacle those cells list, for the caller to hint (an obstacle in several cells
+    /// comes once per cell; the large ones, in no cell, are not listed).
     #[inline]
     pub fn listed(&self, lo: Vec2, hi: Vec2, grow: i64, mut visit: impl FnMut(u32)) {
         if let Some((x0, x1, y0, y1)) = self.block(lo, hi, grow) {
