@@ -1,7 +1,9 @@
 //! The moving obstacles binned for a window of time. Each one's box holds it at every time of
 //! the window: its box at the window's middle grown by its greatest point speed times the
 //! half-window, cut by the box of everywhere its motion can take it (an orbit's circle, a
-//! trajectory's samples). A query whose times lie in the window then needs only the moving
+//! trajectory's samples) — or, for one translating along a single straight piece through the
+//! whole window, the union of its boxes at the window's two ends. A query whose times lie in
+//! the window then needs only the moving
 //! obstacles of the cells it meets, as the static ones come from the spatial index. The pose
 //! cache keeps one and builds the next when a query leaves the window; the window is as long
 //! as the typical moving obstacle without a support (a linear motion) takes to cross about one
