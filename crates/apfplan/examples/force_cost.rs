@@ -1,6 +1,7 @@
 //! The field at random points of a world of N circles (issue 12's `force()` column; radius
 //! 1–4 at one per 400 unit², as `benchmarks/bench_scale.py`): M points, wall clock per point,
-//! best of 3, one call a point and through `evaluate_field_batch` (the bindings' path). `cargo run --release -p apfplan --example force_cost -- 1000000 20000` (N, M).
+//! best of 3, one call a point and through `evaluate_field_batch` (the bindings' path).
+//! `cargo run --release -p apfplan --example force_cost -- 1000000 20000` (N, M).
 //! Under callgrind, M = 1 subtracted from M = 20001 gives the instructions per point.
 
 use apfplan::field::{evaluate_field_at, evaluate_field_batch, FieldTerms};

@@ -237,5 +237,26 @@ fn the_batch_field_is_the_field_point_by_point() {
         let want: Vec<_> =
             pts.iter().enumerate().map(|(k, &p)| (k, bits(&evaluate_field_at(&fp, &w, &mut PoseCache::at(&w, t), t, 0.5, goal, p, &terms)))).collect();
         assert_eq!(got, want, "{n} obstacles, {moving} moving");
+        // The prefetch stages never panic, and the obstacles listed for a box (no ring) hold
+        // every binned candidate of the box: boxes inside, across and far outside the grid,
+        // inverted, not finite.
+        if let Some(ix) = w.spatial_index().filter(|ix| ix.bins_statics()) {
+            let mut c = apfplan::world::Candidates::default();
+            for &p in pts.iter().take(300) {
+                for (lo, hi) in [(p - v(12.5, 12.5), p + v(12.5, 12.5)), (p, p - v(1.0, 1.0)), (v(f64::NAN, 0.0), p), (v(-1e300, -1e300), v(1e300, 1e300))] {
+                    ix.prefetch_rows(lo, hi, 1);
+                    ix.prefetch_lists(lo, hi, 1);
+                    let mut listed = Vec::new();
+                    ix.listed(lo, hi, 0, |i| listed.push(i));
+                    if let (Some(cands), true) = (ix.box_candidates(lo, hi, &mut c), lo.x <= hi.x && lo.y <= hi.y && (hi - lo).norm() < 100.0) {
+                        let large: Vec<u32> = cands.iter().copied().filter(|i| !listed.contains(i)).collect();
+                        // What is not listed is a large obstacle (in no cell): a candidate of every box.
+                        let mut far = apfplan::world::Candidates::default();
+                        let elsewhere = ix.box_candidates(v(-40.0, -40.0), v(-39.0, -39.0), &mut far).unwrap_or(&[]);
+                        assert!(large.iter().all(|i| elsewhere.contains(i)), "{n} obstacles: {large:?} neither listed nor large");
+                    }
+                }
+            }
+        }
     }
 }

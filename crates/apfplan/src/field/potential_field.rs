@@ -374,15 +374,13 @@ fn nearest_moving_beyond(
     // same distance, so skipping changes nothing).
     let mut seen = [u32::MAX; 32];
     grid.expand(lo, hi, true, clearance.min(wall) + radius - reach, |i| {
-        let slot = &mut seen[i as usize % 32];
-        if *slot == i {
-            return clearance.min(wall) + radius - reach;
-        }
-        *slot = i;
+        let first = std::mem::replace(&mut seen[i as usize % 32], i) != i;
         let i = i as usize;
-        let lb = stale_lower_bound(world, poses, i, p, time) - radius;
-        // NaN (an absent pose's stamp) rules nothing out.
-        if lb <= clearance || lb.is_nan() {
+        // A repeat is skipped; NaN (an absent pose's stamp) rules nothing out.
+        if first && {
+            let lb = stale_lower_bound(world, poses, i, p, time) - radius;
+            lb <= clearance || lb.is_nan()
+        } {
             let rho = world.distance_in_pose(i, p, &poses.exact(world, i, time)).0 - radius;
             if rho < clearance || (rho == clearance && nearest.is_some_and(|j| i < j)) {
                 clearance = rho;

@@ -109,36 +109,33 @@ impl PoseCache {
         c
     }
 
-    /// Obstacle `i`'s pose as last evaluated and its stamp.
+    /// Obstacle `i`'s slot, if it has one (every obstacle has one in a dense cache).
     #[inline(always)]
-    fn get(&self, i: usize) -> (Pose, f64) {
+    fn slot_of(&self, i: usize) -> Option<usize> {
         if self.dense {
-            return self.slots[i];
+            return Some(i);
         }
-        match self.place[i] {
-            0 => self.base[i],
-            k => self.slots[k as usize - 1],
+        match self.place.get(i) {
+            Some(&k) if k > 0 => Some(k as usize - 1),
+            _ => None,
         }
     }
 
-    /// Obstacle `i`'s slot, if it has one.
-    #[inline]
-    fn slot_of(&self, i: usize) -> Option<usize> {
-        if self.dense {
-            (i < self.slots.len()).then_some(i)
-        } else {
-            self.place.get(i).filter(|&&k| k > 0).map(|&k| k as usize - 1)
+    /// Obstacle `i`'s pose as last evaluated and its stamp.
+    #[inline(always)]
+    fn get(&self, i: usize) -> (Pose, f64) {
+        match self.slot_of(i) {
+            Some(k) => self.slots[k],
+            None => self.base[i],
         }
     }
 
     /// Obstacle `i`'s slot, made (from its base pose) if it has none yet.
     #[inline]
     fn slot(&mut self, i: usize) -> usize {
-        if self.dense {
-            return i;
-        }
-        match self.place[i] {
-            0 => {
+        match self.slot_of(i) {
+            Some(k) => k,
+            None => {
                 self.slots.push(self.base[i]);
                 self.pieces.push(None);
                 if self.turning {
@@ -147,7 +144,6 @@ impl PoseCache {
                 self.place[i] = self.slots.len() as u32;
                 self.slots.len() - 1
             }
-            k => k as usize - 1,
         }
     }
 
@@ -236,17 +232,10 @@ impl PoseCache {
         let Some(m) = world.motion(i) else {
             return Pose::IDENTITY;
         };
-        let k = if self.dense {
-            i
-        } else {
-            match self.place[i] {
-                // Still at its base pose: no piece yet, the motion model.
-                0 => {
-                    let (old, t_old) = self.base[i];
-                    return if t_old == t { old } else { self.evaluate(m, i, t) };
-                }
-                k => k as usize - 1,
-            }
+        let Some(k) = self.slot_of(i) else {
+            // Still at its base pose: no piece yet, the motion model.
+            let (old, t_old) = self.base[i];
+            return if t_old == t { old } else { self.evaluate(m, i, t) };
         };
         let (old, t_old) = self.slots[k];
         if t_old == t {

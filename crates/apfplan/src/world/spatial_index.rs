@@ -542,31 +542,37 @@ impl SpatialIndex {
         }
     }
 
-    /// The cells meeting the box `[lo, hi]` (inflated by the margin) grown by `grow` cells on
-    /// every side, clamped to the grid: `(x0, x1, y0, y1)`, or `None` when that block misses
-    /// the grid or has more than [`PREFETCH_MAX_CELLS`] cells (`grow` is taken in 0..=16).
-    fn block(&self, lo: Vec2, hi: Vec2, grow: i64) -> Option<(i64, i64, i64, i64)> {
+    /// The rows of cells meeting the box `[lo, hi]` (inflated by the margin) grown by `grow`
+    /// cells on every side (`grow` taken in 0..=16), clamped to the grid: for each row, where
+    /// its cells' entries in `starts` begin and end (`items[starts[b]..starts[e]]` is what the
+    /// row's cells list). Nothing when that block misses the grid or has more than
+    /// [`PREFETCH_MAX_CELLS`] cells.
+    fn block_rows(&self, lo: Vec2, hi: Vec2, grow: i64) -> impl Iterator<Item = (usize, usize)> + '_ {
         let grow = grow.clamp(0, 16);
         let (x0, y0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
         let (x1, y1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
         let (x0, x1, y0, y1) = ((x0 - grow).max(0), (x1 + grow).min(self.nx - 1), (y0 - grow).max(0), (y1 + grow).min(self.ny - 1));
-        (x0 <= x1 && y0 <= y1 && (x1 - x0 + 1) * (y1 - y0 + 1) <= PREFETCH_MAX_CELLS).then_some((x0, x1, y0, y1))
+        let rows = if x0 <= x1 && y0 <= y1 && (x1 - x0 + 1) * (y1 - y0 + 1) <= PREFETCH_MAX_CELLS { y0..y1 + 1 } else { 0..0 };
+        rows.map(move |y| ((y * self.nx + x0) as usize, (y * self.nx + x1) as usize + 1))
+    }
+
+    /// The entries of `items` that a row of [`SpatialIndex::block_rows`] lists.
+    #[inline]
+    fn row_items(&self, (b, e): (usize, usize)) -> std::ops::Range<usize> {
+        self.starts[b] as usize..self.starts[e] as usize
     }
 
     /// Prefetch, stage 1 of 3: hint the processor to load the row starts of the cells of
-    /// [`SpatialIndex::block`]`(lo, hi, grow)`. The three stages, issued for a query a few
+    /// [`SpatialIndex::block_rows`]`(lo, hi, grow)`. The three stages, issued for a query a few
     /// queries ahead of the one being answered (stage 1 for the third next, 2 for the second,
     /// 3 for the next), let queries at unrelated places of a world larger than the caches
     /// overlap their cache misses (each stage reads only what the one before loaded); they
     /// change no result.
     #[inline]
     pub fn prefetch_rows(&self, lo: Vec2, hi: Vec2, grow: i64) {
-        if let Some((x0, x1, y0, y1)) = self.block(lo, hi, grow) {
-            for y in y0..=y1 {
-                let row = (y * self.nx) as usize;
-                prefetch(&self.starts[row + x0 as usize]);
-                prefetch(&self.starts[row + x1 as usize + 1]);
-            }
+        for (b, e) in self.block_rows(lo, hi, grow) {
+            prefetch(&self.starts[b]);
+            prefetch(&self.starts[e]);
         }
     }
 
@@ -574,14 +580,11 @@ impl SpatialIndex {
     /// the processor to load those cells' lists.
     #[inline]
     pub fn prefetch_lists(&self, lo: Vec2, hi: Vec2, grow: i64) {
-        if let Some((x0, x1, y0, y1)) = self.block(lo, hi, grow) {
-            for y in y0..=y1 {
-                let row = (y * self.nx) as usize;
-                let (a, b) = (self.starts[row + x0 as usize] as usize, self.starts[row + x1 as usize + 1] as usize);
-                // One hint per cache line of the row's lists (16 entries of 4 bytes).
-                for k in (a..b).step_by(16).chain((b > a).then_some(b - 1)) {
-                    prefetch(&self.items[k]);
-                }
+        for row in self.block_rows(lo, hi, grow) {
+            let r = self.row_items(row);
+            // One hint per cache line of the row's lists (16 entries of 4 bytes).
+            for k in r.clone().step_by(16).chain((!r.is_empty()).then(|| r.end - 1)) {
+                prefetch(&self.items[k]);
             }
         }
     }
@@ -591,12 +594,8 @@ impl SpatialIndex {
     /// comes once per cell; the large ones, in no cell, are not listed).
     #[inline]
     pub fn listed(&self, lo: Vec2, hi: Vec2, grow: i64, mut visit: impl FnMut(u32)) {
-        if let Some((x0, x1, y0, y1)) = self.block(lo, hi, grow) {
-            for y in y0..=y1 {
-                let row = (y * self.nx) as usize;
-                let (a, b) = (self.starts[row + x0 as usize] as usize, self.starts[row + x1 as usize + 1] as usize);
-                self.items[a..b].iter().for_each(|&i| visit(i));
-            }
+        for row in self.block_rows(lo, hi, grow) {
+            self.items[self.row_items(row)].iter().for_each(|&i| visit(i));
         }
     }
 
