@@ -916,4 +916,35 @@ proptest::proptest! {
             proptest::prop_assert!((a.cos - b.cos).abs() < 1e-12 && (a.sin - b.sin).abs() < 1e-12, "t = {}: {:?} vs {:?}", t, a, b);
         }
     }
+
+    /// The same for waypoints (ping-pong or a closed loop, a repeated point among them): the
+    /// cache's straight pieces along the polyline's segments give the motion model's poses
+    /// through corners, turns and laps, and no piece reaches across a corner.
+    #[test]
+    fn cached_waypoint_pieces_equal_the_motion_model(pts in proptest::collection::vec((6.0f64..94.0, 6.0f64..54.0), 2..6), repeat in proptest::bool::ANY,
+                                                     speed in 0.1f64..20.0, pingpong in proptest::bool::ANY, dt in 0.01f64..0.5, back in proptest::bool::ANY) {
+        use apfplan::world::{ObstacleMotion, Path};
+        let mut points: Vec<Vec2> = pts.iter().map(|&(x, y)| Vec2::new(x, y)).collect();
+        if repeat {
+            points.insert(1, points[0]);
+        }
+        let (x, y) = pts[0];
+        let shape = Shape::Circle(apfplan::geometry::Circle { center: Vec2::new(x, y), radius: 2.0 });
+        let mut world = World::new(Vec2::new(0.0, 0.0), Vec2::new(100.0, 60.0), false, vec![shape]);
+        let m = ObstacleMotion::new(Path::waypoints(points, speed, pingpong), 0.0, Vec2::new(x, y), 2.0, Vec2::new(2.0, 2.0), Vec2::new(98.0, 58.0));
+        world.motions = vec![Some(m.clone())];
+        let mut cache = PoseCache::at(&world, 0.0);
+        for k in 0..400 {
+            let t = if back { (k % 2) as f64 * dt + 3.0 } else { k as f64 * dt };
+            let a = cache.exact(&world, 0, t);
+            let b = m.pose(t);
+            proptest::prop_assert!(a.translation.distance(b.translation) < 1e-9 * (1.0 + t) * (1.0 + speed), "t = {}: {:?} vs {:?}", t, a, b);
+            if let Some((lo, hi, vel)) = m.straight_piece(t) {
+                // The piece holds t, and the model moves at its velocity from end to end.
+                proptest::prop_assert!(lo <= t && t <= hi);
+                let (p0, p1) = (m.pose(lo).translation, m.pose(hi).translation);
+                proptest::prop_assert!(p1.distance(p0 + vel * (hi - lo)) < 1e-9 * (1.0 + hi) * (1.0 + speed), "piece [{}, {}] at {}: {:?} -> {:?}, v {:?}", lo, hi, t, p0, p1, vel);
+            }
+        }
+    }
 }

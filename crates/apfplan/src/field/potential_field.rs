@@ -3,7 +3,7 @@
 
 use super::{AttractiveParams, GoalFactor, RepulsiveParams, VirtualObstacle, VirtualTarget};
 use crate::geometry::Vec2;
-use crate::world::{prefetch, Candidates, PoseCache, SpatialIndex, World, MIN_MOVING_INDEXED};
+use crate::world::{prefetch, Candidates, ObstacleMotion, PoseCache, SpatialIndex, World, MIN_MOVING_INDEXED};
 
 /// The parameters that define a field (everything but the world and the goal).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -219,8 +219,13 @@ fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64
             }
         }
         None => {
+            // Each obstacle's motion looked up once: a static one's term as in a static world,
+            // a moving one's with its motion in hand.
             for i in 0..world.obstacles.len() {
-                obstacle_term::<true>(sum, world, poses, time, i);
+                match world.motion(i) {
+                    None => obstacle_term::<false>(sum, world, poses, time, i),
+                    Some(m) => moving_term(sum, world, poses, time, i, m),
+                }
             }
         }
         Some((ix, statics, moving)) => indexed_terms(sum, world, poses, time, ix, statics, moving),
@@ -279,24 +284,29 @@ fn obstacle_term<const MAY_MOVE: bool>(sum: &mut Sum, world: &World, poses: &mut
         sum.add(rho, if d < 0.0 { -dir } else { dir }, 1.0);
         return;
     }
-    let lb = stale_lower_bound(world, poses, i, p, time) - radius;
+    match world.motion(i) {
+        None => obstacle_term::<false>(sum, world, poses, time, i),
+        Some(m) => moving_term(sum, world, poses, time, i, m),
+    }
+}
+
+/// A moving obstacle's term, its motion `m` in hand (as [`obstacle_term`]: skipped when its
+/// stale bound proves it out of influence and farther than the nearest one so far).
+#[inline(always)]
+fn moving_term(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64, i: usize, m: &ObstacleMotion) {
+    let (p, radius, d0) = (sum.p, sum.radius, sum.influence);
+    let lb = moving_lower_bound(world, poses, i, m, p, time) - radius;
     if lb > d0 && lb >= sum.clearance {
         return;
     }
-    let (d, q) = match world.motion(i) {
-        None => world.obstacles[i].distance(p),
-        // An absent obstacle: +∞, no term.
-        Some(_) => world.distance_in_pose(i, p, &poses.exact(world, i, time)),
-    };
+    // An absent obstacle: +∞, no term.
+    let (d, q) = world.distance_in_pose(i, p, &poses.exact_of(m, i, time));
     let rho = d - radius;
     sum.clearance(rho, Some(i));
     let dir = (p - q).normalized();
     let dir = if d < 0.0 { -dir } else { dir };
     let kappa = sum.velocity_gain;
-    let scale = match world.motion(i) {
-        Some(m) if kappa > 0.0 && rho <= d0 => 1.0 + kappa * m.point_velocity(time, q).dot(dir).max(0.0),
-        _ => 1.0,
-    };
+    let scale = if kappa > 0.0 && rho <= d0 { 1.0 + kappa * m.point_velocity(time, q).dot(dir).max(0.0) } else { 1.0 };
     sum.add(rho, dir, scale);
 }
 
@@ -305,15 +315,22 @@ fn obstacle_term<const MAY_MOVE: bool>(sum: &mut Sum, world: &World, poses: &mut
 /// (NaN for an absent pose: it rules nothing out).
 #[inline(always)]
 fn stale_lower_bound(world: &World, poses: &PoseCache, i: usize, p: Vec2, time: f64) -> f64 {
-    match poses.stale(world, i, time) {
+    match world.motion(i) {
         None => world.obstacles[i].distance_lower_bound(p),
+        Some(m) => moving_lower_bound(world, poses, i, m, p, time),
+    }
+}
+
+/// [`stale_lower_bound`] of a moving obstacle `i` whose motion `m` the caller holds.
+#[inline(always)]
+fn moving_lower_bound(world: &World, poses: &PoseCache, i: usize, m: &ObstacleMotion, p: Vec2, time: f64) -> f64 {
+    let (pose, slack) = poses.stale_of(m, i, time);
+    if pose.sin != 0.0 {
         // A rotated pose: the disc of radius `extent` about the moved pivot bounds the
         // obstacle whatever its angle, so no rotation is needed to rule it out.
-        Some((pose, slack)) if pose.sin != 0.0 => match world.motion(i) {
-            Some(m) => (p - (m.pivot + pose.translation)).norm() - m.extent - slack,
-            None => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
-        },
-        Some((pose, slack)) => world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack,
+        (p - (m.pivot + pose.translation)).norm() - m.extent - slack
+    } else {
+        world.obstacles[i].distance_lower_bound(pose.to_local(p)) - slack
     }
 }
 

@@ -228,13 +228,37 @@ impl ObstacleMotion {
         }
     }
 
-    /// For linear motion: the time interval `[t_lo, t_hi]` of the straight piece at time `t`
-    /// and its velocity, so that the pose's translation at t′ is the one at t plus
-    /// velocity·(t′ − t) for every t′ in it (a spin, if any, comes on top). `None` for
-    /// waypoints and orbits (their poses are evaluated each time).
+    /// For a linear motion, waypoints and a trajectory: the time interval `[t_lo, t_hi]` of
+    /// the straight piece at time `t` and its velocity, so that the pose's translation at t′
+    /// is the one at t plus velocity·(t′ − t) for every t′ in it (a spin, if any, comes on
+    /// top). `None` for orbits (their poses are evaluated each time).
     pub fn straight_piece(&self, t: f64) -> Option<(f64, f64, Vec2)> {
         // Keep a margin from the piece's ends, where rounding could put t′ in the next piece.
         let eps = 1e-9 * (1.0 + t.abs());
+        if let Path::Waypoints { points, speed, pingpong, cumulative } = &self.path {
+            // The segment of the polyline the reference point is on at `t` (as `reference`
+            // finds it) and the times at which it enters and leaves it on this lap.
+            let total = *cumulative.last().unwrap_or(&0.0);
+            if !(total > 0.0 && *speed > 0.0 && t.is_finite()) || cumulative.len() < 2 {
+                return None;
+            }
+            let travelled = speed * t;
+            let period = if *pingpong { 2.0 * total } else { total };
+            let lap = (travelled / period).floor() * period;
+            let u = travelled - lap;
+            let (s, sign) = if *pingpong && u > total { (2.0 * total - u, -1.0) } else { (u, 1.0) };
+            let i = cumulative.partition_point(|&c| c <= s).saturating_sub(1).min(cumulative.len() - 2);
+            let (a, b) = (points[i], points[(i + 1) % points.len()]);
+            let seg = cumulative[i + 1] - cumulative[i];
+            if seg <= 0.0 {
+                return None;
+            }
+            // Arc lengths travelled (from the lap's start) at the segment's two ends.
+            let (u0, u1) = if sign > 0.0 { (cumulative[i], cumulative[i + 1]) } else { (2.0 * total - cumulative[i + 1], 2.0 * total - cumulative[i]) };
+            let (lo, hi) = ((lap + u0) / speed, (lap + u1) / speed);
+            let v = (b - a) / seg * (speed * sign);
+            return (lo + eps < hi - eps && t >= lo + eps && t <= hi - eps).then_some((lo + eps, hi - eps, v));
+        }
         if let Path::Trajectory { times, points, hold } = &self.path {
             // Between two samples, or before the first / after the last when held there; an
             // absent obstacle has no pose to move.

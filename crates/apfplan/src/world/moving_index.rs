@@ -180,7 +180,7 @@ impl std::fmt::Debug for WindowCache {
 
 /// The box of obstacle `i` over the window `[t0, t1]` when it translates along one straight
 /// piece through the whole window without turning (a linear motion between two bounces, a
-/// trajectory between two samples): the union of its boxes at the two ends, which holds it at
+/// waypoint path's segment, a trajectory between two samples): the union of its boxes at the two ends, which holds it at
 /// every time between (each coordinate moves linearly) and is tighter than a box grown by the
 /// speed in every direction (by about half, for random headings); `None` otherwise.
 fn straight_window_box(world: &World, i: usize, m: &super::ObstacleMotion, t0: f64, t1: f64) -> Option<(Vec2, Vec2)> {

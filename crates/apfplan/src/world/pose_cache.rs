@@ -218,9 +218,14 @@ impl PoseCache {
     /// obstacle out (every comparison with NaN is false); [`PoseCache::exact`] evaluates it.
     #[inline]
     pub fn stale(&self, world: &World, i: usize, t: f64) -> Option<(Pose, f64)> {
-        let m = world.motion(i)?;
+        world.motion(i).map(|m| self.stale_of(m, i, t))
+    }
+
+    /// [`PoseCache::stale`] for a moving obstacle `i` whose motion `m` the caller holds.
+    #[inline(always)]
+    pub fn stale_of(&self, m: &ObstacleMotion, i: usize, t: f64) -> (Pose, f64) {
         let (pose, stamp) = self.get(i);
-        Some((pose, m.max_point_speed * (t - stamp).abs()))
+        (pose, m.max_point_speed * (t - stamp).abs())
     }
 
     /// The exact pose of obstacle `i` at `t` (identity for a static one), evaluated if needed.
@@ -229,9 +234,15 @@ impl PoseCache {
     /// evaluated out of line ([`PoseCache::evaluate`]).
     #[inline(always)]
     pub fn exact(&mut self, world: &World, i: usize, t: f64) -> Pose {
-        let Some(m) = world.motion(i) else {
-            return Pose::IDENTITY;
-        };
+        match world.motion(i) {
+            Some(m) => self.exact_of(m, i, t),
+            None => Pose::IDENTITY,
+        }
+    }
+
+    /// [`PoseCache::exact`] for a moving obstacle `i` whose motion `m` the caller holds.
+    #[inline(always)]
+    pub fn exact_of(&mut self, m: &ObstacleMotion, i: usize, t: f64) -> Pose {
         let Some(k) = self.slot_of(i) else {
             // Still at its base pose: no piece yet, the motion model.
             let (old, t_old) = self.base[i];
@@ -275,8 +286,8 @@ impl PoseCache {
     /// [`PoseCache::exact`] as a call, for callers outside a tight loop (the swept test's
     /// per-obstacle check: inlined there, the loop's registers spill).
     #[inline(never)]
-    pub fn exact_call(&mut self, world: &World, i: usize, t: f64) -> Pose {
-        self.exact(world, i, t)
+    pub fn exact_call(&mut self, m: &ObstacleMotion, i: usize, t: f64) -> Pose {
+        self.exact_of(m, i, t)
     }
 
     /// The motion model evaluated at `t` (off the cached straight piece), and the piece
@@ -293,11 +304,12 @@ impl PoseCache {
         pose
     }
 
-    /// Whether obstacle `i` moves at constant velocity (one straight piece, no spin) through
-    /// the whole interval [t0, t1], as far as the cache knows (false when it does not know).
+    /// Whether obstacle `i` (of motion `m`) moves at constant velocity (one straight piece, no
+    /// spin) through the whole interval [t0, t1], as far as the cache knows (false when it
+    /// does not know).
     #[inline]
-    pub fn straight_through(&self, world: &World, i: usize, t0: f64, t1: f64) -> bool {
-        world.motion(i).is_some_and(|m| m.angular_velocity == 0.0)
+    pub fn straight_through(&self, m: &ObstacleMotion, i: usize, t0: f64, t1: f64) -> bool {
+        m.angular_velocity == 0.0
             && matches!(self.slot_of(i).and_then(|k| self.pieces.get(k)), Some(Some((lo, hi, ..))) if t0.min(t1) >= *lo && t0.max(t1) <= *hi)
     }
 

@@ -217,6 +217,7 @@ impl World {
     fn obstacle_hit(
         &self,
         i: usize,
+        motion: Option<&ObstacleMotion>,
         a: Vec2,
         b: Vec2,
         r: f64,
@@ -229,7 +230,7 @@ impl World {
     ) -> Option<Hit> {
         let reach = len + r;
         let ob = &self.obstacles[i];
-        match self.motion(i) {
+        match motion {
             None if statics_clear => None,
             None => static_hit(i, ob, a, b, r, reach, t0, dt),
             Some(m) if m.knots().is_some() => {
@@ -246,14 +247,14 @@ impl World {
                 if clearance_at_a > len + shift {
                     return None;
                 }
-                let p0 = poses.exact_call(self, i, t0);
+                let p0 = poses.exact_call(m, i, t0);
                 if ob.distance_lower_bound(p0.to_local(a)) > reach + shift {
                     return None;
                 }
                 // One exact piece when the obstacle translates at constant velocity through
                 // the whole step (no bounce, corner or wrap in between), or stands still.
                 let straight = shift == 0.0
-                    || poses.straight_through(self, i, t0, t0 + dt)
+                    || poses.straight_through(m, i, t0, t0 + dt)
                     || (m.angular_velocity == 0.0 && !matches!(m.path, Path::Orbit { .. }) && m.piece(t0) == m.piece(t0 + dt));
                 if straight {
                     let la = p0.to_local(a);
@@ -365,7 +366,7 @@ impl World {
         dt: f64,
     ) -> Option<Hit> {
         for i in 0..self.obstacles.len() {
-            if let Some(hit) = self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt) {
+            if let Some(hit) = self.obstacle_hit(i, self.motion(i), a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt) {
                 return Some(hit);
             }
         }
@@ -392,7 +393,7 @@ impl World {
         dt: f64,
     ) -> Option<Hit> {
         let (lo, hi) = step_box(a, b, r);
-        let mut test = |i: usize| self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt);
+        let mut test = |i: usize| self.obstacle_hit(i, self.motion(i), a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt);
         let mut cands = Candidates::default();
         let statics: &[u32] = if statics_clear {
             &[]
