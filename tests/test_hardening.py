@@ -477,3 +477,125 @@ def test_parquet_keeps_every_seed_exactly(tmp_path):
     table = pq.read_table(tmp_path / "r.parquet")
     assert table.column("seed").to_pylist() == [int(s) for s in seeds]
     assert table.column("index").to_pylist() == [3, 3, 3] and table.column("reached").to_pylist() == [True] * 3
+
+
+# --- a user's rough edges (a hostile-input hunt of 2026-12-23) --------------------------------
+
+
+@pytest.mark.parametrize(("args", "needle"), [
+    (("plan", "gnron", "-o", "{tmp}/out.csv", "--repro", "{tmp}/out.csv"), "--repro {tmp}/out.csv: the same file as -o {tmp}/out.csv"),
+    (("plan", "gnron", "-o", ""), "-o: an empty path"),
+    (("plan", "gnron", "--repro", " "), "--repro: an empty path"),
+    (("simulate", "gnron", "-o", "{tmp}/run.csv", "--plot", "{tmp}/run.csv"), "the same file as -o"),
+    (("simulate", "gnron", "-o", ""), "-o: an empty path"),
+    (("animate", "gnron", "--size", "20000x20000", "-o", "{tmp}/a.gif"), "--size 20000x20000: 400000000 pixels, at most 16777216"),
+    (("plot", "gnron", "--size", "20000x20000", "-o", "{tmp}/a.png"), "at most 67108864"),
+])
+def test_outputs_that_would_be_lost_are_refused(capsys, tmp_path, args, needle):
+    line = assert_usage_error(*run(capsys, *(a.format(tmp=tmp_path) for a in args)))
+    assert needle.format(tmp=tmp_path) in line
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_import_writes_json_when_asked_and_names_its_input(capsys, tmp_path):
+    src = tmp_path / "ok.txt"
+    src.write_text("1 1 1 2\n2 1 2 2\n")
+    rc, _, _ = run(capsys, "import", "eth", src, "--fps", "2.5", "-o", tmp_path / "n.json")
+    assert rc == 0
+    d = json.loads((tmp_path / "n.json").read_text())
+    assert d["version"] == 1 and d["obstacles"][0]["motion"]["kind"] == "trajectory"
+    assert apfplan.plan(str(tmp_path / "n.json")).reached
+    line = assert_usage_error(*run(capsys, "import", "eth", src, "--fps", "2.5", "-o", tmp_path / "n.txt"))
+    assert "a scenario can be written as .yaml, .yml or .json" in line
+    line = assert_usage_error(*run(capsys, "import", "eth", src, "--fps", "2.5", "--from", "100", "-o", tmp_path / "m.yaml"))
+    assert "no rows at or after --from 100" in line and "None" not in line
+    (tmp_path / "big.txt").write_text("1 1 1e308 2\n2 1 2 2\n")
+    line = assert_usage_error(*run(capsys, "import", "eth", tmp_path / "big.txt", "--fps", "2.5", "-o", tmp_path / "m.yaml"))
+    assert "big.txt (converted):" in line and "m.yaml" not in line
+    assert not (tmp_path / "m.yaml").exists()
+
+
+def test_scen_resumes_as_its_message_says(capsys, tmp_path):
+    out = tmp_path / "r.csv"
+    assert run(capsys, "scen", "rooms-64", "--limit", "2", "-o", out)[0] == 0
+    line = assert_usage_error(*run(capsys, "scen", "rooms-64", "--limit", "2", "-o", out))
+    assert "--resume" in line
+    rc, stdout, _ = run(capsys, "scen", "rooms-64", "--limit", "2", "-o", out, "--resume")
+    assert rc == 0 and "rows in" in stdout
+
+
+def test_a_long_name_prints_in_linear_time_and_no_inf(capsys, tmp_path):
+    text = (bundled_map_dir().parent / "gnron.yaml").read_text().replace("name: gnron", "name: " + "x" * 100_000)
+    f = tmp_path / "long.yaml"
+    f.write_text(text)
+    t = time.perf_counter()
+    rc, out, _ = run(capsys, "plan", f)
+    assert time.perf_counter() - t < 10  # was minutes (rich's highlighter on the name)
+    assert rc == 0 and "x" * 1000 in out
+    free = tmp_path / "free.yaml"
+    free.write_text("version: 1\nworkspace: {bounds: [[0, 0], [10, 10]]}\nrobot: {start: [1, 1], goal: [9, 9], radius: 0}\n")
+    rc, out, _ = run(capsys, "plan", free)
+    assert rc == 0 and "min clearance none" in out and "inf" not in out
+
+
+def test_python_api_refuses_what_has_no_meaning():
+    sc = apfplan.load("paper-fig4")
+    for bad in (float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="t must be a finite time"):
+            sc.obstacles_at(bad)
+        with pytest.raises(ValueError, match="t must be a finite time"):
+            apfplan.potential(sc, [[186, 250]], t=bad)
+    for p in ([np.nan, 100], [1e308, 1e308], [0, -np.inf]):
+        with pytest.raises(ValueError, match=r"points\[0\].*coordinates must be finite"):
+            apfplan.force(sc, [p])
+    with pytest.raises(TypeError, match="plan must be a PlanResult"):
+        apfplan.force(sc, [[1, 1]], plan="x", step=3)
+    with pytest.raises(ValueError, match="step needs plan="):
+        apfplan.force(sc, [[1, 1]], step=3)
+    with pytest.raises(TypeError, match=r"plans\[0\] must be a PlanResult"):
+        apfplan.results_frame([1, 2])
+    c = apfplan.Controller("gnron")
+    with pytest.raises(TypeError, match="scan must be an apfplan.Scan"):
+        c.update([10, 30], scan="x")
+    with pytest.raises(TypeError, match="polygons must be a sequence of"):
+        c.update([10, 30], polygons=np.array([[40, 10], [50, 10], [45, 20.0]]))
+    with pytest.raises(ValueError, match=r"position must be two numbers"):
+        c.update([1, 2, 3])
+    with pytest.raises(ValueError, match=r"velocity must be two numbers"):
+        c.update([1, 2], velocity=[0, 0, 0])
+
+
+def test_numpy_scalars_are_numbers_and_strings_are_not():
+    assert apfplan.plan("gnron", step=np.float32(0.5)).path_length == apfplan.plan("gnron", step=0.5).path_length
+    assert apfplan.plan("gnron", max_steps=np.int64(10)).steps == 10
+    box = [[0, 0], [100, 60]]
+    with pytest.raises(TypeError, match="walls must be True or False"):
+        apfplan.Scenario.from_arrays(box, [10, 30], [80, 30], walls="no")
+    with pytest.raises(TypeError, match="robot_radius must be a number"):
+        apfplan.Scenario.from_arrays(box, [10, 30], [80, 30], robot_radius="1")
+    with pytest.raises(apfplan.ScenarioError, match=r"^start: expected a point"):
+        apfplan.Scenario.from_arrays(box, [1, 30, 3], [80, 30])
+    assert "walls: true" in apfplan.Scenario.from_arrays(box, [10, 30], [80, 30], walls=np.bool_(True)).to_yaml()
+
+
+def test_a_huge_grid_map_is_refused_before_it_is_written_out():
+    big = np.zeros((1, apfplan._core.MAX_MAP_SIDE + 1), dtype=bool)  # 32 KB: the check is on the shape
+    with pytest.raises(apfplan.ScenarioError, match="the occupancy grid is too large"):
+        apfplan.Scenario(None, [0.5, 0.5], [2.5, 0.5], map=apfplan.GridMap(big))
+    huge = np.broadcast_to(np.zeros(1, dtype=bool), (20_000, 20_000))  # no memory: a view
+    t = time.perf_counter()
+    with pytest.raises(apfplan.ScenarioError, match=r"\(20000 x 20000 cells; at most 134217728 cells"):
+        apfplan.Scenario(None, [0.5, 0.5], [2.5, 2.5], map=apfplan.GridMap(huge))
+    assert time.perf_counter() - t < 2
+
+
+def test_a_large_map_is_drawn_pooled_with_its_walls():
+    from apfplan.plotting import MAX_DRAWN_SIDE, _drawn_grid
+
+    occ = np.zeros((3 * MAX_DRAWN_SIDE + 5, 10), dtype=bool)
+    occ[7, 3] = True  # one occupied cell survives pooling
+    img, k = _drawn_grid(occ)
+    assert k == 4 and img.shape == (-(-occ.shape[0] // 4), 3) and img.dtype == np.uint8
+    assert img[1, 0] == 1 and img.sum() == 1
+    small, k1 = _drawn_grid(occ[:100])
+    assert k1 == 1 and small.shape == (100, 10) and small.sum() == 1

@@ -27,9 +27,17 @@ __all__ = [
     "present_at",
     "catalogue",
     "__version__",
+    "MAX_MAP_CELLS",
+    "MAX_MAP_SIDE",
+    "COORDINATE_LIMIT",
 ]
 
 __version__: str
+#: The largest occupancy grid a map may have: cells in all, and cells a side.
+MAX_MAP_CELLS: int
+MAX_MAP_SIDE: int
+#: The largest coordinate (in absolute value) of a scenario and of a field's points.
+COORDINATE_LIMIT: float
 
 @final
 class CoreScenario:

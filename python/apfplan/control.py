@@ -58,6 +58,14 @@ class ControlOutput:
     clearance: float
 
 
+def _pair(v: Sequence[float] | np.ndarray, what: str) -> tuple[float, float]:
+    """An (x, y) argument: exactly two numbers."""
+    a = np.asarray(v, dtype=np.float64)
+    if a.shape != (2,):
+        raise ValueError(f"{what} must be two numbers [x, y], got shape {a.shape}")
+    return float(a[0]), float(a[1])
+
+
 class Controller:
     """The APF controller for a scenario's robot (radius, kinematics) and planner toward its
     goal, one cycle per :attr:`period` (the scenario's ``time_step``). ``known``: what of the
@@ -108,7 +116,14 @@ class Controller:
         polygons: Sequence[tuple[np.ndarray, Sequence[float]]] | None = None,
         scan: Scan | None = None,
     ) -> ControlOutput:
-        """One control cycle (raises ``ValueError`` with one line for a bad input)."""
+        """One control cycle (raises ``ValueError`` with one line for a bad input, ``TypeError``
+        for an argument of the wrong kind)."""
+        position, velocity = _pair(position, "position"), _pair(velocity, "velocity")
+        if scan is not None and not isinstance(scan, Scan):
+            raise TypeError(f"scan must be an apfplan.Scan, got {type(scan).__name__}")
+        if polygons is not None:
+            if isinstance(polygons, np.ndarray) or not all(isinstance(p, (tuple, list)) and len(p) == 2 for p in polygons):
+                raise TypeError("polygons must be a sequence of (vertices, velocity) pairs: a (k, 2) array and [vx, vy] each")
         c = None if circles is None else np.ascontiguousarray(circles, dtype=np.float64).reshape(-1, np.shape(circles)[-1] if np.ndim(circles) == 2 else 3)
         polys = None if polygons is None else [(np.ascontiguousarray(v, dtype=np.float64), (float(w[0]), float(w[1]))) for v, w in polygons]
         s = None if scan is None else (np.ascontiguousarray(scan.ranges, dtype=np.float64).ravel(), float(scan.angle_min), float(scan.angle_increment),

@@ -109,7 +109,13 @@ def parse_eth(text: str, path: str, fps: float, t_from: float | None = None, t_t
     if columns == 0:
         raise ScenarioError(f"{path}: no rows (an ETH/UCY file has rows `{ETH_COLUMNS[4]}`)")
     if not rows:
-        raise ScenarioError(f"{path}: no rows between --from {t_from} and --to {t_to} (t = frame / {fps!r})")
+        if t_from is not None and t_to is not None:
+            span = f"between --from {t_from:g} and --to {t_to:g}"
+        elif t_from is not None:
+            span = f"at or after --from {t_from:g}"
+        else:
+            span = f"at or before --to {t_to:g}"
+        raise ScenarioError(f"{path}: no rows {span} (t = frame / {fps!r} s)")
     f0 = min(r[5] for r in rows)
     t0 = t_from if t_from is not None else f0 / fps
     by_id: dict[str, list[tuple[float, float, float, int]]] = {}

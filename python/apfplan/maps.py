@@ -221,9 +221,10 @@ def _cell(pr: ScenProblem, cell: tuple[int, int], res: float, origin: tuple[floa
 
 def run_scen(path: str | Path, planners: Sequence[str], *, bucket: int | None = None, limit: int | None = None,
              resolution: float | None = None, radius: float | None = None, output: str | None = None, jobs: int = 0,
-             progress: Any = None) -> SweepResult:
+             progress: Any = None, resume: bool = False) -> SweepResult:
     """Run the problems of a ``.scen`` file through the benchmark sweep (one family per
-    bucket); the optimum of each row is the ``.scen`` optimal length times the cell side."""
+    bucket); the optimum of each row is the ``.scen`` optimal length times the cell side. With
+    ``resume``, runs already in ``output`` are kept and skipped (as for a sweep)."""
     from . import bench
 
     problems = read_scen(path)
@@ -238,7 +239,7 @@ def run_scen(path: str | Path, planners: Sequence[str], *, bucket: int | None = 
     items = [bench.Item(f"{Path(path).name}:{p.line}", f"bucket {p.bucket:03d}", sc, None, i,
                         p.optimal * cell if p.optimal > 0 else None, None)
              for i, (p, sc, cell) in enumerate(zip(problems, scs, cells))]
-    return bench.sweep(items, planners, output, jobs=jobs, progress=progress)
+    return bench.sweep(items, planners, output, jobs=jobs, progress=progress, resume=resume)
 
 
 # -- polygons -------------------------------------------------------------------------------

@@ -14,7 +14,7 @@ import numpy as np
 
 from . import _core
 from .catalogue import DEFAULT_PRESET, ESCAPE_KINDS, PRESET_SUMMARIES, STATUSES
-from .scenario import Scenario, _overrides_json, load
+from .scenario import Scenario, _overrides_json, finite_time, load
 
 if TYPE_CHECKING:
     import pandas
@@ -311,6 +311,9 @@ def results_frame(plans: Iterable[PlanResult], names: Sequence[str] | None = Non
     except ImportError:
         raise ImportError("results_frame needs pandas: pip install pandas") from None
     plans = list(plans)
+    for i, r in enumerate(plans):
+        if not isinstance(r, PlanResult):
+            raise TypeError(f"plans[{i}] must be a PlanResult (of apfplan.plan), got {type(r).__name__}")
     if names is not None:
         names = list(names)
         if len(names) != len(plans):
@@ -343,6 +346,10 @@ def _points(points: Iterable[Sequence[float]] | np.ndarray) -> np.ndarray:
         a = a[None, :]
     if a.ndim != 2 or a.shape[1] != 2:
         raise ValueError(f"points must be an M x 2 array, got shape {a.shape}")
+    bad = ~(np.abs(a) <= _core.COORDINATE_LIMIT).all(axis=1)
+    if bad.any():
+        k = int(np.argmax(bad))
+        raise ValueError(f"points[{k}] = ({float(a[k, 0])!r}, {float(a[k, 1])!r}): coordinates must be finite, within ±{_core.COORDINATE_LIMIT:g}")
     return a
 
 
@@ -355,6 +362,10 @@ def field_at(scenario: ScenarioLike, points: Any, *, planner: str | None = None,
 def _field(scenario: ScenarioLike, points: Any, planner: str | None, t: float | None, plan: PlanResult | None, step: int | None,
            overrides: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
     sc, planner = as_scenario(scenario), _planner_arg(planner)
+    if plan is not None and not isinstance(plan, PlanResult):
+        raise TypeError(f"plan must be a PlanResult (of apfplan.plan), got {type(plan).__name__}")
+    if plan is None and step is not None:
+        raise ValueError("step needs plan= (the plan whose field at that step is wanted)")
     if plan is not None:
         planner = planner or plan.planner
         k = 0 if step is None else int(step)
@@ -362,8 +373,8 @@ def _field(scenario: ScenarioLike, points: Any, planner: str | None, t: float | 
             raise ValueError(f"step must be from 0 to the plan's {plan.steps} steps, got {k}")
         if t is None:
             t = k * plan.time_step
-        return _core.field(sc._core, _points(points), planner, _overrides_json(overrides), float(t), plan._c, k)
-    return _core.field(sc._core, _points(points), planner, _overrides_json(overrides), float(t or 0.0))
+        return _core.field(sc._core, _points(points), planner, _overrides_json(overrides), finite_time(t), plan._c, k)
+    return _core.field(sc._core, _points(points), planner, _overrides_json(overrides), finite_time(0.0 if t is None else t))
 
 
 def potential(scenario: ScenarioLike, points: Any, *, planner: str | None = None, t: float | None = None, plan: PlanResult | None = None,

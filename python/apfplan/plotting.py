@@ -156,6 +156,26 @@ def reference_tracks(scenario: Scenario, indices: Sequence[int], times: np.ndarr
 MAP_CMAP = "Greys"
 
 
+#: The most cells a side of a map as drawn: larger grids are pooled first (matplotlib would
+#: otherwise colour the whole grid in float64 RGBA, 32 bytes a cell, before resampling it).
+MAX_DRAWN_SIDE = 4096
+
+
+def _drawn_grid(occ: np.ndarray) -> tuple[np.ndarray, int]:
+    """The occupancy as the image to draw (uint8) and its block side k in cells: a grid over
+    :data:`MAX_DRAWN_SIDE` a side pooled by blocks of k × k cells, a block occupied when any of
+    its cells is (so a wall one cell thick stays visible); k = 1 otherwise."""
+    h, w = occ.shape
+    k = -(-max(h, w) // MAX_DRAWN_SIDE)
+    if k <= 1:
+        return occ.astype(np.uint8), 1
+    hh, ww = -(-h // k) * k, -(-w // k) * k
+    padded = np.zeros((hh, ww), dtype=bool)
+    padded[:h, :w] = occ
+    pooled = np.asarray(padded.reshape(hh // k, k, ww // k, k).any(axis=(1, 3)), dtype=np.uint8)
+    return pooled, k
+
+
 def draw_map(ax: Axes, scenario: Scenario, alpha: float = 0.85) -> Any:
     """The occupancy-grid map as a grey image under everything else (occupied dark), placed
     at its origin and rotated by its yaw; None without a map."""
@@ -167,8 +187,10 @@ def draw_map(ax: Axes, scenario: Scenario, alpha: float = 0.85) -> Any:
     occ = scenario.map_occupancy()
     assert occ is not None
     res, (ox, oy), yaw = info.resolution, info.origin, info.yaw
-    extent = (ox, ox + info.width * res, oy, oy + info.height * res)
-    im = ax.imshow(occ.astype(np.uint8), origin="lower", extent=extent, cmap=MAP_CMAP, vmin=0, vmax=1.25,
+    img, k = _drawn_grid(occ)
+    # A pooled grid's last blocks may run past the map by up to k - 1 cells (free there).
+    extent = (ox, ox + img.shape[1] * k * res, oy, oy + img.shape[0] * k * res)
+    im = ax.imshow(img, origin="lower", extent=extent, cmap=MAP_CMAP, vmin=0, vmax=1.25,
                    interpolation="nearest", alpha=alpha, zorder=0.5, aspect="equal")
     if yaw:
         im.set_transform(Affine2D().rotate_around(ox, oy, yaw) + ax.transData)

@@ -24,11 +24,21 @@ __all__ = ["ApfplanError", "MapError", "ScenarioError"]
 PointLike = Sequence[float]
 
 
-def _point(p: PointLike) -> list[float]:
-    a = [float(v) for v in p]
+def _point(p: PointLike, what: str | None = None) -> list[float]:
+    try:
+        a = [float(v) for v in p]
+    except (TypeError, ValueError):
+        a = []
     if len(a) != 2:
-        raise ScenarioError(f"expected a point [x, y], got {p!r}")
+        raise ScenarioError(f"{what + ': ' if what else ''}expected a point [x, y], got {p!r}")
     return a
+
+
+def _number(v: Any, what: str) -> float:
+    """A real number argument (a bool or a string is a TypeError, not a number)."""
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{what} must be a number, got {v!r}")
+    return float(v)
 
 
 @dataclass(frozen=True)
@@ -80,6 +90,17 @@ def Triangle(vertices: Sequence[PointLike], name: str | None = None) -> Polygon:
 Obstacle = Union[Circle, Rectangle, Polygon]
 
 
+def finite_time(t: Any, what: str = "t") -> float:
+    """A time in seconds as a float; NaN and infinities are errors (no pose is defined there)."""
+    try:
+        v = float(t)
+    except (TypeError, ValueError):
+        raise TypeError(f"{what} must be a number of seconds, got {t!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"{what} must be a finite time in seconds, got {v}")
+    return v
+
+
 @dataclass(frozen=True)
 class GridMap:
     """An occupancy grid given as a numpy array: ``occupied[j, i]`` is cell (i, j) — column i,
@@ -95,6 +116,11 @@ class GridMap:
         a = np.asarray(self.occupied)
         if a.ndim != 2 or a.size == 0:
             raise ScenarioError(f"map: the occupancy must be a non-empty 2-D array, got shape {a.shape}")
+        # Checked before the rows are written (text of the grid's size).
+        h, w = a.shape
+        if max(h, w) > _core.MAX_MAP_SIDE or h * w > _core.MAX_MAP_CELLS:
+            raise ScenarioError(f"map: the occupancy grid is too large ({w} x {h} cells; at most {_core.MAX_MAP_CELLS} cells, "
+                                f"{_core.MAX_MAP_SIDE} a side)")
         a = a.astype(bool)
         table = np.array([ord("."), ord("@")], dtype=np.uint8)
         rows = [table[r.astype(np.uint8)].tobytes().decode("ascii") for r in a[::-1]]
@@ -441,12 +467,12 @@ class Scenario:
         """Whether each obstacle exists at time ``t``: False only for a recorded trajectory
         outside its samples with ``outside: absent`` (drawn nowhere; :meth:`obstacles_at`
         still gives it, at its nearest sample)."""
-        return list(_core.present_at(self._core, float(t)))
+        return list(_core.present_at(self._core, finite_time(t)))
 
     def obstacles_at(self, t: float) -> list[ObstacleGeometry]:
         """Every obstacle's exact geometry at time ``t`` (seconds), moving ones in their pose
         then — the one place motion is computed, shared by planning, plots and animations."""
-        return [_geometry(g) for g in self._core.geometry(float(t))]
+        return [_geometry(g) for g in self._core.geometry(finite_time(t))]
 
     def planner_params(self, planner: str | None = None, **overrides: Any) -> dict[str, Any]:
         """The fully resolved parameters a plan with ``planner`` would use."""
@@ -500,11 +526,25 @@ def _non_finite(value: Any, path: str) -> str | None:
     return None
 
 
+def _plain(value: Any) -> Any:
+    """numpy scalars and arrays inside overrides as Python numbers and lists."""
+    if isinstance(value, Mapping):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _plain(value.tolist())
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
 def _overrides_json(overrides: Mapping[str, Any]) -> str | None:
     """Planner overrides as JSON for the core; NaN and infinities are named errors."""
     if not overrides:
         return None
-    bad = _non_finite(dict(overrides), "planner")
+    overrides = _plain(dict(overrides))
+    bad = _non_finite(overrides, "planner")
     if bad:
         raise ScenarioError(f"{bad}: must be a finite number")
     try:
@@ -518,9 +558,12 @@ def _header(bounds: Sequence[PointLike] | None, start: PointLike, goal: PointLik
     """Everything of a code-built scenario's spec but its obstacles (bounds checked first)."""
     if bounds is not None:
         _check_bounds(bounds)
-    spec: dict[str, Any] = {"version": 1, "robot": {"start": _point(start), "goal": _point(goal), "radius": float(robot_radius)}}
+    if not isinstance(walls, (bool, np.bool_)):
+        raise TypeError(f"walls must be True or False, got {walls!r}")
+    spec: dict[str, Any] = {"version": 1, "robot": {"start": _point(start, "start"), "goal": _point(goal, "goal"),
+                                                    "radius": _number(robot_radius, "robot_radius")}}
     if bounds is not None:
-        spec["workspace"] = {"bounds": [_point(b) for b in bounds], "walls": bool(walls)}
+        spec["workspace"] = {"bounds": [_point(b, "bounds") for b in bounds], "walls": bool(walls)}
     if map is not None:
         spec["map"] = map.to_dict() if hasattr(map, "to_dict") else dict(map)
     if name is not None:

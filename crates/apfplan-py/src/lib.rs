@@ -699,5 +699,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(path_crowd_metrics, m)?)?;
     m.add_function(wrap_pyfunction!(present_at, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    // The largest occupancy grid (cells, and cells a side) a map may have.
+    m.add("MAX_MAP_CELLS", apfplan::map::MAX_CELLS)?;
+    m.add("MAX_MAP_SIDE", apfplan::map::MAX_SIDE)?;
+    // The largest coordinate a scenario may have (points of the field too).
+    m.add("COORDINATE_LIMIT", apfplan::geometry::COORDINATE_LIMIT)?;
     Ok(())
 }

@@ -122,14 +122,32 @@ limit_type = bounded_int("--limit", 1, 10**9)
 bucket_type = bounded_int("--bucket", 0, 10**9)
 
 
-def size(text: str) -> tuple[int, int]:
+#: The most pixels of a picture (``plot``: 64 Mpx, an RGBA buffer of 256 MB) and of an
+#: animation's frame (``animate``: 16 Mpx, 64 MB a frame, some of which a GIF keeps).
+MAX_PICTURE_PIXELS = 1 << 26
+MAX_FRAME_PIXELS = 1 << 24
+
+
+def _size(text: str, most: int) -> tuple[int, int]:
     try:
         w, h = (int(v) for v in text.lower().split("x"))
     except ValueError:
         raise argparse.ArgumentTypeError(f"--size must look like 1000x800, got {text!r}") from None
     if not (16 <= w <= 20000 and 16 <= h <= 20000):
         raise argparse.ArgumentTypeError(f"--size must be between 16 and 20000 pixels a side, got {text!r}")
+    if w * h > most:
+        raise argparse.ArgumentTypeError(f"--size {text}: {w * h} pixels, at most {most} (e.g. {int(most ** 0.5)}x{int(most ** 0.5)})")
     return w, h
+
+
+def size(text: str) -> tuple[int, int]:
+    """A picture's ``WxH``: 16 to 20000 a side, at most :data:`MAX_PICTURE_PIXELS`."""
+    return _size(text, MAX_PICTURE_PIXELS)
+
+
+def frame_size(text: str) -> tuple[int, int]:
+    """An animation frame's ``WxH``: 16 to 20000 a side, at most :data:`MAX_FRAME_PIXELS`."""
+    return _size(text, MAX_FRAME_PIXELS)
 
 
 def times(text: str) -> list[float]:
@@ -295,6 +313,25 @@ def refuse_inputs(target: str | Path, inputs: Sequence[str | Path]) -> None:
             raise UsageError(f"-o {target}: is an input of this run ({q}); choose another output")
 
 
+def distinct_outputs(outputs: Sequence[tuple[str, str | None]]) -> None:
+    """The outputs of one run, as (option, path) with ``None`` for an option not given: an
+    empty path is a usage error (nothing would be written), and so are two options naming the
+    same file (one would replace the other)."""
+    import os
+
+    seen: list[tuple[str, str, str]] = []
+    for option, path in outputs:
+        if path is None:
+            continue
+        if not path.strip():
+            raise UsageError(f"{option}: an empty path; give a file name")
+        real = os.path.realpath(path)
+        for other, other_path, other_real in seen:
+            if real == other_real:
+                raise UsageError(f"{option} {safe(path)}: the same file as {other} {safe(other_path)}; give each output its own file")
+        seen.append((option, path, real))
+
+
 def scenario_inputs(sc: Scenario) -> list[str]:
     """The files a scenario was read from: its own file and its map files."""
     own: list[str] = []
@@ -337,6 +374,14 @@ def write_path(path: str, r: PlanResult) -> None:
 def check_image_suffix(path: str) -> None:
     if Path(path).suffix.lower() not in (".png", ".svg", ".pdf"):
         raise UsageError(f"-o {path}: pictures can be written as .png, .svg or .pdf")
+
+
+def clearance_text(value: float, digits: int = 2) -> str:
+    """A clearance for the text output: ``none`` when nothing was in range (+inf: no obstacle,
+    wall or map), so no ``inf`` is printed."""
+    import math
+
+    return f"{value:.{digits}f}" if math.isfinite(value) else "none (nothing in range)"
 
 
 def console(**kw: Any) -> Any:

@@ -14,7 +14,7 @@ if TYPE_CHECKING:
     from ..plotting import Run
     from ..scenario import Scenario
 
-from ._common import EXIT_OK, UsageError, fps, load_scenario, planner_args, refuse_inputs, safe, scenario_args, scenario_inputs, seconds, size
+from ._common import EXIT_OK, UsageError, fps, frame_size, load_scenario, planner_args, refuse_inputs, safe, scenario_args, scenario_inputs, seconds
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -25,7 +25,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--fps", type=fps, default=20, help="frames per second (default 20)")
     q.add_argument("--duration", type=seconds, default=10.0, metavar="SECONDS",
                    help="longest animation; longer runs are subsampled (default 10)")
-    q.add_argument("--size", type=size, default=(800, 640), metavar="WxH", help="frame size in pixels (default 800x640)")
+    q.add_argument("--size", type=frame_size, default=(800, 640), metavar="WxH", help="frame size in pixels (default 800x640)")
     q.add_argument("-o", "--output", required=True, help="out.gif or out.mp4")
     q.set_defaults(run=run)
 

@@ -18,10 +18,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--count", type=count_type, default=200, help="scenarios per generated family (default 200, at most 10^6)")
     q.add_argument("--seed", type=seed, default=0)
     q.add_argument("--jobs", "-j", type=jobs_type, default=0, help="threads for the APF plans (0: all cores)")
-    q.add_argument("-o", "--output", help="results.csv or results.parquet (rows are written as runs finish)")
-    q.add_argument("-O", "--report-dir", dest="report_dir", help="with `bench report`: directory for plots and summary.md")
+    q.add_argument("-o", "--output", help="results.csv or results.parquet (rows are written as runs finish); "
+                                           "with `bench report`: the directory for plots and summary.md")
+    q.add_argument("-O", "--report-dir", dest="report_dir", help="with `bench report`: directory for plots and summary.md (the same as -o)")
     q.add_argument("--ompl-log", dest="ompl_log", metavar="DIR",
-                   help="also write OMPL benchmark logs, one per scenario, into DIR (ompl_benchmark_statistics.py -> Planner Arena)")
+                   help="also write OMPL benchmark logs, one per scenario, into DIR (ompl_benchmark_statistics -> Planner Arena)")
     q.add_argument("--resume", action="store_true", help="continue an interrupted sweep in --output")
     q.add_argument("--personal-space", type=bounded_float("--personal-space", 0, 1e6), default=DEFAULT_PERSONAL_SPACE, metavar="R",
                    help=f"personal-space radius of the crowd columns (intrusion_time, intrusion_fraction; default {DEFAULT_PERSONAL_SPACE:g})")

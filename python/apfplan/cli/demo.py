@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ._common import EXIT_OK, planners, safe
+from ._common import EXIT_OK, clearance_text, planners, safe
 
 #: The problem of the bundled rooms-64.map.scen that `apfplan demo` draws.
 DEMO_SCEN_LINE = 8
@@ -41,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
         for r in results:
             colour = "green" if r.reached else "red"
             t.add_row(name, r.planner, f"[{colour}]{r.status}[/{colour}]", str(r.steps), f"{r.path_length:.1f}",
-                      f"{r.min_clearance:.2f}", str(len(r.escapes)), f"{r.compute_time_s * 1e3:.3f} ms")
+                      clearance_text(r.min_clearance), str(len(r.escapes)), f"{r.compute_time_s * 1e3:.3f} ms")
         save(plot_plans(sc, results, size_px=(1150, 740)), str(out / f"{name}.png"))
     sc = load("paper-fig3")
     save(plot_plans(sc, [plan(sc, planner="traditional"), plan(sc, planner="paper")], show_field=True, field_planner="paper",

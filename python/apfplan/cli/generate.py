@@ -15,7 +15,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                                    "`collision` with the workspace bounds. Add walls: true to a file's workspace to make "
                                    "the bounds repel.")
     q.add_argument("family", help="random, gnron, u-trap, narrow-gap, lattice, cylinders or clutter")
-    q.add_argument("--count", type=count_type, default=20, help="scenarios to write (1 to 10^6)")
+    q.add_argument("--count", type=count_type, default=20, help="scenarios to write (default 20, 1 to 10^6)")
     q.add_argument("--seed", type=seed, default=0)
     q.add_argument("-o", "--output", required=True, help="directory for the YAML files")
     q.set_defaults(run=run)

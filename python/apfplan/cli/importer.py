@@ -4,8 +4,10 @@ pedestrians following their recorded trajectories (see :mod:`apfplan.crowd`)."""
 from __future__ import annotations
 
 import argparse
+import json
+from pathlib import Path
 
-from ._common import EXIT_OK, bounded_float, length, refuse_inputs, safe, xy
+from ._common import EXIT_OK, UsageError, bounded_float, length, refuse_inputs, safe, xy
 
 
 def _positive(what: str) -> object:
@@ -38,7 +40,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--time-step", type=_positive("--time-step"), default=0.1, help="seconds per planner step (default 0.1)")
     q.add_argument("--speed", type=_positive("--speed"), default=1.0, help="robot speed: the planner step is speed x time step (default 1)")
     q.add_argument("--name", help="scenario name (default: the file's stem)")
-    q.add_argument("-o", "--output", required=True, help="the scenario file to write (.yaml)")
+    q.add_argument("-o", "--output", required=True, help="the scenario file to write (.yaml, .yml or .json)")
     q.set_defaults(run=run)
 
 
@@ -49,12 +51,17 @@ def run(args: argparse.Namespace) -> int:
 
     if args.t_from is not None and args.t_to is not None and args.t_to < args.t_from:
         raise ValueError(f"--to {args.t_to:g} is before --from {args.t_from:g}")
+    suffix = Path(args.output).suffix.lower()
+    if suffix not in (".yaml", ".yml", ".json"):
+        raise UsageError(f"-o {safe(args.output)}: a scenario can be written as .yaml, .yml or .json")
     refuse_inputs(args.output, [args.file])
     crowd = read_eth(args.file, args.fps, args.t_from, args.t_to)
     text = crowd_yaml(crowd, radius=args.radius, robot_radius=args.robot_radius, start=args.start, goal=args.goal,
                       margin=args.margin, time_step=args.time_step, speed=args.speed, name=args.name)
-    sc = Scenario.from_text(text, args.output)  # the core's validation, before anything is written
-    write_text(args.output, text)
+    # The core's validation, before anything is written; an error names the input (the line is
+    # the converted scene's: nothing is written).
+    sc = Scenario.from_text(text, f"{args.file} (converted)")
+    write_text(args.output, json.dumps(sc.to_dict(), indent=1, allow_nan=False) + "\n" if suffix == ".json" else text)
     end = max(s[-1][0] for s in crowd.tracks.values())
     print(f"wrote {safe(args.output)}: {len(crowd.tracks)} pedestrians, {crowd.samples} samples, t from 0 to {end:g} s "
           f"({crowd.columns}-column rows); robot ({sc.start[0]:g}, {sc.start[1]:g}) -> ({sc.goal[0]:g}, {sc.goal[1]:g})")

@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING
 from ._common import (
     EXIT_NOT_REACHED,
     EXIT_OK,
+    distinct_outputs,
     load_scenario,
     preset_names,
     refuse_inputs,
@@ -38,6 +39,7 @@ def run(args: argparse.Namespace) -> int:
     from .._io import write_text
     from ..planning import plan
 
+    distinct_outputs([("-o", args.output), ("--repro", args.repro)])
     sc = load_scenario(args)
     for target in (args.output, args.repro):
         if target:
@@ -52,12 +54,12 @@ def run(args: argparse.Namespace) -> int:
     else:
         from rich.markup import escape
 
-        from ._common import console
+        from ._common import clearance_text, console
 
         c = console(soft_wrap=True)
         colour = "green" if r.reached else "red"
-        c.print(f"[bold]{escape(safe(sc.name))}[/bold] with [bold]{escape(safe(r.planner))}[/bold]: [{colour}]{r.status}[/{colour}]")
-        c.print(f"  steps {r.steps}, path length {r.path_length:.2f}, min clearance {r.min_clearance:.2f}, "
+        c.print(f"[bold]{escape(safe(sc.name))}[/bold] with [bold]{escape(safe(r.planner))}[/bold]: [{colour}]{r.status}[/{colour}]", highlight=False)
+        c.print(f"  steps {r.steps}, path length {r.path_length:.2f}, min clearance {clearance_text(r.min_clearance)}, "
                 f"distance to goal {r.final_goal_distance:.2f}, escapes {len(r.escapes)}, {r.compute_time_s * 1e3:.3f} ms")
         if r.collision:
             c.print(f"  {collision_line(sc, r)}")

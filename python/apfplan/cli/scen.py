@@ -17,6 +17,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="presets and baselines as for `bench` (default paper)")
     q.add_argument("--jobs", "-j", type=jobs_type, default=0, help="threads for the APF plans (0: all cores)")
     q.add_argument("-o", "--output", help="results.csv or results.parquet")
+    q.add_argument("--resume", action="store_true", help="continue an interrupted run in --output")
     map_args(q, robot=False)
     q.set_defaults(run=run)
 
@@ -30,7 +31,7 @@ def run(args: argparse.Namespace) -> int:
     planners_ = bench.check_planners(args.planner)
     scen = find_scen_file(args.scen)
     result = run_scen(scen, planners_, bucket=args.bucket, limit=args.limit, resolution=args.resolution, radius=args.radius,
-                      output=args.output, jobs=args.jobs)
+                      output=args.output, jobs=args.jobs, resume=args.resume)
     bench.print_summary(bench.summarize(result.rows))
     print("length / opt: path length over the .scen optimal (octile, 8-connected) length; an any-angle path can be shorter than 1")
     if args.output:

@@ -20,6 +20,8 @@ from ._common import (
     bounded_float,
     bounded_int,
     check_image_suffix,
+    clearance_text,
+    distinct_outputs,
     load_scenario,
     preset_names,
     refuse_inputs,
@@ -70,6 +72,7 @@ def write_trajectory(path: str, traj: object) -> None:
 def run(args: argparse.Namespace) -> int:
     from ..simulation import simulate
 
+    distinct_outputs([("-o", args.output), ("--plot", args.plot), ("--animation", args.animation)])
     if args.plot:
         check_image_suffix(args.plot)
     if args.animation and Path(args.animation).suffix.lower() not in (".gif", ".mp4"):
@@ -107,7 +110,7 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(d, allow_nan=False))
     else:
         print(f"{safe(sc.name)}: {traj.status} after {len(traj.t) - 1} cycles ({traj.t[-1] if traj.t else 0.0:.3f} s), "
-              f"{traj.kinematics}, sensing {traj.sense}, path length {traj.path_length:.2f}, min clearance {traj.min_clearance:.3f}")
+              f"{traj.kinematics}, sensing {traj.sense}, path length {traj.path_length:.2f}, min clearance {clearance_text(traj.min_clearance, 3)}")
         m = traj.crowd
         if m is not None:
             sep = "none present" if m.min_separation is None else f"{m.min_separation:.3f}"

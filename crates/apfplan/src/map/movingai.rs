@@ -44,7 +44,7 @@ pub fn parse_movingai_map(text: &str, resolution: f64, origin: Vec2) -> Result<O
     let height = dim("height")?;
     let width = dim("width")?;
     if width * height > super::MAX_CELLS {
-        return Err(MapError::new(0, "", format!("the map is too large ({width} x {height} cells)")));
+        return Err(MapError::new(0, "", format!("the map is too large ({width} x {height} cells; at most {})", super::MAX_CELLS)));
     }
     header("map")?;
     // Rows are checked as they come; allocate no more than the text can fill.
