@@ -599,3 +599,22 @@ def test_a_large_map_is_drawn_pooled_with_its_walls():
     assert img[1, 0] == 1 and img.sum() == 1
     small, k1 = _drawn_grid(occ[:100])
     assert k1 == 1 and small.shape == (100, 10) and small.sum() == 1
+
+
+def test_directories_and_empty_names_are_named(capsys, tmp_path):
+    (tmp_path / "g.yaml").write_text("x")
+    line = assert_usage_error(*run(capsys, "generate", "lattice", "--count", "1", "-o", tmp_path / "g.yaml"))
+    assert "-o" in line and "not a directory" in line
+    with pytest.raises(apfplan.ScenarioError, match="an empty scenario path or name"):
+        apfplan.load("")
+    m = tmp_path / "m.yaml"
+    m.write_text("image: m.pgm\nresolution: 0.05\norigin: [0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
+    s = tmp_path / "s.yaml"
+    s.write_text(f"version: 1\nrobot: {{start: [1, 1], goal: [2, 2], radius: 0}}\nmap: {{file: {m}}}\n")
+    line = assert_usage_error(*run(capsys, "validate", s))
+    assert "origin: must be [x, y, yaw]: three numbers, got 2" in line
+
+
+def test_a_rate_out_of_reach_is_said_of_the_rate(capsys):
+    line = assert_usage_error(*run(capsys, "simulate", "gnron", "--rate", "1e6"))
+    assert line.startswith("apfplan: error: rate 1e+06 Hz: a control period of 1e-06 s") and "planner.max_steps" in line

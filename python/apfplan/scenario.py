@@ -632,6 +632,8 @@ def load(path_or_name: str | os.PathLike[str]) -> Scenario:
     """Load a scenario file (YAML or JSON) or a bundled scenario by name."""
     if not isinstance(path_or_name, (str, os.PathLike)):
         raise TypeError(f"load takes a file path or a bundled name, got {type(path_or_name).__name__}")
+    if not str(path_or_name).strip():
+        raise ScenarioError("an empty scenario path or name (a file, or a bundled name such as paper-fig3)")
     p = Path(path_or_name)
     if p.is_dir():
         raise ScenarioError(f"{p}: is a directory, not a scenario file")

@@ -19,6 +19,7 @@ import numpy as np
 
 from . import _core
 from .control import Controller, Scan
+from .errors import ScenarioError
 from .planning import DEFAULT_PERSONAL_SPACE, CollisionInfo, CrowdMetrics, Escape, ScenarioLike, _planner_name, as_scenario
 from .scenario import CircleGeometry, Scenario
 
@@ -138,7 +139,12 @@ def _at_rate(sc: Scenario, planner: str | None, rate: float) -> Scenario:
     p = sc.planner_params(planner)
     scale = period / sc.time_step
     steps = max(1, math.ceil(int(p["max_steps"]) / scale))
-    return sc.with_settings([f"time_step={period!r}", f"planner.step={float(p['step']) * scale!r}", f"planner.max_steps={steps}"])
+    try:
+        return sc.with_settings([f"time_step={period!r}", f"planner.step={float(p['step']) * scale!r}", f"planner.max_steps={steps}"])
+    except ScenarioError as e:
+        # Said of the rate the user gave, not of the settings derived from it.
+        raise ScenarioError(f"rate {rate:g} Hz: a control period of {period:g} s and {steps} cycles for this scene's time budget "
+                            f"(as {e.path}: {e.message})") from None
 
 
 def _sensed_shapes(sc: Scenario, t: float, dt: float) -> tuple[np.ndarray, list[tuple[np.ndarray, tuple[float, float]]]]:

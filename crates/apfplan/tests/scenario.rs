@@ -145,3 +145,25 @@ fn planner_errors_point_at_the_fields_line() {
     let json = "{\"version\": 1, \"workspace\": {\"bounds\": [[0, 0], [100, 60]]},\n \"robot\": {\"start\": [10, 30], \"goal\": [90, 30]},\n \"planner\": {\"preset\": \"paper\",\n  \"step\": -1}}";
     assert_eq!(Scenario::from_text(json).unwrap_err().line, Some(4));
 }
+
+#[test]
+fn the_readers_words_are_said_in_apfplans() {
+    // A value of the wrong kind, in the file and through `--set`: no serde or Rust type names.
+    let goal = |v: &str| err(&GOOD.replace("goal: [90, 30]", &format!("goal: [90, {v}]")));
+    for v in ["\"10\"", "null", "true", "1e309"] {
+        let e = goal(v);
+        assert!(e.contains("robot.goal[1]: expected a number (as 12.5 or 1e3: finite, unquoted)"), "{v}: {e}");
+    }
+    let e = goal("[1]");
+    assert!(e.contains("robot.goal[1]: expected a single value, got a sequence or a mapping"), "{e}");
+    let sc = Scenario::from_text(GOOD).unwrap();
+    let set = |s: &str| sc.with_settings(&[s]).unwrap_err().to_string();
+    assert_eq!(set("planner.max_steps=-1"), "planner.max_steps: expected a whole number >= 0, got integer `-1`");
+    assert_eq!(set("planner=traditional"), "planner: expected a mapping of keys, got string \"traditional\"");
+    assert!(set("planner.step=.nan").ends_with("must be a finite number, got `.nan`"), "{}", set("planner.step=.nan"));
+    for e in [set("planner.max_steps=-1"), set("planner=traditional"), set("planner.step=.nan"), goal("null"), goal("[1]")] {
+        for word in ["u64", "struct ", "Spec", "policy", "scalar", "floating point"] {
+            assert!(!e.contains(word), "{e}");
+        }
+    }
+}

@@ -37,6 +37,8 @@ def run(args: argparse.Namespace) -> int:
         if len(args.sets) != 2:
             raise UsageError("usage: apfplan bench report RESULTS -o DIR")
         outdir = args.output or args.report_dir
+        if outdir and Path(outdir).exists() and not Path(outdir).is_dir():
+            raise UsageError(f"{'-o' if args.output else '-O'} {safe(outdir)}: not a directory (the report is plots and summary.md in a directory)")
         if not outdir:
             raise UsageError("bench report needs -o DIR")
         md = harness.report(args.sets[1], outdir)

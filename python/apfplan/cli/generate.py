@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ._common import EXIT_OK, count_type, safe, seed
+from ._common import EXIT_OK, UsageError, count_type, safe, seed
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -26,6 +26,8 @@ def run(args: argparse.Namespace) -> int:
     from ..bench import iter_generate
 
     out = Path(args.output)
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"-o {safe(args.output)}: not a directory (the scenarios are written into a directory)")
     n = 0
     for sc in iter_generate(args.family, args.count, args.seed):
         if n == 0:

@@ -106,8 +106,11 @@ pub fn parse_ros_yaml(text: &str) -> Result<RosMapMeta, MapError> {
         ));
     }
     let o = &y.origin.value;
-    if o.len() != 3 || o.iter().any(|v| !v.is_finite() || v.abs() > 1e12) {
-        return Err(MapError::new(y.origin.referenced.line(), "origin", "must be [x, y, yaw] with finite numbers"));
+    if o.len() != 3 {
+        return Err(MapError::new(y.origin.referenced.line(), "origin", format!("must be [x, y, yaw]: three numbers, got {}", o.len())));
+    }
+    if o.iter().any(|v| !v.is_finite() || v.abs() > 1e12) {
+        return Err(MapError::new(y.origin.referenced.line(), "origin", "must be [x, y, yaw] with finite numbers (within ±1e12)"));
     }
     for (name, s) in [("occupied_thresh", &y.occupied_thresh), ("free_thresh", &y.free_thresh)] {
         let v = s.value;

@@ -280,14 +280,36 @@ pub fn humanize_serde_message(msg: &str) -> String {
     if msg.starts_with("data did not match any variant of untagged enum SmoothSpec") {
         return "expected true, false or a clearance margin >= 0".to_string();
     }
-    if let Some(rest) = msg.strip_prefix("invalid type: ") {
-        if let Some((got, want)) = rest.split_once(", expected ") {
-            let want = match want {
-                "u64" => "a whole number >= 0",
-                "f64" => "a number",
-                w => w,
-            };
-            return format!("expected {want}, got {got}");
+    // serde-saphyr's words for a scalar that is not a number, and for a node that is not a scalar.
+    if msg == "invalid floating point" {
+        return "expected a number (as 12.5 or 1e3: finite, unquoted)".to_string();
+    }
+    if msg == "expected string scalar" {
+        return "expected a single value, got a sequence or a mapping".to_string();
+    }
+    if let Some(rest) = msg.strip_prefix("cannot deserialize null into ") {
+        let want = rest.split(';').next().unwrap_or(rest).trim();
+        let want = if want == "string" { "a string" } else { want };
+        return format!("expected {want}, got nothing (null)");
+    }
+    if let Some((_, rest)) = msg.split_once("non-finite float `") {
+        if msg.ends_with("rejected by the configured policy") {
+            let value = rest.split('`').next().unwrap_or("");
+            return format!("must be a finite number, got `{value}`");
+        }
+    }
+    for head in ["invalid type: ", "invalid value: "] {
+        if let Some(rest) = msg.strip_prefix(head) {
+            if let Some((got, want)) = rest.split_once(", expected ") {
+                let want = match want {
+                    "u64" => "a whole number >= 0",
+                    "u32" => "a whole number from 0 to 4294967295",
+                    "f64" => "a number",
+                    w if w.starts_with("struct ") => "a mapping of keys",
+                    w => w,
+                };
+                return format!("expected {want}, got {got}");
+            }
         }
     }
     msg.to_string()
