@@ -217,7 +217,6 @@ impl World {
     fn obstacle_hit(
         &self,
         i: usize,
-        motion: Option<&ObstacleMotion>,
         a: Vec2,
         b: Vec2,
         r: f64,
@@ -230,7 +229,7 @@ impl World {
     ) -> Option<Hit> {
         let reach = len + r;
         let ob = &self.obstacles[i];
-        match motion {
+        match self.motion(i) {
             None if statics_clear => None,
             None => static_hit(i, ob, a, b, r, reach, t0, dt),
             Some(m) if m.knots().is_some() => {
@@ -366,7 +365,7 @@ impl World {
         dt: f64,
     ) -> Option<Hit> {
         for i in 0..self.obstacles.len() {
-            if let Some(hit) = self.obstacle_hit(i, self.motion(i), a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt) {
+            if let Some(hit) = self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt) {
                 return Some(hit);
             }
         }
@@ -393,7 +392,7 @@ impl World {
         dt: f64,
     ) -> Option<Hit> {
         let (lo, hi) = step_box(a, b, r);
-        let mut test = |i: usize| self.obstacle_hit(i, self.motion(i), a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt);
+        let mut test = |i: usize| self.obstacle_hit(i, a, b, r, len, clearance_at_a, statics_clear, poses, t0, dt);
         let mut cands = Candidates::default();
         let statics: &[u32] = if statics_clear {
             &[]
