@@ -46,7 +46,9 @@ def main() -> None:
 
 
 def moving_vs_frozen(repeat: int) -> None:
-    """paper-fig4 with its obstacles moving vs the same obstacles frozen: core time per step."""
+    """paper-fig4 with its obstacles moving vs the same obstacles frozen: core time per step.
+    The two plans alternate one by one (medians of each), so a machine whose speed changes
+    between phases (a shared VM) slows both alike and the ratio holds."""
     import json
 
     sc = apfplan.load("paper-fig4")
@@ -54,11 +56,13 @@ def moving_vs_frozen(repeat: int) -> None:
     for o in d["obstacles"]:
         o.pop("motion", None)
     frozen = apfplan.Scenario.from_text(json.dumps(d))
-    per_step = []
-    for s in (sc, frozen):
-        steps = apfplan.plan(s, planner="paper").steps
-        t = statistics.median(apfplan.plan(s, planner="paper").compute_time_s for _ in range(repeat))
-        per_step.append(t / steps)
+    scenes = (sc, frozen)
+    steps = [apfplan.plan(s, planner="paper").steps for s in scenes]
+    times: tuple[list[float], list[float]] = ([], [])
+    for _ in range(repeat):
+        for s, out in zip(scenes, times):
+            out.append(apfplan.plan(s, planner="paper").compute_time_s)
+    per_step = [statistics.median(t) / n for t, n in zip(times, steps)]
     print(f"\npaper-fig4 (paper): {per_step[0] * 1e9:.0f} ns per step moving, {per_step[1] * 1e9:.0f} ns frozen: "
           f"{per_step[0] / per_step[1]:.2f}x")
 
