@@ -618,3 +618,16 @@ def test_directories_and_empty_names_are_named(capsys, tmp_path):
 def test_a_rate_out_of_reach_is_said_of_the_rate(capsys):
     line = assert_usage_error(*run(capsys, "simulate", "gnron", "--rate", "1e6"))
     assert line.startswith("apfplan: error: rate 1e+06 Hz: a control period of 1e-06 s") and "planner.max_steps" in line
+
+
+def test_a_pair_of_polygons_is_two_polygons_not_vertices_and_offsets():
+    a = np.array([[20.0, 10], [30, 10], [25, 20]])
+    b = a + [30, 0]
+    box = [[0, 0], [100, 60]]
+    pair = apfplan.Scenario.from_arrays(box, [5, 50], [95, 50], polygons=(a, b))
+    listed = apfplan.Scenario.from_arrays(box, [5, 50], [95, 50], polygons=[a, b])
+    flat = apfplan.Scenario.from_arrays(box, [5, 50], [95, 50], polygons=(np.concatenate([a, b]), [0, 3, 6]))
+    assert pair.to_yaml() == listed.to_yaml() == flat.to_yaml()
+    assert len(pair.obstacles_at(0.0)) == 2
+    with pytest.raises(ValueError, match="polygons offsets: at least"):
+        apfplan.Scenario.from_arrays(box, [5, 50], [95, 50], polygons=(a, np.array([], dtype=np.uint64)))

@@ -334,8 +334,11 @@ class Scenario:
         r = _rows(rectangles, 5, "rectangles", optional_last=True)
         if polygons is None:
             v, off = np.zeros((0, 2)), np.zeros(1, dtype=np.uint64)
-        elif isinstance(polygons, tuple) and len(polygons) == 2:
+        elif isinstance(polygons, tuple) and len(polygons) == 2 and np.ndim(polygons[1]) == 1:
+            # (vertices, offsets): a 1-D second element; two (k, 2) arrays are two polygons.
             v, off = _rows(polygons[0], 2, "polygons vertices"), np.ascontiguousarray(polygons[1], dtype=np.uint64)
+            if len(off) == 0:
+                raise ValueError("polygons offsets: at least [0] (one more entry than polygons: polygon j is offsets[j]:offsets[j + 1])")
         else:
             parts = [_rows(p, 2, f"polygons[{j}]") for j, p in enumerate(polygons)]
             v = np.concatenate(parts) if parts else np.zeros((0, 2))
