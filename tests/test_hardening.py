@@ -631,3 +631,36 @@ def test_a_pair_of_polygons_is_two_polygons_not_vertices_and_offsets():
     assert len(pair.obstacles_at(0.0)) == 2
     with pytest.raises(ValueError, match="polygons offsets: at least"):
         apfplan.Scenario.from_arrays(box, [5, 50], [95, 50], polygons=(a, np.array([], dtype=np.uint64)))
+
+
+def test_controller_polygons_may_be_any_iterable():
+    sc = apfplan.Scenario.from_arrays([[0, 0], [100, 60]], [38, 30], [90, 30], circles=[[50, 30, 2]])
+    tri = np.array([[40.0, 25], [45, 25], [42, 35]])
+    as_list = apfplan.Controller(sc).update([38, 30], polygons=[(tri, [0, 0])])
+    as_zip = apfplan.Controller(sc).update([38, 30], polygons=zip([tri], [[0, 0]]))
+    as_gen = apfplan.Controller(sc).update([38, 30], polygons=((p, v) for p, v in [(tri, [0, 0])]))
+    bare = apfplan.Controller(sc).update([38, 30])
+    assert as_zip == as_list == as_gen
+    assert as_list.clearance < bare.clearance  # the triangle is seen
+
+
+def test_numbers_of_every_kind_are_numbers():
+    from decimal import Decimal
+    from fractions import Fraction
+
+    box = [[0, 0], [100, 60]]
+    yamls = {apfplan.Scenario.from_arrays(box, [10, 30], [80, 30], robot_radius=r).to_yaml()
+             for r in (0.5, np.float32(0.5), np.array(0.5), Fraction(1, 2), Decimal("0.5"))}
+    assert len(yamls) == 1
+    assert "walls: true" in apfplan.Scenario.from_arrays(box, [10, 30], [80, 30], walls=1).to_yaml()
+    sc = apfplan.load("paper-fig4")
+    assert sc.obstacles_at(np.float64(1.5)) == sc.obstacles_at(Fraction(3, 2))
+    for bad in (True, "1"):
+        with pytest.raises(TypeError, match="t must be a number of seconds"):
+            sc.obstacles_at(bad)
+
+
+def test_resume_needs_an_output(capsys):
+    for cmd in (("bench", "lattice", "--count", "2", "--resume"), ("scen", "rooms-64", "--limit", "1", "--resume")):
+        line = assert_usage_error(*run(capsys, *cmd))
+        assert "--resume continues the results file of -o" in line

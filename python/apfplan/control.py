@@ -122,7 +122,10 @@ class Controller:
         if scan is not None and not isinstance(scan, Scan):
             raise TypeError(f"scan must be an apfplan.Scan, got {type(scan).__name__}")
         if polygons is not None:
-            if isinstance(polygons, np.ndarray) or not all(isinstance(p, (tuple, list)) and len(p) == 2 for p in polygons):
+            if isinstance(polygons, np.ndarray):
+                raise TypeError("polygons must be a sequence of (vertices, velocity) pairs: a (k, 2) array and [vx, vy] each")
+            polygons = list(polygons)  # once: an iterator (zip, a generator) is read here only
+            if not all(isinstance(p, (tuple, list)) and len(p) == 2 for p in polygons):
                 raise TypeError("polygons must be a sequence of (vertices, velocity) pairs: a (k, 2) array and [vx, vy] each")
         c = None if circles is None else np.ascontiguousarray(circles, dtype=np.float64).reshape(-1, np.shape(circles)[-1] if np.ndim(circles) == 2 else 3)
         polys = None if polygons is None else [(np.ascontiguousarray(v, dtype=np.float64), (float(w[0]), float(w[1]))) for v, w in polygons]

@@ -35,8 +35,14 @@ def _point(p: PointLike, what: str | None = None) -> list[float]:
 
 
 def _number(v: Any, what: str) -> float:
-    """A real number argument (a bool or a string is a TypeError, not a number)."""
-    if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, float, np.integer, np.floating)):
+    """A real number argument: any ``numbers.Real`` (numpy's, ``Fraction``), ``Decimal`` or a
+    0-d array; a bool or a string is a TypeError, not a number."""
+    import decimal
+    import numbers
+
+    if isinstance(v, np.ndarray) and v.ndim == 0:
+        v = v.item()
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, (numbers.Real, decimal.Decimal)):
         raise TypeError(f"{what} must be a number, got {v!r}")
     return float(v)
 
@@ -93,8 +99,8 @@ Obstacle = Union[Circle, Rectangle, Polygon]
 def finite_time(t: Any, what: str = "t") -> float:
     """A time in seconds as a float; NaN and infinities are errors (no pose is defined there)."""
     try:
-        v = float(t)
-    except (TypeError, ValueError):
+        v = _number(t, what)
+    except TypeError:
         raise TypeError(f"{what} must be a number of seconds, got {t!r}") from None
     if not math.isfinite(v):
         raise ValueError(f"{what} must be a finite time in seconds, got {v}")
@@ -561,7 +567,7 @@ def _header(bounds: Sequence[PointLike] | None, start: PointLike, goal: PointLik
     """Everything of a code-built scenario's spec but its obstacles (bounds checked first)."""
     if bounds is not None:
         _check_bounds(bounds)
-    if not isinstance(walls, (bool, np.bool_)):
+    if not (isinstance(walls, (bool, np.bool_)) or (isinstance(walls, (int, np.integer)) and walls in (0, 1))):
         raise TypeError(f"walls must be True or False, got {walls!r}")
     spec: dict[str, Any] = {"version": 1, "robot": {"start": _point(start, "start"), "goal": _point(goal, "goal"),
                                                     "radius": _number(robot_radius, "robot_radius")}}

@@ -144,7 +144,7 @@ def _at_rate(sc: Scenario, planner: str | None, rate: float) -> Scenario:
     except ScenarioError as e:
         # Said of the rate the user gave, not of the settings derived from it.
         raise ScenarioError(f"rate {rate:g} Hz: a control period of {period:g} s and {steps} cycles for this scene's time budget "
-                            f"(as {e.path}: {e.message})") from None
+                            f"({e.path + ': ' if e.path else ''}{e.message})") from None
 
 
 def _sensed_shapes(sc: Scenario, t: float, dt: float) -> tuple[np.ndarray, list[tuple[np.ndarray, tuple[float, float]]]]:

@@ -931,19 +931,34 @@ proptest::proptest! {
         let (x, y) = pts[0];
         let shape = Shape::Circle(apfplan::geometry::Circle { center: Vec2::new(x, y), radius: 2.0 });
         let mut world = World::new(Vec2::new(0.0, 0.0), Vec2::new(100.0, 60.0), false, vec![shape]);
+        // The polyline's length (closed unless ping-pong) and a ping-pong's period.
+        let n = points.len();
+        let total: f64 = (0..if pingpong { n - 1 } else { n }).map(|i| points[i].distance(points[(i + 1) % n])).sum();
         let m = ObstacleMotion::new(Path::waypoints(points, speed, pingpong), 0.0, Vec2::new(x, y), 2.0, Vec2::new(2.0, 2.0), Vec2::new(98.0, 58.0));
         world.motions = vec![Some(m.clone())];
         let mut cache = PoseCache::at(&world, 0.0);
+        // Times in each direction of the path, and how many of them had a piece: a piece is
+        // missing only within a rounding margin of a corner, so almost every one has one.
+        let (mut there, mut back_again) = ((0, 0), (0, 0));
         for k in 0..400 {
             let t = if back { (k % 2) as f64 * dt + 3.0 } else { k as f64 * dt };
             let a = cache.exact(&world, 0, t);
             let b = m.pose(t);
             proptest::prop_assert!(a.translation.distance(b.translation) < 1e-9 * (1.0 + t) * (1.0 + speed), "t = {}: {:?} vs {:?}", t, a, b);
+            let u = (speed * t).rem_euclid(if pingpong { 2.0 * total } else { total });
+            let tally = if pingpong && u > total { &mut back_again } else { &mut there };
+            tally.0 += 1;
+            tally.1 += usize::from(m.straight_piece(t).is_some());
             if let Some((lo, hi, vel)) = m.straight_piece(t) {
                 // The piece holds t, and the model moves at its velocity from end to end.
                 proptest::prop_assert!(lo <= t && t <= hi);
                 let (p0, p1) = (m.pose(lo).translation, m.pose(hi).translation);
                 proptest::prop_assert!(p1.distance(p0 + vel * (hi - lo)) < 1e-9 * (1.0 + hi) * (1.0 + speed), "piece [{}, {}] at {}: {:?} -> {:?}, v {:?}", lo, hi, t, p0, p1, vel);
+            }
+        }
+        if total > 1e-6 {
+            for (what, (times, pieces)) in [("there", there), ("back", back_again)] {
+                proptest::prop_assert!(times < 3 || 2 * pieces >= times, "{}: {} of {} times had a piece", what, pieces, times);
             }
         }
     }

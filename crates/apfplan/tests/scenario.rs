@@ -161,8 +161,32 @@ fn the_readers_words_are_said_in_apfplans() {
     assert_eq!(set("planner.max_steps=-1"), "planner.max_steps: expected a whole number >= 0, got integer `-1`");
     assert_eq!(set("planner=traditional"), "planner: expected a mapping of keys, got string \"traditional\"");
     assert!(set("planner.step=.nan").ends_with("must be a finite number, got `.nan`"), "{}", set("planner.step=.nan"));
-    for e in [set("planner.max_steps=-1"), set("planner=traditional"), set("planner.step=.nan"), goal("null"), goal("[1]")] {
-        for word in ["u64", "struct ", "Spec", "policy", "scalar", "floating point"] {
+    // The same from a file.
+    let planner = |v: &str| err(&format!("{GOOD}planner: {v}\n"));
+    for v in ["{max_steps: -3}", "{max_steps: 1.5}", "{max_steps: \"10\"}", "{max_steps: 99999999999999999999}"] {
+        let e = planner(v);
+        assert!(e.contains("planner.max_steps: expected a whole number >= 0"), "{v}: {e}");
+    }
+    assert!(planner("5").contains("planner: expected a mapping of keys"), "{}", planner("5"));
+    let obstacles = |v: &str| {
+        err(&GOOD.replace(
+            "obstacles:\n  - {shape: circle, center: [50, 30], radius: 5}\n  - {shape: polygon, vertices: [[60, 10], [70, 10], [65, 20]]}\n",
+            &format!("obstacles: {v}\n"),
+        ))
+    };
+    assert!(obstacles("5").contains("obstacles: expected a sequence"), "{}", obstacles("5"));
+    assert!(obstacles("[5]").contains("obstacles[0]: expected a mapping of keys"), "{}", obstacles("[5]"));
+    for e in [
+        set("planner.max_steps=-1"),
+        set("planner=traditional"),
+        set("planner.step=.nan"),
+        goal("null"),
+        goal("[1]"),
+        planner("{max_steps: -3}"),
+        planner("5"),
+        obstacles("5"),
+    ] {
+        for word in ["u64", "struct ", "Spec", "policy", "scalar", "floating point", " start"] {
             assert!(!e.contains(word), "{e}");
         }
     }

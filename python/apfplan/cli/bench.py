@@ -44,6 +44,8 @@ def run(args: argparse.Namespace) -> int:
         md = harness.report(args.sets[1], outdir)
         print(f"wrote {safe(md)} and the plots beside it")
         return EXIT_OK
+    if args.resume and not args.output:
+        raise UsageError("--resume continues the results file of -o; give -o FILE")
     if args.output and Path(args.output).suffix.lower() not in (".csv", ".parquet"):
         raise UsageError(f"-o {args.output}: results are written as .csv or .parquet")
     planners_ = harness.check_planners(args.planner)

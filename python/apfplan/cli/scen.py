@@ -26,6 +26,8 @@ def run(args: argparse.Namespace) -> int:
     from .. import bench
     from ..maps import find_scen_file, run_scen
 
+    if args.resume and not args.output:
+        raise UsageError("--resume continues the results file of -o; give -o FILE")
     if args.output and Path(args.output).suffix.lower() not in (".csv", ".parquet"):
         raise UsageError(f"-o {args.output}: results are written as .csv or .parquet")
     planners_ = bench.check_planners(args.planner)

@@ -284,6 +284,16 @@ pub fn humanize_serde_message(msg: &str) -> String {
     if msg == "invalid floating point" {
         return "expected a number (as 12.5 or 1e3: finite, unquoted)".to_string();
     }
+    // serde-saphyr's words for a scalar of the wrong kind and for a missing mapping or sequence.
+    match msg {
+        "invalid u64" => return "expected a whole number >= 0".to_string(),
+        "invalid u32" => return "expected a whole number from 0 to 4294967295".to_string(),
+        "invalid i64" => return "expected a whole number".to_string(),
+        "invalid bool" | "invalid boolean" => return "expected true or false".to_string(),
+        "expected mapping start" => return "expected a mapping of keys".to_string(),
+        "expected sequence start" => return "expected a sequence".to_string(),
+        _ => {}
+    }
     if msg == "expected string scalar" {
         return "expected a single value, got a sequence or a mapping".to_string();
     }
