@@ -161,6 +161,9 @@ fn the_readers_words_are_said_in_apfplans() {
     assert_eq!(set("planner.max_steps=-1"), "planner.max_steps: expected a whole number >= 0, got integer `-1`");
     assert_eq!(set("planner=traditional"), "planner: expected a mapping of keys, got string \"traditional\"");
     assert!(set("planner.step=.nan").ends_with("must be a finite number, got `.nan`"), "{}", set("planner.step=.nan"));
+    assert_eq!(set("planner.step="), "planner.step: an empty value; give one (or `~` to reset the field to its default)");
+    assert_eq!(set("planner.step= "), set("planner.step="));
+    assert!(sc.with_settings(&["planner.step=~"]).is_ok());
     // The same from a file.
     let planner = |v: &str| err(&format!("{GOOD}planner: {v}\n"));
     for v in ["{max_steps: -3}", "{max_steps: 1.5}", "{max_steps: \"10\"}", "{max_steps: 99999999999999999999}"] {

@@ -238,7 +238,7 @@ def scenario_args(q: argparse.ArgumentParser) -> None:
                    help="a scenario file (YAML/JSON), a bundled name (see `apfplan examples`), or a map "
                         "(ROS map_server YAML or MovingAI .map) with --start and --goal")
     q.add_argument("--set", dest="settings", action="append", default=[], metavar="KEY.PATH=VALUE",
-                   help="override a scenario field, e.g. planner.repulsive.gain=1e5 (repeatable)")
+                   help="override a scenario field, e.g. planner.repulsive.gain=1e5 (repeatable; KEY.PATH=~ resets it to its default)")
     map_args(q)
 
 

@@ -151,6 +151,11 @@ impl Scenario {
             let s = s.as_ref();
             let (key, raw) = s.split_once('=').ok_or_else(|| ScenarioError::new(s, "an override must look like key.path=value"))?;
             let key = key.trim();
+            // An empty value is YAML's null, which resets the field to its default: almost
+            // always a value left out by mistake, so it must be written (`~`).
+            if raw.trim().is_empty() {
+                return Err(ScenarioError::new(key, "an empty value; give one (or `~` to reset the field to its default)"));
+            }
             let value: serde_json::Value =
                 crate::yaml::from_yaml_schema(raw.trim()).map_err(|e| ScenarioError::new(key, format!("bad value `{raw}`: {}", e.message)))?;
             let mut node = &mut root;
