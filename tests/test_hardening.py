@@ -664,3 +664,14 @@ def test_resume_needs_an_output(capsys):
     for cmd in (("bench", "lattice", "--count", "2", "--resume"), ("scen", "rooms-64", "--limit", "1", "--resume")):
         line = assert_usage_error(*run(capsys, *cmd))
         assert "--resume continues the results file of -o" in line
+
+
+def test_masked_and_complex_arrays_are_refused():
+    box = [[0, 0], [100, 60]]
+    masked = np.ma.masked_array([[50.0, 30, 5]], mask=[[False, True, False]])
+    with pytest.raises(TypeError, match="circles: a masked array"):
+        apfplan.Scenario.from_arrays(box, [10, 30], [90, 30], circles=masked)
+    with pytest.raises(TypeError, match="circles: complex numbers"):
+        apfplan.Scenario.from_arrays(box, [10, 30], [90, 30], circles=np.array([[50, 30, 5 + 1j]]))
+    with pytest.raises(TypeError, match="points: a masked array"):
+        apfplan.force("paper-fig3", np.ma.masked_array([[10.0, 10]], mask=[[True, False]]))

@@ -191,6 +191,10 @@ def _rows(a: Any, n: int, what: str, optional_last: bool = False) -> np.ndarray:
     with ``optional_last``); None is an empty one."""
     if a is None:
         return np.zeros((0, n))
+    if isinstance(a, np.ma.MaskedArray):
+        raise TypeError(f"{what}: a masked array (its mask would be ignored); pass a.filled(...) or a.compressed() rows")
+    if np.iscomplexobj(a):
+        raise TypeError(f"{what}: complex numbers; coordinates are real")
     x = np.ascontiguousarray(a, dtype=float)
     if x.ndim == 2 and optional_last and x.shape[1] == n - 1:
         x = np.ascontiguousarray(np.column_stack([x, np.zeros(len(x))]))
