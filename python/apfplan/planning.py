@@ -343,9 +343,10 @@ def results_frame(plans: Iterable[PlanResult], names: Sequence[str] | None = Non
 def _points(points: Iterable[Sequence[float]] | np.ndarray) -> np.ndarray:
     if isinstance(points, np.ma.MaskedArray):
         raise TypeError("points: a masked array (its mask would be ignored); pass points.compressed() rows or points.filled(...)")
-    if np.iscomplexobj(points):
+    raw = np.asarray(points)
+    if np.iscomplexobj(raw):
         raise TypeError("points: complex numbers; coordinates are real")
-    a = np.ascontiguousarray(np.asarray(points, dtype=np.float64))
+    a = np.ascontiguousarray(raw, dtype=np.float64)
     if a.ndim == 1 and a.shape == (2,):
         a = a[None, :]
     if a.ndim != 2 or a.shape[1] != 2:
