@@ -122,11 +122,11 @@ class Controller:
         if scan is not None and not isinstance(scan, Scan):
             raise TypeError(f"scan must be an apfplan.Scan, got {type(scan).__name__}")
         if polygons is not None:
-            if isinstance(polygons, np.ndarray):
+            # Read once: an iterator (zip, a generator) gives its pairs here only.
+            pairs = None if isinstance(polygons, np.ndarray) else list(polygons)
+            if pairs is None or not all(isinstance(p, (tuple, list)) and len(p) == 2 for p in pairs):
                 raise TypeError("polygons must be a sequence of (vertices, velocity) pairs: a (k, 2) array and [vx, vy] each")
-            polygons = list(polygons)  # once: an iterator (zip, a generator) is read here only
-            if not all(isinstance(p, (tuple, list)) and len(p) == 2 for p in polygons):
-                raise TypeError("polygons must be a sequence of (vertices, velocity) pairs: a (k, 2) array and [vx, vy] each")
+            polygons = pairs
         c = None if circles is None else np.ascontiguousarray(circles, dtype=np.float64).reshape(-1, np.shape(circles)[-1] if np.ndim(circles) == 2 else 3)
         polys = None if polygons is None else [(np.ascontiguousarray(v, dtype=np.float64), (float(w[0]), float(w[1]))) for v, w in polygons]
         s = None if scan is None else (np.ascontiguousarray(scan.ranges, dtype=np.float64).ravel(), float(scan.angle_min), float(scan.angle_increment),

@@ -14,7 +14,7 @@ import numpy as np
 
 from . import _core
 from .catalogue import DEFAULT_PRESET, ESCAPE_KINDS, PRESET_SUMMARIES, STATUSES
-from .scenario import Scenario, _overrides_json, finite_time, load
+from .scenario import Scenario, _overrides_json, finite_time, load, real_array
 
 if TYPE_CHECKING:
     import pandas
@@ -341,12 +341,7 @@ def results_frame(plans: Iterable[PlanResult], names: Sequence[str] | None = Non
 
 
 def _points(points: Iterable[Sequence[float]] | np.ndarray) -> np.ndarray:
-    if isinstance(points, np.ma.MaskedArray):
-        raise TypeError("points: a masked array (its mask would be ignored); pass points.compressed() rows or points.filled(...)")
-    raw = np.asarray(points)
-    if np.iscomplexobj(raw):
-        raise TypeError("points: complex numbers; coordinates are real")
-    a = np.ascontiguousarray(raw, dtype=np.float64)
+    a = real_array(points, "points")
     if a.ndim == 1 and a.shape == (2,):
         a = a[None, :]
     if a.ndim != 2 or a.shape[1] != 2:

@@ -186,16 +186,23 @@ def _obstacle_from_dict(d: Mapping[str, Any]) -> Obstacle:
     return Polygon([tuple(v) for v in d["vertices"]], name, shape)
 
 
+def real_array(a: Any, what: str) -> np.ndarray:
+    """``a`` as a C-contiguous float64 array; a masked array (its mask would be ignored) or
+    complex numbers (their imaginary part dropped) are a TypeError naming ``what``."""
+    if isinstance(a, np.ma.MaskedArray):
+        raise TypeError(f"{what}: a masked array (its mask would be ignored); pass a.filled(...) or a.compressed() rows")
+    raw = np.asarray(a)
+    if np.iscomplexobj(raw):
+        raise TypeError(f"{what}: complex numbers; coordinates are real")
+    return np.ascontiguousarray(raw, dtype=np.float64)
+
+
 def _rows(a: Any, n: int, what: str, optional_last: bool = False) -> np.ndarray:
     """``a`` as a C-contiguous float (N, n) array (an (N, n - 1) one gets a zero last column
     with ``optional_last``); None is an empty one."""
     if a is None:
         return np.zeros((0, n))
-    if isinstance(a, np.ma.MaskedArray):
-        raise TypeError(f"{what}: a masked array (its mask would be ignored); pass a.filled(...) or a.compressed() rows")
-    if np.iscomplexobj(a):
-        raise TypeError(f"{what}: complex numbers; coordinates are real")
-    x = np.ascontiguousarray(a, dtype=float)
+    x = real_array(a, what)
     if x.ndim == 2 and optional_last and x.shape[1] == n - 1:
         x = np.ascontiguousarray(np.column_stack([x, np.zeros(len(x))]))
     if x.ndim != 2 or (x.shape[1] != n and len(x) > 0):

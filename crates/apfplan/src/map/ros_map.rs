@@ -13,7 +13,7 @@
 //! Unknown cells are occupied unless the scenario says `unknown: free`.
 
 use super::{DecodedImage, MapError};
-use crate::geometry::Vec2;
+use crate::geometry::{Vec2, COORDINATE_LIMIT};
 use crate::yaml::compact::{Kind, Schema, Val};
 use crate::yaml::from_yaml_schema;
 use serde::Deserialize;
@@ -109,8 +109,8 @@ pub fn parse_ros_yaml(text: &str) -> Result<RosMapMeta, MapError> {
     if o.len() != 3 {
         return Err(MapError::new(y.origin.referenced.line(), "origin", format!("must be [x, y, yaw]: three numbers, got {}", o.len())));
     }
-    if o.iter().any(|v| !v.is_finite() || v.abs() > 1e12) {
-        return Err(MapError::new(y.origin.referenced.line(), "origin", "must be [x, y, yaw] with finite numbers (within ±1e12)"));
+    if o.iter().any(|v| !v.is_finite() || v.abs() > COORDINATE_LIMIT) {
+        return Err(MapError::new(y.origin.referenced.line(), "origin", format!("must be [x, y, yaw] with finite numbers (within ±{COORDINATE_LIMIT:e})")));
     }
     for (name, s) in [("occupied_thresh", &y.occupied_thresh), ("free_thresh", &y.free_thresh)] {
         let v = s.value;

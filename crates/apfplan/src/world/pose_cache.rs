@@ -25,7 +25,7 @@ pub struct PoseCache {
     /// than [`DENSE_MAX`] obstacles: no indirection in the queries' loops).
     dense: bool,
     /// The slots: each obstacle's pose as last evaluated and the time it was evaluated at,
-    /// side by side ([`PoseCache::stale`] reads both for every moving candidate at every step:
+    /// side by side ([`PoseCache::stale_of`] reads both for every moving candidate at every step:
     /// one cache line).
     slots: Vec<(Pose, f64)>,
     /// [`PoseCache::all_exact`]'s answer (the poses alone, as the escapes take them).
@@ -56,7 +56,7 @@ type Piece = (f64, f64, Vec2, f64, Vec2);
 /// The stamp of a pose evaluated at `t`: `t`, or NaN for an absent obstacle — it may appear
 /// at any later time anywhere, so its cached pose bounds nothing and is evaluated again at
 /// every query (absent obstacles are rare: recorded trajectories outside their samples). This
-/// keeps the check for absence out of [`PoseCache::stale`], which runs for every moving
+/// keeps the check for absence out of [`PoseCache::stale_of`], which runs for every moving
 /// obstacle at every step.
 #[inline]
 fn stamp(pose: &Pose, t: f64) -> f64 {
@@ -212,16 +212,11 @@ impl PoseCache {
         (self.windows, self.window_queries)
     }
 
-    /// The pose of obstacle `i` as last evaluated, and how far it may have moved since, at `t`.
-    /// An obstacle absent when last evaluated may have appeared anywhere since: its stamp is
-    /// NaN (see [`stamp`]), so the slack is NaN and no bound computed from it rules the
-    /// obstacle out (every comparison with NaN is false); [`PoseCache::exact`] evaluates it.
-    #[inline]
-    pub fn stale(&self, world: &World, i: usize, t: f64) -> Option<(Pose, f64)> {
-        world.motion(i).map(|m| self.stale_of(m, i, t))
-    }
-
-    /// [`PoseCache::stale`] for a moving obstacle `i` whose motion `m` the caller holds.
+    /// The pose of moving obstacle `i` (of motion `m`) as last evaluated, and how far it may
+    /// have moved since, at `t`. An obstacle absent when last evaluated may have appeared
+    /// anywhere since: its stamp is NaN (see [`stamp`]), so the slack is NaN and no bound
+    /// computed from it rules the obstacle out (every comparison with NaN is false);
+    /// [`PoseCache::exact`] evaluates it.
     #[inline(always)]
     pub fn stale_of(&self, m: &ObstacleMotion, i: usize, t: f64) -> (Pose, f64) {
         let (pose, stamp) = self.get(i);

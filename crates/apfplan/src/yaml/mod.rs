@@ -252,6 +252,21 @@ pub fn did_you_mean<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str
     candidates.into_iter().map(|c| (edit_distance(word, c), c)).filter(|&(d, c)| d <= 2.max(c.len() / 3) && d < c.len()).min_by_key(|&(d, _)| d).map(|(_, c)| c)
 }
 
+/// A Rust or serde type name as what a file must hold there (`None`: not one of them).
+fn wanted(ty: &str) -> Option<&'static str> {
+    Some(match ty {
+        "u64" => "a whole number >= 0",
+        "u32" => "a whole number from 0 to 4294967295",
+        "i64" => "a whole number",
+        "f64" => "a number",
+        "floating point" => "a number (as 12.5 or 1e3: finite, unquoted)",
+        "bool" | "boolean" => "true or false",
+        "string" => "a string",
+        t if t.starts_with("struct ") => "a mapping of keys",
+        _ => return None,
+    })
+}
+
 /// Rewrite serde's "unknown field `x`, expected one of `a`, `b`" (and the same for
 /// variants) into a shorter message with a suggestion.
 pub fn humanize_serde_message(msg: &str) -> String {
@@ -280,27 +295,20 @@ pub fn humanize_serde_message(msg: &str) -> String {
     if msg.starts_with("data did not match any variant of untagged enum SmoothSpec") {
         return "expected true, false or a clearance margin >= 0".to_string();
     }
-    // serde-saphyr's words for a scalar that is not a number, and for a node that is not a scalar.
-    if msg == "invalid floating point" {
-        return "expected a number (as 12.5 or 1e3: finite, unquoted)".to_string();
-    }
-    // serde-saphyr's words for a scalar of the wrong kind and for a missing mapping or sequence.
+    // serde-saphyr's words for a node of the wrong kind.
     match msg {
-        "invalid u64" => return "expected a whole number >= 0".to_string(),
-        "invalid u32" => return "expected a whole number from 0 to 4294967295".to_string(),
-        "invalid i64" => return "expected a whole number".to_string(),
-        "invalid bool" | "invalid boolean" => return "expected true or false".to_string(),
+        "expected string scalar" => return "expected a single value, got a sequence or a mapping".to_string(),
         "expected mapping start" => return "expected a mapping of keys".to_string(),
         "expected sequence start" => return "expected a sequence".to_string(),
         _ => {}
     }
-    if msg == "expected string scalar" {
-        return "expected a single value, got a sequence or a mapping".to_string();
+    // A scalar that is not of the type asked for: serde-saphyr's `invalid {type}`.
+    if let Some(want) = msg.strip_prefix("invalid ").and_then(wanted) {
+        return format!("expected {want}");
     }
     if let Some(rest) = msg.strip_prefix("cannot deserialize null into ") {
         let want = rest.split(';').next().unwrap_or(rest).trim();
-        let want = if want == "string" { "a string" } else { want };
-        return format!("expected {want}, got nothing (null)");
+        return format!("expected {}, got nothing (null)", wanted(want).unwrap_or(want));
     }
     if let Some((_, rest)) = msg.split_once("non-finite float `") {
         if msg.ends_with("rejected by the configured policy") {
@@ -309,17 +317,8 @@ pub fn humanize_serde_message(msg: &str) -> String {
         }
     }
     for head in ["invalid type: ", "invalid value: "] {
-        if let Some(rest) = msg.strip_prefix(head) {
-            if let Some((got, want)) = rest.split_once(", expected ") {
-                let want = match want {
-                    "u64" => "a whole number >= 0",
-                    "u32" => "a whole number from 0 to 4294967295",
-                    "f64" => "a number",
-                    w if w.starts_with("struct ") => "a mapping of keys",
-                    w => w,
-                };
-                return format!("expected {want}, got {got}");
-            }
+        if let Some((got, want)) = msg.strip_prefix(head).and_then(|rest| rest.split_once(", expected ")) {
+            return format!("expected {}, got {got}", wanted(want).unwrap_or(want));
         }
     }
     msg.to_string()
