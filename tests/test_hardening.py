@@ -221,9 +221,33 @@ def test_sigterm_during_animate_removes_the_temporary_file(tmp_path):
     finally:
         if p.poll() is None:
             p.kill()
-    assert p.returncode == 128 + signal.SIGTERM
+    assert p.returncode == 128 + signal.SIGTERM, se.decode()
     assert se.decode().strip() == "apfplan: error: terminated"
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("made_of_it", ["TypeError", "ValueError", "swallowed"])
+def test_sigterm_that_interrupted_code_turned_into_another_error_is_still_a_termination(capsys, monkeypatch, made_of_it):
+    # The handler's exception can surface as what a C extension's callback made of it (a
+    # TypeError from a type caster, say), or not at all (a finaliser swallows it).
+    from apfplan.cli import plan as plan_command
+
+    def interrupted(args):
+        try:
+            os.kill(os.getpid(), signal.SIGTERM)
+            time.sleep(5)
+        except BaseException:
+            if made_of_it == "TypeError":
+                raise TypeError("incompatible function arguments") from None
+            if made_of_it == "ValueError":
+                raise ValueError("a value error") from None
+        return 0
+
+    monkeypatch.setattr(plan_command, "run", interrupted)
+    rc, out, err = run(capsys, "plan", "paper-fig3")
+    assert rc == 128 + signal.SIGTERM
+    assert err.strip() == "apfplan: error: terminated"
+    assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL  # the handler is put back
 
 
 # --------------------------------------------------------------------------------------------

@@ -42,7 +42,13 @@ class Terminated(BaseException):
     """SIGTERM, turned into an exception so that temporary files are removed on the way out."""
 
 
+#: Set by the SIGTERM handler: whatever a command ends with after it (an exception that a C
+#: extension made of :class:`Terminated`, or none because one swallowed it) is a termination.
+_terminated = threading.Event()
+
+
 def _on_sigterm(signum: int, frame: Any) -> None:
+    _terminated.set()
     raise Terminated()
 
 
@@ -88,6 +94,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     import warnings
 
     _tolerant_streams()
+    _terminated.clear()
     try:
         with _Signals():
             args = build_parser().parse_args(normalize_argv(sys.argv[1:] if argv is None else [str(a) for a in argv]))
@@ -96,22 +103,34 @@ def main(argv: Sequence[str] | None = None) -> int:
                 warnings.filterwarnings("ignore", category=UserWarning, module=r"matplotlib(\..*)?|apfplan\.plotting")
                 code: int = args.run(args)
             sys.stdout.flush()
-            return code
-    except BrokenPipeError:
+    except SystemExit:
+        raise
+    except BaseException as e:
+        return _failure(e)
+    if _terminated.is_set():
+        # The handler's exception was swallowed by the code it interrupted (a finaliser, a C
+        # extension's callback): the status still says so.
+        return fail("terminated", 128 + signal.SIGTERM)
+    return code
+
+
+def _failure(e: BaseException) -> int:
+    """The error line and exit status for what a command raised."""
+    if _terminated.is_set() or isinstance(e, Terminated):
+        # After SIGTERM, whatever the code it interrupted made of the handler's exception (a C
+        # extension's callback turns it into its own TypeError or ValueError) is a termination.
+        return fail("terminated", 128 + signal.SIGTERM)
+    if isinstance(e, BrokenPipeError):
         _quiet_stdout()
         return EXIT_PIPE
-    except (UsageError, ValueError) as e:  # ScenarioError is a ValueError
+    if isinstance(e, (UsageError, ValueError)):  # ScenarioError is a ValueError
         return fail(str(e))
-    except OSError as e:
+    if isinstance(e, OSError):
         return fail(f"{getattr(e, 'filename', '') or ''}: {e.strerror or e}".lstrip(": "))
-    except KeyboardInterrupt:
+    if isinstance(e, KeyboardInterrupt):
         return fail("interrupted")
-    except Terminated:
-        return fail("terminated", 128 + signal.SIGTERM)
-    except BaseException as e:  # a Rust panic surfaces as PanicException (a BaseException)
-        if isinstance(e, SystemExit):
-            raise
-        return fail(f"internal error: {type(e).__name__}: {e} (please report this with the scenario file)")
+    # A Rust panic surfaces as PanicException (a BaseException).
+    return fail(f"internal error: {type(e).__name__}: {e} (please report this with the scenario file)")
 
 
 def fail(message: str, code: int = EXIT_USAGE) -> int:
