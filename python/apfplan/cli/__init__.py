@@ -18,7 +18,18 @@ from typing import Any
 
 from . import animate, bench, demo, examples, generate, importer, plan, playground, plot, scen, simulate, validate
 from . import map as map_command
-from ._common import EXIT_NOT_REACHED, EXIT_OK, EXIT_PIPE, EXIT_USAGE, Parser, UsageError, error_line, normalize_argv
+from ._common import (
+    EXIT_NOT_REACHED,
+    EXIT_OK,
+    EXIT_PIPE,
+    EXIT_USAGE,
+    TERMINATED,
+    Parser,
+    Terminated,
+    UsageError,
+    error_line,
+    normalize_argv,
+)
 
 __all__ = ["EXIT_NOT_REACHED", "EXIT_OK", "EXIT_USAGE", "UsageError", "build_parser", "main"]
 
@@ -38,17 +49,8 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-class Terminated(BaseException):
-    """SIGTERM, turned into an exception so that temporary files are removed on the way out."""
-
-
-#: Set by the SIGTERM handler: whatever a command ends with after it (an exception that a C
-#: extension made of :class:`Terminated`, or none because one swallowed it) is a termination.
-_terminated = threading.Event()
-
-
 def _on_sigterm(signum: int, frame: Any) -> None:
-    _terminated.set()
+    TERMINATED.set()
     raise Terminated()
 
 
@@ -94,7 +96,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     import warnings
 
     _tolerant_streams()
-    _terminated.clear()
+    TERMINATED.clear()
     try:
         with _Signals():
             args = build_parser().parse_args(normalize_argv(sys.argv[1:] if argv is None else [str(a) for a in argv]))
@@ -107,7 +109,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         raise
     except BaseException as e:
         return _failure(e)
-    if _terminated.is_set():
+    if TERMINATED.is_set():
         # The handler's exception was swallowed by the code it interrupted (a finaliser, a C
         # extension's callback): the status still says so.
         return fail("terminated", 128 + signal.SIGTERM)
@@ -116,7 +118,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _failure(e: BaseException) -> int:
     """The error line and exit status for what a command raised."""
-    if _terminated.is_set() or isinstance(e, Terminated):
+    if TERMINATED.is_set() or isinstance(e, Terminated):
         # After SIGTERM, whatever the code it interrupted made of the handler's exception (a C
         # extension's callback turns it into its own TypeError or ValueError) is a termination.
         return fail("terminated", 128 + signal.SIGTERM)

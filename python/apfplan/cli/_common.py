@@ -8,6 +8,7 @@ import csv
 import io
 import json
 import re
+import threading
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -26,6 +27,22 @@ EXIT_PIPE = 141
 MAX_TIME = 1e9
 #: Options that take a coordinate pair, which may be negative (``--start -0.5,-0.5``).
 COORDINATE_OPTIONS = ("--start", "--goal")
+
+
+class Terminated(BaseException):
+    """SIGTERM, turned into an exception so that temporary files are removed on the way out."""
+
+
+#: Set by the SIGTERM handler: whatever a command ends with after it (an exception that a C
+#: extension made of :class:`Terminated`, or none because one swallowed it) is a termination.
+TERMINATED = threading.Event()
+
+
+def check_terminated() -> None:
+    """Raise :class:`Terminated` if SIGTERM came and its exception was swallowed on the way (a
+    long loop calls this at each round)."""
+    if TERMINATED.is_set():
+        raise Terminated()
 
 
 class UsageError(Exception):

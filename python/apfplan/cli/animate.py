@@ -14,7 +14,20 @@ if TYPE_CHECKING:
     from ..plotting import Run
     from ..scenario import Scenario
 
-from ._common import EXIT_OK, UsageError, fps, frame_size, load_scenario, planner_args, refuse_inputs, safe, scenario_args, scenario_inputs, seconds
+from ._common import (
+    EXIT_OK,
+    UsageError,
+    check_terminated,
+    fps,
+    frame_size,
+    load_scenario,
+    planner_args,
+    refuse_inputs,
+    safe,
+    scenario_args,
+    scenario_inputs,
+    seconds,
+)
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -62,6 +75,7 @@ def run(args: argparse.Namespace) -> int:
             task = bar.add_task(safe(Path(args.output).name), total=None)
 
             def progress(i: int, n: int) -> None:
+                check_terminated()
                 bar.update(task, completed=i + 1, total=n)
 
             n = animate(sc, results, args.output, fps=args.fps, max_seconds=args.duration, show_field=args.field,
