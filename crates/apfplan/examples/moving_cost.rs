@@ -4,7 +4,8 @@
 //! runs the diagonal with `traditional`, influence 10, step 1, repulsive gain 1. Prints each
 //! kind's status, steps and time per step (best of 3 plans after a first one, which pays for
 //! the world's windows of moving obstacles and its poses at t = 0; the first printed too):
-//! `cargo run --release -p apfplan --example moving_cost -- 10000`.
+//! `cargo run --release -p apfplan --example moving_cost -- 10000 [static,linear,orbit]`
+//! (`PLANS=N`: N plans of each world instead of 4, for a profiler).
 
 use apfplan::{plan, Scenario};
 use std::fmt::Write;
@@ -44,7 +45,8 @@ fn main() {
         let problem = sc.problem(None, None).expect("valid planner");
         let (mut first, mut best) = (f64::NAN, f64::INFINITY);
         let mut last = None;
-        for k in 0..4 {
+        let plans: usize = std::env::var("PLANS").ok().and_then(|s| s.parse().ok()).unwrap_or(4);
+        for k in 0..plans {
             let t = Instant::now();
             let r = plan(&problem);
             let per_step = t.elapsed().as_secs_f64() / r.steps.max(1) as f64;

@@ -3,7 +3,7 @@
 
 use super::{AttractiveParams, GoalFactor, RepulsiveParams, VirtualObstacle, VirtualTarget};
 use crate::geometry::Vec2;
-use crate::world::{prefetch, Candidates, ObstacleMotion, PoseCache, SpatialIndex, World, MIN_MOVING_INDEXED};
+use crate::world::{item_box_distance, prefetch, Candidates, ItemBox, NearList, ObstacleMotion, PoseCache, SpatialIndex, World, MIN_MOVING_INDEXED};
 
 /// The parameters that define a field (everything but the world and the goal).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -255,10 +255,15 @@ fn indexed_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64,
     if sum.clearance > sum.influence {
         nearest_beyond(sum, world, ix, reach);
         if binned.is_some() {
+            let (lo, hi) = (sum.p - Vec2::new(reach, reach), sum.p + Vec2::new(reach, reach));
+            let near = poses.take_near(lo, hi, time);
             if let Some(movers) = poses.take_movers(time) {
-                let found = nearest_moving_beyond(world, poses, movers.grid(), (sum.p, sum.radius, reach, time), (sum.clearance, sum.nearest));
+                let found = nearest_moving_beyond(world, poses, movers.grid(), near.as_ref(), (sum.p, sum.radius, reach, time), (sum.clearance, sum.nearest));
                 (sum.clearance, sum.nearest) = found;
                 poses.put_movers(movers);
+            }
+            if let Some(near) = near {
+                poses.put_near(near);
             }
         }
     }
@@ -371,38 +376,63 @@ fn nearest_beyond(sum: &mut Sum, world: &World, ix: &SpatialIndex, reach: f64) {
 }
 
 /// Nothing within influence, the moving obstacles binned for a window of time: the nearest
-/// moving one beyond the box of reach `reach` about `p`, outward through their grid (each
-/// ruled out by its stale bound where it can be, else evaluated), as [`nearest_beyond`] does
-/// for the static ones; the clearance and nearest obstacle so far in, the new ones out (by
-/// value: see [`indexed_terms`]).
+/// moving one beyond the box of reach `reach` about `p` — first among the pose cache's
+/// neighbour list `near` (when the candidates came from it), which settles it when the nearest
+/// listed one is nearer than anything the list leaves out; else outward through the window's
+/// grid (each ruled out by its window box or its stale bound where it can be, else evaluated),
+/// as [`nearest_beyond`] does for the static ones; the clearance and nearest obstacle so far
+/// in, the new ones out (by value: see [`indexed_terms`]).
 #[inline(never)]
 fn nearest_moving_beyond(
     world: &World,
     poses: &mut PoseCache,
     grid: &SpatialIndex,
+    near: Option<&NearList>,
     (p, radius, reach, time): (Vec2, f64, f64, f64),
     (mut clearance, mut nearest): (f64, Option<usize>),
 ) -> (f64, Option<usize>) {
     let wall = wall_clearance(world, p, radius);
-    let lo = p - Vec2::new(reach, reach);
-    let hi = p + Vec2::new(reach, reach);
+    let mut consider = |i: u32, window_box: Option<&ItemBox>, clearance: &mut f64, nearest: &mut Option<usize>| {
+        // Its box over the window holds it at every time of the window (the box is grown by
+        // the rounding margin): farther than the nearest one so far, it is ruled out without
+        // reading its motion or its pose. NaN (an absent pose's stamp) rules nothing out.
+        if window_box.is_some_and(|b| item_box_distance(b, p) - radius > *clearance) {
+            return;
+        }
+        let i = i as usize;
+        let lb = stale_lower_bound(world, poses, i, p, time) - radius;
+        if lb <= *clearance || lb.is_nan() {
+            let rho = world.distance_in_pose(i, p, &poses.exact(world, i, time)).0 - radius;
+            if rho < *clearance || (rho == *clearance && nearest.is_some_and(|j| i < j)) {
+                *clearance = rho;
+                *nearest = Some(i);
+            }
+        }
+    };
+    // The search starts from the box of reach `reach` about p, or from the neighbour list's
+    // box (which holds it): `reach` is then how far that box's nearest side is from p.
+    let (mut lo, mut hi, mut reach) = (p - Vec2::new(reach, reach), p + Vec2::new(reach, reach), reach);
+    if let Some(NearList { entries, bounds: Some((a, b)), .. }) = near {
+        for (i, window_box) in entries {
+            consider(*i, Some(window_box), &mut clearance, &mut nearest);
+        }
+        // Every obstacle the list leaves out lies outside its box at every time of the window
+        // (farther than the rounding margin).
+        let outside = (p.x - a.x).min(b.x - p.x).min(p.y - a.y).min(b.y - p.y);
+        if outside - 4.0 * grid.margin() > clearance.min(wall) + radius {
+            return (clearance, nearest);
+        }
+        (lo, hi, reach) = (*a, *b, outside);
+    }
     // A moving obstacle's window box spans several cells (its path over the window): the
     // ones just seen are skipped (a small direct-mapped table; a second visit would find the
-    // same distance, so skipping changes nothing).
+    // same distance, so skipping changes nothing). The cells meeting the box were seen: the
+    // query's candidates, or the neighbour list, which lists every entry of the cells its box
+    // meets.
     let mut seen = [u32::MAX; 32];
-    grid.expand(lo, hi, true, clearance.min(wall) + radius - reach, |i| {
-        let first = std::mem::replace(&mut seen[i as usize % 32], i) != i;
-        let i = i as usize;
-        // A repeat is skipped; NaN (an absent pose's stamp) rules nothing out.
-        if first && {
-            let lb = stale_lower_bound(world, poses, i, p, time) - radius;
-            lb <= clearance || lb.is_nan()
-        } {
-            let rho = world.distance_in_pose(i, p, &poses.exact(world, i, time)).0 - radius;
-            if rho < clearance || (rho == clearance && nearest.is_some_and(|j| i < j)) {
-                clearance = rho;
-                nearest = Some(i);
-            }
+    grid.expand_boxed(lo, hi, true, clearance.min(wall) + radius - reach, |i, window_box| {
+        if std::mem::replace(&mut seen[i as usize % 32], i) != i {
+            consider(i, window_box, &mut clearance, &mut nearest);
         }
         clearance.min(wall) + radius - reach
     });

@@ -14,10 +14,10 @@ pub use crate::geometry::Pose;
 pub use motion::{ObstacleMotion, Path};
 pub use moving_index::{MovingIndex, MIN_MOVING_INDEXED};
 pub use point_cloud::PointCloud;
-pub use pose_cache::PoseCache;
+pub use pose_cache::{NearList, PoseCache};
 pub use queries::{LeastClearance, Nearest};
 pub use raycast::{ray_shape, MAP_EPSILON, MAP_MARCHES};
-pub use spatial_index::{prefetch, Candidates, SpatialIndex, MAX_CELLS_PER_OBSTACLE, MIN_INDEXED, PREFETCH_MAX_CELLS};
+pub use spatial_index::{item_box_distance, prefetch, Candidates, ItemBox, SpatialIndex, MAX_CELLS_PER_OBSTACLE, MIN_INDEXED, PREFETCH_MAX_CELLS};
 pub use swept::{MAX_EVALUATIONS, TOLERANCE};
 
 use crate::geometry::{Shape, Vec2};

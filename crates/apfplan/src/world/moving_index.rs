@@ -11,7 +11,7 @@
 //! motion has a support (orbits, waypoints, trajectories: their boxes hold for all time).
 
 use super::spatial_index::{cell_side, median};
-use super::{Candidates, Pose, SpatialIndex, World};
+use super::{Candidates, ItemBox, Pose, SpatialIndex, World};
 use crate::geometry::Vec2;
 use std::sync::{Arc, Mutex, OnceLock};
 
@@ -55,7 +55,10 @@ impl MovingIndex {
         };
         let ids: Vec<usize> = moving.iter().map(|&i| i as usize).collect();
         let boxes: Vec<(Vec2, Vec2)> = ids.iter().map(|&i| window_box(world, i, mid, half)).collect();
-        let m = Arc::new(MovingIndex { lo, hi, grid: SpatialIndex::of_boxes(&boxes, &ids), count: ids.len() });
+        let mut grid = SpatialIndex::of_boxes(&boxes, &ids);
+        // The outward search of the nearest one rules most entries out by their window box.
+        grid.keep_item_boxes(&boxes, &ids);
+        let m = Arc::new(MovingIndex { lo, hi, grid, count: ids.len() });
         if keep {
             let mut built = cache.lock();
             // Bounded: the oldest windows go first.
@@ -82,6 +85,17 @@ impl MovingIndex {
             return None;
         }
         self.grid.box_candidates(lo, hi, out)
+    }
+
+    /// The moving obstacles whose window box may meet the box `[lo, hi]` with their window
+    /// boxes (grown by the rounding margin), by increasing obstacle, into `out`; false when
+    /// [`MovingIndex::box_candidates`] would say `None` for that box.
+    pub(crate) fn box_entries(&self, lo: Vec2, hi: Vec2, out: &mut Vec<(u32, ItemBox)>) -> bool {
+        if 2 * self.grid.box_incidences(lo, hi) > self.count {
+            out.clear();
+            return false;
+        }
+        self.grid.box_entries(lo, hi, out)
     }
 
     /// The grid (for the outward search of the nearest one).

@@ -3,7 +3,7 @@
 //! point of an obstacle moves at most `max_point_speed · Δt`, so a stale pose with that slack
 //! still gives a valid lower bound of the distance.
 
-use super::{Candidates, MovingIndex, ObstacleMotion, Pose, SpatialIndex, World, MIN_MOVING_INDEXED};
+use super::{Candidates, ItemBox, MovingIndex, ObstacleMotion, Pose, SpatialIndex, World, MIN_MOVING_INDEXED};
 use crate::geometry::Vec2;
 use std::sync::Arc;
 
@@ -48,6 +48,50 @@ pub struct PoseCache {
     window_queries: u32,
     /// Never bin the moving obstacles (the tests' oracle: the plain loop).
     unbinned: bool,
+    /// The moving obstacles of the window near the last queries (a neighbour list).
+    near: NearList,
+}
+
+/// A neighbour list, as molecular dynamics keeps a Verlet list: the moving obstacles whose
+/// window box meets a box (`bounds`) larger than the query that built it, with those boxes, by
+/// increasing obstacle. A later query of the same window whose box lies inside `bounds` takes
+/// its candidates from the list (a linear filter of a few dozen boxes) instead of gathering and
+/// sorting the window grid's cells — a robot stepping forward rebuilds it every few steps.
+#[derive(Clone, Debug, Default)]
+pub struct NearList {
+    pub(crate) entries: Vec<(u32, ItemBox)>,
+    /// The box the list is complete for; `None`: no list (none built for this window yet).
+    pub(crate) bounds: Option<(Vec2, Vec2)>,
+    /// How far `bounds` reaches beyond the query box that builds it: half the largest query
+    /// box side seen (the field's box and the swept test's smaller one share a list).
+    skin: f64,
+    /// The window's grid said a list would cover a crowd: none for this window.
+    off: bool,
+}
+
+impl NearList {
+    fn holds(&self, lo: Vec2, hi: Vec2) -> bool {
+        self.bounds.is_some_and(|(a, b)| a.x <= lo.x && a.y <= lo.y && b.x >= hi.x && b.y >= hi.y)
+    }
+
+    /// The candidates of the box `[lo, hi]` from the list (rebuilt around it if it does not
+    /// hold it); `m.box_candidates` when no list can be built.
+    fn candidates<'a>(&mut self, m: &MovingIndex, lo: Vec2, hi: Vec2, out: &'a mut Candidates) -> Option<&'a [u32]> {
+        if !self.holds(lo, hi) {
+            let side = (hi.x - lo.x).max(hi.y - lo.y);
+            self.skin = self.skin.max(0.5 * side);
+            let g = Vec2::new(self.skin, self.skin);
+            let (a, b) = (lo - g, hi + g);
+            if self.off || !(a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite()) || !m.box_entries(a, b, &mut self.entries) {
+                self.off = true;
+                self.bounds = None;
+                return m.box_candidates(lo, hi, out);
+            }
+            self.bounds = Some((a, b));
+        }
+        let meets = |b: &ItemBox| b[0] as f64 <= hi.x && b[1] as f64 <= hi.y && b[2] as f64 >= lo.x && b[3] as f64 >= lo.y;
+        Some(out.set_sorted(self.entries.iter().filter(|e| meets(&e.1)).map(|e| e.0)))
+    }
 }
 
 /// A straight piece: `(t_lo, t_hi, velocity, time of the base pose, base translation)`.
@@ -182,12 +226,31 @@ impl PoseCache {
             }
             self.movers = Some(MovingIndex::build(world, all, t0));
             self.windows += 1;
+            self.near = NearList { skin: self.near.skin, entries: std::mem::take(&mut self.near.entries), ..NearList::default() };
         }
         self.window_queries = self.window_queries.saturating_add(1);
         match &self.movers {
-            Some(m) if m.covers(t0, t1) => m.box_candidates(lo, hi, out),
+            Some(m) if m.covers(t0, t1) => self.near.candidates(m, lo, hi, out),
             _ => None,
         }
+    }
+
+    /// The neighbour list, if the last [`PoseCache::moving_candidates`] of the window in use at
+    /// `t` answered from it for a box holding `[lo, hi]` (taken out, for a search that
+    /// evaluates poses; put it back with [`PoseCache::put_near`]). The candidates it gave
+    /// are the listed obstacles whose window box meets the query box, not every obstacle of
+    /// the grid cells the box meets: a search outward from the box must visit those cells too.
+    #[inline]
+    pub fn take_near(&mut self, lo: Vec2, hi: Vec2, t: f64) -> Option<NearList> {
+        match &self.movers {
+            Some(m) if m.covers(t, t) && !self.unbinned && self.near.holds(lo, hi) => Some(std::mem::take(&mut self.near)),
+            _ => None,
+        }
+    }
+
+    #[inline]
+    pub fn put_near(&mut self, near: NearList) {
+        self.near = near;
     }
 
     /// The window's index if the last [`PoseCache::moving_candidates`] used it for time `t`

@@ -74,6 +74,35 @@ pub struct SpatialIndex {
     /// built for many moving obstacles alone answers for them only when they are binned (the
     /// pose cache's window), and the queries loop over everything otherwise.
     bins_statics: bool,
+    /// Per entry of `items` (empty unless [`SpatialIndex::keep_item_boxes`] was called): its
+    /// obstacle's box, grown by twice the margin and rounded outward to `f32`, side by side
+    /// with the entries, so that a search can rule an entry out without reading its obstacle.
+    item_boxes: Vec<ItemBox>,
+}
+
+/// An entry's box as `[lo.x, lo.y, hi.x, hi.y]`.
+pub type ItemBox = [f32; 4];
+
+/// `x` rounded to an `f32` no greater (`up`: no smaller).
+#[inline]
+fn f32_outward(x: f64, up: bool) -> f32 {
+    let f = x as f32;
+    if up && (f as f64) < x {
+        f.next_up()
+    } else if !up && (f as f64) > x {
+        f.next_down()
+    } else {
+        f
+    }
+}
+
+/// The distance from `p` to the box `b` (0 inside), a lower bound of the distance from `p` to
+/// anything in it.
+#[inline(always)]
+pub fn item_box_distance(b: &ItemBox, p: Vec2) -> f64 {
+    let dx = (b[0] as f64 - p.x).max(p.x - b[2] as f64).max(0.0);
+    let dy = (b[1] as f64 - p.y).max(p.y - b[3] as f64).max(0.0);
+    (dx * dx + dy * dy).sqrt()
 }
 
 /// Candidate obstacle indices: a short inline buffer that spills to the heap.
@@ -90,6 +119,17 @@ impl Default for Candidates {
 }
 
 impl Candidates {
+    /// `ids` (increasing, each once) as the candidates, replacing any.
+    #[inline]
+    pub(crate) fn set_sorted(&mut self, ids: impl Iterator<Item = u32>) -> &[u32] {
+        self.len = 0;
+        self.heap.clear();
+        for i in ids {
+            self.push(i);
+        }
+        self.as_slice()
+    }
+
     #[inline]
     fn push(&mut self, i: u32) {
         if self.len < self.inline.len() {
@@ -332,6 +372,7 @@ impl SpatialIndex {
             margin,
             built_for: (0, 0),
             bins_statics: true,
+            item_boxes: Vec::new(),
         };
         ix.bin(boxes, ids);
         if !unbounded.is_empty() {
@@ -402,12 +443,41 @@ impl SpatialIndex {
     /// Heap bytes held by the index.
     pub fn heap_bytes(&self) -> usize {
         4 * (self.starts.capacity() + self.items.capacity() + self.large.capacity() + self.moving.capacity())
+            + std::mem::size_of::<ItemBox>() * self.item_boxes.capacity()
+    }
+
+    /// Keep each entry's box beside it (for [`SpatialIndex::expand_boxed`]): `boxes[k]` is
+    /// obstacle `ids[k]`'s, as given to [`SpatialIndex::of_boxes`] (ids distinct). Each box
+    /// is grown by twice the margin (the rounding the binning allows) and rounded outward.
+    pub(crate) fn keep_item_boxes(&mut self, boxes: &[(Vec2, Vec2)], ids: &[usize]) {
+        let mut of_id = vec![u32::MAX; ids.iter().max().map_or(0, |&m| m + 1)];
+        for (k, &i) in ids.iter().enumerate() {
+            of_id[i] = k as u32;
+        }
+        let g = 2.0 * self.margin;
+        self.item_boxes = self
+            .items
+            .iter()
+            .map(|&i| {
+                let (a, b) = boxes[of_id[i as usize] as usize];
+                [f32_outward(a.x - g, false), f32_outward(a.y - g, false), f32_outward(b.x + g, true), f32_outward(b.y + g, true)]
+            })
+            .collect();
     }
 
     #[inline]
     fn cell_of(&self, p: Vec2) -> (i64, i64) {
         let c = |v: f64| floor_clamped(v * self.inv_cell);
         (c(p.x - self.origin.x), c(p.y - self.origin.y))
+    }
+
+    /// Cell `(x, y)`'s entries and their boxes (if kept), to `visit`. Always inlined: as a
+    /// call, the ring search's loop costs 12 % more in the static nearest search.
+    #[inline(always)]
+    fn visit_cell<const BOXED: bool>(&self, x: i64, y: i64, visit: &mut impl FnMut(&[u32], Option<&[ItemBox]>)) {
+        let c = (x + y * self.nx) as usize;
+        let r = self.starts[c] as usize..self.starts[c + 1] as usize;
+        visit(&self.items[r.clone()], if BOXED { self.item_boxes.get(r) } else { None });
     }
 
     #[inline]
@@ -431,6 +501,34 @@ impl SpatialIndex {
             }
         }
         n
+    }
+
+    /// The entries of the cells meeting the box `[lo, hi]` with their boxes (kept by
+    /// [`SpatialIndex::keep_item_boxes`]; a large obstacle's is the whole plane), by increasing
+    /// obstacle, each once, into `out` (cleared first); every other obstacle's box misses
+    /// `[lo, hi]` by more than the margin. False (and `out` empty) when the box spans more than a
+    /// quarter of the grid's cells, as [`SpatialIndex::box_candidates`] says `None`.
+    pub(crate) fn box_entries(&self, lo: Vec2, hi: Vec2, out: &mut Vec<(u32, ItemBox)>) -> bool {
+        out.clear();
+        let (x0, y0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
+        let (x1, y1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
+        let (x0, x1, y0, y1) = (x0.max(0), x1.min(self.nx - 1), y0.max(0), y1.min(self.ny - 1));
+        if x0 <= x1 && y0 <= y1 {
+            if ((x1 - x0 + 1) as f64) * ((y1 - y0 + 1) as f64) * 4.0 > (self.nx * self.ny) as f64 && self.nx * self.ny > 4 {
+                return false;
+            }
+            for y in y0..=y1 {
+                let row = (y * self.nx) as usize;
+                for k in self.starts[row + x0 as usize] as usize..self.starts[row + x1 as usize + 1] as usize {
+                    out.push((self.items[k], self.item_boxes[k]));
+                }
+            }
+        }
+        let everywhere = [f32::NEG_INFINITY, f32::NEG_INFINITY, f32::INFINITY, f32::INFINITY];
+        out.extend(self.large.iter().map(|&i| (i, everywhere)));
+        out.sort_unstable_by_key(|e| e.0);
+        out.dedup_by_key(|e| e.0);
+        true
     }
 
     /// The static obstacles whose bounding box may meet the box `[lo, hi]`, increasing, each
@@ -470,14 +568,33 @@ impl SpatialIndex {
     /// `cutoff` is the cutoff before the first visit.
     pub fn expand(&self, lo: Vec2, hi: Vec2, skip_box: bool, cutoff: f64, mut visit: impl FnMut(u32) -> f64) {
         let cutoff = std::cell::Cell::new(cutoff);
-        self.rings(
+        self.rings::<false>(
             lo,
             hi,
             skip_box,
-            |i| cutoff.set(visit(i)),
+            |items, _| items.iter().for_each(|&i| cutoff.set(visit(i))),
             |seen_lo, seen_hi| {
                 // Anything not seen lies outside the block of rings seen: at least this far
                 // from the box.
+                let bound = (lo.x - seen_lo.x).min(seen_hi.x - hi.x).min(lo.y - seen_lo.y).min(seen_hi.y - hi.y);
+                bound - 2.0 * self.margin > cutoff.get()
+            },
+        );
+    }
+
+    /// [`SpatialIndex::expand`] with each entry's box ([`SpatialIndex::keep_item_boxes`];
+    /// `None` for a large obstacle or when no boxes were kept): `visit(i, box)`.
+    pub fn expand_boxed(&self, lo: Vec2, hi: Vec2, skip_box: bool, cutoff: f64, mut visit: impl FnMut(u32, Option<&ItemBox>) -> f64) {
+        let cutoff = std::cell::Cell::new(cutoff);
+        self.rings::<true>(
+            lo,
+            hi,
+            skip_box,
+            |items, boxes| match boxes {
+                Some(boxes) => items.iter().zip(boxes).for_each(|(&i, b)| cutoff.set(visit(i, Some(b)))),
+                None => items.iter().for_each(|&i| cutoff.set(visit(i, None))),
+            },
+            |seen_lo, seen_hi| {
                 let bound = (lo.x - seen_lo.x).min(seen_hi.x - hi.x).min(lo.y - seen_lo.y).min(seen_hi.y - hi.y);
                 bound - 2.0 * self.margin > cutoff.get()
             },
@@ -490,11 +607,16 @@ impl SpatialIndex {
     /// after each ring ask `done(seen_lo, seen_hi)`, the block of cells seen so far (every
     /// obstacle not visited lies outside it, farther than the margin); stops when it says so
     /// or the whole grid is seen. An obstacle may be visited more than once.
-    fn rings(&self, lo: Vec2, hi: Vec2, skip_box: bool, mut visit: impl FnMut(u32), mut done: impl FnMut(Vec2, Vec2) -> bool) {
+    fn rings<const BOXED: bool>(
+        &self,
+        lo: Vec2,
+        hi: Vec2,
+        skip_box: bool,
+        mut visit: impl FnMut(&[u32], Option<&[ItemBox]>),
+        mut done: impl FnMut(Vec2, Vec2) -> bool,
+    ) {
         if !skip_box {
-            for &i in &self.large {
-                visit(i);
-            }
+            visit(&self.large, None);
         }
         let (bx0, by0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
         let (bx1, by1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
@@ -506,7 +628,7 @@ impl SpatialIndex {
             // The cells of ring k (Chebyshev distance k from the box's cells), within the grid.
             let (rx0, rx1, ry0, ry1) = (bx0 - k, bx1 + k, by0 - k, by1 + k);
             let (cx0, cx1) = (rx0.max(0), rx1.min(gx));
-            let mut ring = |x: i64, y: i64| self.cell_items(x, y).iter().for_each(|&i| visit(i));
+            let mut ring = |x: i64, y: i64| self.visit_cell::<BOXED>(x, y, &mut visit);
             if k == 0 {
                 for y in ry0.max(0)..=ry1.min(gy) {
                     for x in cx0..=cx1 {
