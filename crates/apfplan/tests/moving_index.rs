@@ -265,23 +265,27 @@ fn a_sparse_pose_cache_answers_as_the_dense_one() {
         big.motions.resize(big.obstacles.len(), None);
         let params = Preset::Paper.params(small.diagonal()).field;
         let goal = v(190.0, 190.0);
-        let (mut dense, mut sparse) = (PoseCache::at(&small, 0.0), PoseCache::at(&big, 0.0));
-        for (k, &t) in times(400, 0.2).iter().enumerate() {
-            let p = v(10.0 + 0.6 * k as f64 % 180.0, 10.0 + 0.45 * k as f64 % 180.0);
-            let a = evaluate_field_at(&params, &small, &mut dense, t, 0.5, goal, p, &FieldTerms::NONE);
-            let b = evaluate_field_at(&params, &big, &mut sparse, t, 0.5, goal, p, &FieldTerms::NONE);
-            assert_eq!(
-                (a.potential.to_bits(), a.gradient.x.to_bits(), a.gradient.y.to_bits(), a.clearance.to_bits(), a.nearest),
-                (b.potential.to_bits(), b.gradient.x.to_bits(), b.gradient.y.to_bits(), b.clearance.to_bits(), b.nearest),
-                "kinds {kinds:?}, step {k}, t = {t}"
-            );
-            let q = p + v(1.5, 0.8);
-            assert_eq!(
-                small.swept_contact_during(p, q, 0.6, 0.0, &mut dense, t, 0.2),
-                big.swept_contact_during(p, q, 0.6, 0.0, &mut sparse, t, 0.2),
-                "step {k}"
-            );
+        // Three caches in turn: the second and third take the table of slots the one before
+        // gave back to the world (cleared), and answer as a fresh one.
+        for round in 0..3 {
+            let (mut dense, mut sparse) = (PoseCache::at(&small, 0.0), PoseCache::at(&big, 0.0));
+            for (k, &t) in times(400 - 100 * round, 0.2).iter().enumerate() {
+                let p = v(10.0 + (0.6 + 0.1 * round as f64) * k as f64 % 180.0, 10.0 + 0.45 * k as f64 % 180.0);
+                let a = evaluate_field_at(&params, &small, &mut dense, t, 0.5, goal, p, &FieldTerms::NONE);
+                let b = evaluate_field_at(&params, &big, &mut sparse, t, 0.5, goal, p, &FieldTerms::NONE);
+                assert_eq!(
+                    (a.potential.to_bits(), a.gradient.x.to_bits(), a.gradient.y.to_bits(), a.clearance.to_bits(), a.nearest),
+                    (b.potential.to_bits(), b.gradient.x.to_bits(), b.gradient.y.to_bits(), b.clearance.to_bits(), b.nearest),
+                    "kinds {kinds:?}, step {k}, t = {t}"
+                );
+                let q = p + v(1.5, 0.8);
+                assert_eq!(
+                    small.swept_contact_during(p, q, 0.6, 0.0, &mut dense, t, 0.2),
+                    big.swept_contact_during(p, q, 0.6, 0.0, &mut sparse, t, 0.2),
+                    "step {k}"
+                );
+            }
+            assert_eq!(dense.all_exact(&small, 3.3), &sparse.all_exact(&big, 3.3)[..150]);
         }
-        assert_eq!(dense.all_exact(&small, 3.3), &sparse.all_exact(&big, 3.3)[..150]);
     }
 }

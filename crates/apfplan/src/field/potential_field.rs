@@ -414,7 +414,10 @@ fn nearest_moving_beyond(
     let (mut lo, mut hi, mut reach) = (p - Vec2::new(reach, reach), p + Vec2::new(reach, reach), reach);
     if let Some(NearList { entries, bounds: Some((a, b)), .. }) = near {
         for (i, window_box) in entries {
-            consider(*i, Some(window_box), &mut clearance, &mut nearest);
+            // The window box's test inline (most entries end there), the rest in `consider`.
+            if item_box_distance(window_box, p) - radius <= clearance {
+                consider(*i, Some(window_box), &mut clearance, &mut nearest);
+            }
         }
         // Every obstacle the list leaves out lies outside its box at every time of the window
         // (farther than the rounding margin).

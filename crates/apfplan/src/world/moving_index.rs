@@ -10,6 +10,7 @@
 //! cell, so a planner stepping forward rebuilds it every few dozen steps — never when every
 //! motion has a support (orbits, waypoints, trajectories: their boxes hold for all time).
 
+use super::pose_cache::PlacePool;
 use super::spatial_index::{cell_side, median};
 use super::{Candidates, ItemBox, Pose, SpatialIndex, World};
 use crate::geometry::Vec2;
@@ -154,6 +155,7 @@ struct WindowCacheInner {
     built: Mutex<Vec<(i64, Arc<MovingIndex>)>>,
     poses_at_zero: OnceLock<Arc<[(Pose, f64)]>>,
     spins: OnceLock<bool>,
+    places: Arc<PlacePool>,
 }
 
 impl WindowCacheInner {
@@ -172,6 +174,11 @@ impl WindowCache {
             world.poses_at(0.0, &mut out);
             super::pose_cache::stamped(&out, 0.0)
         })
+    }
+
+    /// The spare tables of the world's pose caches.
+    pub(crate) fn places(&self) -> &Arc<PlacePool> {
+        &self.0.places
     }
 
     /// Whether some obstacle of `world` spins (computed once).

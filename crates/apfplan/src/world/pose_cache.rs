@@ -5,7 +5,7 @@
 
 use super::{Candidates, ItemBox, MovingIndex, ObstacleMotion, Pose, SpatialIndex, World, MIN_MOVING_INDEXED};
 use crate::geometry::Vec2;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 /// Per-obstacle poses with the time each was evaluated at (empty for a static world), and
 /// for obstacles translating on a straight piece, that piece: within it a pose is the cached
@@ -20,7 +20,13 @@ pub struct PoseCache {
     /// Each obstacle's pose at the start time and its stamp ([`stamp`]).
     base: Arc<[(Pose, f64)]>,
     /// Per obstacle: 0 while its pose is the base's, else 1 + its slot; empty when `dense`.
+    /// Taken from the world's pool of them and given back, cleared, when the cache is dropped:
+    /// a plan among 10⁴ moving obstacles does not zero 40 KB to start.
     place: Vec<u32>,
+    /// Per slot (not `dense`): its obstacle (the entries of `place` to clear).
+    owners: Vec<u32>,
+    /// Where `place` goes back to.
+    pool: Option<Arc<PlacePool>>,
     /// Every obstacle has its slot from the start, slot `i` for obstacle `i` (a world of fewer
     /// than [`DENSE_MAX`] obstacles: no indirection in the queries' loops).
     dense: bool,
@@ -50,6 +56,48 @@ pub struct PoseCache {
     unbinned: bool,
     /// The moving obstacles of the window near the last queries (a neighbour list).
     near: NearList,
+}
+
+impl Drop for PoseCache {
+    fn drop(&mut self) {
+        if let Some(pool) = self.pool.take() {
+            let mut place = std::mem::take(&mut self.place);
+            for &i in &self.owners {
+                place[i as usize] = 0;
+            }
+            pool.give(place);
+        }
+    }
+}
+
+/// A world's spare `place` tables of its pose caches, all zero: at most [`PLACES_KEPT`] (a
+/// plan takes one and gives it back; plans in parallel beyond that make their own).
+#[derive(Debug, Default)]
+pub struct PlacePool(Mutex<Vec<Vec<u32>>>);
+
+const PLACES_KEPT: usize = 2;
+
+impl PlacePool {
+    fn lock(&self) -> std::sync::MutexGuard<'_, Vec<Vec<u32>>> {
+        // A panic while holding it leaves a valid list (pushes and pops only).
+        self.0.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    /// A table of `n` zeros.
+    fn take(&self, n: usize) -> Vec<u32> {
+        let kept = self.lock().pop();
+        match kept {
+            Some(v) if v.len() == n => v,
+            _ => vec![0; n],
+        }
+    }
+
+    fn give(&self, place: Vec<u32>) {
+        let mut kept = self.lock();
+        if kept.len() < PLACES_KEPT {
+            kept.push(place);
+        }
+    }
 }
 
 /// A neighbour list, as molecular dynamics keeps a Verlet list: the moving obstacles whose
@@ -147,7 +195,9 @@ impl PoseCache {
                     c.turns = vec![(f64::NAN, 1.0, 0.0, EXACT_EVERY); n];
                 }
             } else {
-                c.place = vec![0; n];
+                let pool = world.windows.places();
+                c.place = pool.take(n);
+                c.pool = Some(Arc::clone(pool));
             }
         }
         c
@@ -186,6 +236,7 @@ impl PoseCache {
                     self.turns.push((f64::NAN, 1.0, 0.0, EXACT_EVERY));
                 }
                 self.place[i] = self.slots.len() as u32;
+                self.owners.push(i as u32);
                 self.slots.len() - 1
             }
         }
