@@ -11,7 +11,9 @@ the preset's gain, scaled to the workspace, makes local minima between the circl
 * per ``force()`` point: ``apfplan.force`` on 20,000 random points over the number of points.
 
 ``--moving N`` adds the dynamic comparison: N circles of the same density, all moving
-(``linear`` with bounce, or ``orbit``), against the same circles static, per planner step.
+(``linear`` with bounce, or ``orbit``), against the same circles static, per planner step: the
+first plan of each world, and the median of the ``--repeat`` plans after it, the three worlds'
+plans alternated one by one (the ratio to static is taken in the same phases of the machine).
 
     .venv/bin/python benchmarks/bench_scale.py --sizes 100,1000,10000,100000,1000000 --moving 10000
 """
@@ -78,11 +80,16 @@ def per_point(sc: Scenario, m: int = 20_000) -> float:
     return best / m
 
 
-def moving(n: int, repeat: int) -> list[tuple[str, float, int, str]]:
+def moving(n: int, repeat: int) -> list[tuple[str, float, float, float, int, str]]:
+    """Per kind: the first plan's time per step (it bins the moving obstacles' windows and
+    evaluates their poses at t = 0, which the world keeps), the median of the ``repeat`` plans
+    after it, that median over the static one's, the steps and the status. The kinds' plans are
+    alternated one by one, so that the ratio takes both sides in the same phases of a machine
+    whose speed drifts."""
     side, c = world(n)
     bounds = [[-5.0, -5.0], [side + 5.0, side + 5.0]]
     rng = np.random.default_rng(5)
-    rows = []
+    scenes = {}
     for kind in ("static", "linear", "orbit"):
         obstacles = []
         for x, y, r in c.tolist():
@@ -93,10 +100,17 @@ def moving(n: int, repeat: int) -> list[tuple[str, float, int, str]]:
             elif kind == "orbit":
                 d["motion"] = {"kind": "orbit", "center": [x + 3.0, y], "angular_speed": 10.0}
             obstacles.append(d)
-        sc = Scenario(bounds=bounds, start=[2.0, 2.0], goal=[side - 2.0, side - 2.0], obstacles=obstacles, robot_radius=0.5, planner=PLANNER)
-        s, steps, status = per_step(sc, repeat)
-        rows.append((kind, s, steps, status))
-    return rows
+        scenes[kind] = Scenario(bounds=bounds, start=[2.0, 2.0], goal=[side - 2.0, side - 2.0], obstacles=obstacles, robot_radius=0.5,
+                                planner=PLANNER)
+    times: dict[str, list[float]] = {k: [] for k in scenes}
+    last: dict[str, apfplan.PlanResult] = {}
+    for _ in range(repeat + 1):
+        for kind, sc in scenes.items():
+            r = apfplan.plan(sc)
+            times[kind].append(r.compute_time_s / max(r.steps, 1))
+            last[kind] = r
+    static = statistics.median(times["static"][1:])
+    return [(k, t[0], statistics.median(t[1:]), statistics.median(t[1:]) / static, last[k].steps, last[k].status) for k, t in times.items()]
 
 
 def fmt(s: float) -> str:
@@ -125,10 +139,10 @@ def main() -> None:
         print(f"| {n:,} | {t_obj:.2f} s | {t_arr:.2f} s | {fmt(s)} | {steps} ({status}) | {fmt(f)} |", flush=True)
     if a.moving:
         print(f"\n{a.moving:,} circles, all moving or all static:\n")
-        print("| motion | per step | steps |")
-        print("|---|---|---|")
-        for kind, s, steps, status in moving(a.moving, a.repeat):
-            print(f"| {kind} | {fmt(s)} | {steps} ({status}) |", flush=True)
+        print("| motion | first plan, per step | later plans, per step | / static | steps |")
+        print("|---|---|---|---|---|")
+        for kind, first, s, ratio, steps, status in moving(a.moving, a.repeat):
+            print(f"| {kind} | {fmt(first)} | {fmt(s)} | {ratio:.2f}× | {steps} ({status}) |", flush=True)
 
 
 if __name__ == "__main__":

@@ -5,7 +5,8 @@
 //! kind's status, steps and time per step (best of 3 plans after a first one, which pays for
 //! the world's windows of moving obstacles and its poses at t = 0; the first printed too):
 //! `cargo run --release -p apfplan --example moving_cost -- 10000 [static,linear,orbit]`
-//! (`PLANS=N`: N plans of each world instead of 4, for a profiler).
+//! (`PLANS=N`: N plans of each world instead of 4, for a profiler); or scenario files
+//! (`moving_cost a.yaml b.yaml`: the same measurement of each).
 
 use apfplan::{plan, Scenario};
 use std::fmt::Write;
@@ -15,6 +16,15 @@ use std::time::Instant;
 mod xorshift;
 
 fn main() {
+    // Scenario files instead (e.g. the worlds of bench_scale.py, written with `to_yaml`).
+    let files: Vec<String> = std::env::args().skip(1).filter(|a| a.ends_with(".yaml")).collect();
+    if !files.is_empty() {
+        for f in &files {
+            let sc = Scenario::from_text(&std::fs::read_to_string(f).expect("a readable file")).expect("a valid scenario");
+            measure(f, &sc);
+        }
+        return;
+    }
     let n: u64 = std::env::args().nth(1).map_or(10_000, |s| s.parse().expect("a count"));
     let kinds: Vec<String> =
         std::env::args().nth(2).map_or(vec!["static".into(), "linear".into(), "orbit".into()], |s| s.split(',').map(String::from).collect());
@@ -42,6 +52,13 @@ fn main() {
             writeln!(yaml, "  - {{shape: circle, center: [{x}, {y}], radius: {r}{motion}}}").expect("a string");
         }
         let sc = Scenario::from_text(&yaml).expect("a valid scenario");
+        measure(kind, &sc);
+    }
+}
+
+/// Plan `sc` and print its line.
+fn measure(kind: &str, sc: &Scenario) {
+    {
         let problem = sc.problem(None, None).expect("valid planner");
         let (mut first, mut best) = (f64::NAN, f64::INFINITY);
         let mut last = None;
