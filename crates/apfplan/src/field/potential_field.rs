@@ -258,7 +258,7 @@ fn indexed_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64,
             let (lo, hi) = (sum.p - Vec2::new(reach, reach), sum.p + Vec2::new(reach, reach));
             let near = poses.take_near(lo, hi, time);
             if let Some(movers) = poses.take_movers(time) {
-                let found = nearest_moving_beyond(world, poses, movers.grid(), near.as_ref(), (sum.p, sum.radius, reach, time), (sum.clearance, sum.nearest));
+                let found = nearest_moving_beyond(world, poses, movers.grid(), near.as_deref(), (sum.p, sum.radius, reach, time), (sum.clearance, sum.nearest));
                 (sum.clearance, sum.nearest) = found;
                 poses.put_movers(movers);
             }

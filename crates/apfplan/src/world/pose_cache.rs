@@ -54,8 +54,9 @@ pub struct PoseCache {
     window_queries: u32,
     /// Never bin the moving obstacles (the tests' oracle: the plain loop).
     unbinned: bool,
-    /// The moving obstacles of the window near the last queries (a neighbour list).
-    near: NearList,
+    /// The moving obstacles of the window near the last queries (boxed: only worlds that bin
+    /// moving obstacles make one, and a larger cache costs every plan its copies).
+    near: Option<Box<NearList>>,
 }
 
 impl Drop for PoseCache {
@@ -277,11 +278,15 @@ impl PoseCache {
             }
             self.movers = Some(MovingIndex::build(world, all, t0));
             self.windows += 1;
-            self.near = NearList { skin: self.near.skin, entries: std::mem::take(&mut self.near.entries), ..NearList::default() };
+            if let Some(near) = &mut self.near {
+                // The list's skin stays (a property of the queries); its entries are the old window's.
+                near.bounds = None;
+                near.off = false;
+            }
         }
         self.window_queries = self.window_queries.saturating_add(1);
         match &self.movers {
-            Some(m) if m.covers(t0, t1) => self.near.candidates(m, lo, hi, out),
+            Some(m) if m.covers(t0, t1) => self.near.get_or_insert_with(Box::default).candidates(m, lo, hi, out),
             _ => None,
         }
     }
@@ -292,16 +297,16 @@ impl PoseCache {
     /// are the listed obstacles whose window box meets the query box, not every obstacle of
     /// the grid cells the box meets: a search outward from the box must visit those cells too.
     #[inline]
-    pub fn take_near(&mut self, lo: Vec2, hi: Vec2, t: f64) -> Option<NearList> {
+    pub fn take_near(&mut self, lo: Vec2, hi: Vec2, t: f64) -> Option<Box<NearList>> {
         match &self.movers {
-            Some(m) if m.covers(t, t) && !self.unbinned && self.near.holds(lo, hi) => Some(std::mem::take(&mut self.near)),
+            Some(m) if m.covers(t, t) && !self.unbinned && self.near.as_ref().is_some_and(|n| n.holds(lo, hi)) => self.near.take(),
             _ => None,
         }
     }
 
     #[inline]
-    pub fn put_near(&mut self, near: NearList) {
-        self.near = near;
+    pub fn put_near(&mut self, near: Box<NearList>) {
+        self.near = Some(near);
     }
 
     /// The window's index if the last [`PoseCache::moving_candidates`] used it for time `t`
