@@ -106,16 +106,30 @@ impl PlacePool {
 /// increasing obstacle. A later query of the same window whose box lies inside `bounds` takes
 /// its candidates from the list (a linear filter of a few dozen boxes) instead of gathering and
 /// sorting the window grid's cells — a robot stepping forward rebuilds it every few steps.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct NearList {
     pub(crate) entries: Vec<(u32, ItemBox)>,
     /// The box the list is complete for; `None`: no list (none built for this window yet).
     pub(crate) bounds: Option<(Vec2, Vec2)>,
-    /// How far `bounds` reaches beyond the query box that builds it: half the largest query
-    /// box side seen (the field's box and the swept test's smaller one share a list).
-    skin: f64,
+    /// The largest query box side seen (the field's box and the swept test's smaller one share
+    /// a list).
+    side: f64,
+    /// How far `bounds` reaches beyond the query box that builds it, in `side`s: 2 at first (a
+    /// list that usually holds the nearest moving obstacle when nothing is within influence,
+    /// at one obstacle per 400 unit² and an influence of 10), halved while a list has more
+    /// than [`NEAR_MAX`] entries (a denser crowd), down to 1/8.
+    reach: f64,
     /// The window's grid said a list would cover a crowd: none for this window.
     off: bool,
+}
+
+/// Entries of a neighbour list above which its reach is halved.
+const NEAR_MAX: usize = 128;
+
+impl Default for NearList {
+    fn default() -> Self {
+        NearList { entries: Vec::new(), bounds: None, side: 0.0, reach: 2.0, off: false }
+    }
 }
 
 impl NearList {
@@ -127,16 +141,21 @@ impl NearList {
     /// hold it); `m.box_candidates` when no list can be built.
     fn candidates<'a>(&mut self, m: &MovingIndex, lo: Vec2, hi: Vec2, out: &'a mut Candidates) -> Option<&'a [u32]> {
         if !self.holds(lo, hi) {
-            let side = (hi.x - lo.x).max(hi.y - lo.y);
-            self.skin = self.skin.max(0.5 * side);
-            let g = Vec2::new(self.skin, self.skin);
-            let (a, b) = (lo - g, hi + g);
-            if self.off || !(a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite()) || !m.box_entries(a, b, &mut self.entries) {
-                self.off = true;
-                self.bounds = None;
-                return m.box_candidates(lo, hi, out);
+            self.side = self.side.max((hi.x - lo.x).max(hi.y - lo.y));
+            loop {
+                let g = Vec2::new(self.reach * self.side, self.reach * self.side);
+                let (a, b) = (lo - g, hi + g);
+                if self.off || !(a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite()) || !m.box_entries(a, b, &mut self.entries) {
+                    self.off = true;
+                    self.bounds = None;
+                    return m.box_candidates(lo, hi, out);
+                }
+                self.bounds = Some((a, b));
+                if self.entries.len() <= NEAR_MAX || self.reach <= 0.125 {
+                    break;
+                }
+                self.reach *= 0.5;
             }
-            self.bounds = Some((a, b));
         }
         let meets = |b: &ItemBox| b[0] as f64 <= hi.x && b[1] as f64 <= hi.y && b[2] as f64 >= lo.x && b[3] as f64 >= lo.y;
         Some(out.set_sorted(self.entries.iter().filter(|e| meets(&e.1)).map(|e| e.0)))
@@ -279,7 +298,8 @@ impl PoseCache {
             self.movers = Some(MovingIndex::build(world, all, t0));
             self.windows += 1;
             if let Some(near) = &mut self.near {
-                // The list's skin stays (a property of the queries); its entries are the old window's.
+                // The list's reach stays (a property of the queries and the density); its entries
+                // are the old window's.
                 near.bounds = None;
                 near.off = false;
             }
