@@ -144,6 +144,50 @@ fn the_field_among_binned_moving_obstacles_is_the_plain_loops() {
     }
 }
 
+/// The neighbour list: in a sparse world it answers with its first reach, in a world ten
+/// times denser its reach halves until it lists at most 128 (or meets no crowd), and the field
+/// and the swept test equal the plain loop's either way.
+#[test]
+fn the_neighbour_list_answers_as_the_plain_loop_and_shrinks_in_a_crowd() {
+    // (obstacles, influence, whether the reach must shrink: Some(false) never, None either way).
+    for (n, influence, crowded) in [(150usize, 2.0, Some(false)), (150, 6.0, None), (2000, 4.0, Some(true)), (2000, 1.0, None)] {
+        let w = world(n, &[0, 1, 5], 7);
+        let mut params = Preset::Paper.params(w.diagonal()).field;
+        params.repulsive.influence = influence;
+        let goal = v(190.0, 190.0);
+        let (mut binned, mut plain) = (PoseCache::at(&w, 0.0), PoseCache::at(&w, 0.0).unbinned());
+        let mut reaches = Vec::new();
+        for k in 0..400 {
+            let t = k as f64 * 0.1;
+            let p = v(10.0 + 0.45 * k as f64, 12.0 + 0.4 * k as f64);
+            let a = evaluate_field_at(&params, &w, &mut binned, t, 0.5, goal, p, &FieldTerms::NONE);
+            let b = evaluate_field_at(&params, &w, &mut plain, t, 0.5, goal, p, &FieldTerms::NONE);
+            let what = format!("n {n}, influence {influence}, step {k}: {a:?} vs {b:?}");
+            assert!(close(a.potential, b.potential) && close(a.clearance, b.clearance), "{what}");
+            assert!(close(a.gradient.x, b.gradient.x) && close(a.gradient.y, b.gradient.y), "{what}");
+            let q = p + v(0.45, 0.4);
+            match (w.swept_contact_during(p, q, 0.5, 0.0, &mut binned, t, 0.1), w.swept_contact_during(p, q, 0.5, 0.0, &mut plain, t, 0.1)) {
+                (None, None) => {}
+                (Some(x), Some(y)) => assert!(x.contact == y.contact && close(x.time, y.time) && close(x.clearance, y.clearance), "{what}: {x:?} vs {y:?}"),
+                (x, y) => panic!("{what}: {x:?} vs {y:?}"),
+            }
+            reaches.extend(binned.near_list());
+        }
+        assert!(reaches.len() > 300, "n {n}, influence {influence}: the list answered {} of 400 steps", reaches.len());
+        let least = reaches.iter().map(|r| r.0).fold(f64::INFINITY, f64::min);
+        assert!(
+            reaches.iter().all(|&(r, len)| len <= 128 || r <= 0.125),
+            "n {n}: a list longer than 128 at reach above 1/8: {:?}",
+            reaches.iter().find(|&&(r, len)| len > 128 && r > 0.125)
+        );
+        match crowded {
+            Some(true) => assert!(least < 2.0, "n {n}, influence {influence}: the reach never shrank"),
+            Some(false) => assert_eq!(least, 2.0, "n {n}, influence {influence}: the reach shrank in a sparse world"),
+            None => {}
+        }
+    }
+}
+
 #[test]
 fn the_swept_test_among_binned_moving_obstacles_is_the_plain_loops() {
     for (kinds, seed) in [(&[0u8, 1, 2, 3, 4, 5][..], 4u64), (&[0, 5], 8)] {

@@ -116,10 +116,11 @@ pub struct NearList {
     side: f64,
     /// How far `bounds` reaches beyond the query box that builds it, in `side`s: 2 at first (a
     /// list that usually holds the nearest moving obstacle when nothing is within influence,
-    /// at one obstacle per 400 unit² and an influence of 10), halved while a list has more
-    /// than [`NEAR_MAX`] entries (a denser crowd), down to 1/8.
+    /// at one obstacle per 400 unit² and an influence of 10), halved while a list would have
+    /// more than [`NEAR_MAX`] entries or its box would meet a crowd (a denser world), down to
+    /// 1/8.
     reach: f64,
-    /// The window's grid said a list would cover a crowd: none for this window.
+    /// The window's grid said even the smallest list would cover a crowd: none for this window.
     off: bool,
 }
 
@@ -145,14 +146,18 @@ impl NearList {
             loop {
                 let g = Vec2::new(self.reach * self.side, self.reach * self.side);
                 let (a, b) = (lo - g, hi + g);
-                if self.off || !(a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite()) || !m.box_entries(a, b, &mut self.entries) {
+                let finite = a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite();
+                // A box the grid calls a crowd (or too large) is tried smaller, as is a list
+                // longer than NEAR_MAX; at the least reach, a crowd turns the list off.
+                let built = !self.off && finite && m.box_entries(a, b, &mut self.entries);
+                if built && (self.entries.len() <= NEAR_MAX || self.reach <= 0.125) {
+                    self.bounds = Some((a, b));
+                    break;
+                }
+                if !finite || self.off || (!built && self.reach <= 0.125) {
                     self.off = true;
                     self.bounds = None;
                     return m.box_candidates(lo, hi, out);
-                }
-                self.bounds = Some((a, b));
-                if self.entries.len() <= NEAR_MAX || self.reach <= 0.125 {
-                    break;
                 }
                 self.reach *= 0.5;
             }
@@ -349,6 +354,12 @@ impl PoseCache {
     /// answered (a diagnostic: the tests check that the grid is used).
     pub fn windows(&self) -> (u32, u32) {
         (self.windows, self.window_queries)
+    }
+
+    /// The neighbour list's state: its reach (in query sides) and entries, or `None` when no
+    /// list answers now (a diagnostic: the tests check that the list is used and shrinks).
+    pub fn near_list(&self) -> Option<(f64, usize)> {
+        self.near.as_ref().filter(|n| n.bounds.is_some()).map(|n| (n.reach, n.entries.len()))
     }
 
     /// The pose of moving obstacle `i` (of motion `m`) as last evaluated, and how far it may
