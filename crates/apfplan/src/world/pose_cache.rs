@@ -122,6 +122,9 @@ pub struct NearList {
     reach: f64,
     /// The window's grid said even the smallest list would cover a crowd: none for this window.
     off: bool,
+    /// The last query's box and its entries (those of the list whose box meets it).
+    last_box: Option<(Vec2, Vec2)>,
+    last: Vec<(u32, ItemBox)>,
 }
 
 /// Entries of a neighbour list above which its reach is halved.
@@ -129,7 +132,7 @@ const NEAR_MAX: usize = 128;
 
 impl Default for NearList {
     fn default() -> Self {
-        NearList { entries: Vec::new(), bounds: None, side: 0.0, reach: 2.0, off: false }
+        NearList { entries: Vec::new(), bounds: None, side: 0.0, reach: 2.0, off: false, last_box: None, last: Vec::new() }
     }
 }
 
@@ -149,6 +152,7 @@ impl NearList {
                 let finite = a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite();
                 // A box the grid calls a crowd (or too large) is tried smaller, as is a list
                 // longer than NEAR_MAX; at the least reach, a crowd turns the list off.
+                self.last_box = None;
                 let built = !self.off && finite && m.box_entries(a, b, &mut self.entries);
                 if built && (self.entries.len() <= NEAR_MAX || self.reach <= 0.125) {
                     self.bounds = Some((a, b));
@@ -163,7 +167,15 @@ impl NearList {
             }
         }
         let meets = |b: &ItemBox| b[0] as f64 <= hi.x && b[1] as f64 <= hi.y && b[2] as f64 >= lo.x && b[3] as f64 >= lo.y;
-        Some(out.set_sorted(self.entries.iter().filter(|e| meets(&e.1)).map(|e| e.0)))
+        if self.last_box.is_some_and(|(a, b)| a.x <= lo.x && a.y <= lo.y && b.x >= hi.x && b.y >= hi.y) {
+            // A box inside the last query's (the swept test's after the field's at the same
+            // point): its candidates are among that query's.
+            return Some(out.set_sorted(self.last.iter().filter(|e| meets(&e.1)).map(|e| e.0)));
+        }
+        self.last.clear();
+        self.last.extend(self.entries.iter().filter(|e| meets(&e.1)));
+        self.last_box = Some((lo, hi));
+        Some(out.set_sorted(self.last.iter().map(|e| e.0)))
     }
 }
 
@@ -306,6 +318,7 @@ impl PoseCache {
                 // The list's reach stays (a property of the queries and the density); its entries
                 // are the old window's.
                 near.bounds = None;
+                near.last_box = None;
                 near.off = false;
             }
         }
