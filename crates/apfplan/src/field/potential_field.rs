@@ -207,7 +207,7 @@ fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64
             match moving {
                 // Few static obstacles and the moving ones not binned: the plain loop.
                 None if !ix.bins_statics() => None,
-                moving => ix.box_candidates(lo, hi, cands.insert(Candidates::default())).map(|c| (ix, c, moving)),
+                moving => ix.box_candidates(lo, hi, cands.insert(Candidates::default())).map(|c| (ix, c, moving, (lo, hi))),
             }
         }
         _ => None,
@@ -228,17 +228,28 @@ fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64
                 }
             }
         }
-        Some((ix, statics, moving)) => indexed_terms(sum, world, poses, time, ix, statics, moving),
+        Some((ix, statics, moving, query)) => indexed_terms(sum, world, poses, time, ix, statics, moving, query),
     }
 }
 
 /// [`obstacle_terms`] through the spatial index: its static candidates merged with the
 /// moving ones (`binned`: those of the pose cache's window near p; `None`: every moving
-/// one), in index order, then the nearest ones beyond. Inlined, as everything that takes the
+/// one), in index order, then the nearest ones beyond; `[lo, hi]` is the query box they were
+/// asked for. Inlined, as everything that takes the
 /// running sums: a call taking `&mut Sum` would keep them in memory rather than registers in
 /// every loop (+5 % on a 10-obstacle step, measured).
 #[inline(always)]
-fn indexed_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64, ix: &SpatialIndex, statics: &[u32], binned: Option<&[u32]>) {
+#[allow(clippy::too_many_arguments)]
+fn indexed_terms(
+    sum: &mut Sum,
+    world: &World,
+    poses: &mut PoseCache,
+    time: f64,
+    ix: &SpatialIndex,
+    statics: &[u32],
+    binned: Option<&[u32]>,
+    (lo, hi): (Vec2, Vec2),
+) {
     let reach = sum.influence + sum.radius;
     let moving = binned.unwrap_or(ix.moving());
     let mut m = 0;
@@ -255,7 +266,9 @@ fn indexed_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64,
     if sum.clearance > sum.influence {
         nearest_beyond(sum, world, ix, reach);
         if binned.is_some() {
-            let (lo, hi) = (sum.p - Vec2::new(reach, reach), sum.p + Vec2::new(reach, reach));
+            // The neighbour list that answered the query box `[lo, hi]`, if one did (then the
+            // candidates were its entries that meet the box, not every entry of the box's cells,
+            // and the search below must go through the list).
             let near = poses.take_near(lo, hi, time);
             if let Some(movers) = poses.take_movers(time) {
                 let found = nearest_moving_beyond(world, poses, movers.grid(), near.as_deref(), (sum.p, sum.radius, reach, time), (sum.clearance, sum.nearest));

@@ -88,9 +88,9 @@ impl MovingIndex {
         self.grid.box_candidates(lo, hi, out)
     }
 
-    /// The moving obstacles whose window box may meet the box `[lo, hi]` with their window
-    /// boxes (grown by the rounding margin), by increasing obstacle, into `out`; false when
-    /// [`MovingIndex::box_candidates`] would say `None` for that box.
+    /// Every entry of the grid cells meeting the box `[lo, hi]` with its window box (grown by
+    /// twice the rounding margin, rounded outward to `f32`), by increasing obstacle, each once,
+    /// into `out`; false when [`MovingIndex::box_candidates`] would say `None` for that box.
     pub(crate) fn box_entries(&self, lo: Vec2, hi: Vec2, out: &mut Vec<(u32, ItemBox)>) -> bool {
         if 2 * self.grid.box_incidences(lo, hi) > self.count {
             out.clear();
@@ -128,10 +128,10 @@ fn window_length(world: &World, moving: &[u32]) -> f64 {
     }
 }
 
-/// Windows kept per world, at most; and binned obstacles in them, summed, at most (about 8
-/// bytes each and their cells).
+/// Windows kept per world, at most; and binned obstacles in them, summed, at most (each with
+/// an entry of 20 bytes, its id and its window box, per cell it meets: about 60 bytes).
 const MAX_WINDOWS_KEPT: usize = 64;
-const MAX_BINNED_KEPT: usize = 2_000_000;
+const MAX_BINNED_KEPT: usize = 1_000_000;
 
 /// The windows of a world's moving obstacles built so far, its window length and its poses at
 /// t = 0: derived from the obstacles and their motions alone, so equal for any two worlds. Not

@@ -101,9 +101,10 @@ impl PlacePool {
     }
 }
 
-/// A neighbour list, as molecular dynamics keeps a Verlet list: the moving obstacles whose
-/// window box meets a box (`bounds`) larger than the query that built it, with those boxes, by
-/// increasing obstacle. A later query of the same window whose box lies inside `bounds` takes
+/// A neighbour list, as molecular dynamics keeps a Verlet list: the moving obstacles of the
+/// window grid's cells that meet a box (`bounds`, grown by the grid's margin) larger than the
+/// query that built it, with their window boxes, by increasing obstacle (so every moving
+/// obstacle not listed lies outside `bounds` at every time of the window). A later query of the same window whose box lies inside `bounds` takes
 /// its candidates from the list (a linear filter of a few dozen boxes) instead of gathering and
 /// sorting the window grid's cells — a robot stepping forward rebuilds it every few steps.
 #[derive(Clone, Debug)]
@@ -120,7 +121,7 @@ pub struct NearList {
     /// more than [`NEAR_MAX`] entries or its box would meet a crowd (a denser world), down to
     /// 1/8.
     reach: f64,
-    /// The window's grid said even the smallest list would cover a crowd: none for this window.
+    /// No list for this window: even the smallest would meet a crowd, or its box is not finite.
     off: bool,
     /// The last query's box and its entries (those of the list whose box meets it).
     last_box: Option<(Vec2, Vec2)>,
@@ -145,7 +146,10 @@ impl NearList {
     /// hold it); `m.box_candidates` when no list can be built.
     fn candidates<'a>(&mut self, m: &MovingIndex, lo: Vec2, hi: Vec2, out: &'a mut Candidates) -> Option<&'a [u32]> {
         if !self.holds(lo, hi) {
-            self.side = self.side.max((hi.x - lo.x).max(hi.y - lo.y));
+            let side = (hi.x - lo.x).max(hi.y - lo.y);
+            if side.is_finite() {
+                self.side = self.side.max(side);
+            }
             loop {
                 let g = Vec2::new(self.reach * self.side, self.reach * self.side);
                 let (a, b) = (lo - g, hi + g);
@@ -287,7 +291,8 @@ impl PoseCache {
     }
 
     /// The moving obstacles that may meet the box `[lo, hi]` at some time of `[t0, t1]`,
-    /// increasing, from the window's grid (built or rebuilt if the times leave it); `None`:
+    /// increasing, from the window's neighbour list (or its grid; the window built or rebuilt if
+    /// the times leave it); `None`:
     /// not binned, every moving obstacle of `ix` is a candidate — they are few, the times are
     /// not ordered, the box meets a crowd of them, or windows are rebuilt about as often as
     /// they are asked. Out of line: the callers' loops (the field's, the swept test's) stay
@@ -315,11 +320,10 @@ impl PoseCache {
             self.movers = Some(MovingIndex::build(world, all, t0));
             self.windows += 1;
             if let Some(near) = &mut self.near {
-                // The list's reach stays (a property of the queries and the density); its entries
-                // are the old window's.
-                near.bounds = None;
-                near.last_box = None;
-                near.off = false;
+                // A new window: no list yet, its reach and query side found again (one long
+                // swept step must not shrink every later window's list); the allocations kept.
+                let (entries, last) = (std::mem::take(&mut near.entries), std::mem::take(&mut near.last));
+                **near = NearList { entries, last, ..NearList::default() };
             }
         }
         self.window_queries = self.window_queries.saturating_add(1);
@@ -329,11 +333,11 @@ impl PoseCache {
         }
     }
 
-    /// The neighbour list, if the last [`PoseCache::moving_candidates`] of the window in use at
-    /// `t` answered from it for a box holding `[lo, hi]` (taken out, for a search that
-    /// evaluates poses; put it back with [`PoseCache::put_near`]). The candidates it gave
+    /// The neighbour list of the window in use at `t`, if its box holds `[lo, hi]` — so that
+    /// [`PoseCache::moving_candidates`] for that box answered from it (taken out, for a search
+    /// that evaluates poses; put it back with [`PoseCache::put_near`]). The candidates it gave
     /// are the listed obstacles whose window box meets the query box, not every obstacle of
-    /// the grid cells the box meets: a search outward from the box must visit those cells too.
+    /// the grid cells the box meets: a search outward from the box must go through the list.
     #[inline]
     pub fn take_near(&mut self, lo: Vec2, hi: Vec2, t: f64) -> Option<Box<NearList>> {
         match &self.movers {

@@ -509,6 +509,7 @@ impl SpatialIndex {
     /// `[lo, hi]` by more than the margin. False (and `out` empty) when the box spans more than a
     /// quarter of the grid's cells, as [`SpatialIndex::box_candidates`] says `None`.
     pub(crate) fn box_entries(&self, lo: Vec2, hi: Vec2, out: &mut Vec<(u32, ItemBox)>) -> bool {
+        debug_assert_eq!(self.item_boxes.len(), self.items.len(), "box_entries needs keep_item_boxes");
         out.clear();
         let (x0, y0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
         let (x1, y1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
@@ -601,8 +602,9 @@ impl SpatialIndex {
         );
     }
 
-    /// The ring search behind [`SpatialIndex::expand`], its rule to stop apart: visit the
-    /// static obstacles ring of cells by ring of cells outward from the box `[lo, hi]` (the
+    /// The ring search behind [`SpatialIndex::expand`] and [`SpatialIndex::expand_boxed`], its
+    /// rule to stop apart: visit the grid's obstacles (with their boxes, when `BOXED` and
+    /// kept) ring of cells by ring of cells outward from the box `[lo, hi]` (the
     /// large ones first, unless `skip_box`, which also skips the cells meeting the box), and
     /// after each ring ask `done(seen_lo, seen_hi)`, the block of cells seen so far (every
     /// obstacle not visited lies outside it, farther than the margin); stops when it says so
