@@ -388,6 +388,14 @@ def write_path(path: str, r: PlanResult) -> None:
     write_json_or_csv(path, "the path", r.to_dict, header, rows)
 
 
+def check_results_output(args: argparse.Namespace) -> None:
+    """A benchmark's ``-o`` (a .csv or .parquet results file) and ``--resume`` (which needs it)."""
+    if args.resume and not args.output:
+        raise UsageError("--resume continues the results file of -o; give -o FILE")
+    if args.output and Path(args.output).suffix.lower() not in (".csv", ".parquet"):
+        raise UsageError(f"-o {args.output}: results are written as .csv or .parquet")
+
+
 def check_image_suffix(path: str) -> None:
     if Path(path).suffix.lower() not in (".png", ".svg", ".pdf"):
         raise UsageError(f"-o {path}: pictures can be written as .png, .svg or .pdf")

@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from ..planning import DEFAULT_PERSONAL_SPACE
-from ._common import EXIT_OK, UsageError, bounded_float, count_type, dask_address, jobs_type, planners, safe, seed
+from ._common import EXIT_OK, UsageError, bounded_float, check_results_output, count_type, dask_address, jobs_type, planners, safe, seed
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -44,10 +44,7 @@ def run(args: argparse.Namespace) -> int:
         md = harness.report(args.sets[1], outdir)
         print(f"wrote {safe(md)} and the plots beside it")
         return EXIT_OK
-    if args.resume and not args.output:
-        raise UsageError("--resume continues the results file of -o; give -o FILE")
-    if args.output and Path(args.output).suffix.lower() not in (".csv", ".parquet"):
-        raise UsageError(f"-o {args.output}: results are written as .csv or .parquet")
+    check_results_output(args)
     planners_ = harness.check_planners(args.planner)
     items = harness.resolve_sets(args.sets, count=args.count, seed=args.seed)
     if args.ompl_log and not args.resume:

@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-from ._common import EXIT_OK, UsageError, bucket_type, jobs_type, limit_type, map_args, planners, safe
+from ._common import EXIT_OK, bucket_type, check_results_output, jobs_type, limit_type, map_args, planners, safe
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -26,10 +25,7 @@ def run(args: argparse.Namespace) -> int:
     from .. import bench
     from ..maps import find_scen_file, run_scen
 
-    if args.resume and not args.output:
-        raise UsageError("--resume continues the results file of -o; give -o FILE")
-    if args.output and Path(args.output).suffix.lower() not in (".csv", ".parquet"):
-        raise UsageError(f"-o {args.output}: results are written as .csv or .parquet")
+    check_results_output(args)
     planners_ = bench.check_planners(args.planner)
     scen = find_scen_file(args.scen)
     result = run_scen(scen, planners_, bucket=args.bucket, limit=args.limit, resolution=args.resolution, radius=args.radius,

@@ -405,13 +405,13 @@ fn nearest_moving_beyond(
     (mut clearance, mut nearest): (f64, Option<usize>),
 ) -> (f64, Option<usize>) {
     let wall = wall_clearance(world, p, radius);
-    let mut consider = |i: u32, window_box: Option<&ItemBox>, clearance: &mut f64, nearest: &mut Option<usize>| {
-        // Its box over the window holds it at every time of the window (the box is grown by
-        // the rounding margin): farther than the nearest one so far, it is ruled out without
-        // reading its motion or its pose. NaN (an absent pose's stamp) rules nothing out.
-        if window_box.is_some_and(|b| item_box_distance(b, p) - radius > *clearance) {
-            return;
-        }
+    // An entry's box over the window holds it at every time of the window (the box is grown by
+    // the rounding margin): farther than the nearest one so far, it is ruled out without
+    // reading its motion or its pose (`None`, a large obstacle: never ruled out so).
+    let beyond = |b: Option<&ItemBox>, clearance: f64| b.is_some_and(|b| item_box_distance(b, p) - radius > clearance);
+    // Otherwise its stale bound, else its exact distance; NaN (an absent pose's stamp) rules
+    // nothing out.
+    let mut consider = |i: u32, clearance: &mut f64, nearest: &mut Option<usize>| {
         let i = i as usize;
         let lb = stale_lower_bound(world, poses, i, p, time) - radius;
         if lb <= *clearance || lb.is_nan() {
@@ -427,9 +427,8 @@ fn nearest_moving_beyond(
     let (mut lo, mut hi, mut reach) = (p - Vec2::new(reach, reach), p + Vec2::new(reach, reach), reach);
     if let Some(NearList { entries, bounds: Some((a, b)), .. }) = near {
         for (i, window_box) in entries {
-            // The window box's test inline (most entries end there), the rest in `consider`.
-            if item_box_distance(window_box, p) - radius <= clearance {
-                consider(*i, Some(window_box), &mut clearance, &mut nearest);
+            if !beyond(Some(window_box), clearance) {
+                consider(*i, &mut clearance, &mut nearest);
             }
         }
         // Every obstacle the list leaves out lies outside its box at every time of the window
@@ -447,8 +446,8 @@ fn nearest_moving_beyond(
     // meets.
     let mut seen = [u32::MAX; 32];
     grid.expand_boxed(lo, hi, true, clearance.min(wall) + radius - reach, |i, window_box| {
-        if std::mem::replace(&mut seen[i as usize % 32], i) != i {
-            consider(i, window_box, &mut clearance, &mut nearest);
+        if !beyond(window_box, clearance) && std::mem::replace(&mut seen[i as usize % 32], i) != i {
+            consider(i, &mut clearance, &mut nearest);
         }
         clearance.min(wall) + radius - reach
     });

@@ -104,9 +104,10 @@ impl PlacePool {
 /// A neighbour list, as molecular dynamics keeps a Verlet list: the moving obstacles of the
 /// window grid's cells that meet a box (`bounds`, grown by the grid's margin) larger than the
 /// query that built it, with their window boxes, by increasing obstacle (so every moving
-/// obstacle not listed lies outside `bounds` at every time of the window). A later query of the same window whose box lies inside `bounds` takes
-/// its candidates from the list (a linear filter of a few dozen boxes) instead of gathering and
-/// sorting the window grid's cells — a robot stepping forward rebuilds it every few steps.
+/// obstacle not listed lies outside `bounds` at every time of the window). A later query of
+/// the same window whose box lies inside `bounds` takes its candidates from the list (a linear
+/// filter of a few dozen boxes) instead of gathering and sorting the window grid's cells — a
+/// robot stepping forward rebuilds it every few steps.
 #[derive(Clone, Debug)]
 pub struct NearList {
     pub(crate) entries: Vec<(u32, ItemBox)>,
@@ -115,9 +116,9 @@ pub struct NearList {
     /// The largest query box side seen (the field's box and the swept test's smaller one share
     /// a list).
     side: f64,
-    /// How far `bounds` reaches beyond the query box that builds it, in `side`s: 2 at first (a
-    /// list that usually holds the nearest moving obstacle when nothing is within influence,
-    /// at one obstacle per 400 unit² and an influence of 10), halved while a list would have
+    /// How far `bounds` reaches beyond the query box that builds it, in `side`s: 2 at first
+    /// (fewer instructions a plan than ½, 1 or 3 among 10⁴ movers at one per 400 unit² and an
+    /// influence of 10: docs/performance.md), halved while a list would have
     /// more than [`NEAR_MAX`] entries or its box would meet a crowd (a denser world), down to
     /// 1/8.
     reach: f64,
@@ -137,9 +138,15 @@ impl Default for NearList {
     }
 }
 
+/// Whether the box `outer` holds the box `[lo, hi]`.
+#[inline]
+fn holds_box(outer: Option<(Vec2, Vec2)>, lo: Vec2, hi: Vec2) -> bool {
+    outer.is_some_and(|(a, b)| a.x <= lo.x && a.y <= lo.y && b.x >= hi.x && b.y >= hi.y)
+}
+
 impl NearList {
     fn holds(&self, lo: Vec2, hi: Vec2) -> bool {
-        self.bounds.is_some_and(|(a, b)| a.x <= lo.x && a.y <= lo.y && b.x >= hi.x && b.y >= hi.y)
+        holds_box(self.bounds, lo, hi)
     }
 
     /// The candidates of the box `[lo, hi]` from the list (rebuilt around it if it does not
@@ -171,7 +178,7 @@ impl NearList {
             }
         }
         let meets = |b: &ItemBox| b[0] as f64 <= hi.x && b[1] as f64 <= hi.y && b[2] as f64 >= lo.x && b[3] as f64 >= lo.y;
-        if self.last_box.is_some_and(|(a, b)| a.x <= lo.x && a.y <= lo.y && b.x >= hi.x && b.y >= hi.y) {
+        if holds_box(self.last_box, lo, hi) {
             // A box inside the last query's (the swept test's after the field's at the same
             // point): its candidates are among that query's.
             return Some(out.set_sorted(self.last.iter().filter(|e| meets(&e.1)).map(|e| e.0)));

@@ -471,6 +471,30 @@ impl SpatialIndex {
         (c(p.x - self.origin.x), c(p.y - self.origin.y))
     }
 
+    /// The block of cells meeting the box `[lo, hi]` inflated by the margin, grown by `grow`
+    /// cells on every side and clamped to the grid: `(x0, x1, y0, y1)`, empty when `x0 > x1`
+    /// or `y0 > y1`.
+    #[inline]
+    fn cell_block(&self, lo: Vec2, hi: Vec2, grow: i64) -> (i64, i64, i64, i64) {
+        let (x0, y0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
+        let (x1, y1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
+        ((x0 - grow).max(0), (x1 + grow).min(self.nx - 1), (y0 - grow).max(0), (y1 + grow).min(self.ny - 1))
+    }
+
+    /// Whether the (non-empty) block spans more than a quarter of the grid's cells: a box
+    /// query then loops over every obstacle instead.
+    #[inline]
+    fn spans_quarter(&self, (x0, x1, y0, y1): (i64, i64, i64, i64)) -> bool {
+        ((x1 - x0 + 1) as f64) * ((y1 - y0 + 1) as f64) * 4.0 > (self.nx * self.ny) as f64 && self.nx * self.ny > 4
+    }
+
+    /// The entries of `items` that row `y`'s cells `x0..=x1` list.
+    #[inline]
+    fn row_entries(&self, y: i64, x0: i64, x1: i64) -> std::ops::Range<usize> {
+        let row = (y * self.nx) as usize;
+        self.starts[row + x0 as usize] as usize..self.starts[row + x1 as usize + 1] as usize
+    }
+
     /// Cell `(x, y)`'s entries and their boxes (if kept), to `visit`. Always inlined: as a
     /// call, the ring search's loop costs 12 % more in the static nearest search.
     #[inline(always)]
@@ -490,14 +514,11 @@ impl SpatialIndex {
     /// (an obstacle in several cells counts once per cell): what
     /// [`SpatialIndex::box_candidates`] would gather before sorting.
     pub fn box_incidences(&self, lo: Vec2, hi: Vec2) -> usize {
-        let (x0, y0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
-        let (x1, y1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
-        let (x0, x1, y0, y1) = (x0.max(0), x1.min(self.nx - 1), y0.max(0), y1.min(self.ny - 1));
+        let (x0, x1, y0, y1) = self.cell_block(lo, hi, 0);
         let mut n = self.large.len();
         if x0 <= x1 {
             for y in y0..=y1 {
-                let row = (y * self.nx) as usize;
-                n += (self.starts[row + x1 as usize + 1] - self.starts[row + x0 as usize]) as usize;
+                n += self.row_entries(y, x0, x1).len();
             }
         }
         n
@@ -511,18 +532,14 @@ impl SpatialIndex {
     pub(crate) fn box_entries(&self, lo: Vec2, hi: Vec2, out: &mut Vec<(u32, ItemBox)>) -> bool {
         debug_assert_eq!(self.item_boxes.len(), self.items.len(), "box_entries needs keep_item_boxes");
         out.clear();
-        let (x0, y0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
-        let (x1, y1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
-        let (x0, x1, y0, y1) = (x0.max(0), x1.min(self.nx - 1), y0.max(0), y1.min(self.ny - 1));
+        let block @ (x0, x1, y0, y1) = self.cell_block(lo, hi, 0);
         if x0 <= x1 && y0 <= y1 {
-            if ((x1 - x0 + 1) as f64) * ((y1 - y0 + 1) as f64) * 4.0 > (self.nx * self.ny) as f64 && self.nx * self.ny > 4 {
+            if self.spans_quarter(block) {
                 return false;
             }
             for y in y0..=y1 {
-                let row = (y * self.nx) as usize;
-                for k in self.starts[row + x0 as usize] as usize..self.starts[row + x1 as usize + 1] as usize {
-                    out.push((self.items[k], self.item_boxes[k]));
-                }
+                let r = self.row_entries(y, x0, x1);
+                out.extend(self.items[r.clone()].iter().copied().zip(self.item_boxes[r].iter().copied()));
             }
         }
         let everywhere = [f32::NEG_INFINITY, f32::NEG_INFINITY, f32::INFINITY, f32::INFINITY];
@@ -539,11 +556,9 @@ impl SpatialIndex {
     pub fn box_candidates<'a>(&self, lo: Vec2, hi: Vec2, out: &'a mut Candidates) -> Option<&'a [u32]> {
         out.len = 0;
         out.heap.clear();
-        let (x0, y0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
-        let (x1, y1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
-        let (x0, x1, y0, y1) = (x0.max(0), x1.min(self.nx - 1), y0.max(0), y1.min(self.ny - 1));
+        let block @ (x0, x1, y0, y1) = self.cell_block(lo, hi, 0);
         if x0 <= x1 && y0 <= y1 {
-            if ((x1 - x0 + 1) as f64) * ((y1 - y0 + 1) as f64) * 4.0 > (self.nx * self.ny) as f64 && self.nx * self.ny > 4 {
+            if self.spans_quarter(block) {
                 return None;
             }
             for y in y0..=y1 {
@@ -574,13 +589,15 @@ impl SpatialIndex {
             hi,
             skip_box,
             |items, _| items.iter().for_each(|&i| cutoff.set(visit(i))),
-            |seen_lo, seen_hi| {
-                // Anything not seen lies outside the block of rings seen: at least this far
-                // from the box.
-                let bound = (lo.x - seen_lo.x).min(seen_hi.x - hi.x).min(lo.y - seen_lo.y).min(seen_hi.y - hi.y);
-                bound - 2.0 * self.margin > cutoff.get()
-            },
+            |seen_lo, seen_hi| self.unseen_beyond(lo, hi, seen_lo, seen_hi) > cutoff.get(),
         );
+    }
+
+    /// How far from the box `[lo, hi]` everything outside the block of cells seen
+    /// `[seen_lo, seen_hi]` lies, at least (the margin taken off): the ring searches' stop.
+    #[inline]
+    fn unseen_beyond(&self, lo: Vec2, hi: Vec2, seen_lo: Vec2, seen_hi: Vec2) -> f64 {
+        (lo.x - seen_lo.x).min(seen_hi.x - hi.x).min(lo.y - seen_lo.y).min(seen_hi.y - hi.y) - 2.0 * self.margin
     }
 
     /// [`SpatialIndex::expand`] with each entry's box ([`SpatialIndex::keep_item_boxes`];
@@ -595,10 +612,7 @@ impl SpatialIndex {
                 Some(boxes) => items.iter().zip(boxes).for_each(|(&i, b)| cutoff.set(visit(i, Some(b)))),
                 None => items.iter().for_each(|&i| cutoff.set(visit(i, None))),
             },
-            |seen_lo, seen_hi| {
-                let bound = (lo.x - seen_lo.x).min(seen_hi.x - hi.x).min(lo.y - seen_lo.y).min(seen_hi.y - hi.y);
-                bound - 2.0 * self.margin > cutoff.get()
-            },
+            |seen_lo, seen_hi| self.unseen_beyond(lo, hi, seen_lo, seen_hi) > cutoff.get(),
         );
     }
 
@@ -672,10 +686,7 @@ impl SpatialIndex {
     /// row's cells list). Nothing when that block misses the grid or has more than
     /// [`PREFETCH_MAX_CELLS`] cells.
     fn block_rows(&self, lo: Vec2, hi: Vec2, grow: i64) -> impl Iterator<Item = (usize, usize)> + '_ {
-        let grow = grow.clamp(0, 16);
-        let (x0, y0) = self.cell_of(lo - Vec2::new(self.margin, self.margin));
-        let (x1, y1) = self.cell_of(hi + Vec2::new(self.margin, self.margin));
-        let (x0, x1, y0, y1) = ((x0 - grow).max(0), (x1 + grow).min(self.nx - 1), (y0 - grow).max(0), (y1 + grow).min(self.ny - 1));
+        let (x0, x1, y0, y1) = self.cell_block(lo, hi, grow.clamp(0, 16));
         let rows = if x0 <= x1 && y0 <= y1 && (x1 - x0 + 1) * (y1 - y0 + 1) <= PREFETCH_MAX_CELLS { y0..y1 + 1 } else { 0..0 };
         rows.map(move |y| ((y * self.nx + x0) as usize, (y * self.nx + x1) as usize + 1))
     }
