@@ -963,3 +963,45 @@ proptest::proptest! {
         }
     }
 }
+
+/// The pose cache's exact poses of orbiting (and orbiting, spinning) obstacles are the motion
+/// model's own bit for bit, whatever times were asked before: its memo of `sin_cos` (the
+/// angle ω·t shared by every orbit of one angular speed) gives the values `sin_cos` gives.
+#[test]
+fn orbit_poses_through_the_cache_are_the_motion_models_bit_for_bit() {
+    use apfplan::geometry::Circle;
+    use apfplan::world::{ObstacleMotion, Path};
+    let mut shapes = Vec::new();
+    let mut motions = Vec::new();
+    for k in 0..12 {
+        let c = v(10.0 + 7.0 * k as f64, 40.0 + (k % 3) as f64);
+        shapes.push(Shape::Circle(Circle { center: c, radius: 1.0 }));
+        // Three angular speeds, each shared by four obstacles in a row; every fourth one
+        // spins too.
+        let w = [0.7, -1.3, 2.0][k / 4];
+        let spin = if k % 4 == 0 { 0.9 } else { 0.0 };
+        motions.push(Some(ObstacleMotion::new(Path::Orbit { center: c + v(2.0, 0.5), angular_speed: w }, spin, c, 1.0, v(0.0, 0.0), v(100.0, 100.0))));
+    }
+    let mut world = World::new(v(0.0, 0.0), v(100.0, 100.0), false, shapes);
+    world.motions = motions;
+    let mut cache = PoseCache::at(&world, 0.0);
+    let bits = |p: &Pose| [p.translation.x, p.translation.y, p.cos, p.sin].map(f64::to_bits);
+    // Steps forward, the same times again, halves of a step, a jump back and far ahead.
+    let times: Vec<f64> = (0..40).map(|k| 0.1 * k as f64).chain([0.05, 1.25, 1.2, 0.35, 1e3, 3.3, 3.3]).collect();
+    let check = |cache: &mut PoseCache, i: usize, t: f64| {
+        let m = world.motion(i).unwrap();
+        assert_eq!(bits(&cache.exact(&world, i, t)), bits(&m.pose(t)), "obstacle {i} at t = {t}");
+    };
+    for &t in &times {
+        for i in (0..12).rev().chain(0..12) {
+            check(&mut cache, i, t);
+        }
+    }
+    // Two obstacles (one spinning) at times 10⁻⁹ apart: angles that a memo keyed on fewer
+    // bits (an f32's) would confuse.
+    for i in [1, 4] {
+        for t in [5.0, 5.0 + 1e-9, 5.0 - 1e-9, 5.0] {
+            check(&mut cache, i, t);
+        }
+    }
+}

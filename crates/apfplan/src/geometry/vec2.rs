@@ -58,6 +58,11 @@ impl Vec2 {
     #[inline]
     pub fn rotated(self, angle: f64) -> Vec2 {
         let (s, c) = angle.sin_cos();
+        self.rotated_by(s, c)
+    }
+    /// Rotated by the angle of sine `s` and cosine `c`.
+    #[inline]
+    pub fn rotated_by(self, s: f64, c: f64) -> Vec2 {
         Vec2::new(c * self.x - s * self.y, s * self.x + c * self.y)
     }
     #[inline]

@@ -144,6 +144,13 @@ impl ObstacleMotion {
     /// Position and velocity of the reference point at time `t` (a trajectory outside its
     /// samples: the end sample's position, at rest, whether held or absent).
     pub fn reference(&self, t: f64) -> (Vec2, Vec2) {
+        self.reference_with(t, &mut f64::sin_cos)
+    }
+
+    /// [`ObstacleMotion::reference`] with the sine and cosine of an orbit's angle from
+    /// `sin_cos` (a memo of `f64::sin_cos`: the same values).
+    #[inline]
+    pub fn reference_with(&self, t: f64, sin_cos: &mut impl FnMut(f64) -> (f64, f64)) -> (Vec2, Vec2) {
         match &self.path {
             Path::Trajectory { times, points, .. } => {
                 let (p, v, _) = Path::sample(times, points, t);
@@ -179,7 +186,8 @@ impl ObstacleMotion {
                 (self.pivot + (here - points[0]), dir * (speed * sign))
             }
             Path::Orbit { center, angular_speed } => {
-                let r = (self.pivot - *center).rotated(angular_speed * t);
+                let (s, c) = sin_cos(angular_speed * t);
+                let r = (self.pivot - *center).rotated_by(s, c);
                 (*center + r, r.perp() * *angular_speed)
             }
         }
@@ -344,19 +352,32 @@ impl ObstacleMotion {
     /// The pose of the obstacle's shape at time `t` ([`Pose::ABSENT`] when it does not exist
     /// then).
     pub fn pose(&self, t: f64) -> Pose {
+        self.pose_with(t, &mut f64::sin_cos)
+    }
+
+    /// [`ObstacleMotion::pose`] with the sines and cosines of its angles from `sin_cos` (a
+    /// memo of `f64::sin_cos`: the same pose).
+    #[inline]
+    pub fn pose_with(&self, t: f64, sin_cos: &mut impl FnMut(f64) -> (f64, f64)) -> Pose {
         if !self.present(t) {
             return Pose::ABSENT;
         }
-        self.pose_held(t)
+        self.pose_held_with(t, sin_cos)
     }
 
     /// The pose at time `t`, an absent trajectory held at its end sample (for drawing).
     pub fn pose_held(&self, t: f64) -> Pose {
-        let (p, _) = self.reference(t);
+        self.pose_held_with(t, &mut f64::sin_cos)
+    }
+
+    #[inline]
+    fn pose_held_with(&self, t: f64, sin_cos: &mut impl FnMut(f64) -> (f64, f64)) -> Pose {
+        let (p, _) = self.reference_with(t, sin_cos);
         if self.angular_velocity == 0.0 {
             return Pose { translation: p - self.pivot, pivot: self.pivot, cos: 1.0, sin: 0.0 };
         }
-        Pose::new(p - self.pivot, self.pivot, self.angular_velocity * t)
+        let (sin, cos) = sin_cos(self.angular_velocity * t);
+        Pose { translation: p - self.pivot, pivot: self.pivot, cos, sin }
     }
 
     /// Velocity at time `t` of the obstacle's material point that is at `q` (world frame).

@@ -57,6 +57,42 @@ pub struct PoseCache {
     /// The moving obstacles of the window near the last queries (boxed: only worlds that bin
     /// moving obstacles make one, and a larger cache costs every plan its copies).
     near: Option<Box<NearList>>,
+    /// The last angles' sines and cosines: the orbits (and spins) of one angular speed share
+    /// the angle ω·t at a step's time, so one `sin_cos` serves all of them.
+    sin_cos: SinCosMemo,
+    sin_cos_within: SinCosMemo,
+}
+
+/// `f64::sin_cos` of the last two arguments (matched bit for bit: the same values).
+#[derive(Clone, Copy, Debug)]
+struct SinCosMemo {
+    x: [u64; 2],
+    sc: [(f64, f64); 2],
+    next: usize,
+}
+
+impl Default for SinCosMemo {
+    fn default() -> Self {
+        // A NaN argument's entry holds NaNs, what `sin_cos` gives for it.
+        SinCosMemo { x: [f64::NAN.to_bits(); 2], sc: [(f64::NAN, f64::NAN); 2], next: 0 }
+    }
+}
+
+impl SinCosMemo {
+    #[inline]
+    fn sin_cos(&mut self, x: f64) -> (f64, f64) {
+        let bits = x.to_bits();
+        if self.x[0] == bits {
+            return self.sc[0];
+        }
+        if self.x[1] == bits {
+            return self.sc[1];
+        }
+        let sc = x.sin_cos();
+        (self.x[self.next], self.sc[self.next]) = (bits, sc);
+        self.next ^= 1;
+        sc
+    }
 }
 
 impl Drop for PoseCache {
@@ -459,11 +495,26 @@ impl PoseCache {
         self.exact_of(m, i, t)
     }
 
+    /// `f64::sin_cos(x)` through the cache's memo of the last two angles (the same values):
+    /// the orbits and spins of one angular speed share the angle ω·t at a time.
+    #[inline]
+    pub(crate) fn sin_cos(&mut self, x: f64) -> (f64, f64) {
+        self.sin_cos.sin_cos(x)
+    }
+
+    /// [`PoseCache::sin_cos`] through a memo of its own, for the times within a step (the
+    /// swept test's halvings of it), which would evict the steps' angles from the other.
+    #[inline]
+    pub(crate) fn sin_cos_within(&mut self, x: f64) -> (f64, f64) {
+        self.sin_cos_within.sin_cos(x)
+    }
+
     /// The motion model evaluated at `t` (off the cached straight piece), and the piece
     /// through `t` cached.
     #[inline(never)]
     fn evaluate(&mut self, m: &ObstacleMotion, i: usize, t: f64) -> Pose {
-        let pose = m.pose(t);
+        let memo = &mut self.sin_cos;
+        let pose = m.pose_with(t, &mut |x| memo.sin_cos(x));
         let k = self.slot(i);
         self.pieces[k] = m.straight_piece(t).map(|(lo, hi, v)| (lo, hi, v, t, pose.translation));
         if let Some(turn) = self.turns.get_mut(k) {

@@ -79,14 +79,16 @@ fn static_hit(i: usize, ob: &Shape, a: Vec2, b: Vec2, r: f64, reach: f64, t0: f6
 /// The adaptive test of one moving obstacle over one step (see the module doc): the time of
 /// the first contact found and the clearance there (distance − r; ≤ 0 for a true contact, 0
 /// for a contact reported because the test could not prove the sub-interval clear).
-pub(super) fn moving_contact(ob: &Shape, m: &ObstacleMotion, a: Vec2, b: Vec2, r: f64, t0: f64, dt: f64) -> Option<(f64, f64)> {
+/// `poses` only lends its memos of `sin_cos` (the poses are the motion model's own).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn moving_contact(ob: &Shape, m: &ObstacleMotion, a: Vec2, b: Vec2, r: f64, t0: f64, dt: f64, poses: &mut PoseCache) -> Option<(f64, f64)> {
     let at = |f: f64| a + (b - a) * f;
     // Distance swept by the obstacle's material (shift) and by the robot over the step.
     let shift = m.max_point_speed * dt.abs();
     let travel = a.distance(b);
     let tol = TOLERANCE * (r + ob.bound_radius()).max(f64::MIN_POSITIVE);
     // The robot at the start of the step.
-    let d0 = ob.distance(m.pose(t0).to_local(a)).0;
+    let d0 = ob.distance(m.pose_with(t0, &mut |x| poses.sin_cos(x)).to_local(a)).0;
     if d0 <= r {
         return Some((t0, d0 - r));
     }
@@ -101,7 +103,7 @@ pub(super) fn moving_contact(ob: &Shape, m: &ObstacleMotion, a: Vec2, b: Vec2, r
         let (f0, f1) = stack[n];
         let fm = 0.5 * (f0 + f1);
         let h = 0.5 * (f1 - f0);
-        let pose = m.pose(t0 + dt * fm);
+        let pose = m.pose_with(t0 + dt * fm, &mut |x| poses.sin_cos_within(x));
         let lm = pose.to_local(at(fm));
         evaluations += 1;
         // The obstacle's material moves at most `slack` away from its pose at fm within the
@@ -265,7 +267,7 @@ impl World {
                     }
                     None
                 } else {
-                    moving_contact(ob, m, a, b, r, t0, dt).map(|(time, clearance)| Hit { contact: Contact::Obstacle(i), time, clearance })
+                    moving_contact(ob, m, a, b, r, t0, dt, poses).map(|(time, clearance)| Hit { contact: Contact::Obstacle(i), time, clearance })
                 }
             }
         }
