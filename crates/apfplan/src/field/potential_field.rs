@@ -2,7 +2,7 @@
 //! attraction, virtual obstacles) and its analytic gradient; the force is F = −∇U.
 
 use super::{AttractiveParams, GoalFactor, RepulsiveParams, VirtualObstacle, VirtualTarget};
-use crate::geometry::{Shape, Vec2};
+use crate::geometry::Vec2;
 use crate::world::{item_box_distance, prefetch, Candidates, ItemBox, NearList, ObstacleMotion, PoseCache, SpatialIndex, World, MIN_MOVING_INDEXED};
 
 /// The parameters that define a field (everything but the world and the goal).
@@ -271,11 +271,6 @@ fn plain_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64) {
             Some(m) => moving_lower_bound(world, poses, i, m, p, time),
         } - radius;
         if lb > d0 {
-            if m.is_none() && matches!(o, Shape::Circle(_)) {
-                // A disc's bound is its exact distance (the same arithmetic): no need to defer.
-                sum.clearance_of::<false>(lb, i);
-                continue;
-            }
             bounds[deferred] = lb;
             index[deferred] = i as u8;
             deferred += 1;
