@@ -157,19 +157,6 @@ proptest! {
         }
     }
 
-    /// The distance alone for a point outside (what the field's second pass asks of the
-    /// obstacles beyond influence) is the signed distance's value bit for bit, for small
-    /// polygons (the array of edges), large ones (the kernel's chunks) and discs.
-    #[test]
-    fn the_outside_distance_is_the_distance_bit_for_bit(poly in star_polygon(), x in -8.0f64..8.0, y in -8.0f64..8.0, r in 0.1f64..3.0) {
-        let p = Vec2::new(x, y);
-        for shape in [Shape::Polygon(Box::new(poly)), Shape::Circle(Circle { center: Vec2::new(0.5, -0.25), radius: r })] {
-            let d = shape.distance(p).0;
-            prop_assume!(d > 0.0);
-            prop_assert_eq!(shape.distance_outside(p).to_bits(), d.to_bits(), "{:?} at {:?}", shape, p);
-        }
-    }
-
     #[test]
     fn segment_distance_is_min_over_samples(poly in star_polygon(), ax in -6.0f64..6.0, ay in -6.0f64..6.0, bx in -6.0f64..6.0, by in -6.0f64..6.0) {
         let (a, b) = (Vec2::new(ax, ay), Vec2::new(bx, by));

@@ -10,9 +10,7 @@ mod virtual_target;
 
 pub use attractive::{AttractiveKind, AttractiveParams};
 pub use goal_factor::GoalFactor;
-pub use potential_field::{
-    evaluate_field, evaluate_field_at, evaluate_field_batch, FieldParams, FieldSample, FieldTerms, BATCH_PREFETCH_MIN, PLAIN_DEFERRED_MAX,
-};
+pub use potential_field::{evaluate_field, evaluate_field_at, evaluate_field_batch, FieldParams, FieldSample, FieldTerms, BATCH_PREFETCH_MIN};
 pub use repulsive::{RepulsiveKind, RepulsiveParams};
 pub use virtual_obstacle::VirtualObstacle;
 pub use virtual_target::VirtualTarget;

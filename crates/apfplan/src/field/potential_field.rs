@@ -185,16 +185,6 @@ impl Sum<'_> {
             self.nearest = nearest;
         }
     }
-
-    /// Obstacle `i`'s clearance `rho`; `TIED`: obstacles come out of index order, and the
-    /// lower index wins a tie (as in index order).
-    #[inline(always)]
-    fn clearance_of<const TIED: bool>(&mut self, rho: f64, i: usize) {
-        if rho < self.clearance || (TIED && rho == self.clearance && Some(i) < self.nearest) {
-            self.clearance = rho;
-            self.nearest = Some(i);
-        }
-    }
 }
 
 /// Every obstacle's term. The static obstacles within reach of the influence come from the
@@ -223,7 +213,6 @@ fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64
         _ => None,
     };
     match indexed {
-        None if (2..=PLAIN_DEFERRED_MAX).contains(&world.obstacles.len()) => plain_terms(sum, world, poses, time),
         None if world.motions.is_empty() => {
             for i in 0..world.obstacles.len() {
                 obstacle_term::<false>(sum, world, poses, time, i);
@@ -240,72 +229,6 @@ fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64
             }
         }
         Some((ix, statics, moving, query)) => indexed_terms(sum, world, poses, time, ix, statics, moving, query),
-    }
-}
-
-/// Most obstacles [`plain_terms`] handles (its deferred bounds live on the stack); a larger
-/// world without an index, or one of a single obstacle (nothing to defer), takes the one-pass
-/// loop.
-pub const PLAIN_DEFERRED_MAX: usize = 32;
-
-/// The plain loop of a small world (no index), in two passes. First, in index order, every
-/// obstacle whose cheap bound may lie within influence gets its exact term (the sums add the
-/// same terms in the same order as the one-pass loop), and the others are deferred with their
-/// bounds. Then, for the exact clearance, the deferred ones by increasing bound, until the
-/// least bound left exceeds the clearance found, each by its distance alone (it lies outside:
-/// no nearest point, no inside test): a step far from everything computes one or two exact
-/// distances instead of one for each obstacle nearer than the nearest so far in index order
-/// (paper-fig3's `paper` plan: 1.6 a step instead of 3.1). The clearance and its obstacle are
-/// the one-pass loop's: the least clearance, the lowest index on a tie.
-#[inline(always)]
-fn plain_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64) {
-    let (p, radius, d0) = (sum.p, sum.radius, sum.influence);
-    let mut bounds = [0.0; PLAIN_DEFERRED_MAX];
-    let mut index = [0u8; PLAIN_DEFERRED_MAX];
-    let mut deferred = 0;
-    let statics = world.motions.is_empty();
-    for (i, o) in world.obstacles.iter().enumerate() {
-        let m = if statics { None } else { world.motion(i) };
-        let lb = match m {
-            None => o.distance_lower_bound(p),
-            Some(m) => moving_lower_bound(world, poses, i, m, p, time),
-        } - radius;
-        if lb > d0 {
-            bounds[deferred] = lb;
-            index[deferred] = i as u8;
-            deferred += 1;
-            continue;
-        }
-        match m {
-            None => static_exact_term::<false>(sum, world, i),
-            Some(m) => moving_exact_term::<false>(sum, world, poses, time, i, m),
-        }
-    }
-    loop {
-        let (mut k, mut least) = (usize::MAX, sum.clearance);
-        for (j, &lb) in bounds[..deferred].iter().enumerate() {
-            if lb <= least {
-                (k, least) = (j, lb);
-            }
-        }
-        if k == usize::MAX {
-            return;
-        }
-        let i = usize::from(index[k]);
-        deferred -= 1;
-        (bounds[k], index[k]) = (bounds[deferred], index[deferred]);
-        // Its bound is beyond the influence, so it lies outside the obstacle: the distance
-        // alone (the same value), its term only if rounding belied the bound.
-        let m = if statics { None } else { world.motion(i) };
-        let rho = match m {
-            None => world.obstacles[i].distance_outside(p),
-            Some(m) => world.distance_outside_in_pose(i, p, &poses.exact_of(m, i, time)),
-        } - radius;
-        match m {
-            _ if rho > d0 => sum.clearance_of::<true>(rho, i),
-            None => static_exact_term::<true>(sum, world, i),
-            Some(m) => moving_exact_term::<true>(sum, world, poses, time, i, m),
-        }
     }
 }
 
@@ -372,7 +295,12 @@ fn obstacle_term<const MAY_MOVE: bool>(sum: &mut Sum, world: &World, poses: &mut
         if lb > d0 && lb >= sum.clearance {
             return;
         }
-        return static_exact_term::<false>(sum, world, i);
+        let (d, q) = world.obstacles[i].distance(p);
+        let rho = d - radius;
+        sum.clearance(rho, Some(i));
+        let dir = (p - q).normalized();
+        sum.add(rho, if d < 0.0 { -dir } else { dir }, 1.0);
+        return;
     }
     match world.motion(i) {
         None => obstacle_term::<false>(sum, world, poses, time, i),
@@ -389,37 +317,15 @@ fn moving_term(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64, i
     if lb > d0 && lb >= sum.clearance {
         return;
     }
-    moving_exact_term::<false>(sum, world, poses, time, i, m);
-}
-
-/// A static obstacle's exact clearance and term (`TIED`: it may come after a higher index,
-/// and wins a tie of clearances by its lower index).
-#[inline(always)]
-fn static_exact_term<const TIED: bool>(sum: &mut Sum, world: &World, i: usize) {
-    let (d, q) = world.obstacles[i].distance(sum.p);
-    let rho = d - sum.radius;
-    sum.clearance_of::<TIED>(rho, i);
-    if rho <= sum.influence {
-        let dir = (sum.p - q).normalized();
-        sum.add(rho, if d < 0.0 { -dir } else { dir }, 1.0);
-    }
-}
-
-/// A moving obstacle's exact clearance and term, its motion `m` in hand (`TIED` as in
-/// [`static_exact_term`]).
-#[inline(always)]
-fn moving_exact_term<const TIED: bool>(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64, i: usize, m: &ObstacleMotion) {
     // An absent obstacle: +∞, no term.
-    let (d, q) = world.distance_in_pose(i, sum.p, &poses.exact_of(m, i, time));
-    let rho = d - sum.radius;
-    sum.clearance_of::<TIED>(rho, i);
-    if rho <= sum.influence {
-        let dir = (sum.p - q).normalized();
-        let dir = if d < 0.0 { -dir } else { dir };
-        let kappa = sum.velocity_gain;
-        let scale = if kappa > 0.0 { 1.0 + kappa * m.point_velocity(time, q).dot(dir).max(0.0) } else { 1.0 };
-        sum.add(rho, dir, scale);
-    }
+    let (d, q) = world.distance_in_pose(i, p, &poses.exact_of(m, i, time));
+    let rho = d - radius;
+    sum.clearance(rho, Some(i));
+    let dir = (p - q).normalized();
+    let dir = if d < 0.0 { -dir } else { dir };
+    let kappa = sum.velocity_gain;
+    let scale = if kappa > 0.0 && rho <= d0 { 1.0 + kappa * m.point_velocity(time, q).dot(dir).max(0.0) } else { 1.0 };
+    sum.add(rho, dir, scale);
 }
 
 /// A lower bound of obstacle `i`'s distance from `p` at `time` from its last evaluated pose

@@ -17,28 +17,6 @@ pub fn distance_point_polygon(p: Vec2, poly: &Polygon) -> (f64, Vec2) {
     }
 }
 
-/// The unsigned distance from `p`, known to lie outside the polygon (beyond its bounding
-/// circle, say), to its boundary: `distance_point_polygon(p, poly).0` there, bit for bit (the
-/// same edge arithmetic), without the inside test or the nearest point.
-#[inline]
-pub fn distance_point_polygon_outside(p: Vec2, poly: &Polygon) -> f64 {
-    match poly.edges() {
-        Edges::Array(edges) => {
-            let mut best_sq = f64::INFINITY;
-            for e in edges.iter() {
-                let ap = p - e.a;
-                let t = (ap.dot(e.ab) * e.inv_len_sq).clamp(0.0, 1.0);
-                let d_sq = (ap - e.ab * t).norm_sq();
-                if d_sq < best_sq {
-                    best_sq = d_sq;
-                }
-            }
-            best_sq.sqrt()
-        }
-        Edges::Chunks(chunks) => distance_point_chunks(p, poly, chunks).0,
-    }
-}
-
 /// The kernel's side, out of line: its call (to the AVX2 build) would make every caller of
 /// [`distance_point_polygon`] save registers, the discs' and small polygons' too.
 #[inline(never)]

@@ -16,7 +16,7 @@ mod triangulate;
 mod vec2;
 
 pub use distance_point_circle::distance_point_circle;
-pub use distance_point_polygon::{distance_point_edges, distance_point_polygon, distance_point_polygon_outside, distance_point_polygon_scalar};
+pub use distance_point_polygon::{distance_point_edges, distance_point_polygon, distance_point_polygon_scalar};
 pub use distance_point_segment::{distance_point_segment, distance_sq_point_segment, nearest_point_segment};
 pub use distance_segment_aabb::{distance_point_aabb, distance_segment_aabb};
 pub use distance_segment_shape::{distance_segment_shape, segment_within_shape};

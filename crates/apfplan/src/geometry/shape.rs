@@ -1,6 +1,6 @@
 //! Obstacle shapes: discs and simple polygons (rectangles and triangles are polygons).
 
-use super::{distance_point_circle, distance_point_polygon, distance_point_polygon_outside, Vec2};
+use super::{distance_point_circle, distance_point_polygon, Vec2};
 
 /// A disc.
 #[derive(Clone, Debug, PartialEq)]
@@ -191,17 +191,6 @@ impl Shape {
         match self {
             Shape::Circle(c) => distance_point_circle(p, c),
             Shape::Polygon(poly) => distance_point_polygon(p, poly),
-        }
-    }
-
-    /// [`Shape::distance`]'s distance alone, for a point known to lie outside the shape (its
-    /// [`Shape::distance_lower_bound`] is positive): the same value bit for bit, without the
-    /// nearest point or a polygon's inside test.
-    #[inline]
-    pub fn distance_outside(&self, p: Vec2) -> f64 {
-        match self {
-            Shape::Circle(c) => (p - c.center).norm() - c.radius,
-            Shape::Polygon(poly) => distance_point_polygon_outside(p, poly),
         }
     }
 

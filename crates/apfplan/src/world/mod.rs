@@ -173,16 +173,6 @@ impl World {
         (d, pose.to_world(q))
     }
 
-    /// [`World::distance_in_pose`]'s distance alone for a point known to lie outside obstacle
-    /// `i` in `pose` ([`Shape::distance_outside`]; +∞ for an absent one).
-    #[inline]
-    pub fn distance_outside_in_pose(&self, i: usize, p: Vec2, pose: &Pose) -> f64 {
-        if pose.is_absent() {
-            return f64::INFINITY;
-        }
-        self.obstacles[i].distance_outside(pose.to_local(p))
-    }
-
     /// Cheap lower bound of [`World::distance_posed`].
     #[inline]
     pub fn lower_bound_posed(&self, i: usize, p: Vec2, poses: &[Pose]) -> f64 {
