@@ -58,7 +58,12 @@ fn same_as_plan(name: &str, sc: &Scenario, preset: Preset) {
     let r = plan(&sc.problem(Some(preset), None).unwrap());
     let (path, status) = update_loop(sc, params);
     assert_eq!(path, r.path, "{name} {preset:?}");
-    let want = if r.status == Status::Reached { ControlStatus::Reached } else { ControlStatus::Failed(r.status) };
+    // A plan that ends in a collision: the controller says so as its own status.
+    let want = match r.status {
+        Status::Reached => ControlStatus::Reached,
+        Status::Collision => ControlStatus::Collision,
+        s => ControlStatus::Failed(s),
+    };
     assert_eq!(status, want, "{name} {preset:?}");
 }
 
@@ -66,6 +71,15 @@ fn same_as_plan(name: &str, sc: &Scenario, preset: Preset) {
 /// smoothing preset shortcuts the path afterwards: both are plan()'s stages).
 fn loop_presets() -> impl Iterator<Item = Preset> {
     Preset::ALL.into_iter().filter(|&p| p != Preset::Guided && p != Preset::PaperBoundarySmooth)
+}
+
+/// A generated scene whose `ImprovedRandomWalk` plan ends in a collision (the random property
+/// test below met it once and failed on the status mapping, not on the drivers).
+#[test]
+fn update_in_a_loop_is_plan_when_the_plan_ends_in_a_collision() {
+    let sc = generate(Family::ALL[4], 825419, 37).unwrap();
+    assert_eq!(plan(&sc.problem(Some(Preset::ImprovedRandomWalk), None).unwrap()).status, Status::Collision);
+    same_as_plan("4/825419/37", &sc, Preset::ImprovedRandomWalk);
 }
 
 #[test]
