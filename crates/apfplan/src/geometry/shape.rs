@@ -22,6 +22,10 @@ pub struct Polygon {
     /// Bounding circle, for the cheap lower bound of the distance.
     bound_center: Vec2,
     bound_radius: f64,
+    /// `bound_radius` grown by a rounding margin of the coordinates' size, so that the lower
+    /// bound never exceeds the distance the edges' arithmetic computes (it did by a few hundred
+    /// ulps on the ray from the centre through a vertex).
+    bound_reach: f64,
 }
 
 impl Polygon {
@@ -36,7 +40,8 @@ impl Polygon {
         let c = (lo + hi) * 0.5;
         let r = vertices.iter().map(|v| v.distance(c)).fold(0.0, f64::max);
         let edges = Edges::new(&vertices);
-        Polygon { vertices, edges, bound_center: c, bound_radius: r }
+        let bound_reach = r + 8.0 * f64::EPSILON * (r + c.x.abs() + c.y.abs());
+        Polygon { vertices, edges, bound_center: c, bound_radius: r, bound_reach }
     }
 
     /// The edges, with their start point, direction and 1/|ab|².
@@ -199,7 +204,9 @@ impl Shape {
     pub fn distance_lower_bound(&self, p: Vec2) -> f64 {
         match self {
             Shape::Circle(c) => p.distance(c.center) - c.radius,
-            Shape::Polygon(poly) => p.distance(poly.bound_center) - poly.bound_radius,
+            // The centre distance shrunk by its own rounding (relative), the radius grown by the
+            // edges' (absolute, `bound_reach`).
+            Shape::Polygon(poly) => p.distance(poly.bound_center) * (1.0 - 4.0 * f64::EPSILON) - poly.bound_reach,
         }
     }
 
