@@ -29,7 +29,12 @@ impl Pose {
     }
 
     pub fn new(translation: Vec2, pivot: Vec2, angle: f64) -> Self {
-        let (sin, cos) = angle.sin_cos();
+        Pose::from_sin_cos(translation, pivot, angle.sin_cos())
+    }
+
+    /// [`Pose::new`] from the angle's `(sin, cos)`, already evaluated.
+    #[inline]
+    pub fn from_sin_cos(translation: Vec2, pivot: Vec2, (sin, cos): (f64, f64)) -> Self {
         Pose { translation, pivot, cos, sin }
     }
 

@@ -150,7 +150,7 @@ impl ObstacleMotion {
     /// [`ObstacleMotion::reference`] with the sine and cosine of an orbit's angle from
     /// `sin_cos` (a memo of `f64::sin_cos`: the same values).
     #[inline]
-    pub fn reference_with(&self, t: f64, sin_cos: &mut impl FnMut(f64) -> (f64, f64)) -> (Vec2, Vec2) {
+    fn reference_with(&self, t: f64, sin_cos: &mut impl FnMut(f64) -> (f64, f64)) -> (Vec2, Vec2) {
         match &self.path {
             Path::Trajectory { times, points, .. } => {
                 let (p, v, _) = Path::sample(times, points, t);
@@ -373,11 +373,8 @@ impl ObstacleMotion {
     #[inline]
     fn pose_held_with(&self, t: f64, sin_cos: &mut impl FnMut(f64) -> (f64, f64)) -> Pose {
         let (p, _) = self.reference_with(t, sin_cos);
-        if self.angular_velocity == 0.0 {
-            return Pose { translation: p - self.pivot, pivot: self.pivot, cos: 1.0, sin: 0.0 };
-        }
-        let (sin, cos) = sin_cos(self.angular_velocity * t);
-        Pose { translation: p - self.pivot, pivot: self.pivot, cos, sin }
+        let turn = if self.angular_velocity == 0.0 { (0.0, 1.0) } else { sin_cos(self.angular_velocity * t) };
+        Pose::from_sin_cos(p - self.pivot, self.pivot, turn)
     }
 
     /// Velocity at time `t` of the obstacle's material point that is at `q` (world frame).

@@ -513,8 +513,7 @@ impl PoseCache {
     /// through `t` cached.
     #[inline(never)]
     fn evaluate(&mut self, m: &ObstacleMotion, i: usize, t: f64) -> Pose {
-        let memo = &mut self.sin_cos;
-        let pose = m.pose_with(t, &mut |x| memo.sin_cos(x));
+        let pose = m.pose_with(t, &mut |x| self.sin_cos(x));
         let k = self.slot(i);
         self.pieces[k] = m.straight_piece(t).map(|(lo, hi, v)| (lo, hi, v, t, pose.translation));
         if let Some(turn) = self.turns.get_mut(k) {
