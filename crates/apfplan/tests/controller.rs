@@ -73,13 +73,19 @@ fn loop_presets() -> impl Iterator<Item = Preset> {
     Preset::ALL.into_iter().filter(|&p| p != Preset::Guided && p != Preset::PaperBoundarySmooth)
 }
 
-/// A generated scene whose `ImprovedRandomWalk` plan ends in a collision (the random property
-/// test below met it once and failed on the status mapping, not on the drivers).
+/// A plan that ends in a collision: two circles 0.5 apart across the route of a robot of
+/// radius 0.1 whose fixed step (0.5) is longer than its clearance in the gap; the plain field
+/// steps into the lower circle at step 9. (The random property test below once met such a
+/// scene, generated lattice 825419/37 with `ImprovedRandomWalk`, and failed on the status
+/// mapping, not the drivers; that walk no longer ends where the field's step collided.)
 #[test]
 fn update_in_a_loop_is_plan_when_the_plan_ends_in_a_collision() {
-    let sc = generate(Family::ALL[4], 825419, 37).unwrap();
-    assert_eq!(plan(&sc.problem(Some(Preset::ImprovedRandomWalk), None).unwrap()).status, Status::Collision);
-    same_as_plan("4/825419/37", &sc, Preset::ImprovedRandomWalk);
+    let text = "version: 1\nworkspace:\n  bounds: [[0, -5], [10, 5]]\nrobot:\n  start: [0.5, 0.3]\n  goal: [9.5, -0.3]\n  radius: 0.1\n\
+                planner:\n  step: 0.5\nobstacles:\n- {shape: circle, center: [5, 1.25], radius: 1}\n- {shape: circle, center: [5, -1.25], radius: 1}\n";
+    let sc = Scenario::from_text(text).unwrap();
+    let r = plan(&sc.problem(Some(Preset::Traditional), None).unwrap());
+    assert_eq!((r.status, r.steps, r.collision.map(|c| c.contact)), (Status::Collision, 9, Some(apfplan::world::Contact::Obstacle(1))));
+    same_as_plan("two circles 0.5 apart", &sc, Preset::Traditional);
 }
 
 #[test]

@@ -321,3 +321,31 @@ fn boundary_following_does_not_leave_again_where_the_field_brought_it_back() {
         }
     }
 }
+
+/// A random walk hands the robot back to the field a step clear of the obstacles (when it can
+/// get there within its extra steps), so the field's first fixed step cannot collide: on
+/// generated lattices and clutter (generated lattice 825419/37 once ended its last walk in the
+/// wedge between two circles 0.2 apart, and the field's step then entered one of them), no
+/// `ImprovedRandomWalk` plan collides and every walk's release point has room for a step.
+#[test]
+fn a_random_walk_hands_back_a_step_clear_of_the_obstacles() {
+    use apfplan::generate::{generate, Family};
+    let mut released = 0;
+    for (family, seed, count) in [(Family::Lattice, 825419, 40), (Family::Lattice, 1, 40), (Family::Clutter, 1, 40), (Family::Random, 1, 40)] {
+        for index in 0..count {
+            let sc = generate(family, seed, index).unwrap();
+            let problem = sc.problem(Some(Preset::ImprovedRandomWalk), None).unwrap();
+            let r = apfplan::plan(&problem);
+            let name = format!("{family:?}/{seed}/{index}");
+            assert_ne!(r.status, Status::Collision, "{name}");
+            for e in r.escapes.iter().filter(|e| e.kind == EscapeKind::RandomWalk) {
+                if let Some(k) = e.released_step.filter(|&k| k < r.steps) {
+                    let room = sc.world.nearest_boundary(r.path[k], sc.radius, &[]).clearance;
+                    assert!(room >= problem.params.step, "{name}: walk from step {} released at {k} with clearance {room}", e.step);
+                    released += 1;
+                }
+            }
+        }
+    }
+    assert!(released > 100, "{released} walks released");
+}

@@ -1,6 +1,12 @@
 //! Random walks (Barraquand & Latombe's randomized potential field planner): from a stall,
 //! a walk of seeded random collision-free steps, longer each time the robot stalls again at
-//! the same place, after which the field takes over again.
+//! the same place, after which the field takes over again — where the field's fixed step has
+//! room. A walk that ends (or cannot move) closer to an obstacle than a step goes on, at most
+//! as many steps again, until it is a step clear, backing out the way it came while no random
+//! step is free; so the field's first step cannot reach an obstacle that stands still. (Ended
+//! anywhere collision-free, a walk could stop in the wedge between two close circles, where
+//! the two repulsions are huge and nearly cancel, and the field's step along their sum
+//! entered one of them.)
 
 use super::{Ctx, Escape, EscapeStep, Stall, Takeover};
 use crate::field::FieldTerms;
@@ -27,11 +33,16 @@ impl RandomWalker {
         for _ in 0..16 {
             let a = self.rng.random_range(0.0..2.0 * PI);
             let q = p + Vec2::new(a.cos(), a.sin()) * s;
-            if world.nearest_boundary(q, r, poses).clearance > 0.0 && world.segment_clearance(p, q, r, poses) > 0.0 {
+            if self.free(world, poses, r, p, q) {
                 return Some(q);
             }
         }
         None
+    }
+
+    /// Whether the move from `p` to `q` is collision-free for a robot of radius `r`.
+    fn free(&self, world: &World, poses: &[Pose], r: f64, p: Vec2, q: Vec2) -> bool {
+        world.nearest_boundary(q, r, poses).clearance > 0.0 && world.segment_clearance(p, q, r, poses) > 0.0
     }
 }
 
@@ -42,11 +53,15 @@ pub struct RandomWalk {
     max_steps: usize,
     walker: RandomWalker,
     remaining: usize,
+    /// Steps the walk may still go on to end a step clear of the obstacles.
+    extra: usize,
+    /// The walk's points so far (the stall point first), to back out along.
+    trail: Vec<Vec2>,
 }
 
 impl RandomWalk {
     pub fn new(params: RandomWalkParams, max_steps: usize) -> Self {
-        RandomWalk { params, max_steps, walker: RandomWalker::new(params.seed), remaining: 0 }
+        RandomWalk { params, max_steps, walker: RandomWalker::new(params.seed), remaining: 0, extra: 0, trail: Vec::new() }
     }
 }
 
@@ -58,12 +73,31 @@ impl Escape for RandomWalk {
     fn on_stall(&mut self, _ctx: &Ctx, stall: Stall, _terms: &mut FieldTerms) -> Takeover {
         let n = self.params.steps as f64 * self.params.growth.powi(stall.level.min(60) as i32);
         self.remaining = n.min(self.max_steps as f64) as usize;
+        self.extra = self.params.steps.min(self.max_steps);
+        self.trail.clear();
         Takeover::Steps
     }
 
     fn step(&mut self, ctx: &Ctx) -> EscapeStep {
-        let q = if self.remaining == 0 { None } else { self.walker.step(ctx.world, ctx.poses, ctx.radius, ctx.p, ctx.step) };
-        self.remaining = self.remaining.saturating_sub(1);
-        q.map_or(EscapeStep::HandBack, EscapeStep::Move)
+        let room = |p: Vec2| ctx.world.nearest_boundary(p, ctx.radius, ctx.poses).clearance >= ctx.step;
+        if self.remaining > 0 {
+            self.remaining -= 1;
+        } else if self.extra > 0 && !room(ctx.p) {
+            self.extra -= 1;
+        } else {
+            return EscapeStep::HandBack;
+        }
+        match self.walker.step(ctx.world, ctx.poses, ctx.radius, ctx.p, ctx.step) {
+            Some(q) => {
+                self.trail.push(ctx.p);
+                EscapeStep::Move(q)
+            }
+            None if !room(ctx.p) => match self.trail.pop() {
+                // The way it came is free unless an obstacle moved into it.
+                Some(q) if self.walker.free(ctx.world, ctx.poses, ctx.radius, ctx.p, q) => EscapeStep::Move(q),
+                _ => EscapeStep::HandBack,
+            },
+            None => EscapeStep::HandBack,
+        }
     }
 }
