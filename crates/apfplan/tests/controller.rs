@@ -88,6 +88,27 @@ fn update_in_a_loop_is_plan_when_the_plan_ends_in_a_collision() {
     same_as_plan("two circles 0.5 apart", &sc, Preset::Traditional);
 }
 
+/// A plan that leaves the workspace (no walls): `plan()`'s swept test ends it in a collision
+/// with the workspace, and the controller, fed its own moves, stops with `Collision` at the
+/// next cycle, outside the bounds (before, it went on steering outside the workspace).
+#[test]
+fn update_in_a_loop_is_plan_when_the_plan_leaves_the_workspace() {
+    let sc = generate(Family::Lattice, 1, 18).unwrap();
+    for preset in [Preset::Paper, Preset::Traditional] {
+        let r = plan(&sc.problem(Some(preset), None).unwrap());
+        assert_eq!((r.status, r.steps, r.collision.map(|c| c.contact)), (Status::Collision, 57, Some(apfplan::world::Contact::Workspace)), "{preset:?}");
+        same_as_plan("lattice/1/18", &sc, preset);
+    }
+    let params = sc.planner_params(Some(Preset::Paper), None).unwrap();
+    let (robot, _) = sc.robot(&params).unwrap();
+    let mut c = Controller::new(params, robot, sc.goal).with_world(&sc.world);
+    let outside = Vec2::new(sc.world.lo.x - 1.0, sc.start.y);
+    let o = c.update(&input(outside, 0.0, 0.0, 0.0, 0.0)).unwrap();
+    assert_eq!(o.status, ControlStatus::Collision);
+    assert_eq!(o.clearance, -1.0 - sc.radius);
+    assert_eq!(o.next, outside);
+}
+
 #[test]
 fn update_in_a_loop_is_plan_on_every_static_bundled_scene() {
     for (name, sc) in bundled_static() {

@@ -48,7 +48,8 @@ pub enum ControlStatus {
     Moving,
     /// Within the goal tolerance (a holonomic robot's command is its last leg to the goal).
     Reached,
-    /// The robot overlaps a sensed obstacle or a known one now (the command is zero).
+    /// The robot overlaps a sensed obstacle or a known one now, or is outside the known
+    /// world's bounds (the command is zero).
     Collision,
     /// The controller gave up: `local_minimum`, `unreachable` or `max_steps` (it stays so).
     Failed(Status),
@@ -160,6 +161,11 @@ impl Controller {
         let clearance = step.least;
         if clearance <= 0.0 {
             return stop(self, ControlStatus::Collision, clearance);
+        }
+        // Outside the known world's bounds: what `plan()`'s swept test calls a collision with
+        // the workspace (the robot must stay in them, walls or not).
+        if !world.contains_disc(p, self.robot().radius) {
+            return stop(self, ControlStatus::Collision, world.bounds_clearance(p, self.robot().radius));
         }
         let (status, command, next, next_heading) = match step.decision {
             Decision::Move { to, heading: h, command } => (ControlStatus::Moving, command, to, h),

@@ -205,6 +205,12 @@ impl World {
         p.x - r > self.lo.x && p.x + r < self.hi.x && p.y - r > self.lo.y && p.y + r < self.hi.y
     }
 
+    /// The least distance from the disc of radius `r` at `p` to the bounds' nearest side
+    /// (negative when the disc crosses it or lies outside).
+    pub fn bounds_clearance(&self, p: Vec2, r: f64) -> f64 {
+        [p.x - self.lo.x, self.hi.x - p.x, p.y - self.lo.y, self.hi.y - p.y].into_iter().fold(f64::INFINITY, f64::min) - r
+    }
+
     /// Least clearance (distance minus `r`) from `p` to any obstacle at rest (t = 0).
     pub fn clearance(&self, p: Vec2, r: f64) -> (f64, Option<usize>) {
         self.clearance_posed(p, r, &[])

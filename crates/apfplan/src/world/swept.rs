@@ -294,8 +294,7 @@ impl World {
     #[allow(clippy::too_many_arguments)]
     pub fn swept_contact_during(&self, a: Vec2, b: Vec2, r: f64, clearance_at_a: f64, poses: &mut PoseCache, t0: f64, dt: f64) -> Option<Hit> {
         if !self.contains_disc(b, r) {
-            let margin = [b.x - self.lo.x, self.hi.x - b.x, b.y - self.lo.y, self.hi.y - b.y].into_iter().fold(f64::INFINITY, f64::min);
-            return Some(Hit { contact: Contact::Workspace, time: t0 + dt, clearance: margin - r });
+            return Some(Hit { contact: Contact::Workspace, time: t0 + dt, clearance: self.bounds_clearance(b, r) });
         }
         let len = a.distance(b);
         let reach = len + r;
