@@ -63,6 +63,22 @@ def _generate(family: str, seed: int) -> list[apfplan.Scenario]:
     return [Scenario._from_core(c) for c in _core.generate(family, seed, 1)]
 
 
+def test_the_controller_stops_with_collision_where_the_plan_leaves_the_workspace() -> None:
+    from apfplan import _core
+    from apfplan.scenario import Scenario
+
+    # generated lattice 1/18: `paper` is pushed across the workspace bounds (no walls) at step 57
+    sc = Scenario._from_core(_core.generate("lattice", 1, 19)[18])
+    r = apfplan.plan(sc, planner="paper")
+    assert (r.status, r.steps, r.collision.obstacle if r.collision else None) == ("collision", 57, "workspace")
+    path, status = _loop(sc, "paper")
+    assert np.array_equal(path, r.path)
+    assert status == "collision"
+    c = apfplan.Controller(sc, planner="paper", known="world")
+    o = c.update((-1.0, float(sc.start[1])), t=0.0)
+    assert (o.status, o.velocity, o.clearance) == ("collision", (0.0, 0.0), -1.0 - sc.robot_radius)
+
+
 @pytest.mark.parametrize("limits", [(1.5, 90.0, 1.5, 90.0), (1.0, 30.0, 0.5, 20.0)])
 def test_a_diff_drive_robot_keeps_its_limits_every_cycle_and_reaches_fig3(limits: tuple[float, float, float, float]) -> None:
     sc = apfplan.load("paper-fig3").with_settings([

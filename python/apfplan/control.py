@@ -45,7 +45,11 @@ class ControlOutput:
     """One cycle's output: the world-frame ``velocity`` command (a unicycle's forward
     ``speed`` and ``yaw_rate`` beside it), the pose it reaches after one period (``next``,
     ``next_heading``), the point pulled toward (``target``: the virtual target while held),
-    the escape in charge and the clearance at the robot's position in the model."""
+    the escape in charge and the clearance at the robot's position in the model.
+
+    ``status`` is ``"collision"`` (and the command zero) when the robot overlaps an obstacle of
+    the model now or lies outside the known world's bounds, walls or not (where
+    :func:`apfplan.plan` ends the move that left the workspace as a collision)."""
 
     status: str
     velocity: tuple[float, float]
