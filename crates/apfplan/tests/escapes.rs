@@ -341,7 +341,7 @@ fn a_random_walk_hands_back_a_step_clear_of_the_obstacles() {
             for e in r.escapes.iter().filter(|e| e.kind == EscapeKind::RandomWalk) {
                 if let Some(k) = e.released_step.filter(|&k| k < r.steps) {
                     let room = sc.world.nearest_boundary(r.path[k], sc.radius, &[]).clearance;
-                    assert!(room >= problem.params.step, "{name}: walk from step {} released at {k} with clearance {room}", e.step);
+                    assert!(room > problem.params.step, "{name}: walk from step {} released at {k} with clearance {room}", e.step);
                     released += 1;
                 }
             }

@@ -1,9 +1,10 @@
 //! Random walks (Barraquand & Latombe's randomized potential field planner): from a stall,
 //! a walk of seeded random collision-free steps, longer each time the robot stalls again at
 //! the same place, after which the field takes over again — where the field's fixed step has
-//! room. A walk that ends (or cannot move) closer to an obstacle than a step goes on, at most
-//! as many steps again, until it is a step clear, backing out the way it came while no random
-//! step is free; so the field's first step cannot reach an obstacle that stands still. (Ended
+//! room. A walk that ends (or cannot move) within a step of an obstacle or the workspace
+//! bounds goes on, at most `walk_steps` more steps, until it is more than a step clear, backing
+//! out the way it came while no random step is free; so the field's first step cannot reach an
+//! obstacle that stands still. (Ended
 //! anywhere collision-free, a walk could stop in the wedge between two close circles, where
 //! the two repulsions are huge and nearly cancel, and the field's step along their sum
 //! entered one of them.)
@@ -79,7 +80,7 @@ impl Escape for RandomWalk {
     }
 
     fn step(&mut self, ctx: &Ctx) -> EscapeStep {
-        let room = |p: Vec2| ctx.world.nearest_boundary(p, ctx.radius, ctx.poses).clearance >= ctx.step;
+        let room = |p: Vec2| ctx.world.nearest_boundary(p, ctx.radius, ctx.poses).clearance > ctx.step;
         if self.remaining > 0 {
             self.remaining -= 1;
         } else if self.extra > 0 && !room(ctx.p) {
