@@ -254,7 +254,10 @@ class IrsimAdapter:
     that IR-SIM's arrival comes first, the repulsion to :data:`DEFAULT_OVERRIDES`). ``seed`` seeds IR-SIM's generator.
 
     The robot must be a ``diff`` robot with a circle shape and a goal; its ``behavior`` is
-    ignored (apfplan sends the commands)."""
+    ignored (apfplan sends the commands). The world's bounds are always known: a robot whose
+    disc leaves them gets a zero command and the status ``"collision"`` every cycle (as
+    :func:`apfplan.plan` ends a move that leaves the workspace), while the episode's
+    ``collided`` stays IR-SIM's own flag."""
 
     def __init__(
         self,
