@@ -4,10 +4,9 @@
 //! room. A walk that ends (or cannot move) within a step of an obstacle or the workspace
 //! bounds goes on, at most `walk_steps` more steps, until it is more than a step clear, backing
 //! out the way it came while no random step is free; so the field's first step cannot reach an
-//! obstacle that stands still. (Ended
-//! anywhere collision-free, a walk could stop in the wedge between two close circles, where
-//! the two repulsions are huge and nearly cancel, and the field's step along their sum
-//! entered one of them.)
+//! obstacle that stands still. (Ended anywhere collision-free, a walk could stop in the wedge
+//! between two close circles, where the two repulsions are huge and nearly cancel, and the
+//! field's step along their sum entered one of them.)
 
 use super::{Ctx, Escape, EscapeStep, Stall, Takeover};
 use crate::field::FieldTerms;
