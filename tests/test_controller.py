@@ -56,19 +56,16 @@ def test_the_controller_in_a_loop_is_plan_on_generated_scenes(seed: int, family:
     assert np.array_equal(path, r.path)
 
 
-def _generate(family: str, seed: int) -> list[apfplan.Scenario]:
+def _generate(family: str, seed: int, count: int = 1) -> list[apfplan.Scenario]:
     from apfplan import _core
     from apfplan.scenario import Scenario
 
-    return [Scenario._from_core(c) for c in _core.generate(family, seed, 1)]
+    return [Scenario._from_core(c) for c in _core.generate(family, seed, count)]
 
 
 def test_the_controller_stops_with_collision_where_the_plan_leaves_the_workspace() -> None:
-    from apfplan import _core
-    from apfplan.scenario import Scenario
-
     # generated lattice 1/18: `paper` is pushed across the workspace bounds (no walls) at step 57
-    sc = Scenario._from_core(_core.generate("lattice", 1, 19)[18])
+    sc = _generate("lattice", 1, 19)[18]
     r = apfplan.plan(sc, planner="paper")
     assert (r.status, r.steps, r.collision.obstacle if r.collision else None) == ("collision", 57, "workspace")
     path, status = _loop(sc, "paper")

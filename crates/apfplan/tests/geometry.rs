@@ -3,6 +3,9 @@
 use apfplan::geometry::*;
 use proptest::prelude::*;
 
+#[path = "../benches/common/xorshift.rs"]
+mod xorshift;
+
 fn square() -> Polygon {
     Polygon::new(vec![Vec2::new(0.0, 0.0), Vec2::new(2.0, 0.0), Vec2::new(2.0, 2.0), Vec2::new(0.0, 2.0)])
 }
@@ -193,13 +196,7 @@ fn the_lower_bound_never_exceeds_the_distance_on_a_vertex_ray() {
     let p = Vec2::new(-4.846793158836223, 73.09706668840074);
     assert!(rect.distance_lower_bound(p) <= rect.distance(p).0, "{} > {}", rect.distance_lower_bound(p), rect.distance(p).0);
     // Every vertex of random rectangles and stars, at distances from 10⁻³ to 10⁴ beyond it.
-    let mut x = 0x9e3779b97f4a7c15u64;
-    let mut u = move || {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        (x >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut u = xorshift::uniform(0x9e3779b97f4a7c15);
     for _ in 0..2000 {
         let c = Vec2::new(2000.0 * (u() - 0.5), 2000.0 * (u() - 0.5));
         let poly = Polygon::rectangle(c, [0.1 + 20.0 * u(), 0.1 + 20.0 * u()], 360.0 * u());

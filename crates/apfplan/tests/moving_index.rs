@@ -10,6 +10,9 @@ use apfplan::planner::Preset;
 use apfplan::world::{Candidates, MovingIndex, ObstacleMotion, Path, PoseCache, World, MIN_MOVING_INDEXED};
 use proptest::prelude::*;
 
+#[path = "../benches/common/xorshift.rs"]
+mod xorshift;
+
 fn v(x: f64, y: f64) -> Vec2 {
     Vec2::new(x, y)
 }
@@ -19,13 +22,7 @@ fn v(x: f64, y: f64) -> Vec2 {
 /// orbit, 2 waypoints, 3 a trajectory held at its ends, 4 a trajectory absent outside its
 /// samples, 5 linear and spinning.
 fn world(n: usize, kinds: &[u8], seed: u64) -> World {
-    let mut x = seed | 1;
-    let mut u = move || {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        (x >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut u = xorshift::uniform(seed | 1);
     let mut shapes = Vec::new();
     let mut motions = Vec::new();
     for k in 0..n {

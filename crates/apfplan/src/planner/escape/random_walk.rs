@@ -33,17 +33,17 @@ impl RandomWalker {
         for _ in 0..16 {
             let a = self.rng.random_range(0.0..2.0 * PI);
             let q = p + Vec2::new(a.cos(), a.sin()) * s;
-            if self.free(world, poses, r, p, q) {
+            if free(world, poses, r, p, q) {
                 return Some(q);
             }
         }
         None
     }
+}
 
-    /// Whether the move from `p` to `q` is collision-free for a robot of radius `r`.
-    fn free(&self, world: &World, poses: &[Pose], r: f64, p: Vec2, q: Vec2) -> bool {
-        world.nearest_boundary(q, r, poses).clearance > 0.0 && world.segment_clearance(p, q, r, poses) > 0.0
-    }
+/// Whether the move from `p` to `q` is collision-free for a robot of radius `r`.
+fn free(world: &World, poses: &[Pose], r: f64, p: Vec2, q: Vec2) -> bool {
+    world.nearest_boundary(q, r, poses).clearance > 0.0 && world.segment_clearance(p, q, r, poses) > 0.0
 }
 
 /// The random-walk escape: a walk of `steps · growth^level` steps from each stall.
@@ -79,10 +79,13 @@ impl Escape for RandomWalk {
     }
 
     fn step(&mut self, ctx: &Ctx) -> EscapeStep {
-        let room = |p: Vec2| ctx.world.nearest_boundary(p, ctx.radius, ctx.poses).clearance > ctx.step;
-        if self.remaining > 0 {
+        // More than a step clear of everything: the field's step cannot reach it.
+        let room = || ctx.world.nearest_boundary(ctx.p, ctx.radius, ctx.poses).clearance > ctx.step;
+        // The planned steps are taken; an extra step only where there is no room (known then).
+        let extra = self.remaining == 0;
+        if !extra {
             self.remaining -= 1;
-        } else if self.extra > 0 && !room(ctx.p) {
+        } else if self.extra > 0 && !room() {
             self.extra -= 1;
         } else {
             return EscapeStep::HandBack;
@@ -92,9 +95,9 @@ impl Escape for RandomWalk {
                 self.trail.push(ctx.p);
                 EscapeStep::Move(q)
             }
-            None if !room(ctx.p) => match self.trail.pop() {
+            None if extra || !room() => match self.trail.pop() {
                 // The way it came is free unless an obstacle moved into it.
-                Some(q) if self.walker.free(ctx.world, ctx.poses, ctx.radius, ctx.p, q) => EscapeStep::Move(q),
+                Some(q) if free(ctx.world, ctx.poses, ctx.radius, ctx.p, q) => EscapeStep::Move(q),
                 _ => EscapeStep::HandBack,
             },
             None => EscapeStep::HandBack,
