@@ -18,6 +18,12 @@ fn v(x: f64, y: f64) -> Vec2 {
 
 /// A random world of `n` obstacles in [0, 500]², clustered or uniform; `moving` of them move.
 fn random_world(seed: u64, n: usize, clustered: bool, moving: usize, walls: bool) -> World {
+    random_world_of(seed, n, clustered, moving, walls, false)
+}
+
+/// [`random_world`] with half of its shapes circles, or (`mostly_circles`) 70 % (then the
+/// spatial index keeps the circles beside its entries, and the field reads them there).
+fn random_world_of(seed: u64, n: usize, clustered: bool, moving: usize, walls: bool, mostly_circles: bool) -> World {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let centres: Vec<Vec2> = (0..4).map(|_| v(rng.random_range(50.0..450.0), rng.random_range(50.0..450.0))).collect();
     let mut obstacles = Vec::with_capacity(n);
@@ -28,7 +34,11 @@ fn random_world(seed: u64, n: usize, clustered: bool, moving: usize, walls: bool
         } else {
             v(rng.random_range(0.0..500.0), rng.random_range(0.0..500.0))
         };
-        let shape = match rng.random_range(0..10) {
+        let kind = match rng.random_range(0..10) {
+            5 | 6 if mostly_circles => 0,
+            k => k,
+        };
+        let shape = match kind {
             0..=4 => Shape::Circle(Circle { center: c, radius: rng.random_range(0.1..5.0) }),
             5 | 6 => Shape::Polygon(Box::new(Polygon::rectangle(c, [rng.random_range(0.2..12.0), rng.random_range(0.2..12.0)], rng.random_range(0.0..180.0)))),
             7 => {
@@ -101,8 +111,9 @@ proptest! {
     fn indexed_queries_equal_the_plain_loops(
         seed in any::<u64>(), n in MIN_INDEXED..400usize, clustered in any::<bool>(), walls in any::<bool>(),
         influence in prop_oneof![0.5f64..5.0, 5.0f64..40.0, Just(400.0)], khatib in any::<bool>(), radius in 0.0f64..2.0,
+        mostly_circles in any::<bool>(),
     ) {
-        let w = random_world(seed, n, clustered, 0, walls);
+        let w = random_world_of(seed, n, clustered, 0, walls, mostly_circles);
         prop_assert!(w.spatial_index().is_some());
         let plain = w.clone().unindexed();
         prop_assert!(plain.spatial_index().is_none());
@@ -143,8 +154,9 @@ proptest! {
     fn indexed_queries_equal_the_plain_loops_among_moving_obstacles(
         seed in any::<u64>(), n in MIN_INDEXED + 20..300usize, clustered in any::<bool>(), walls in any::<bool>(),
         moving in 1usize..20, influence in 1.0f64..30.0, kappa in prop_oneof![Just(0.0f64), 0.1f64..2.0], t in 0.0f64..40.0,
+        mostly_circles in any::<bool>(),
     ) {
-        let w = random_world(seed, n, clustered, moving, walls);
+        let w = random_world_of(seed, n, clustered, moving, walls, mostly_circles);
         prop_assert!(w.is_dynamic() && w.spatial_index().is_some());
         let plain = w.clone().unindexed();
         let fp = params(influence, kappa, false);
@@ -227,8 +239,14 @@ fn box_candidates_hold_the_r_tree_set() {
 #[test]
 fn the_batch_field_is_the_field_point_by_point() {
     let terms = FieldTerms::with_target(VirtualTarget { point: v(300.0, 120.0), gain: 2.0 });
-    for (n, moving, walls, t) in [(BATCH_PREFETCH_MIN + 100, 0, false, 0.0), (BATCH_PREFETCH_MIN + 7, 40, true, 3.5), (300, 5, true, 1.0)] {
-        let w = random_world(n as u64, n, false, moving, walls);
+    for (n, moving, walls, t, mostly_circles) in [
+        (BATCH_PREFETCH_MIN + 100, 0, false, 0.0, true),
+        (BATCH_PREFETCH_MIN + 50, 0, false, 0.0, false),
+        (2000, 0, false, 0.0, false),
+        (BATCH_PREFETCH_MIN + 7, 40, true, 3.5, true),
+        (300, 5, true, 1.0, false),
+    ] {
+        let w = random_world_of(n as u64, n, false, moving, walls, mostly_circles);
         let fp = params(12.0, 0.0, false);
         let goal = v(480.0, 470.0);
         let pts = points(&w, 7, 3000);
@@ -238,18 +256,29 @@ fn the_batch_field_is_the_field_point_by_point() {
             pts.iter().enumerate().map(|(k, &p)| (k, bits(&evaluate_field_at(&fp, &w, &mut PoseCache::at(&w, t), t, 0.5, goal, p, &terms)))).collect();
         assert_eq!(got, want, "{n} obstacles, {moving} moving");
         // The prefetch stages never panic, and the obstacles listed for a box (no ring) hold
-        // every binned candidate of the box: boxes inside, across and far outside the grid,
-        // inverted, not finite.
+        // every binned candidate of the box whose shape the grid does not keep beside its
+        // entry (a circle's, when the world is mostly circles): boxes inside, across and far
+        // outside the grid, inverted, not finite.
         if let Some(ix) = w.spatial_index().filter(|ix| ix.bins_statics()) {
-            let mut c = apfplan::world::Candidates::default();
+            let mut c = apfplan::world::Candidates::<u64>::default();
+            let mut kept_circles = 0;
             for &p in pts.iter().take(300) {
                 for (lo, hi) in [(p - v(12.5, 12.5), p + v(12.5, 12.5)), (p, p - v(1.0, 1.0)), (v(f64::NAN, 0.0), p), (v(-1e300, -1e300), v(1e300, 1e300))] {
                     ix.prefetch_rows(lo, hi, 1);
                     ix.prefetch_lists(lo, hi, 1);
                     let mut listed = Vec::new();
                     ix.listed(lo, hi, 0, |i| listed.push(i));
-                    if let (Some(cands), true) = (ix.box_candidates(lo, hi, &mut c), lo.x <= hi.x && lo.y <= hi.y && (hi - lo).norm() < 100.0) {
-                        let large: Vec<u32> = cands.iter().copied().filter(|i| !listed.contains(i)).collect();
+                    if let (Some(cands), true) = (ix.box_listed(lo, hi, &mut c), lo.x <= hi.x && lo.y <= hi.y && (hi - lo).norm() < 100.0) {
+                        // A kept circle is the obstacle's own, bit for bit.
+                        for &e in cands {
+                            if let Some(circle) = ix.item_circle(apfplan::world::candidate_entry(e)) {
+                                assert_eq!(Shape::Circle(circle), w.obstacles[(e >> 32) as usize], "{n} obstacles: entry {e:#x}'s circle");
+                                kept_circles += 1;
+                            }
+                        }
+                        let unkept: Vec<u32> =
+                            cands.iter().filter(|&&e| ix.item_circle(apfplan::world::candidate_entry(e)).is_none()).map(|&e| (e >> 32) as u32).collect();
+                        let large: Vec<u32> = unkept.into_iter().filter(|i| !listed.contains(i)).collect();
                         // What is not listed is a large obstacle (in no cell): a candidate of every box.
                         let mut far = apfplan::world::Candidates::default();
                         let elsewhere = ix.box_candidates(v(-40.0, -40.0), v(-39.0, -39.0), &mut far).unwrap_or(&[]);
@@ -257,6 +286,12 @@ fn the_batch_field_is_the_field_point_by_point() {
                     }
                 }
             }
+            // Kept when at least half of the static obstacles are circles.
+            let statics = (0..n).filter(|&i| w.motion(i).is_none());
+            let (circles, total) = statics.fold((0, 0), |(c, t), i| (c + matches!(w.obstacles[i], Shape::Circle(_)) as usize, t + 1));
+            assert_eq!(ix.keeps_circles(), 2 * circles >= total, "{n} obstacles, {circles} of {total} static ones circles");
+            assert!(ix.keeps_circles() || !mostly_circles, "{n} obstacles, {circles} of {total} static ones circles");
+            assert_eq!(kept_circles > 0, ix.keeps_circles(), "{n} obstacles: circles kept {kept_circles} times");
         }
     }
 }

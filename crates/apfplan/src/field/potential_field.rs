@@ -2,8 +2,10 @@
 //! attraction, virtual obstacles) and its analytic gradient; the force is F = −∇U.
 
 use super::{AttractiveParams, GoalFactor, RepulsiveParams, VirtualObstacle, VirtualTarget};
-use crate::geometry::Vec2;
-use crate::world::{item_box_distance, prefetch, Candidates, ItemBox, NearList, ObstacleMotion, PoseCache, SpatialIndex, World, MIN_MOVING_INDEXED};
+use crate::geometry::{Shape, Vec2};
+use crate::world::{
+    candidate_entry, item_box_distance, prefetch, Candidate, Candidates, ItemBox, NearList, ObstacleMotion, PoseCache, SpatialIndex, World, MIN_MOVING_INDEXED,
+};
 
 /// The parameters that define a field (everything but the world and the goal).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -108,7 +110,8 @@ pub const BATCH_PREFETCH_MIN: usize = 1 << 15;
 
 /// [`evaluate_field_at`] at each of `points`, in order (`out(k, sample)` for the k-th): the
 /// same samples bit for bit. In a world of at least [`BATCH_PREFETCH_MIN`] obstacles with a
-/// spatial index, the index rows, cell lists and static obstacles near the points a few
+/// spatial index, the index rows, cell lists (and the circles kept beside them) and static
+/// obstacles (those whose shape the lists do not keep) near the points a few
 /// ahead are prefetched while the current one is evaluated (the cells within reach of the
 /// influence and one ring beyond, where the exact clearance's search goes first), so points
 /// at unrelated places of a world larger than the caches overlap their cache misses instead
@@ -136,7 +139,9 @@ pub fn evaluate_field_batch(
             if let Some((lo, hi)) = boxed(k + 2) {
                 ix.prefetch_lists(lo, hi, 1);
             }
-            if let Some((lo, hi)) = boxed(k + 1) {
+            // (A grid that keeps its circles beside the entries had them loaded by stage 2; the
+            // few other shapes of such a world are not worth a pass over the entries.)
+            if let Some((lo, hi)) = boxed(k + 1).filter(|_| !ix.keeps_circles()) {
                 ix.listed(lo, hi, 1, |i| prefetch(&world.obstacles[i as usize]));
             }
         }
@@ -207,7 +212,7 @@ fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64
             match moving {
                 // Few static obstacles and the moving ones not binned: the plain loop.
                 None if !ix.bins_statics() => None,
-                moving => ix.box_candidates(lo, hi, cands.insert(Candidates::default())).map(|c| (ix, c, moving, (lo, hi))),
+                moving => ix.box_listed(lo, hi, cands.insert(Candidates::default())).map(|c| (ix, c, moving, (lo, hi))),
             }
         }
         _ => None,
@@ -232,7 +237,8 @@ fn obstacle_terms(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64
     }
 }
 
-/// [`obstacle_terms`] through the spatial index: its static candidates merged with the
+/// [`obstacle_terms`] through the spatial index: its static candidates (with the entries that
+/// listed them: a circle's term from the copy beside its entry) merged with the
 /// moving ones (`binned`: those of the pose cache's window near p; `None`: every moving
 /// one), in index order, then the nearest ones beyond; `[lo, hi]` is the query box they were
 /// asked for. Inlined, as everything that takes the
@@ -246,19 +252,23 @@ fn indexed_terms(
     poses: &mut PoseCache,
     time: f64,
     ix: &SpatialIndex,
-    statics: &[u32],
+    statics: &[u64],
     binned: Option<&[u32]>,
     (lo, hi): (Vec2, Vec2),
 ) {
     let reach = sum.influence + sum.radius;
     let moving = binned.unwrap_or(ix.moving());
     let mut m = 0;
-    for &s in statics {
+    for &c in statics {
+        let s = c.id();
         while m < moving.len() && moving[m] < s {
             obstacle_term::<true>(sum, world, poses, time, moving[m] as usize);
             m += 1;
         }
-        obstacle_term::<false>(sum, world, poses, time, s as usize);
+        match ix.item_circle(candidate_entry(c)) {
+            Some(circle) => static_term(sum, &Shape::Circle(circle), s as usize),
+            None => obstacle_term::<false>(sum, world, poses, time, s as usize),
+        }
     }
     for &i in &moving[m..] {
         obstacle_term::<true>(sum, world, poses, time, i as usize);
@@ -289,23 +299,29 @@ fn indexed_terms(
 /// the motion lookups are compiled out — the same arithmetic as their `None` arms.
 #[inline(always)]
 fn obstacle_term<const MAY_MOVE: bool>(sum: &mut Sum, world: &World, poses: &mut PoseCache, time: f64, i: usize) {
-    let (p, radius, d0) = (sum.p, sum.radius, sum.influence);
     if !MAY_MOVE {
-        let lb = world.obstacles[i].distance_lower_bound(p) - radius;
-        if lb > d0 && lb >= sum.clearance {
-            return;
-        }
-        let (d, q) = world.obstacles[i].distance(p);
-        let rho = d - radius;
-        sum.clearance(rho, Some(i));
-        let dir = (p - q).normalized();
-        sum.add(rho, if d < 0.0 { -dir } else { dir }, 1.0);
-        return;
+        return static_term(sum, &world.obstacles[i], i);
     }
     match world.motion(i) {
         None => obstacle_term::<false>(sum, world, poses, time, i),
         Some(m) => moving_term(sum, world, poses, time, i, m),
     }
+}
+
+/// Static obstacle `i`'s term, its shape in hand (the world's, or the copy the spatial index
+/// keeps beside a cell's entry: the same values, the same arithmetic).
+#[inline(always)]
+fn static_term(sum: &mut Sum, shape: &Shape, i: usize) {
+    let (p, radius, d0) = (sum.p, sum.radius, sum.influence);
+    let lb = shape.distance_lower_bound(p) - radius;
+    if lb > d0 && lb >= sum.clearance {
+        return;
+    }
+    let (d, q) = shape.distance(p);
+    let rho = d - radius;
+    sum.clearance(rho, Some(i));
+    let dir = (p - q).normalized();
+    sum.add(rho, if d < 0.0 { -dir } else { dir }, 1.0);
 }
 
 /// A moving obstacle's term, its motion `m` in hand (as [`obstacle_term`]: skipped when its
@@ -372,10 +388,18 @@ fn nearest_beyond(sum: &mut Sum, world: &World, ix: &SpatialIndex, reach: f64) {
     let wall = wall_clearance(world, p, radius);
     let lo = p - Vec2::new(reach, reach);
     let hi = p + Vec2::new(reach, reach);
-    ix.expand(lo, hi, true, clearance.min(wall) + radius - reach, |i| {
+    ix.expand_listed(lo, hi, true, clearance.min(wall) + radius - reach, |i, circle| {
         let i = i as usize;
-        if world.obstacles[i].distance_lower_bound(p) - radius <= clearance {
-            let rho = world.obstacles[i].distance(p).0 - radius;
+        let copy;
+        let shape = match circle {
+            Some(c) => {
+                copy = Shape::Circle(c);
+                &copy
+            }
+            None => &world.obstacles[i],
+        };
+        if shape.distance_lower_bound(p) - radius <= clearance {
+            let rho = shape.distance(p).0 - radius;
             if rho < clearance || (rho == clearance && nearest.is_some_and(|j| i < j)) {
                 clearance = rho;
                 nearest = Some(i);

@@ -1,6 +1,7 @@
 //! The world a robot plans in: rectangular workspace bounds, optional boundary walls, the
 //! obstacles, some of which may move, and optionally a static occupancy-grid map.
 
+mod huge_pages;
 mod motion;
 mod moving_index;
 mod point_cloud;
@@ -17,7 +18,9 @@ pub use point_cloud::PointCloud;
 pub use pose_cache::{NearList, PoseCache};
 pub use queries::{LeastClearance, Nearest};
 pub use raycast::{ray_shape, MAP_EPSILON, MAP_MARCHES};
-pub use spatial_index::{item_box_distance, prefetch, Candidates, ItemBox, SpatialIndex, MAX_CELLS_PER_OBSTACLE, MIN_INDEXED, PREFETCH_MAX_CELLS};
+pub use spatial_index::{
+    candidate_entry, item_box_distance, prefetch, Candidate, Candidates, ItemBox, SpatialIndex, MAX_CELLS_PER_OBSTACLE, MIN_INDEXED, PREFETCH_MAX_CELLS,
+};
 pub use swept::{MAX_EVALUATIONS, TOLERANCE};
 
 use crate::geometry::{Shape, Vec2};

@@ -25,8 +25,9 @@
 //! half-size from every point in it (its box is binned with a margin larger than the
 //! rounding of the distance functions), so skipping it changes no result.
 
+use super::huge_pages::vec_with_capacity;
 use super::World;
-use crate::geometry::Vec2;
+use crate::geometry::{Circle, Shape, Vec2};
 
 /// Fewest static obstacles for which a world builds the index (below, queries loop).
 pub const MIN_INDEXED: usize = 32;
@@ -49,6 +50,19 @@ pub fn prefetch<T>(p: *const T) {
     }
     #[cfg(not(target_arch = "x86_64"))]
     let _ = p;
+}
+
+/// A hint for every cache line of `v[r]` (`r` within `v`, not empty).
+#[inline(always)]
+fn prefetch_lines<T>(v: &[T], r: std::ops::Range<usize>) {
+    let (base, size) = (v.as_ptr().cast::<u8>(), std::mem::size_of::<T>());
+    // The addresses of the first and the last byte; the lines from the first's to the last's.
+    let (a, b) = (base as usize + r.start * size, base as usize + r.end * size - 1);
+    let mut line = a & !63;
+    while line <= b {
+        prefetch(base.wrapping_add(line.wrapping_sub(base as usize)));
+        line += 64;
+    }
 }
 
 /// The grid.
@@ -78,6 +92,14 @@ pub struct SpatialIndex {
     /// obstacle's box, grown by twice the margin and rounded outward to `f32`, side by side
     /// with the entries, so that a search can rule an entry out without reading its obstacle.
     item_boxes: Vec<ItemBox>,
+    /// Per entry of `items` (the static obstacles' index, [`SpatialIndex::build`], when at
+    /// least half of them are circles; empty otherwise and in a moving window's grid): its
+    /// obstacle's circle as `[centre.x, centre.y, radius]`, radius NaN for any other shape,
+    /// side by side with the entries (24 bytes an entry). A circle's term is read from
+    /// the cell's own memory instead of the obstacle's: in a world beyond the caches, its
+    /// shape is one cache miss (and often a page walk) per candidate, while a cell's entries
+    /// and circles are a few consecutive lines ([`SpatialIndex::box_listed`]).
+    item_circles: Vec<[f64; 3]>,
 }
 
 /// An entry's box as `[lo.x, lo.y, hi.x, hi.y]`.
@@ -105,25 +127,53 @@ pub fn item_box_distance(b: &ItemBox, p: Vec2) -> f64 {
     (dx * dx + dy * dy).sqrt()
 }
 
-/// Candidate obstacle indices: a short inline buffer that spills to the heap.
-pub struct Candidates {
-    inline: [u32; 64],
-    len: usize,
-    heap: Vec<u32>,
+/// What a candidate buffer holds: an obstacle index (`u32`), or an obstacle index and the
+/// entry of `items` that listed it (`u64`: `id << 32 | entry`, so that the order is by
+/// obstacle; [`SpatialIndex::box_listed`]).
+pub trait Candidate: Copy + Ord + Default {
+    /// The obstacle index.
+    fn id(self) -> u32;
 }
 
-impl Default for Candidates {
-    fn default() -> Self {
-        Candidates { inline: [0; 64], len: 0, heap: Vec::new() }
+impl Candidate for u32 {
+    #[inline(always)]
+    fn id(self) -> u32 {
+        self
     }
 }
 
-impl Candidates {
+impl Candidate for u64 {
+    #[inline(always)]
+    fn id(self) -> u32 {
+        (self >> 32) as u32
+    }
+}
+
+/// The entry of a `u64` candidate ([`SpatialIndex::box_listed`]; `u32::MAX`: a large
+/// obstacle, listed in no cell).
+#[inline(always)]
+pub fn candidate_entry(c: u64) -> u32 {
+    c as u32
+}
+
+/// Candidate obstacle indices: a short inline buffer that spills to the heap.
+pub struct Candidates<T: Candidate = u32> {
+    inline: [T; 64],
+    len: usize,
+    heap: Vec<T>,
+}
+
+impl<T: Candidate> Default for Candidates<T> {
+    fn default() -> Self {
+        Candidates { inline: [T::default(); 64], len: 0, heap: Vec::new() }
+    }
+}
+
+impl<T: Candidate> Candidates<T> {
     /// `ids` (increasing, each once) as the candidates, replacing any.
     #[inline]
-    pub(crate) fn set_sorted(&mut self, ids: impl Iterator<Item = u32>) -> &[u32] {
-        self.len = 0;
-        self.heap.clear();
+    pub(crate) fn set_sorted(&mut self, ids: impl Iterator<Item = T>) -> &[T] {
+        self.clear();
         for i in ids {
             self.push(i);
         }
@@ -131,7 +181,13 @@ impl Candidates {
     }
 
     #[inline]
-    fn push(&mut self, i: u32) {
+    fn clear(&mut self) {
+        self.len = 0;
+        self.heap.clear();
+    }
+
+    #[inline]
+    fn push(&mut self, i: T) {
         if self.len < self.inline.len() {
             self.inline[self.len] = i;
             self.len += 1;
@@ -143,9 +199,10 @@ impl Candidates {
         }
     }
 
-    /// The indices, increasing, each once (after [`SpatialIndex::box_candidates`]).
+    /// The candidates by increasing obstacle, each obstacle once (after
+    /// [`SpatialIndex::box_candidates`] or [`SpatialIndex::box_listed`]).
     #[inline]
-    pub fn as_slice(&self) -> &[u32] {
+    pub fn as_slice(&self) -> &[T] {
         if self.heap.is_empty() {
             &self.inline[..self.len]
         } else {
@@ -166,7 +223,7 @@ impl Candidates {
             }
             let mut w = 0;
             for r in 0..self.len {
-                if w == 0 || self.inline[w - 1] != self.inline[r] {
+                if w == 0 || self.inline[w - 1].id() != self.inline[r].id() {
                     self.inline[w] = self.inline[r];
                     w += 1;
                 }
@@ -174,7 +231,7 @@ impl Candidates {
             self.len = w;
         } else {
             self.heap.sort_unstable();
-            self.heap.dedup();
+            self.heap.dedup_by_key(|c| c.id());
         }
     }
 }
@@ -255,7 +312,7 @@ fn bin_counted(ranges: &Ranges, ids: &[usize], nx: i64, ncells: usize) -> (Vec<u
             }
         }
     }
-    let mut starts = Vec::with_capacity(ncells + 1);
+    let mut starts = vec_with_capacity(ncells + 1);
     let mut acc = 0u32;
     for c in &counts[..ncells] {
         starts.push(acc);
@@ -263,7 +320,8 @@ fn bin_counted(ranges: &Ranges, ids: &[usize], nx: i64, ncells: usize) -> (Vec<u
     }
     starts.push(acc);
     let mut fill = starts.clone();
-    let mut items = vec![0u32; acc as usize];
+    let mut items = vec_with_capacity(acc as usize);
+    items.resize(acc as usize, 0u32);
     for (k, r) in ranges.iter().enumerate() {
         if let Some((x0, x1, y0, y1)) = *r {
             for y in y0..=y1 {
@@ -316,7 +374,7 @@ fn bin_sorted(ranges: &Ranges, ids: &[usize], nx: i64, ncells: usize, total: usi
         std::mem::swap(&mut pairs, &mut sorted);
         shift += BITS;
     }
-    let mut starts = Vec::with_capacity(ncells + 1);
+    let mut starts = vec_with_capacity(ncells + 1);
     let mut j = 0;
     for c in 0..ncells as u64 {
         starts.push(j as u32);
@@ -325,7 +383,9 @@ fn bin_sorted(ranges: &Ranges, ids: &[usize], nx: i64, ncells: usize, total: usi
         }
     }
     starts.push(total as u32);
-    (starts, pairs.iter().map(|&p| p as u32).collect())
+    let mut items = vec_with_capacity(total);
+    items.extend(pairs.iter().map(|&p| p as u32));
+    (starts, items)
 }
 
 impl SpatialIndex {
@@ -338,6 +398,14 @@ impl SpatialIndex {
         ix.moving = (0..n).filter(|&i| world.motion(i).is_some()).map(|i| i as u32).collect();
         ix.built_for = (n, world.motions.len());
         ix.bins_statics = statics.len() >= MIN_INDEXED;
+        let circles = statics.iter().filter(|&&i| matches!(world.obstacles[i], Shape::Circle(_))).count();
+        if ix.bins_statics && 2 * circles >= statics.len() {
+            ix.item_circles = vec_with_capacity(ix.items.len());
+            ix.item_circles.extend(ix.items.iter().map(|&i| match &world.obstacles[i as usize] {
+                Shape::Circle(c) => [c.center.x, c.center.y, c.radius],
+                Shape::Polygon(_) => [f64::NAN; 3],
+            }));
+        }
         ix
     }
 
@@ -373,6 +441,7 @@ impl SpatialIndex {
             built_for: (0, 0),
             bins_statics: true,
             item_boxes: Vec::new(),
+            item_circles: Vec::new(),
         };
         ix.bin(boxes, ids);
         if !unbounded.is_empty() {
@@ -428,6 +497,13 @@ impl SpatialIndex {
         self.bins_statics
     }
 
+    /// Whether the entries keep their circles beside them ([`SpatialIndex::item_circle`]: a
+    /// static index of mostly circles).
+    #[inline]
+    pub fn keeps_circles(&self) -> bool {
+        !self.item_circles.is_empty()
+    }
+
     /// The rounding margin: distances within it of a bound count as within the bound.
     #[inline]
     pub fn margin(&self) -> f64 {
@@ -444,6 +520,7 @@ impl SpatialIndex {
     pub fn heap_bytes(&self) -> usize {
         4 * (self.starts.capacity() + self.items.capacity() + self.large.capacity() + self.moving.capacity())
             + std::mem::size_of::<ItemBox>() * self.item_boxes.capacity()
+            + std::mem::size_of::<[f64; 3]>() * self.item_circles.capacity()
     }
 
     /// Keep each entry's box beside it (for [`SpatialIndex::expand_boxed`]): `boxes[k]` is
@@ -495,13 +572,23 @@ impl SpatialIndex {
         self.starts[row + x0 as usize] as usize..self.starts[row + x1 as usize + 1] as usize
     }
 
-    /// Cell `(x, y)`'s entries and their boxes (if kept), to `visit`. Always inlined: as a
-    /// call, the ring search's loop costs 12 % more in the static nearest search.
+    /// Cell `(x, y)`'s entries and where they start in `items`, to `visit`. Always inlined: as
+    /// a call, the ring search's loop costs 12 % more in the static nearest search.
     #[inline(always)]
-    fn visit_cell<const BOXED: bool>(&self, x: i64, y: i64, visit: &mut impl FnMut(&[u32], Option<&[ItemBox]>)) {
+    fn visit_cell(&self, x: i64, y: i64, visit: &mut impl FnMut(&[u32], Option<usize>)) {
         let c = (x + y * self.nx) as usize;
         let r = self.starts[c] as usize..self.starts[c + 1] as usize;
-        visit(&self.items[r.clone()], if BOXED { self.item_boxes.get(r) } else { None });
+        visit(&self.items[r.clone()], Some(r.start));
+    }
+
+    /// Entry `entry`'s circle ([`SpatialIndex::box_listed`]): `None` for another shape, a
+    /// large obstacle (`u32::MAX`) or a grid that keeps no circles (then read the obstacle).
+    #[inline(always)]
+    pub fn item_circle(&self, entry: u32) -> Option<Circle> {
+        match self.item_circles.get(entry as usize) {
+            Some(&[x, y, r]) if !r.is_nan() => Some(Circle { center: Vec2::new(x, y), radius: r }),
+            _ => None,
+        }
     }
 
     #[inline]
@@ -554,23 +641,36 @@ impl SpatialIndex {
     /// `margin` outside it. `None` when the box spans more than a quarter of the grid's
     /// cells: loop over every obstacle instead.
     pub fn box_candidates<'a>(&self, lo: Vec2, hi: Vec2, out: &'a mut Candidates) -> Option<&'a [u32]> {
-        out.len = 0;
-        out.heap.clear();
+        self.gather(lo, hi, out, |i, _| i)
+    }
+
+    /// [`SpatialIndex::box_candidates`] with the entry of `items` that listed each (one of
+    /// them, for an obstacle in several cells): `id << 32 | entry` (entry `u32::MAX` for a
+    /// large obstacle; [`candidate_entry`], [`SpatialIndex::item_circle`]), by increasing
+    /// obstacle, each once.
+    pub fn box_listed<'a>(&self, lo: Vec2, hi: Vec2, out: &'a mut Candidates<u64>) -> Option<&'a [u64]> {
+        self.gather(lo, hi, out, |i, entry| (i as u64) << 32 | entry as u64)
+    }
+
+    /// The box queries' gathering: `make(obstacle, entry)` for every entry of the cells
+    /// meeting the box and every large obstacle (entry `u32::MAX`), sorted, each obstacle once.
+    #[inline(always)]
+    fn gather<'a, T: Candidate>(&self, lo: Vec2, hi: Vec2, out: &'a mut Candidates<T>, make: impl Fn(u32, u32) -> T) -> Option<&'a [T]> {
+        out.clear();
         let block @ (x0, x1, y0, y1) = self.cell_block(lo, hi, 0);
         if x0 <= x1 && y0 <= y1 {
             if self.spans_quarter(block) {
                 return None;
             }
             for y in y0..=y1 {
-                for x in x0..=x1 {
-                    for &i in self.cell_items(x, y) {
-                        out.push(i);
-                    }
+                let r = self.row_entries(y, x0, x1);
+                for (k, &i) in self.items[r.clone()].iter().enumerate() {
+                    out.push(make(i, (r.start + k) as u32));
                 }
             }
         }
         for &i in &self.large {
-            out.push(i);
+            out.push(make(i, u32::MAX));
         }
         out.sort_dedup();
         Some(out.as_slice())
@@ -584,7 +684,7 @@ impl SpatialIndex {
     /// `cutoff` is the cutoff before the first visit.
     pub fn expand(&self, lo: Vec2, hi: Vec2, skip_box: bool, cutoff: f64, mut visit: impl FnMut(u32) -> f64) {
         let cutoff = std::cell::Cell::new(cutoff);
-        self.rings::<false>(
+        self.rings(
             lo,
             hi,
             skip_box,
@@ -604,11 +704,11 @@ impl SpatialIndex {
     /// `None` for a large obstacle or when no boxes were kept): `visit(i, box)`.
     pub fn expand_boxed(&self, lo: Vec2, hi: Vec2, skip_box: bool, cutoff: f64, mut visit: impl FnMut(u32, Option<&ItemBox>) -> f64) {
         let cutoff = std::cell::Cell::new(cutoff);
-        self.rings::<true>(
+        self.rings(
             lo,
             hi,
             skip_box,
-            |items, boxes| match boxes {
+            |items, start| match start.and_then(|s| self.item_boxes.get(s..s + items.len())) {
                 Some(boxes) => items.iter().zip(boxes).for_each(|(&i, b)| cutoff.set(visit(i, Some(b)))),
                 None => items.iter().for_each(|&i| cutoff.set(visit(i, None))),
             },
@@ -616,21 +716,32 @@ impl SpatialIndex {
         );
     }
 
-    /// The ring search behind [`SpatialIndex::expand`] and [`SpatialIndex::expand_boxed`], its
-    /// rule to stop apart: visit the grid's obstacles (with their boxes, when `BOXED` and
-    /// kept) ring of cells by ring of cells outward from the box `[lo, hi]` (the
+    /// [`SpatialIndex::expand`] with each entry's circle ([`SpatialIndex::item_circle`]; `None`
+    /// for another shape or a large obstacle): `visit(i, circle)`.
+    pub fn expand_listed(&self, lo: Vec2, hi: Vec2, skip_box: bool, cutoff: f64, mut visit: impl FnMut(u32, Option<Circle>) -> f64) {
+        let cutoff = std::cell::Cell::new(cutoff);
+        self.rings(
+            lo,
+            hi,
+            skip_box,
+            #[inline(always)]
+            |items, start| {
+                for (k, &i) in items.iter().enumerate() {
+                    cutoff.set(visit(i, start.and_then(|s| self.item_circle((s + k) as u32))));
+                }
+            },
+            |seen_lo, seen_hi| self.unseen_beyond(lo, hi, seen_lo, seen_hi) > cutoff.get(),
+        );
+    }
+
+    /// The ring search behind [`SpatialIndex::expand`] and its variants, its rule to stop
+    /// apart: visit the grid's obstacles (each cell's entries with where they start in
+    /// `items`; the large ones with `None`) ring of cells by ring of cells outward from the box `[lo, hi]` (the
     /// large ones first, unless `skip_box`, which also skips the cells meeting the box), and
     /// after each ring ask `done(seen_lo, seen_hi)`, the block of cells seen so far (every
     /// obstacle not visited lies outside it, farther than the margin); stops when it says so
     /// or the whole grid is seen. An obstacle may be visited more than once.
-    fn rings<const BOXED: bool>(
-        &self,
-        lo: Vec2,
-        hi: Vec2,
-        skip_box: bool,
-        mut visit: impl FnMut(&[u32], Option<&[ItemBox]>),
-        mut done: impl FnMut(Vec2, Vec2) -> bool,
-    ) {
+    fn rings(&self, lo: Vec2, hi: Vec2, skip_box: bool, mut visit: impl FnMut(&[u32], Option<usize>), mut done: impl FnMut(Vec2, Vec2) -> bool) {
         if !skip_box {
             visit(&self.large, None);
         }
@@ -644,7 +755,7 @@ impl SpatialIndex {
             // The cells of ring k (Chebyshev distance k from the box's cells), within the grid.
             let (rx0, rx1, ry0, ry1) = (bx0 - k, bx1 + k, by0 - k, by1 + k);
             let (cx0, cx1) = (rx0.max(0), rx1.min(gx));
-            let mut ring = |x: i64, y: i64| self.visit_cell::<BOXED>(x, y, &mut visit);
+            let mut ring = |x: i64, y: i64| self.visit_cell(x, y, &mut visit);
             if k == 0 {
                 for y in ry0.max(0)..=ry1.min(gy) {
                     for x in cx0..=cx1 {
@@ -685,6 +796,7 @@ impl SpatialIndex {
     /// its cells' entries in `starts` begin and end (`items[starts[b]..starts[e]]` is what the
     /// row's cells list). Nothing when that block misses the grid or has more than
     /// [`PREFETCH_MAX_CELLS`] cells.
+    #[inline(always)]
     fn block_rows(&self, lo: Vec2, hi: Vec2, grow: i64) -> impl Iterator<Item = (usize, usize)> + '_ {
         let (x0, x1, y0, y1) = self.cell_block(lo, hi, grow.clamp(0, 16));
         let rows = if x0 <= x1 && y0 <= y1 && (x1 - x0 + 1) * (y1 - y0 + 1) <= PREFETCH_MAX_CELLS { y0..y1 + 1 } else { 0..0 };
@@ -712,25 +824,33 @@ impl SpatialIndex {
     }
 
     /// Prefetch, stage 2 of 3 (after [`SpatialIndex::prefetch_rows`] for the same block): hint
-    /// the processor to load those cells' lists.
+    /// the processor to load those cells' lists and the circles kept beside them.
     #[inline]
     pub fn prefetch_lists(&self, lo: Vec2, hi: Vec2, grow: i64) {
         for row in self.block_rows(lo, hi, grow) {
             let r = self.row_items(row);
-            // One hint per cache line of the row's lists (16 entries of 4 bytes).
-            for k in r.clone().step_by(16).chain((!r.is_empty()).then(|| r.end - 1)) {
-                prefetch(&self.items[k]);
+            if r.is_empty() {
+                continue;
+            }
+            prefetch_lines(&self.items, r.clone());
+            if !self.item_circles.is_empty() {
+                prefetch_lines(&self.item_circles, r);
             }
         }
     }
 
     /// Prefetch, stage 3 of 3 (after [`SpatialIndex::prefetch_lists`] for the same block):
-    /// every obstacle those cells list, for the caller to hint (an obstacle in several cells
+    /// every obstacle those cells list whose shape is not kept beside its entry (a circle's
+    /// is, [`SpatialIndex::item_circle`]), for the caller to hint (an obstacle in several cells
     /// comes once per cell; the large ones, in no cell, are not listed).
     #[inline]
     pub fn listed(&self, lo: Vec2, hi: Vec2, grow: i64, mut visit: impl FnMut(u32)) {
         for row in self.block_rows(lo, hi, grow) {
-            self.items[self.row_items(row)].iter().for_each(|&i| visit(i));
+            let r = self.row_items(row);
+            match self.item_circles.get(r.clone()) {
+                Some(circles) => self.items[r].iter().zip(circles).filter(|(_, c)| c[2].is_nan()).for_each(|(&i, _)| visit(i)),
+                None => self.items[r].iter().for_each(|&i| visit(i)),
+            }
         }
     }
 
