@@ -296,7 +296,7 @@ fn main() {
         }
     }
     println!(
-        "(B/o: heap bytes per obstacle, counted by the allocator; the R-tree's leaves hold a {}-byte copy of each circle, the grid only u32 indices into the world; size_of RTreeNode<Disc> = {} B)",
+        "(B/o: heap bytes per obstacle, counted by the allocator; the R-tree's leaves hold a {}-byte copy of each circle, the grid u32 indices into the world and, for a world of mostly circles, a 24-byte copy of each circle beside each entry; size_of RTreeNode<Disc> = {} B)",
         std::mem::size_of::<Disc>(),
         std::mem::size_of::<rstar::RTreeNode<Disc>>()
     );

@@ -111,7 +111,8 @@ pub const BATCH_PREFETCH_MIN: usize = 1 << 15;
 /// [`evaluate_field_at`] at each of `points`, in order (`out(k, sample)` for the k-th): the
 /// same samples bit for bit. In a world of at least [`BATCH_PREFETCH_MIN`] obstacles with a
 /// spatial index, the index rows, cell lists (and the circles kept beside them) and static
-/// obstacles (those whose shape the lists do not keep) near the points a few
+/// obstacles (in a grid that keeps no circles; one that does keeps those of a mostly-circle
+/// world, whose few other shapes are not prefetched) near the points a few
 /// ahead are prefetched while the current one is evaluated (the cells within reach of the
 /// influence and one ring beyond, where the exact clearance's search goes first), so points
 /// at unrelated places of a world larger than the caches overlap their cache misses instead

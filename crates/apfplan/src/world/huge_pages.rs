@@ -32,9 +32,9 @@ fn advise(p: *const u8, bytes: usize) {
     let start = (p as usize).next_multiple_of(HUGE_PAGE);
     let end = (p as usize + bytes) / HUGE_PAGE * HUGE_PAGE;
     if end > start {
-        // SAFETY: the range lies inside the vector's own allocation (not yet written, so no
-        // page of it holds data); MADV_HUGEPAGE only changes how its pages are backed, never
-        // their contents, and its failure is ignored.
+        // SAFETY: the range lies inside the vector's own allocation (its capacity); MADV_HUGEPAGE
+        // only changes how its pages are backed, never their contents (pages the allocator
+        // reuses keep theirs), and its failure is ignored.
         unsafe {
             libc::madvise(p.wrapping_add(start - p as usize) as *mut libc::c_void, end - start, libc::MADV_HUGEPAGE);
         }

@@ -49,9 +49,11 @@ pub struct World {
     /// obstacle through the nearest point.
     pub points: Option<Arc<PointCloud>>,
     /// The spatial index of the static obstacles ([`World::spatial_index`]), built at the
-    /// first query and shared by clones. Build a new world rather than replacing
-    /// `obstacles` or `motions` of one that was queried (a world whose counts no longer
-    /// match its index is queried without it).
+    /// first query and shared by clones. Build a new world rather than replacing or editing
+    /// `obstacles` or `motions` of one that was queried: a world whose counts no longer match
+    /// its index is queried without it, but an obstacle changed in place is not seen (the
+    /// index keeps its box and, in a world of mostly circles, a copy of its circle, which the
+    /// field reads).
     index: spatial_index::IndexCache,
     /// The windows of the moving obstacles built so far and the poses at t = 0
     /// ([`moving_index::WindowCache`]; a clone starts without them). Boxed: a `World` kept
