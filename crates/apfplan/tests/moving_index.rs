@@ -100,6 +100,35 @@ fn a_window_box_holds_its_obstacle_at_every_time_of_the_window() {
     }
 }
 
+/// The windows of a few moving obstacles listed after many static ones (their indices sparse
+/// among the world's: each entry's box found by a search of the sorted indices, not a table
+/// the size of the world) give the plain loop's field, the nearest moving one included.
+#[test]
+fn the_field_among_moving_obstacles_after_many_static_ones_is_the_plain_loops() {
+    let movers = world(100, &[0, 5], 8);
+    let mut u = xorshift::uniform(21);
+    let mut shapes: Vec<Shape> = (0..3000).map(|_| Shape::Circle(Circle { center: v(400.0 + 190.0 * u(), 190.0 * u()), radius: 0.2 + u() })).collect();
+    let mut motions = vec![None; shapes.len()];
+    shapes.extend(movers.obstacles.iter().cloned());
+    motions.extend(movers.motions.iter().cloned());
+    let mut w = World::new(v(0.0, 0.0), v(600.0, 200.0), false, shapes);
+    w.motions = motions;
+    let mut params = Preset::Paper.params(w.diagonal()).field;
+    params.repulsive.influence = 1.5;
+    let goal = v(190.0, 190.0);
+    let (mut binned, mut plain) = (PoseCache::at(&w, 0.0), PoseCache::at(&w, 0.0).unbinned());
+    for (k, &t) in times(300, 0.2).iter().enumerate() {
+        let p = v(10.0 + 0.6 * k as f64 % 180.0, 10.0 + 0.45 * k as f64 % 180.0);
+        let a = evaluate_field_at(&params, &w, &mut binned, t, 0.5, goal, p, &FieldTerms::NONE);
+        let b = evaluate_field_at(&params, &w, &mut plain, t, 0.5, goal, p, &FieldTerms::NONE);
+        let what = format!("step {k}, t = {t}, p = {p:?}: {a:?} vs {b:?}");
+        assert!(close(a.potential, b.potential) && close(a.gradient.x, b.gradient.x) && close(a.gradient.y, b.gradient.y), "{what}");
+        assert!(close(a.clearance, b.clearance) && (a.nearest == b.nearest || close(a.clearance, b.clearance)), "{what}");
+        assert!(a.nearest.is_some_and(|i| i >= 3000), "{what}: the nearest is a moving one here");
+    }
+    assert!(binned.windows().0 >= 2, "{:?} windows", binned.windows());
+}
+
 #[test]
 fn the_field_among_binned_moving_obstacles_is_the_plain_loops() {
     // The preset's influence, and a short one: nothing within it at most points, so the

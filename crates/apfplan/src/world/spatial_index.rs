@@ -527,16 +527,31 @@ impl SpatialIndex {
     /// obstacle `ids[k]`'s, as given to [`SpatialIndex::of_boxes`] (ids distinct). Each box
     /// is grown by twice the margin (the rounding the binning allows) and rounded outward.
     pub(crate) fn keep_item_boxes(&mut self, boxes: &[(Vec2, Vec2)], ids: &[usize]) {
-        let mut of_id = vec![u32::MAX; ids.iter().max().map_or(0, |&m| m + 1)];
-        for (k, &i) in ids.iter().enumerate() {
-            of_id[i] = k as u32;
+        // Each entry's position in `ids`: through a table by obstacle index where the ids are
+        // dense, else by a binary search of them sorted (a window of a few moving obstacles in
+        // a world of a million static ones must not pay for a table the size of the world).
+        let end = ids.iter().max().map_or(0, |&m| m + 1);
+        if end <= 4 * ids.len() + 64 {
+            let mut of_id = vec![u32::MAX; end];
+            for (k, &i) in ids.iter().enumerate() {
+                of_id[i] = k as u32;
+            }
+            self.fill_item_boxes(boxes, |i| of_id[i as usize] as usize);
+        } else {
+            let mut by_id: Vec<(u32, u32)> = ids.iter().enumerate().map(|(k, &i)| (i as u32, k as u32)).collect();
+            by_id.sort_unstable();
+            self.fill_item_boxes(boxes, |i| by_id[by_id.partition_point(|e| e.0 < i)].1 as usize);
         }
+    }
+
+    /// [`SpatialIndex::keep_item_boxes`]'s boxes, `position(i)` giving obstacle `i`'s in `boxes`.
+    fn fill_item_boxes(&mut self, boxes: &[(Vec2, Vec2)], position: impl Fn(u32) -> usize) {
         let g = 2.0 * self.margin;
         self.item_boxes = self
             .items
             .iter()
             .map(|&i| {
-                let (a, b) = boxes[of_id[i as usize] as usize];
+                let (a, b) = boxes[position(i)];
                 [f32_outward(a.x - g, false), f32_outward(a.y - g, false), f32_outward(b.x + g, true), f32_outward(b.y + g, true)]
             })
             .collect();
