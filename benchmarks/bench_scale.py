@@ -15,6 +15,9 @@ the preset's gain, scaled to the workspace, makes local minima between the circl
 first plan of each world, and the median of the ``--repeat`` plans after it, the three worlds'
 plans alternated one by one (the ratio to static is taken in the same phases of the machine).
 
+``--short PRESETS`` (comma-separated) adds a short plan in each world, start (2, 2) to goal
+(12, 12), per preset: its best core time of ``--repeat`` — what a plan costs beyond its steps.
+
     .venv/bin/python benchmarks/bench_scale.py --sizes 100,1000,10000,100000,1000000 --moving 10000
 """
 
@@ -113,8 +116,27 @@ def moving(n: int, repeat: int) -> list[tuple[str, float, float, float, int, str
     return [(k, t[0], statistics.median(t[1:]), statistics.median(t[1:]) / static, last[k].steps, last[k].status) for k, t in times.items()]
 
 
+def short_plans(n: int, presets: list[str], repeat: int) -> list[tuple[str, float, int, str]]:
+    """Per preset: the best core time of a short plan (start (2, 2), goal (12, 12): 16 points)
+    in the world of ``n`` circles, its steps and status — what a plan costs beyond its steps."""
+    side, c = world(n)
+    bounds = [[-5.0, -5.0], [side + 5.0, side + 5.0]]
+    sc = Scenario.from_arrays(bounds, [2.0, 2.0], [12.0, 12.0], circles=c, robot_radius=0.5, planner=PLANNER)
+    rows = []
+    for preset in presets:
+        best, r = float("inf"), None
+        for _ in range(repeat):
+            r = apfplan.plan(sc, planner=preset)
+            best = min(best, r.compute_time_s)
+        assert r is not None
+        rows.append((preset, best, r.steps, r.status))
+    return rows
+
+
 def fmt(s: float) -> str:
-    return f"{s * 1e9:.0f} ns" if s < 1e-6 else f"{s * 1e6:.2f} µs"
+    if s < 1e-6:
+        return f"{s * 1e9:.0f} ns"
+    return f"{s * 1e6:.2f} µs" if s < 1e-3 else f"{s * 1e3:.1f} ms"
 
 
 def main() -> None:
@@ -124,6 +146,7 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--no-smooth", action="store_true", help="without the shortcut smoothing of the reached path")
     ap.add_argument("--build-only", action="store_true", help="only the build columns (no plans, no force() points)")
+    ap.add_argument("--short", default="", help="presets of the short-plan table (comma-separated; empty: none)")
     a = ap.parse_args()
     if a.no_smooth:
         PLANNER["smooth"] = False
@@ -137,6 +160,13 @@ def main() -> None:
         s, steps, status = per_step(sc, a.repeat)
         f = per_point(sc)
         print(f"| {n:,} | {t_obj:.2f} s | {t_arr:.2f} s | {fmt(s)} | {steps} ({status}) | {fmt(f)} |", flush=True)
+    if a.short:
+        print("\nA short plan (start (2, 2), goal (12, 12)), best core time:\n")
+        print("| circles | preset | plan | steps |")
+        print("|---|---|---|---|")
+        for n in [int(s) for s in a.sizes.split(",")]:
+            for preset, t, steps, status in short_plans(n, a.short.split(","), a.repeat):
+                print(f"| {n:,} | {preset} | {fmt(t)} | {steps} ({status}) |", flush=True)
     if a.moving:
         print(f"\n{a.moving:,} circles, all moving or all static:\n")
         print("| motion | first plan, per step | later plans, per step | / static | steps |")
