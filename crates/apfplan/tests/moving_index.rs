@@ -113,20 +113,40 @@ fn the_field_among_moving_obstacles_after_many_static_ones_is_the_plain_loops() 
     motions.extend(movers.motions.iter().cloned());
     let mut w = World::new(v(0.0, 0.0), v(600.0, 200.0), false, shapes);
     w.motions = motions;
+    let (binned, _) = field_walk_is_the_plain_loops(&w, Some(1.5), "3000 static first", |a, what| {
+        assert!(a.nearest.is_some_and(|i| i >= 3000), "{what}: the nearest is a moving one here");
+    });
+    assert!(binned.0 >= 2, "{binned:?} windows");
+}
+
+/// The field along a 300-step walk through `w` (the `paper` preset, its influence or
+/// `influence`; time forward with a jump back and one far ahead) through the binned pose cache
+/// and the plain loop: the same to rounding (`check(binned sample, what)` too); the binned and
+/// the plain caches' `windows()`.
+fn field_walk_is_the_plain_loops(
+    w: &World,
+    influence: Option<f64>,
+    label: &str,
+    check: impl Fn(&apfplan::field::FieldSample, &str),
+) -> ((u32, u32), (u32, u32)) {
     let mut params = Preset::Paper.params(w.diagonal()).field;
-    params.repulsive.influence = 1.5;
+    if let Some(d) = influence {
+        params.repulsive.influence = d;
+    }
     let goal = v(190.0, 190.0);
-    let (mut binned, mut plain) = (PoseCache::at(&w, 0.0), PoseCache::at(&w, 0.0).unbinned());
+    let (mut binned, mut plain) = (PoseCache::at(w, 0.0), PoseCache::at(w, 0.0).unbinned());
     for (k, &t) in times(300, 0.2).iter().enumerate() {
         let p = v(10.0 + 0.6 * k as f64 % 180.0, 10.0 + 0.45 * k as f64 % 180.0);
-        let a = evaluate_field_at(&params, &w, &mut binned, t, 0.5, goal, p, &FieldTerms::NONE);
-        let b = evaluate_field_at(&params, &w, &mut plain, t, 0.5, goal, p, &FieldTerms::NONE);
-        let what = format!("step {k}, t = {t}, p = {p:?}: {a:?} vs {b:?}");
-        assert!(close(a.potential, b.potential) && close(a.gradient.x, b.gradient.x) && close(a.gradient.y, b.gradient.y), "{what}");
-        assert!(close(a.clearance, b.clearance) && (a.nearest == b.nearest || close(a.clearance, b.clearance)), "{what}");
-        assert!(a.nearest.is_some_and(|i| i >= 3000), "{what}: the nearest is a moving one here");
+        let a = evaluate_field_at(&params, w, &mut binned, t, 0.5, goal, p, &FieldTerms::NONE);
+        let b = evaluate_field_at(&params, w, &mut plain, t, 0.5, goal, p, &FieldTerms::NONE);
+        let what = format!("{label}, step {k}, t = {t}, p = {p:?}: {a:?} vs {b:?}");
+        assert!(close(a.potential, b.potential), "{what}");
+        assert!(close(a.gradient.x, b.gradient.x) && close(a.gradient.y, b.gradient.y), "{what}");
+        assert!(close(a.clearance, b.clearance), "{what}");
+        assert!(a.nearest == b.nearest || close(a.clearance, b.clearance), "{what}");
+        check(&a, &what);
     }
-    assert!(binned.windows().0 >= 2, "{:?} windows", binned.windows());
+    (binned.windows(), plain.windows())
 }
 
 #[test]
@@ -142,31 +162,15 @@ fn the_field_among_binned_moving_obstacles_is_the_plain_loops() {
         (&[0, 5], 6, Some(1.0)),
     ] {
         let w = world(150, kinds, seed);
-        let mut params = Preset::Paper.params(w.diagonal()).field;
-        if let Some(d) = influence {
-            params.repulsive.influence = d;
-        }
-        let goal = v(190.0, 190.0);
-        let (mut binned, mut plain) = (PoseCache::at(&w, 0.0), PoseCache::at(&w, 0.0).unbinned());
-        for (k, &t) in times(300, 0.2).iter().enumerate() {
-            let p = v(10.0 + 0.6 * k as f64 % 180.0, 10.0 + 0.45 * k as f64 % 180.0);
-            let a = evaluate_field_at(&params, &w, &mut binned, t, 0.5, goal, p, &FieldTerms::NONE);
-            let b = evaluate_field_at(&params, &w, &mut plain, t, 0.5, goal, p, &FieldTerms::NONE);
-            let what = format!("kinds {kinds:?}, step {k}, t = {t}, p = {p:?}: {a:?} vs {b:?}");
-            assert!(close(a.potential, b.potential), "{what}");
-            assert!(close(a.gradient.x, b.gradient.x) && close(a.gradient.y, b.gradient.y), "{what}");
-            assert!(close(a.clearance, b.clearance), "{what}");
-            assert!(a.nearest == b.nearest || close(a.clearance, b.clearance), "{what}");
-        }
+        let ((windows, queries), plain) = field_walk_is_the_plain_loops(&w, influence, &format!("kinds {kinds:?}"), |_, _| {});
         // Linear motions need a window every few dozen steps (and one after each jump); a
         // world of supported motions alone (orbits, waypoints, trajectories) needs one.
-        let (windows, queries) = binned.windows();
         let linear = kinds.iter().any(|&k| k == 0 || k == 5);
         assert!(
             queries >= 250 && windows * 10 < queries && (windows >= 2 || !linear) && windows >= 1,
             "kinds {kinds:?}: {windows} windows for {queries} queries"
         );
-        assert_eq!(plain.windows(), (0, 0));
+        assert_eq!(plain, (0, 0));
     }
 }
 

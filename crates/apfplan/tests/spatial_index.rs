@@ -255,10 +255,10 @@ fn the_batch_field_is_the_field_point_by_point() {
         let want: Vec<_> =
             pts.iter().enumerate().map(|(k, &p)| (k, bits(&evaluate_field_at(&fp, &w, &mut PoseCache::at(&w, t), t, 0.5, goal, p, &terms)))).collect();
         assert_eq!(got, want, "{n} obstacles, {moving} moving");
-        // The prefetch stages never panic, and the obstacles listed for a box (no ring) hold
-        // every binned candidate of the box whose shape the grid does not keep beside its
-        // entry (a circle's, when the world is mostly circles): boxes inside, across and far
-        // outside the grid, inverted, not finite.
+        // The prefetch stages never panic, the obstacles listed for a box (no ring) hold every
+        // binned candidate of the box whose shape the grid does not keep beside its entry, and a
+        // kept circle (when the world is mostly circles) is its obstacle's: boxes inside, across
+        // and far outside the grid, inverted, not finite.
         if let Some(ix) = w.spatial_index().filter(|ix| ix.bins_statics()) {
             let mut c = apfplan::world::Candidates::<u64>::default();
             let mut kept_circles = 0;

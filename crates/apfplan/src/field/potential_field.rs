@@ -391,14 +391,8 @@ fn nearest_beyond(sum: &mut Sum, world: &World, ix: &SpatialIndex, reach: f64) {
     let hi = p + Vec2::new(reach, reach);
     ix.expand_listed(lo, hi, true, clearance.min(wall) + radius - reach, |i, circle| {
         let i = i as usize;
-        let copy;
-        let shape = match circle {
-            Some(c) => {
-                copy = Shape::Circle(c);
-                &copy
-            }
-            None => &world.obstacles[i],
-        };
+        let copy = circle.map(Shape::Circle);
+        let shape = copy.as_ref().unwrap_or_else(|| &world.obstacles[i]);
         if shape.distance_lower_bound(p) - radius <= clearance {
             let rho = shape.distance(p).0 - radius;
             if rho < clearance || (rho == clearance && nearest.is_some_and(|j| i < j)) {

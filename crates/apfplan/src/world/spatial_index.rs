@@ -855,17 +855,13 @@ impl SpatialIndex {
     }
 
     /// Prefetch, stage 3 of 3 (after [`SpatialIndex::prefetch_lists`] for the same block):
-    /// every obstacle those cells list whose shape is not kept beside its entry (a circle's
-    /// is, [`SpatialIndex::item_circle`]), for the caller to hint (an obstacle in several cells
-    /// comes once per cell; the large ones, in no cell, are not listed).
+    /// every obstacle those cells list, for the caller to hint (an obstacle in several cells
+    /// comes once per cell; the large ones, in no cell, are not listed). Not needed for a grid
+    /// that keeps its circles ([`SpatialIndex::keeps_circles`]: stage 2 loaded them).
     #[inline]
     pub fn listed(&self, lo: Vec2, hi: Vec2, grow: i64, mut visit: impl FnMut(u32)) {
         for row in self.block_rows(lo, hi, grow) {
-            let r = self.row_items(row);
-            match self.item_circles.get(r.clone()) {
-                Some(circles) => self.items[r].iter().zip(circles).filter(|(_, c)| c[2].is_nan()).for_each(|(&i, _)| visit(i)),
-                None => self.items[r].iter().for_each(|&i| visit(i)),
-            }
+            self.items[self.row_items(row)].iter().for_each(|&i| visit(i));
         }
     }
 
