@@ -67,3 +67,70 @@ proptest! {
         }
     }
 }
+
+/// A world of `n` obstacles at one per 400 unit² (circles of radius 1–4 and, one in five, a
+/// rotated rectangle), seeded.
+fn uniform_world(n: usize, seed: u64) -> (apfplan::world::World, f64) {
+    use apfplan::geometry::{Circle, Polygon, Shape, Vec2};
+    let mut state = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+    let mut u = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let side = (400.0 * n as f64).sqrt();
+    let shapes = (0..n)
+        .map(|i| {
+            let c = Vec2::new(u() * side, u() * side);
+            if i % 5 == 4 {
+                Shape::Polygon(Box::new(Polygon::rectangle(c, [2.0 + 6.0 * u(), 1.0 + 3.0 * u()], 360.0 * u())))
+            } else {
+                Shape::Circle(Circle { center: c, radius: 1.0 + 3.0 * u() })
+            }
+        })
+        .collect();
+    (apfplan::world::World::new(Vec2::new(-5.0, -5.0), Vec2::new(side + 5.0, side + 5.0), false, shapes), side)
+}
+
+/// The candidates the ring searches of the spatial index find are exactly those of a scan over
+/// every circle: the same path, bit for bit, as the same world without its index (whose
+/// tests loop over every obstacle) — between corners, along an edge (where the outward
+/// sectors never fill and the search stops by the world's extent) and across the middle.
+#[test]
+fn ring_searched_candidates_give_the_scanned_path() {
+    use apfplan::geometry::Vec2;
+    for (n, seed) in [(1100, 1), (1100, 2), (2000, 3)] {
+        let (world, side) = uniform_world(n, seed);
+        assert!(world.spatial_index().is_some_and(|ix| ix.bins_statics()));
+        let plain = world.clone().unindexed();
+        let trips = [
+            (Vec2::new(0.5, 0.5), Vec2::new(side - 0.5, side - 0.5)),
+            (Vec2::new(-3.0, 0.3 * side), Vec2::new(-3.0, 0.7 * side)),
+            (Vec2::new(0.1 * side, 0.5 * side), Vec2::new(0.9 * side, 0.45 * side)),
+            (Vec2::new(side + 3.0, side + 3.0), Vec2::new(0.5 * side, 0.2 * side)),
+        ];
+        let mut found = 0;
+        for (start, goal) in trips {
+            for r in [0.3, 1.5] {
+                let (a, b) = (tangent_path(&world, start, goal, r), tangent_path(&plain, start, goal, r));
+                assert_eq!(a, b, "{n} obstacles (seed {seed}), {start:?} -> {goal:?}, radius {r}");
+                found += usize::from(a.is_some());
+            }
+        }
+        assert!(found >= 5, "{n} obstacles (seed {seed}): {found} of 8 paths");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 16, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn ring_searched_candidates_give_the_scanned_path_anywhere(seed in 0u64..1_000_000, sx in 0.0f64..1.0, sy in 0.0f64..1.0, gx in 0.0f64..1.0, gy in 0.0f64..1.0, r in 0.1f64..2.0) {
+        use apfplan::geometry::Vec2;
+        let (world, side) = uniform_world(1100, seed);
+        let plain = world.clone().unindexed();
+        let (start, goal) = (Vec2::new(sx * side, sy * side), Vec2::new(gx * side, gy * side));
+        prop_assert_eq!(tangent_path(&world, start, goal, r), tangent_path(&plain, start, goal, r));
+    }
+}

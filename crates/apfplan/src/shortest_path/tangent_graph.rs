@@ -7,9 +7,14 @@
 //! arc on `i` from the arrival point to the departure point and the segment to `k`, under the
 //! exact segment–shape test against the obstacles near it (the world's
 //! [`SpatialIndex`](crate::world::SpatialIndex)). Candidates are pruned to the nearest circles
-//! of each circle in each of [`SECTORS`] directions (a Yao graph, found by one scan over the
-//! circles per expanded side, cached for the search) and the goal from every one, so the path is near-optimal rather than optimal; when
-//! that finds nothing, every circle is a candidate of every other (complete).
+//! of each circle in each of [`SECTORS`] directions (a Yao graph, cached for the search) and
+//! the goal from every one, so the path is near-optimal rather than optimal; when that finds
+//! nothing, every circle is a candidate of every other (complete). In a world of many
+//! obstacles the circles are made as the search reaches them and each one's candidates come
+//! from a ring search of the spatial index that stops once nothing farther can enter a
+//! sector, so a plan costs what the obstacles near its search cost, whatever the world's size;
+//! in a smaller one, every circle is made at once and scanned. The two give the same
+//! candidates, so the same path, bit for bit.
 //!
 //! The path's points are strictly clear: the circles carry a margin (1e-6 of the workspace
 //! diagonal) and every segment is tested against the robot radius plus half of it; arcs are
@@ -19,7 +24,7 @@
 use crate::geometry::{segment_within_shape, Shape, Vec2};
 use crate::world::{SpatialIndex, World};
 use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashSet};
+use std::collections::{BinaryHeap, HashMap, HashSet};
 use std::f64::consts::{PI, TAU};
 use std::hash::{BuildHasherDefault, Hasher};
 
@@ -164,8 +169,8 @@ pub fn tangent_path(world: &World, start: Vec2, goal: Vec2, radius: f64) -> Opti
     if !clear.point(start) || !clear.point(goal) {
         return None;
     }
-    let circles = Circles::new(world, radius + margin, &mut clear);
-    search(&circles, &mut clear, start, goal, false).or_else(|| search(&circles, &mut clear, start, goal, true))
+    let mut circles = Circles::new(world, radius + margin, &mut clear);
+    search(&mut circles, &mut clear, start, goal, false).or_else(|| search(&mut circles, &mut clear, start, goal, true))
 }
 
 /// The exact tests of the search for a disc of radius `r` against the world's obstacles at
@@ -184,10 +189,22 @@ struct Clear<'a> {
     near: Vec<u32>,
 }
 
+thread_local! {
+    /// [`Clear`]'s stamps and the last tick they were given, kept between plans: a stamp
+    /// table zeroed per plan would cost a plan in a large world its obstacle count (4 MB for
+    /// 10⁶), whatever its path. A stamp equals the current tick only when set by the current
+    /// query, since ticks only grow (the table is zeroed when they wrap).
+    static STAMPS: std::cell::RefCell<(Vec<u32>, u32)> = const { std::cell::RefCell::new((Vec::new(), 0)) };
+}
+
 impl<'a> Clear<'a> {
     fn new(world: &'a World, r: f64) -> Self {
         let inner = (world.lo + Vec2::new(r, r), world.hi - Vec2::new(r, r));
-        Clear { world, index: world.spatial_index(), r, inner, stamp: vec![0; world.obstacles.len()], tick: 0, near: Vec::new() }
+        let (mut stamp, tick) = STAMPS.try_with(|s| std::mem::take(&mut *s.borrow_mut())).unwrap_or_default();
+        if stamp.len() < world.obstacles.len() {
+            stamp.resize(world.obstacles.len(), 0);
+        }
+        Clear { world, index: world.spatial_index(), r, inner, stamp, tick, near: Vec::new() }
     }
 
     fn inside(&self, p: Vec2) -> bool {
@@ -280,6 +297,13 @@ impl<'a> Clear<'a> {
     }
 }
 
+impl Drop for Clear<'_> {
+    fn drop(&mut self) {
+        let kept = (std::mem::take(&mut self.stamp), self.tick);
+        let _ = STAMPS.try_with(|s| *s.borrow_mut() = kept);
+    }
+}
+
 /// Whether the disc of radius `r > 0` at `p` touches `s` (`s.distance(p).0 <= r`; a circle's
 /// distance without its nearest point, the same number).
 #[inline]
@@ -290,96 +314,293 @@ fn point_hits(s: &Shape, p: Vec2, r: f64) -> bool {
     }
 }
 
-/// The circles of the search and the Yao-graph candidates among them.
-struct Circles {
-    discs: Vec<Disc>,
+/// A circle's rank: its obstacle and its place among that obstacle's circles (0 for a disc,
+/// the vertex of a polygon's corner) — the order of the list of every circle, in which ties
+/// between candidates go to the lower one.
+fn rank(o: usize, k: usize) -> u64 {
+    ((o as u64) << 32) | k as u64
 }
 
-impl Circles {
-    /// The circles of `world`'s obstacles for radius `rr`, without those whose whole boundary
-    /// is covered (inside a cluster of discs: they never carry a path).
-    fn new(world: &World, rr: f64, clear: &mut Clear) -> Self {
-        let mut discs = Vec::new();
-        // The 32 directions around a circle, once (the same numbers as per circle).
-        let dirs: [Vec2; 32] = std::array::from_fn(|k| Vec2::new((k as f64 * TAU / 32.0).cos(), (k as f64 * TAU / 32.0).sin()));
-        for s in &world.obstacles {
-            discs.extend(discs_of(s, rr).filter(|d| d.r <= 0.0 || clear.any_on_circle(d.c, d.r, &dirs)));
+/// [`Circles::ids`]' mark of a circle whose boundary is covered.
+const COVERED: u32 = u32::MAX;
+
+/// The circles of the search, found as the search needs them, and the Yao-graph candidates
+/// among them. A circle is made, and tested for a covered boundary, only when it would be a
+/// candidate; the candidates of a point come from a ring search of the world's spatial index
+/// outward from it, which stops once no obstacle beyond can change them, so a plan's cost
+/// follows the obstacles near its path, not the world's size. The candidates are exactly
+/// those of a scan over every circle (tests/tangent_graph.rs compares the two).
+struct Circles<'w> {
+    world: &'w World,
+    rr: f64,
+    /// The grid of the static obstacles (the ring searches); every obstacle is scanned
+    /// without one.
+    index: Option<&'w SpatialIndex>,
+    /// The circles made so far (a circle's id is its place here) and their ranks (without
+    /// ring searches, their ids: every circle is made at once, in rank order).
+    discs: Vec<Disc>,
+    ranks: Vec<u64>,
+    /// Each circle classified so far, by rank: its id, or [`COVERED`].
+    ids: HashMap<u64, u32, BuildHasherDefault<KeyHasher>>,
+    /// The directions of the coverage test (32 around a circle).
+    dirs: [Vec2; 32],
+    /// Every circle not covered, in rank order (the complete search's candidates; made at
+    /// once in a world without a grid, whose candidates are a scan over them).
+    every: Option<Vec<usize>>,
+    /// The directions of the Yao sectors' edges, each sector widened by [`WIDEN`]
+    /// ([`sector_reach`]; zero without ring searches).
+    edges: [(Vec2, Vec2); SECTORS],
+}
+
+/// The fewest obstacles for which the candidates come from ring searches of the spatial
+/// index (fewer: a scan over every circle, made at once, is cheaper; measured with
+/// `examples/guided_scale.rs` under callgrind: the two cost the same near 1,000 obstacles).
+const RING_SEARCH_MIN: usize = 1024;
+
+/// How much [`sector_reach`] widens a Yao sector on each side (radians), far above the
+/// rounding of [`sector_of`].
+const WIDEN: f64 = 1e-6;
+
+impl<'w> Circles<'w> {
+    /// The circles of `world`'s obstacles for radius `rr`: none made yet in a world with a
+    /// grid, every one in a world without.
+    fn new(world: &'w World, rr: f64, clear: &mut Clear) -> Self {
+        let index = world.spatial_index().filter(|ix| ix.bins_statics() && world.obstacles.len() >= RING_SEARCH_MIN);
+        let dirs = std::array::from_fn(|k| Vec2::new((k as f64 * TAU / 32.0).cos(), (k as f64 * TAU / 32.0).sin()));
+        let width = TAU / SECTORS as f64;
+        let unit = |a: f64| Vec2::new(a.cos(), a.sin());
+        let edges = match index {
+            Some(_) => std::array::from_fn(|s| (unit(-PI + s as f64 * width - WIDEN), unit(-PI + (s + 1) as f64 * width + WIDEN))),
+            None => [(Vec2::ZERO, Vec2::ZERO); SECTORS],
+        };
+        let mut circles = Circles { world, rr, index, discs: Vec::new(), ranks: Vec::new(), ids: HashMap::default(), dirs, every: None, edges };
+        if index.is_none() {
+            circles.make_every(clear);
         }
-        Circles { discs }
+        circles
+    }
+
+    /// [`Circles::every`].
+    fn make_every(&mut self, clear: &mut Clear) {
+        if self.every.is_none() && self.index.is_none() {
+            // Every circle at once, in rank order, none looked up later (no ring searches).
+            for s in &self.world.obstacles {
+                for (_, d) in discs_of(s, self.rr) {
+                    if d.r <= 0.0 || clear.any_on_circle(d.c, d.r, &self.dirs) {
+                        self.discs.push(d);
+                    }
+                }
+            }
+            self.ranks = (0..self.discs.len() as u64).collect();
+            self.every = Some((0..self.discs.len()).collect());
+        }
+        if self.every.is_none() {
+            let mut every = Vec::new();
+            for (o, s) in self.world.obstacles.iter().enumerate() {
+                for (k, d) in discs_of(s, self.rr) {
+                    every.extend(self.id(rank(o, k), d, clear));
+                }
+            }
+            self.every = Some(every);
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.discs.len()
+    }
+
+    /// The id of the circle `d` of rank `r`, made at its first call, or `None` when its whole
+    /// boundary is covered (inside a cluster of discs: it never carries a path).
+    fn id(&mut self, r: u64, d: Disc, clear: &mut Clear) -> Option<usize> {
+        let id = match self.ids.get(&r) {
+            Some(&id) => id,
+            None => {
+                let id = if d.r <= 0.0 || clear.any_on_circle(d.c, d.r, &self.dirs) {
+                    self.discs.push(d);
+                    self.ranks.push(r);
+                    (self.discs.len() - 1) as u32
+                } else {
+                    COVERED
+                };
+                self.ids.insert(r, id);
+                id
+            }
+        };
+        (id != COVERED).then_some(id as usize)
     }
 
     /// The candidates of a point `p` (circle `skip`'s centre, or `usize::MAX`): every other
     /// circle when `complete`; otherwise, in each of [`SECTORS`] directions around `p`, the
-    /// [`PER_SECTOR`] circles whose surface is nearest (ties to the lower index), sector by
+    /// [`PER_SECTOR`] circles whose surface is nearest (ties to the lower rank), sector by
     /// sector, nearest first.
-    fn near(&self, p: Vec2, skip: usize, complete: bool) -> Vec<usize> {
+    fn near(&mut self, p: Vec2, skip: usize, complete: bool, clear: &mut Clear) -> Vec<usize> {
         if complete {
-            return (0..self.discs.len()).filter(|&i| i != skip).collect();
+            self.make_every(clear);
+            return self.every.iter().flatten().copied().filter(|&i| i != skip).collect();
         }
+        let skip = self.ranks.get(skip).copied().unwrap_or(u64::MAX);
         let mut yao = Yao::new(p, skip);
-        for (i, &d) in self.discs.iter().enumerate() {
-            yao.offer(i, d);
+        let world: &'w World = self.world;
+        let shapes = &world.obstacles;
+        let mut offer = |this: &mut Self, yao: &mut Yao, o: usize| {
+            for (k, d) in discs_of(&shapes[o], this.rr) {
+                let (r, key) = (rank(o, k), (d.c - p).norm() - d.r);
+                if let Some(sector) = yao.takes(key, r, d) {
+                    if let Some(id) = this.id(r, d, clear) {
+                        yao.insert(sector, key, r, id);
+                    }
+                }
+            }
+        };
+        match self.index {
+            None => {
+                // Every circle made, in rank order: a circle's rank is its id.
+                for (i, &d) in self.discs.iter().enumerate() {
+                    let key = (d.c - p).norm() - d.r;
+                    if let Some(sector) = yao.takes(key, i as u64, d) {
+                        yao.insert(sector, key, i as u64, i);
+                    }
+                }
+            }
+            Some(ix) => {
+                ix.moving().iter().for_each(|&o| offer(self, &mut yao, o as usize));
+                let reach = sector_reach(p, ix.grid_box(), &self.edges);
+                let rr = self.rr;
+                ix.expand(p, p, false, yao.cutoff(&reach, rr), |o| {
+                    offer(self, &mut yao, o as usize);
+                    yao.cutoff(&reach, rr)
+                });
+            }
         }
-        yao.best.iter().flatten().filter(|e| e.1 != usize::MAX).map(|e| e.1).collect()
+        yao.best.iter().flatten().filter(|e| e.1 != u64::MAX).map(|e| e.2).collect()
     }
 }
 
-/// The circles of one obstacle for radius `rr`: a disc inflated, each convex corner of a
-/// polygon (`rr` around it).
-fn discs_of(s: &Shape, rr: f64) -> impl Iterator<Item = Disc> + '_ {
+/// The circles of one obstacle for radius `rr`, each with its place among them: a disc
+/// inflated (0), each convex corner of a polygon (`rr` around it; the vertex's index).
+fn discs_of(s: &Shape, rr: f64) -> impl Iterator<Item = (usize, Disc)> + '_ {
     let (circle, corners) = match s {
-        Shape::Circle(c) => (Some(Disc { c: c.center, r: c.radius + rr }), None),
+        Shape::Circle(c) => (Some((0, Disc { c: c.center, r: c.radius + rr })), None),
         Shape::Polygon(p) => {
             let v = p.vertices();
             let n = v.len();
             let orient = if p.signed_area() >= 0.0 { 1.0 } else { -1.0 };
             let convex = move |i: usize| orient * (v[i] - v[(i + n - 1) % n]).cross(v[(i + 1) % n] - v[i]) > 0.0;
-            (None, Some((0..n).filter(move |&i| convex(i)).map(move |i| Disc { c: v[i], r: rr })))
+            (None, Some((0..n).filter(move |&i| convex(i)).map(move |i| (i, Disc { c: v[i], r: rr }))))
         }
     };
     circle.into_iter().chain(corners.into_iter().flatten())
 }
 
+/// How far from `p` a circle's centre can lie in each Yao sector, the centres being in the
+/// box `b`: the farthest point of the sector's wedge (widened by 1e-6 rad) within the box,
+/// with a relative 1e-9 to spare; negative when the wedge misses the box.
+fn sector_reach(p: Vec2, (lo, hi): (Vec2, Vec2), edges: &[(Vec2, Vec2); SECTORS]) -> [f64; SECTORS] {
+    // The farthest point of the box along the ray from `p` in direction `u` (negative: missed).
+    let exit = |u: Vec2| {
+        let (mut t0, mut t1) = (0.0f64, f64::INFINITY);
+        for (pc, uc, l, h) in [(p.x, u.x, lo.x, hi.x), (p.y, u.y, lo.y, hi.y)] {
+            if uc == 0.0 {
+                if pc < l || pc > h {
+                    return -1.0;
+                }
+            } else {
+                let (a, b) = ((l - pc) / uc, (h - pc) / uc);
+                t0 = t0.max(a.min(b));
+                t1 = t1.min(a.max(b));
+            }
+        }
+        if t1 >= t0 && t1.is_finite() {
+            t1
+        } else {
+            -1.0
+        }
+    };
+    let mut reach: [f64; SECTORS] = std::array::from_fn(|s| exit(edges[s].0).max(exit(edges[s].1)));
+    // A corner of the box counts for its sector, and for a neighbour whose widened sector
+    // holds it (within twice the widening of their edge).
+    let width = TAU / SECTORS as f64;
+    let tol = 2.0 * WIDEN / width;
+    for q in [lo, Vec2::new(hi.x, lo.y), hi, Vec2::new(lo.x, hi.y)] {
+        let v = q - p;
+        let x = (v.y.atan2(v.x) + PI) / width;
+        let s = (x as usize).min(SECTORS - 1);
+        let f = x - s as f64;
+        for (t, near) in [(s + SECTORS - 1, f < tol), (s, true), (s + 1, f > 1.0 - tol)] {
+            if near {
+                reach[t % SECTORS] = reach[t % SECTORS].max(v.norm());
+            }
+        }
+    }
+    reach.map(|far| if far < 0.0 { far } else { far * (1.0 + 1e-9) + 1e-9 })
+}
+
 /// The best circles of each sector around a point, as they are offered.
 struct Yao {
     p: Vec2,
-    skip: usize,
-    /// Per sector: (surface distance, circle), increasing; `(∞, usize::MAX)` when empty.
-    best: [[(f64, usize); PER_SECTOR]; SECTORS],
+    /// The rank of the circle at `p` (not a candidate of its own centre).
+    skip: u64,
+    /// Per sector: (surface distance, rank, id), increasing by distance, then rank;
+    /// `(∞, u64::MAX, _)` when empty.
+    best: [[(f64, u64, usize); PER_SECTOR]; SECTORS],
     /// The largest of the sectors' worst distances (+∞ while a sector is not full): a circle
-    /// at least this far enters no sector.
+    /// farther than this enters no sector.
     worst: f64,
+    /// [`Yao::cutoff`]'s last answer, while no circle entered since.
+    cutoff: Option<f64>,
 }
 
 impl Yao {
-    fn new(p: Vec2, skip: usize) -> Self {
-        Yao { p, skip, best: [[(f64::INFINITY, usize::MAX); PER_SECTOR]; SECTORS], worst: f64::INFINITY }
+    fn new(p: Vec2, skip: u64) -> Self {
+        Yao { p, skip, best: [[(f64::INFINITY, u64::MAX, usize::MAX); PER_SECTOR]; SECTORS], worst: f64::INFINITY, cutoff: None }
     }
 
-    /// Offer circle `i` (in index order): kept when it is among its sector's best by (surface
-    /// distance, index); a circle farther than every sector's worst is not even binned.
-    fn offer(&mut self, i: usize, d: Disc) {
-        let v = d.c - self.p;
-        let key = v.norm() - d.r;
-        if i == self.skip || key > self.worst {
-            return;
+    /// Whether circle `d` of rank `r` at surface distance `key` would enter its sector, by
+    /// (distance, rank) (the order of a scan in rank order; a circle offered twice enters
+    /// once).
+    /// Its sector when it would.
+    #[inline]
+    fn takes(&self, key: f64, r: u64, d: Disc) -> Option<usize> {
+        if r == self.skip || key > self.worst {
+            return None;
         }
-        let sector = sector_of(v);
+        let sector = sector_of(d.c - self.p);
+        let slot = &self.best[sector];
+        let last = slot[PER_SECTOR - 1];
+        ((key < last.0 || (key == last.0 && r < last.1)) && slot.iter().all(|e| e.1 != r)).then_some(sector)
+    }
+
+    /// Put circle `id` (rank `r`, distance `key`) into `sector` ([`Yao::takes`]' answer).
+    #[inline]
+    fn insert(&mut self, sector: usize, key: f64, r: u64, id: usize) {
         let slot = &mut self.best[sector];
         let last = slot[PER_SECTOR - 1];
-        if key < last.0 {
-            // Into the sorted slot after the equal keys (what a stable sort of it gives).
-            let mut j = PER_SECTOR - 1;
-            while j > 0 && key.total_cmp(&slot[j - 1].0) == Ordering::Less {
-                slot[j] = slot[j - 1];
-                j -= 1;
-            }
-            slot[j] = (key, i);
-            // The largest worst only falls when this sector held it.
-            if last.0 == self.worst {
-                self.worst = self.best.iter().map(|s| s[PER_SECTOR - 1].0).fold(f64::NEG_INFINITY, f64::max);
-            }
+        let before = |e: &(f64, u64, usize)| key.total_cmp(&e.0).then(r.cmp(&e.1)) == Ordering::Less;
+        let mut j = PER_SECTOR - 1;
+        while j > 0 && before(&slot[j - 1]) {
+            slot[j] = slot[j - 1];
+            j -= 1;
         }
+        slot[j] = (key, r, id);
+        // The largest worst only falls when this sector held it.
+        if last.0 == self.worst {
+            self.worst = self.best.iter().map(|s| s[PER_SECTOR - 1].0).fold(f64::NEG_INFINITY, f64::max);
+        }
+        self.cutoff = None;
+    }
+
+    /// The distance from the point beyond which no obstacle can change the sectors: in a
+    /// full sector, its worst surface distance plus `rr` (a circle's surface is at most `rr`
+    /// nearer than its obstacle's box), with a relative 1e-9 to spare; in another, how far
+    /// centres can lie in it (`reach`).
+    fn cutoff(&mut self, reach: &[f64; SECTORS], rr: f64) -> f64 {
+        *self.cutoff.get_or_insert_with(|| {
+            self.best.iter().zip(reach).fold(f64::NEG_INFINITY, |m, (s, &far)| {
+                let last = s[PER_SECTOR - 1];
+                let need = if last.1 == u64::MAX { far } else { (last.0 + rr) + 1e-9 * (1.0 + last.0.abs() + rr) };
+                m.max(need)
+            })
+        })
     }
 }
 
@@ -438,8 +659,8 @@ fn sector_atan2(v: Vec2) -> usize {
 
 /// One A* search over the bitangents of `circles` (pruned candidates, or every circle when
 /// `complete`): the path and its length, or `None`.
-fn search(circles: &Circles, clear: &mut Clear, start: Vec2, goal: Vec2, complete: bool) -> Option<TangentPath> {
-    let mut s = Search::new(circles, start, goal, complete);
+fn search(circles: &mut Circles, clear: &mut Clear, start: Vec2, goal: Vec2, complete: bool) -> Option<TangentPath> {
+    let mut s = Search::new(circles, clear, start, goal, complete);
     let (node, length) = s.run(clear)?;
     Some(TangentPath { points: s.points(node, start), length })
 }
@@ -459,8 +680,8 @@ struct Succ {
 /// The state of one search: the node arena, the open heap, the closed set of
 /// `(departure side, circle, side)`, each circle's candidates (computed at its first
 /// expansion) and each circle side's successors (at that side's first expansion).
-struct Search<'c> {
-    circles: &'c Circles,
+struct Search<'c, 'w> {
+    circles: &'c mut Circles<'w>,
     goal: Vec2,
     complete: bool,
     neighbours: Vec<Option<Vec<usize>>>,
@@ -478,25 +699,26 @@ fn point(p: Vec2) -> Disc {
     Disc { c: p, r: 0.0 }
 }
 
-impl<'c> Search<'c> {
+impl<'c, 'w> Search<'c, 'w> {
     /// The search with its first nodes: from the start to the goal, and to both sides of the
     /// start's candidates.
-    fn new(circles: &'c Circles, start: Vec2, goal: Vec2, complete: bool) -> Self {
+    fn new(circles: &'c mut Circles<'w>, clear: &mut Clear, start: Vec2, goal: Vec2, complete: bool) -> Self {
+        let near = circles.near(start, usize::MAX, complete, clear);
         let mut s = Search {
             circles,
             goal,
             complete,
-            neighbours: vec![None; circles.discs.len()],
-            succs: vec![None; 2 * circles.discs.len()],
+            neighbours: Vec::new(),
+            succs: Vec::new(),
             nodes: Vec::new(),
             heap: BinaryHeap::new(),
             closed: HashSet::default(),
             arc: Vec::new(),
         };
         s.push(Node { parent: START, from: START, to: GOAL, to_side: 1.0, dep: start, arr: goal, checked: false }, start.distance(goal));
-        for k in circles.near(start, usize::MAX, complete) {
+        for k in near {
             for sk in [1.0, -1.0] {
-                if let Some((dep, arr)) = bitangent(point(start), 1.0, circles.discs[k], sk) {
+                if let Some((dep, arr)) = bitangent(point(start), 1.0, s.circles.discs[k], sk) {
                     s.push(Node { parent: START, from: START, to: k, to_side: sk, dep, arr, checked: false }, start.distance(arr));
                 }
             }
@@ -537,7 +759,7 @@ impl<'c> Search<'c> {
             if expansions > MAX_EXPANSIONS {
                 return None;
             }
-            self.expand(node, g);
+            self.expand(node, g, clear);
         }
         None
     }
@@ -567,11 +789,17 @@ impl<'c> Search<'c> {
 
     /// Open the successors of a node reached at cost `g`: along its circle to the goal, and
     /// to both sides of each of the circle's candidates not closed from this side.
-    fn expand(&mut self, node: usize, g: f64) {
+    fn expand(&mut self, node: usize, g: f64, clear: &mut Clear) {
         let n = self.nodes[node];
         let (d, s) = (self.circles.discs[n.to], n.to_side);
         let side = n.to * 2 + usize::from(s < 0.0);
-        let succs = self.succs[side].take().unwrap_or_else(|| self.successors(n.to, s));
+        if self.succs.len() <= side {
+            self.succs.resize(2 * self.circles.len(), None);
+        }
+        let succs = match self.succs[side].take() {
+            Some(succs) => succs,
+            None => self.successors(n.to, s, clear),
+        };
         let from = angle(d, n.arr);
         for e in &succs {
             if e.to != GOAL && self.closed.contains(&(side, e.to, e.to_side as i8)) {
@@ -585,9 +813,15 @@ impl<'c> Search<'c> {
 
     /// The successors of circle `i`'s side `s` (see [`Search::succs`]), its candidates found
     /// at the circle's first expansion.
-    fn successors(&mut self, i: usize, s: f64) -> Vec<Succ> {
+    fn successors(&mut self, i: usize, s: f64, clear: &mut Clear) -> Vec<Succ> {
         let d = self.circles.discs[i];
-        let near = self.neighbours[i].take().unwrap_or_else(|| self.circles.near(d.c, i, self.complete));
+        if self.neighbours.len() <= i {
+            self.neighbours.resize(self.circles.len(), None);
+        }
+        let near = match self.neighbours[i].take() {
+            Some(near) => near,
+            None => self.circles.near(d.c, i, self.complete, clear),
+        };
         let mut out = Vec::with_capacity(1 + 2 * near.len());
         let mut add = |to: usize, to_side: f64, (dep, arr): (Vec2, Vec2)| out.push(Succ { to, to_side, dep, arr, dep_angle: angle(d, dep) });
         if let Some(t) = bitangent(d, s, point(self.goal), 1.0) {
@@ -650,6 +884,9 @@ impl Hasher for KeyHasher {
     fn write_usize(&mut self, n: usize) {
         self.add(n as u64);
     }
+    fn write_u64(&mut self, n: u64) {
+        self.add(n);
+    }
     fn write_i8(&mut self, n: i8) {
         self.add(n as u8 as u64);
     }
@@ -667,7 +904,70 @@ fn node_key(nodes: &[Node], node: usize) -> usize {
 
 #[cfg(test)]
 mod tests {
-    use super::{sector_atan2, sector_of, SECTORS};
+    use super::{sector_atan2, sector_of, Circles, Clear, SECTORS};
+    use crate::geometry::{Circle, Polygon, Shape};
+    use crate::world::World;
+
+    /// A seeded world of `n` circles and rectangles at one per 400 unit², and its side.
+    fn world(n: usize, seed: u64) -> (World, f64) {
+        let mut state = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+        let mut u = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let side = (400.0 * n as f64).sqrt();
+        let shapes = (0..n)
+            .map(|i| {
+                let c = Vec2::new(u() * side, u() * side);
+                if i % 4 == 3 {
+                    Shape::Polygon(Box::new(Polygon::rectangle(c, [2.0 + 6.0 * u(), 1.0 + 3.0 * u()], 360.0 * u())))
+                } else {
+                    Shape::Circle(Circle { center: c, radius: 1.0 + 3.0 * u() })
+                }
+            })
+            .collect();
+        (World::new(Vec2::new(-5.0, -5.0), Vec2::new(side + 5.0, side + 5.0), false, shapes), side)
+    }
+
+    /// The candidates of a point from the ring search are those of the scan over every circle
+    /// (as ranks), at points inside, on the edges and corners of the world and outside it,
+    /// and at circles' centres.
+    #[test]
+    fn ring_searched_candidates_are_the_scanned_ones() {
+        for (n, seed, rr) in [(1100, 1, 0.5), (1500, 2, 0.5), (1500, 3, 12.0)] {
+            let (w, side) = world(n, seed);
+            let mut clear = Clear::new(&w, rr);
+            let (mut ring, mut scan) = (Circles::new(&w, rr, &mut clear), Circles::new(&w, rr, &mut clear));
+            assert!(ring.index.is_some());
+            scan.index = None;
+            scan.make_every(&mut clear);
+            let mut points =
+                vec![Vec2::new(0.0, 0.0), Vec2::new(side, 0.0), Vec2::new(-40.0, 0.5 * side), Vec2::new(side + 100.0, side + 3.0), Vec2::new(0.5 * side, -2.0)];
+            for k in 0..40 {
+                let t = k as f64 / 40.0;
+                points.push(Vec2::new(t * side, (1.0 - t * t) * side));
+                points.push(Vec2::new(0.0, t * side));
+                points.push(Vec2::new(side * (0.5 + 0.5 * t), side));
+            }
+            let bits = |d: super::Disc| [d.c.x.to_bits(), d.c.y.to_bits(), d.r.to_bits()];
+            let discs = |c: &Circles, ids: Vec<usize>| ids.into_iter().map(|i| bits(c.discs[i])).collect::<Vec<_>>();
+            let scanned: std::collections::HashMap<[u64; 3], usize> = scan.discs.iter().enumerate().map(|(j, &d)| (bits(d), j)).collect();
+            assert_eq!(scanned.len(), scan.discs.len(), "distinct circles");
+            for p in points {
+                let a = ring.near(p, usize::MAX, false, &mut clear);
+                let b = scan.near(p, usize::MAX, false, &mut clear);
+                assert_eq!(discs(&ring, a.clone()), discs(&scan, b), "{n} obstacles, at {p:?}");
+                for i in a {
+                    let (d, j) = (ring.discs[i], scanned[&bits(ring.discs[i])]);
+                    let a = ring.near(d.c, i, false, &mut clear);
+                    let b = scan.near(d.c, j, false, &mut clear);
+                    assert_eq!(discs(&ring, a), discs(&scan, b), "{n} obstacles, at circle {:x}", ring.ranks[i]);
+                }
+            }
+        }
+    }
     use crate::geometry::Vec2;
     use proptest::prelude::*;
     use std::f64::consts::TAU;

@@ -510,6 +510,12 @@ impl SpatialIndex {
         self.margin
     }
 
+    /// The box the grid's cells cover: every binned obstacle's box lies in it (the large
+    /// ones, [`SpatialIndex::expand`]'s first visits, need not).
+    pub fn grid_box(&self) -> (Vec2, Vec2) {
+        (self.origin, self.origin + Vec2::new(self.nx as f64 * self.cell, self.ny as f64 * self.cell))
+    }
+
     /// The cells' side.
     #[inline]
     pub fn cell(&self) -> f64 {
