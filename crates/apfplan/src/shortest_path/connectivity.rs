@@ -6,16 +6,24 @@
 //! "disconnected" is a proof and "connected" is not:
 //! - shape worlds: the visibility graph with the inflated shapes' arcs replaced by chords
 //!   ([`Bound::Lower`]: each inflated shape shrinks, the free space grows); no path in it ⇒ no
-//!   path at all;
+//!   path at all; in a world of more than [`GLOBAL_MAX_OBSTACLES`] obstacles (whose graph
+//!   would take minutes: 13 s at 1,000 circles), the same graph over the obstacles nearest
+//!   the goal, then the start ([`LOCAL_PROOF_SIZES`] of them): a subset's disconnection
+//!   holds with every obstacle, so this proves an enclosed goal or start and proves nothing
+//!   else;
 //! - worlds with an occupancy-grid map: an 8-connected flood fill over a lattice of spacing h
 //!   (at most half a cell and at most the robot radius)
 //!   whose node v counts as possibly free when clearance(v) + h/√2 > 0 (every point of the
 //!   h × h square about v is within h/√2 of v, and the clearance is 1-Lipschitz), so the
 //!   possibly-free squares cover the free space; a free path crosses only such squares.
 
-use super::{shortest_path, Bound};
+use super::{shortest_path, Bound, GLOBAL_MAX_OBSTACLES};
 use crate::geometry::Vec2;
 use crate::world::World;
+
+/// How many of the obstacles nearest the goal (then the start) the local proofs of a large
+/// world take, in turn.
+pub const LOCAL_PROOF_SIZES: [usize; 2] = [32, 128];
 
 /// Lattice nodes of the flood fill at most (the spacing grows to fit).
 const MAX_NODES: f64 = 4.0e6;
@@ -23,11 +31,33 @@ const MAX_NODES: f64 = 4.0e6;
 /// Whether it is proven that a disc of radius `r` cannot move from `a` to `b` among the
 /// world's static obstacles inside the workspace.
 pub fn provably_disconnected(world: &World, a: Vec2, b: Vec2, r: f64) -> bool {
+    if world.map.is_none() && world.obstacles.len() > GLOBAL_MAX_OBSTACLES {
+        return locally_disconnected(world, a, b, r);
+    }
     let statics = world.statics();
     if statics.map.is_none() {
         return shortest_path(&statics, a, b, r, Bound::Lower).is_none();
     }
     flood_fill_disconnected(&statics, a, b, r)
+}
+
+/// The proofs over the static obstacles nearest `b`, then `a` (by their distance's lower
+/// bound, ties to the lower index), [`LOCAL_PROOF_SIZES`] of them in turn.
+fn locally_disconnected(world: &World, a: Vec2, b: Vec2, r: f64) -> bool {
+    let statics: Vec<usize> = (0..world.obstacles.len()).filter(|&i| world.motion(i).is_none()).collect();
+    [b, a].into_iter().any(|c| {
+        let mut near: Vec<(f64, usize)> = statics.iter().map(|&i| (world.obstacles[i].distance_lower_bound(c), i)).collect();
+        let by = |x: &(f64, usize), y: &(f64, usize)| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1));
+        LOCAL_PROOF_SIZES.into_iter().any(|k| {
+            if k < near.len() {
+                near.select_nth_unstable_by(k, by);
+            }
+            let mut ids: Vec<usize> = near.iter().take(k).map(|&(_, i)| i).collect();
+            ids.sort_unstable();
+            let subset = World::new(world.lo, world.hi, world.walls, ids.iter().map(|&i| world.obstacles[i].clone()).collect());
+            shortest_path(&subset, a, b, r, Bound::Lower).is_none()
+        })
+    })
 }
 
 fn flood_fill_disconnected(world: &World, a: Vec2, b: Vec2, r: f64) -> bool {

@@ -17,7 +17,15 @@ mod tangent_graph;
 mod theta_star;
 mod visibility_graph;
 
-pub use connectivity::provably_disconnected;
+/// The most obstacles for which the searches over every pair of obstacles run: the tangent
+/// graph's complete search, the guide stage's visibility-graph fallback and the disconnection
+/// proof over every obstacle. Their cost grows with the square of the count or faster (the
+/// proof: 0.17 s at 100 circles, 1.3 s at 300, 13 s at 1,000; the complete search's open set
+/// grows by twice the circle count at every expansion); above it, the tangent graph's pruned
+/// search alone and the proof's local versions run (`connectivity.rs`).
+pub const GLOBAL_MAX_OBSTACLES: usize = 512;
+
+pub use connectivity::{provably_disconnected, LOCAL_PROOF_SIZES};
 pub use tangent_graph::{tangent_path, TangentPath};
 pub use theta_star::{theta_star, ThetaStarParams, MAX_SIGHT_LENGTH};
 pub use visibility_graph::{shortest_path, Bound, ShortestPath};

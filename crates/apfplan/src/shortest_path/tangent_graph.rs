@@ -21,6 +21,7 @@
 //! replaced by the tangent polygon around them (points at `R / cos(h/2)`), which is what is
 //! tested.
 
+use super::GLOBAL_MAX_OBSTACLES;
 use crate::geometry::{segment_within_shape, Shape, Vec2};
 use crate::world::{SpatialIndex, World};
 use std::cmp::Ordering;
@@ -35,6 +36,10 @@ pub const PER_SECTOR: usize = 3;
 const ARC_STEP: f64 = PI / 32.0;
 /// Expansions before the search gives up (a bound on the work, far above what clutter needs).
 const MAX_EXPANSIONS: usize = 200_000;
+/// Nodes a search may open before it gives up (a bound on its memory: 72 bytes a node and
+/// 24 in the open heap, 200 MB at most; a search towards an enclosed goal opens every
+/// bitangent it can reach).
+const MAX_NODES: usize = 1 << 21;
 
 /// A circle of the inflated boundary: centre, radius (the robot's plus the obstacle's plus
 /// the margin).
@@ -159,7 +164,9 @@ const GOAL: usize = usize::MAX - 1;
 /// The tangent-graph path for a disc of `radius` from `start` to `goal` among the world's
 /// obstacles (at rest; a world with a map gives `None`), strictly clear; `None` when the
 /// search finds none (which proves nothing). The search with pruned candidates first, then,
-/// when it finds nothing, every circle as a candidate of every other.
+/// when it finds nothing and the world has at most [`GLOBAL_MAX_OBSTACLES`] obstacles, every
+/// circle as a candidate of every other. Each search gives up after [`MAX_EXPANSIONS`]
+/// expansions or [`MAX_NODES`] nodes.
 pub fn tangent_path(world: &World, start: Vec2, goal: Vec2, radius: f64) -> Option<TangentPath> {
     if world.map.is_some() {
         return None;
@@ -170,7 +177,8 @@ pub fn tangent_path(world: &World, start: Vec2, goal: Vec2, radius: f64) -> Opti
         return None;
     }
     let mut circles = Circles::new(world, radius + margin, &mut clear);
-    search(&mut circles, &mut clear, start, goal, false).or_else(|| search(&mut circles, &mut clear, start, goal, true))
+    search(&mut circles, &mut clear, start, goal, false)
+        .or_else(|| (world.obstacles.len() <= GLOBAL_MAX_OBSTACLES).then(|| search(&mut circles, &mut clear, start, goal, true)).flatten())
 }
 
 /// The exact tests of the search for a disc of radius `r` against the world's obstacles at
@@ -756,7 +764,7 @@ impl<'c, 'w> Search<'c, 'w> {
                 return Some((node, g));
             }
             expansions += 1;
-            if expansions > MAX_EXPANSIONS {
+            if expansions > MAX_EXPANSIONS || self.nodes.len() > MAX_NODES {
                 return None;
             }
             self.expand(node, g, clear);

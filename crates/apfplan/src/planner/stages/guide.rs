@@ -2,7 +2,7 @@
 //! step loop — among shapes, the tangent-graph path ([`tangent_path`], pruned candidates,
 //! fast) kept a little off the obstacles where it can be (a quarter step, then a twentieth,
 //! then none), and the complete visibility graph (tangent bound, strictly clear) when that
-//! finds nothing; on a world with an occupancy-grid map, any-angle Lazy Theta*
+//! finds nothing in a world of at most [`GLOBAL_MAX_OBSTACLES`] obstacles; on a world with an occupancy-grid map, any-angle Lazy Theta*
 //! ([`theta_star`]) on the lattice of half the map's resolution (the map's cell centres,
 //! corners and edge midpoints), every line of sight exact for the disc, shortcut; grid A* at
 //! half the resolution (shortcut under the exact swept test) where Theta* finds nothing (a
@@ -13,7 +13,7 @@
 
 use crate::baselines::{grid_astar, shortcut, GridAstarParams, MAX_GRID_CELLS};
 use crate::geometry::Vec2;
-use crate::shortest_path::{provably_disconnected, shortest_path, tangent_path, theta_star, Bound, ThetaStarParams};
+use crate::shortest_path::{provably_disconnected, shortest_path, tangent_path, theta_star, Bound, ThetaStarParams, GLOBAL_MAX_OBSTACLES};
 use crate::world::World;
 
 /// What the guide stage found.
@@ -29,12 +29,28 @@ pub enum Guide {
 
 /// The guide for a disc of `radius` from `start` to `goal`.
 pub fn global_guide(world: &World, start: Vec2, goal: Vec2, radius: f64, step: f64) -> Guide {
+    // Whether the proof already failed (a large world's is tried after the first search).
+    let mut unproven = false;
     let found = match &world.map {
-        None => [0.25 * step, 0.05 * step, 0.0]
-            .into_iter()
-            .find_map(|margin| tangent_path(world, start, goal, radius + margin))
-            .map(|tp| tp.points)
-            .or_else(|| shortest_path(world, start, goal, radius, Bound::Upper).map(|sp| sp.points)),
+        None => {
+            let large = world.obstacles.len() > GLOBAL_MAX_OBSTACLES;
+            let mut found = None;
+            for (k, margin) in [0.25 * step, 0.05 * step, 0.0].into_iter().enumerate() {
+                if let Some(tp) = tangent_path(world, start, goal, radius + margin) {
+                    found = Some(tp.points);
+                    break;
+                }
+                // In a large world a search that finds nothing has run to its bounds (a
+                // second of work at 10⁴ obstacles): an enclosed goal is proved first.
+                if k == 0 && large {
+                    if provably_disconnected(world, start, goal, radius) {
+                        return Guide::Unreachable;
+                    }
+                    unproven = true;
+                }
+            }
+            found.or_else(|| (!large).then(|| shortest_path(world, start, goal, radius, Bound::Upper)).flatten().map(|sp| sp.points))
+        }
         Some(map) => {
             let cell = 0.5 * map.grid().resolution();
             // Theta* where its lattice keeps half the map's resolution (a workspace far wider
@@ -48,7 +64,7 @@ pub fn global_guide(world: &World, start: Vec2, goal: Vec2, radius: f64, step: f
     };
     match found {
         Some(points) => Guide::Path(points),
-        None if provably_disconnected(world, start, goal, radius) => Guide::Unreachable,
+        None if !unproven && provably_disconnected(world, start, goal, radius) => Guide::Unreachable,
         None => Guide::None,
     }
 }
