@@ -9,8 +9,9 @@
 //!   path at all; in a world of more than [`GLOBAL_MAX_OBSTACLES`] obstacles (whose graph
 //!   would take minutes: 13 s at 1,000 circles), the same graph over the obstacles nearest
 //!   the goal, then the start ([`LOCAL_PROOF_SIZES`] of them): a subset's disconnection
-//!   holds with every obstacle, so this proves an enclosed goal or start and proves nothing
-//!   else;
+//!   holds with every obstacle, so this proves a goal or start enclosed by obstacles among
+//!   the 128 nearest it, and nothing else (a wider enclosure is not proven: `unreachable`
+//!   becomes `local_minimum` or another honest status there);
 //! - worlds with an occupancy-grid map: an 8-connected flood fill over a lattice of spacing h
 //!   (at most half a cell and at most the robot radius)
 //!   whose node v counts as possibly free when clearance(v) + h/√2 > 0 (every point of the

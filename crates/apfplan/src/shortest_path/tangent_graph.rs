@@ -9,7 +9,8 @@
 //! [`SpatialIndex`](crate::world::SpatialIndex)). Candidates are pruned to the nearest circles
 //! of each circle in each of [`SECTORS`] directions (a Yao graph, cached for the search) and
 //! the goal from every one, so the path is near-optimal rather than optimal; when that finds
-//! nothing, every circle is a candidate of every other (complete). In a world of many
+//! nothing in a world of at most [`GLOBAL_MAX_OBSTACLES`] obstacles, every circle is a
+//! candidate of every other (complete). In a world of many
 //! obstacles the circles are made as the search reaches them and each one's candidates come
 //! from a ring search of the spatial index that stops once nothing farther can enter a
 //! sector, so a plan costs what the obstacles near its search cost, whatever the world's size;
@@ -37,8 +38,8 @@ const ARC_STEP: f64 = PI / 32.0;
 /// Expansions before the search gives up (a bound on the work, far above what clutter needs).
 const MAX_EXPANSIONS: usize = 200_000;
 /// Nodes a search may open before it gives up (a bound on its memory: 72 bytes a node and
-/// 24 in the open heap, 200 MB at most; a search towards an enclosed goal opens every
-/// bitangent it can reach).
+/// 24 in the open heap, about 200 MB, beside the successors cached per circle side; a search
+/// towards an enclosed goal opens every bitangent it can reach).
 const MAX_NODES: usize = 1 << 21;
 
 /// A circle of the inflated boundary: centre, radius (the robot's plus the obstacle's plus
@@ -337,24 +338,23 @@ const COVERED: u32 = u32::MAX;
 /// candidate; the candidates of a point come from a ring search of the world's spatial index
 /// outward from it, which stops once no obstacle beyond can change them, so a plan's cost
 /// follows the obstacles near its path, not the world's size. The candidates are exactly
-/// those of a scan over every circle (tests/tangent_graph.rs compares the two).
+/// those of a scan over every circle (the unit test below and tests/tangent_graph.rs compare
+/// the two).
 struct Circles<'w> {
     world: &'w World,
     rr: f64,
-    /// The grid of the static obstacles (the ring searches); every obstacle is scanned
-    /// without one.
+    /// The grid of the static obstacles, for the ring searches (`None` in a world of fewer
+    /// than [`RING_SEARCH_MIN`] obstacles or whose statics are not binned: a scan over
+    /// every circle, all made at once in rank order, so that a circle's rank is its id).
     index: Option<&'w SpatialIndex>,
-    /// The circles made so far (a circle's id is its place here) and their ranks (without
-    /// ring searches, their ids: every circle is made at once, in rank order).
+    /// The circles made so far (a circle's id is its place here) and, with ring searches,
+    /// their ranks.
     discs: Vec<Disc>,
     ranks: Vec<u64>,
     /// Each circle classified so far, by rank: its id, or [`COVERED`].
     ids: HashMap<u64, u32, BuildHasherDefault<KeyHasher>>,
     /// The directions of the coverage test (32 around a circle).
     dirs: [Vec2; 32],
-    /// Every circle not covered, in rank order (the complete search's candidates; made at
-    /// once in a world without a grid, whose candidates are a scan over them).
-    every: Option<Vec<usize>>,
     /// The directions of the Yao sectors' edges, each sector widened by [`WIDEN`]
     /// ([`sector_reach`]; zero without ring searches).
     edges: [(Vec2, Vec2); SECTORS],
@@ -364,14 +364,15 @@ struct Circles<'w> {
 /// index (fewer: a scan over every circle, made at once, is cheaper; measured with
 /// `examples/guided_scale.rs` under callgrind: the two cost the same near 1,000 obstacles).
 const RING_SEARCH_MIN: usize = 1024;
+const _: () = assert!(GLOBAL_MAX_OBSTACLES < RING_SEARCH_MIN, "the complete search runs in scanned worlds only");
 
 /// How much [`sector_reach`] widens a Yao sector on each side (radians), far above the
 /// rounding of [`sector_of`].
 const WIDEN: f64 = 1e-6;
 
 impl<'w> Circles<'w> {
-    /// The circles of `world`'s obstacles for radius `rr`: none made yet in a world with a
-    /// grid, every one in a world without.
+    /// The circles of `world`'s obstacles for radius `rr`: none made yet with ring searches,
+    /// every one without.
     fn new(world: &'w World, rr: f64, clear: &mut Clear) -> Self {
         let index = world.spatial_index().filter(|ix| ix.bins_statics() && world.obstacles.len() >= RING_SEARCH_MIN);
         let dirs = std::array::from_fn(|k| Vec2::new((k as f64 * TAU / 32.0).cos(), (k as f64 * TAU / 32.0).sin()));
@@ -381,35 +382,22 @@ impl<'w> Circles<'w> {
             Some(_) => std::array::from_fn(|s| (unit(-PI + s as f64 * width - WIDEN), unit(-PI + (s + 1) as f64 * width + WIDEN))),
             None => [(Vec2::ZERO, Vec2::ZERO); SECTORS],
         };
-        let mut circles = Circles { world, rr, index, discs: Vec::new(), ranks: Vec::new(), ids: HashMap::default(), dirs, every: None, edges };
+        let mut circles = Circles { world, rr, index, discs: Vec::new(), ranks: Vec::new(), ids: HashMap::default(), dirs, edges };
         if index.is_none() {
-            circles.make_every(clear);
+            circles.make_all(clear);
         }
         circles
     }
 
-    /// [`Circles::every`].
-    fn make_every(&mut self, clear: &mut Clear) {
-        if self.every.is_none() && self.index.is_none() {
-            // Every circle at once, in rank order, none looked up later (no ring searches).
-            for s in &self.world.obstacles {
-                for (_, d) in discs_of(s, self.rr) {
-                    if d.r <= 0.0 || clear.any_on_circle(d.c, d.r, &self.dirs) {
-                        self.discs.push(d);
-                    }
+    /// Every circle not covered, in rank order (without ring searches; the complete search
+    /// runs only there: `GLOBAL_MAX_OBSTACLES < RING_SEARCH_MIN`).
+    fn make_all(&mut self, clear: &mut Clear) {
+        for s in &self.world.obstacles {
+            for (_, d) in discs_of(s, self.rr) {
+                if d.r <= 0.0 || clear.any_on_circle(d.c, d.r, &self.dirs) {
+                    self.discs.push(d);
                 }
             }
-            self.ranks = (0..self.discs.len() as u64).collect();
-            self.every = Some((0..self.discs.len()).collect());
-        }
-        if self.every.is_none() {
-            let mut every = Vec::new();
-            for (o, s) in self.world.obstacles.iter().enumerate() {
-                for (k, d) in discs_of(s, self.rr) {
-                    every.extend(self.id(rank(o, k), d, clear));
-                }
-            }
-            self.every = Some(every);
         }
     }
 
@@ -443,10 +431,13 @@ impl<'w> Circles<'w> {
     /// sector, nearest first.
     fn near(&mut self, p: Vec2, skip: usize, complete: bool, clear: &mut Clear) -> Vec<usize> {
         if complete {
-            self.make_every(clear);
-            return self.every.iter().flatten().copied().filter(|&i| i != skip).collect();
+            debug_assert!(self.index.is_none());
+            return (0..self.discs.len()).filter(|&i| i != skip).collect();
         }
-        let skip = self.ranks.get(skip).copied().unwrap_or(u64::MAX);
+        let skip = match self.index {
+            Some(_) => self.ranks.get(skip).copied().unwrap_or(u64::MAX),
+            None => skip as u64,
+        };
         let mut yao = Yao::new(p, skip);
         let world: &'w World = self.world;
         let shapes = &world.obstacles;
@@ -939,6 +930,26 @@ mod tests {
         (World::new(Vec2::new(-5.0, -5.0), Vec2::new(side + 5.0, side + 5.0), false, shapes), side)
     }
 
+    proptest! {
+        /// No point of the box lies farther from `p`, in its sector, than that sector's
+        /// reach: the box's corners (beyond both edges' exits in a wedge that holds one) and
+        /// points all over it, `p` inside, on the edge of or outside the box.
+        #[test]
+        fn sector_reach_bounds_every_point_of_the_box(x0 in -100.0f64..100.0, y0 in -100.0f64..100.0, w in 0.1f64..300.0, h in 0.1f64..300.0, px in -1.5f64..2.5, py in -1.5f64..2.5, fs in proptest::collection::vec((0.0f64..=1.0, 0.0f64..=1.0), 64)) {
+            let (lo, hi) = (Vec2::new(x0, y0), Vec2::new(x0 + w, y0 + h));
+            let p = lo + Vec2::new(px * w, py * h);
+            let width = TAU / SECTORS as f64;
+            let unit = |a: f64| Vec2::new(a.cos(), a.sin());
+            let edges = std::array::from_fn(|s| (unit(-PI + s as f64 * width - super::WIDEN), unit(-PI + (s + 1) as f64 * width + super::WIDEN)));
+            let reach = super::sector_reach(p, (lo, hi), &edges);
+            let corners = [lo, Vec2::new(hi.x, lo.y), hi, Vec2::new(lo.x, hi.y)];
+            for q in corners.into_iter().chain(fs.iter().map(|&(a, b)| lo + Vec2::new(a * w, b * h))) {
+                let v = q - p;
+                prop_assert!(reach[sector_of(v)] >= v.norm(), "{q:?} from {p:?}: {} > reach {}", v.norm(), reach[sector_of(v)]);
+            }
+        }
+    }
+
     /// The candidates of a point from the ring search are those of the scan over every circle
     /// (as ranks), at points inside, on the edges and corners of the world and outside it,
     /// and at circles' centres.
@@ -950,7 +961,7 @@ mod tests {
             let (mut ring, mut scan) = (Circles::new(&w, rr, &mut clear), Circles::new(&w, rr, &mut clear));
             assert!(ring.index.is_some());
             scan.index = None;
-            scan.make_every(&mut clear);
+            scan.make_all(&mut clear);
             let mut points =
                 vec![Vec2::new(0.0, 0.0), Vec2::new(side, 0.0), Vec2::new(-40.0, 0.5 * side), Vec2::new(side + 100.0, side + 3.0), Vec2::new(0.5 * side, -2.0)];
             for k in 0..40 {
@@ -978,7 +989,7 @@ mod tests {
     }
     use crate::geometry::Vec2;
     use proptest::prelude::*;
-    use std::f64::consts::TAU;
+    use std::f64::consts::{PI, TAU};
 
     /// Directions on and next to every sector boundary, the axes and diagonals, signed zeros,
     /// scales from tiny to huge, and the degenerate ones.
