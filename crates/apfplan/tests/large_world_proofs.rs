@@ -11,17 +11,14 @@ use apfplan::planner::{plan_in, Preset, Status};
 use apfplan::shortest_path::{provably_disconnected, shortest_path, tangent_path, Bound, GLOBAL_MAX_OBSTACLES};
 use apfplan::World;
 
+#[path = "../benches/common/xorshift.rs"]
+mod xorshift;
+
 /// `n` circles of radius 1–4 at one per 400 unit², none within 60 of `g` (the square's
 /// centre) or 8 of (2, 2), and a ring of 60 circles of radius 1.5 at 20 around `g` (touching:
 /// closed for a robot of radius 0.5), `gap` of them left out.
 fn enclosed(n: usize, gap: usize) -> (World, Vec2, Vec2) {
-    let mut state = 0x2545_f491_4f6c_dd1du64;
-    let mut u = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut u = xorshift::uniform(0x2545_f491_4f6c_dd1d);
     let side = (400.0 * n as f64).sqrt().max(200.0);
     let (s, g) = (Vec2::new(2.0, 2.0), Vec2::new(0.5 * side, 0.5 * side));
     let mut shapes: Vec<Shape> = (0..n)

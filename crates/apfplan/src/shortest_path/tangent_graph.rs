@@ -338,8 +338,8 @@ const COVERED: u32 = u32::MAX;
 /// candidate; the candidates of a point come from a ring search of the world's spatial index
 /// outward from it, which stops once no obstacle beyond can change them, so a plan's cost
 /// follows the obstacles near its path, not the world's size. The candidates are exactly
-/// those of a scan over every circle (the unit test below and tests/tangent_graph.rs compare
-/// the two).
+/// those of a scan over every circle (the unit tests below compare the two: candidates and
+/// whole paths).
 struct Circles<'w> {
     world: &'w World,
     rr: f64,
@@ -903,7 +903,7 @@ fn node_key(nodes: &[Node], node: usize) -> usize {
 
 #[cfg(test)]
 mod tests {
-    use super::{sector_atan2, sector_of, Circles, Clear, SECTORS};
+    use super::{sector_atan2, sector_of, tangent_path, Circles, Clear, SECTORS};
     use crate::geometry::{Circle, Polygon, Shape};
     use crate::world::World;
 
@@ -947,6 +947,46 @@ mod tests {
                 let v = q - p;
                 prop_assert!(reach[sector_of(v)] >= v.norm(), "{q:?} from {p:?}: {} > reach {}", v.norm(), reach[sector_of(v)]);
             }
+        }
+    }
+
+    /// The candidates the ring searches of the spatial index find are exactly those of a scan
+    /// over every circle: the same path, bit for bit, as the same world without its index (whose
+    /// tests loop over every obstacle) — between corners, along an edge (where the outward
+    /// sectors never fill and the search stops by the world's extent) and across the middle.
+    #[test]
+    fn ring_searched_candidates_give_the_scanned_path() {
+        for (n, seed) in [(1100, 1), (1100, 2), (2000, 3)] {
+            let (world, side) = world(n, seed);
+            assert!(world.spatial_index().is_some_and(|ix| ix.bins_statics()));
+            let plain = world.clone().unindexed();
+            let trips = [
+                (Vec2::new(0.5, 0.5), Vec2::new(side - 0.5, side - 0.5)),
+                (Vec2::new(-3.0, 0.3 * side), Vec2::new(-3.0, 0.7 * side)),
+                (Vec2::new(0.1 * side, 0.5 * side), Vec2::new(0.9 * side, 0.45 * side)),
+                (Vec2::new(side + 3.0, side + 3.0), Vec2::new(0.5 * side, 0.2 * side)),
+            ];
+            let mut found = 0;
+            for (start, goal) in trips {
+                for r in [0.3, 1.5] {
+                    let (a, b) = (tangent_path(&world, start, goal, r), tangent_path(&plain, start, goal, r));
+                    assert_eq!(a, b, "{n} obstacles (seed {seed}), {start:?} -> {goal:?}, radius {r}");
+                    found += usize::from(a.is_some());
+                }
+            }
+            assert!(found >= 5, "{n} obstacles (seed {seed}): {found} of 8 paths");
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 16, failure_persistence: None, ..ProptestConfig::default() })]
+
+        #[test]
+        fn ring_searched_candidates_give_the_scanned_path_anywhere(seed in 0u64..1_000_000, sx in 0.0f64..1.0, sy in 0.0f64..1.0, gx in 0.0f64..1.0, gy in 0.0f64..1.0, r in 0.1f64..2.0) {
+            let (world, side) = world(1100, seed);
+            let plain = world.clone().unindexed();
+            let (start, goal) = (Vec2::new(sx * side, sy * side), Vec2::new(gx * side, gy * side));
+            prop_assert_eq!(tangent_path(&world, start, goal, r), tangent_path(&plain, start, goal, r));
         }
     }
 
