@@ -14,10 +14,10 @@
 
 use super::{DecodedImage, MapError};
 use crate::geometry::{Vec2, COORDINATE_LIMIT};
-use crate::yaml::compact::{Kind, Schema, Val};
 use crate::yaml::from_yaml_schema;
+use crate::yaml::kind::{Kind, Schema, Val};
+use crate::yaml::Spanned;
 use serde::Deserialize;
-use serde_saphyr::Spanned;
 
 /// `mode:` of a map_server YAML.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -50,7 +50,7 @@ enum Flag {
     Int(i64),
 }
 
-/// The file's keys (others are ignored). The derived `Deserialize` is the compact reader's
+/// The file's keys (others are ignored). The derived `Deserialize` is the schema reader's
 /// oracle in the tests below.
 #[derive(Debug, Deserialize)]
 struct RosYaml {
@@ -65,7 +65,7 @@ struct RosYaml {
     mode: Option<Spanned<String>>,
 }
 
-// Read through the compact reader (crate::yaml::compact): the same fields and defaults.
+// Read by the schema reader (crate::yaml::kind): the same fields and defaults.
 crate::schema_struct!(RosYaml (allow_unknown) {
     image: Spanned<String> = req,
     resolution: Spanned<f64> = req,
@@ -201,8 +201,8 @@ pub fn ros_occupancy(meta: &RosMapMeta, img: &DecodedImage, unknown_free: bool) 
 }
 
 #[cfg(test)]
-mod compact_oracle {
-    //! The compact reader against the derived `Deserialize` (through serde_path_to_error):
+mod reader_oracle {
+    //! The schema reader against the derived `Deserialize` (through serde_path_to_error):
     //! the same value or the same error on every one-value mutation of a map_server file.
     use super::RosYaml;
     use crate::yaml::{from_yaml_schema, from_yaml_str};

@@ -10,7 +10,7 @@ use super::schema::{ObstacleSpec, ScenarioSpec, ShapeKind};
 use super::validate::{self, obstacle_shape};
 use super::{FileSource, Scenario, ScenarioError};
 use crate::geometry::{check_simple, Circle, Polygon, Shape, Vec2, COORDINATE_LIMIT};
-use serde_saphyr::{Location, Spanned};
+use crate::yaml::{Location, Spanned};
 use std::sync::Arc;
 
 /// Obstacle kinds in [`BulkObstacles::kinds`].

@@ -5,8 +5,8 @@
 //! The text is read once more into a tree of spanned nodes (keys and positions only; every
 //! scalar is skipped: [`Kind::Tree`]), and the path is followed through it.
 
-use crate::yaml::compact::{Kind, Schema, Val};
-use serde_saphyr::Spanned;
+use crate::yaml::kind::{Kind, Schema, Val};
+use crate::yaml::Spanned;
 
 /// A YAML node with the spans of its children.
 enum Node {

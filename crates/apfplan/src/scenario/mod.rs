@@ -28,7 +28,7 @@ use crate::geometry::Vec2;
 use crate::map::DistanceMap;
 use crate::planner::{PlannerParams, Preset, Problem, Robot};
 use crate::world::World;
-use serde_saphyr::Spanned;
+use crate::yaml::Spanned;
 use std::borrow::Cow;
 use std::sync::Arc;
 

@@ -24,14 +24,14 @@ pub fn from_json_value<T: DeserializeOwned>(value: serde_json::Value, context: &
     crate::yaml::from_json_value(value, context).map_err(ScenarioError::from)
 }
 
-/// [`from_yaml_str`] for a schema type, through the compact reader ([`crate::yaml::compact`]):
+/// [`from_yaml_str`] for a schema type, read by the crate's YAML reader ([`crate::yaml::kind`]):
 /// the same values and errors.
-pub fn from_yaml_schema<T: crate::yaml::compact::Schema>(text: &str) -> Result<T, ScenarioError> {
+pub fn from_yaml_schema<T: crate::yaml::kind::Schema>(text: &str) -> Result<T, ScenarioError> {
     crate::yaml::from_yaml_schema(text).map_err(ScenarioError::from)
 }
 
-/// [`from_json_value`] for a schema type, through the compact reader: the same values and
+/// [`from_json_value`] for a schema type, read by the crate's JSON walk: the same values and
 /// errors.
-pub fn from_json_schema<T: crate::yaml::compact::Schema>(value: serde_json::Value, context: &str) -> Result<T, ScenarioError> {
+pub fn from_json_schema<T: crate::yaml::kind::Schema>(value: serde_json::Value, context: &str) -> Result<T, ScenarioError> {
     crate::yaml::from_json_schema(value, context).map_err(ScenarioError::from)
 }

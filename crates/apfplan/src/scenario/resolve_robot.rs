@@ -9,7 +9,7 @@ use super::schema::{KinematicsKind, RobotSpec};
 use super::validate::show;
 use super::ScenarioError;
 use crate::planner::{DiffDrive, Kinematics, PlannerParams, Robot};
-use serde_saphyr::Spanned;
+use crate::yaml::Spanned;
 
 /// `v` in (0, `hi`] (or [lo, hi] with `closed`), with the line of the field.
 fn ranged(path: &str, s: &Spanned<f64>, lo: f64, hi: f64, closed: bool) -> Result<f64, ScenarioError> {

@@ -3,9 +3,9 @@
 
 use crate::field::RepulsiveKind;
 use crate::planner::{LeaveRule, Placement, TurnSide};
-use crate::yaml::compact::{Kind, Schema, Val};
+use crate::yaml::kind::{Kind, Schema, Val};
+use crate::yaml::Spanned;
 use serde::{Deserialize, Serialize};
-use serde_saphyr::Spanned;
 
 /// A whole scenario file.
 #[derive(Clone, Debug, Deserialize, Serialize)]
@@ -444,7 +444,7 @@ pub struct StallSpec {
     pub fraction: Option<f64>,
 }
 
-// The schema for the compact reader (crate::yaml::compact): the same fields, kinds and
+// The schema as the readers see it (crate::yaml::kind): the same fields, kinds and
 // defaults as the serde attributes above.
 crate::schema_struct!(ScenarioSpec {
     version: u32 = (one()),

@@ -214,7 +214,7 @@ fn path_model(path: &str, m: &MotionModelSpec, kind: &str, pivot: Vec2, lo: Vec2
 /// A trajectory's samples: at least one, at most [`MAX_TRAJECTORY_SAMPLES`], finite
 /// coordinates, strictly increasing finite times, speeds within [`MAX_TRAJECTORY_SPEED`];
 /// an error names the sample and its line.
-fn trajectory(path: &str, samples: &[serde_saphyr::Spanned<[f64; 3]>], outside: Option<TrajectoryOutside>) -> Result<Path, ScenarioError> {
+fn trajectory(path: &str, samples: &[crate::yaml::Spanned<[f64; 3]>], outside: Option<TrajectoryOutside>) -> Result<Path, ScenarioError> {
     let spath = format!("{path}.samples");
     if samples.is_empty() {
         return Err(ScenarioError::new(spath, "a trajectory needs at least 1 sample [t, x, y]"));

@@ -9,7 +9,13 @@
 //! events replayed from them. A breached limit is reported in apfplan's words ("scenario too
 //! large: 60000001 nodes, the limit is 50000000").
 
-pub mod compact;
+mod events;
+mod json_value;
+pub mod kind;
+mod reader;
+mod spanned;
+
+pub use spanned::{Location, Spanned};
 
 use serde::de::DeserializeOwned;
 use serde_saphyr::budget::BudgetBreach;
@@ -164,25 +170,17 @@ pub fn from_yaml_str<T: DeserializeOwned>(text: &str) -> Result<T, YamlError> {
     })
 }
 
-/// [`from_yaml_str`] for a schema type (read through [`compact`]'s few visitors: the same
-/// values and errors, a fraction of the code).
-pub fn from_yaml_schema<T: compact::Schema>(text: &str) -> Result<T, YamlError> {
+/// [`from_yaml_str`] for a schema type, read by [`reader`] on the parser's events (the same
+/// values and errors as the derived impls through serde-saphyr, a fraction of the code).
+pub fn from_yaml_schema<T: kind::Schema>(text: &str) -> Result<T, YamlError> {
     read_yaml(text, T::KIND).map(T::from_val)
 }
 
-fn read_yaml(text: &str, kind: &'static compact::Kind) -> Result<compact::Val, YamlError> {
+fn read_yaml(text: &str, kind: &'static kind::Kind) -> Result<kind::Val, YamlError> {
     if let Some(e) = too_large(text) {
         return Err(e);
     }
-    let mut path = String::new();
-    let result = serde_saphyr::with_deserializer_from_str_with_options(text, options(), |de| {
-        let track = compact::Track::default();
-        compact::read(kind, de, &track).inspect_err(|_| path = track.path())
-    });
-    result.map_err(|e| {
-        let line = e.location().map_or(0, |l| l.line());
-        YamlError::new(clean_path(&path), message_of(&e), line)
-    })
+    reader::read(text, kind).map_err(|e| YamlError::new(clean_path(&e.path), humanize_serde_message(&e.message), e.line))
 }
 
 /// The path of a JSON value's error under `context`.
@@ -204,13 +202,12 @@ pub fn from_json_value<T: DeserializeOwned>(value: serde_json::Value, context: &
 }
 
 /// [`from_json_value`] for a schema type (see [`from_yaml_schema`]).
-pub fn from_json_schema<T: compact::Schema>(value: serde_json::Value, context: &str) -> Result<T, YamlError> {
+pub fn from_json_schema<T: kind::Schema>(value: serde_json::Value, context: &str) -> Result<T, YamlError> {
     read_json(value, T::KIND, context).map(T::from_val)
 }
 
-fn read_json(value: serde_json::Value, kind: &'static compact::Kind, context: &str) -> Result<compact::Val, YamlError> {
-    let track = compact::Track::default();
-    compact::read(kind, value, &track).map_err(|e| YamlError::new(json_path(&track.path(), context), humanize_serde_message(&e.to_string()), 0))
+fn read_json(value: serde_json::Value, kind: &'static kind::Kind, context: &str) -> Result<kind::Val, YamlError> {
+    json_value::read(&value, kind).map_err(|e| YamlError::new(json_path(&e.path, context), humanize_serde_message(&e.message), 0))
 }
 
 /// The user's view of a serde path: no `.value` of the span wrappers, nothing for the root
@@ -294,6 +291,9 @@ pub fn humanize_serde_message(msg: &str) -> String {
     }
     if msg.starts_with("data did not match any variant of untagged enum SmoothSpec") {
         return "expected true, false or a clearance margin >= 0".to_string();
+    }
+    if msg.starts_with("multiple YAML documents detected") {
+        return "a scenario is one YAML document; this text has another after `---`".to_string();
     }
     // serde-saphyr's words for a node of the wrong kind.
     match msg {

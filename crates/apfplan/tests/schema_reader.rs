@@ -1,8 +1,9 @@
-//! The compact scenario reader (`apfplan::yaml::compact`, what `Scenario::from_text` and the
-//! overrides use) against the derived `Deserialize` impls read through `serde_path_to_error`
-//! (what it replaced, kept as the oracle): the same value, or the same error (field path,
-//! line and message), on the bundled scenes, every one-value mutation of them (YAML text and
-//! JSON values) and a list of odd inputs.
+//! The scenario schema's readers (`apfplan::yaml`: the YAML reader on the parser's events, what
+//! `Scenario::from_text` uses, and the JSON walk, what the Python bindings and the browser build
+//! use) against the derived `Deserialize` impls read through serde-saphyr's deserializer and
+//! serde_json's `Value` deserializer with `serde_path_to_error` (what they replaced, kept as the
+//! oracle): the same value, or the same error (field path, line and message), on the bundled
+//! scenes, every one-value mutation of them (YAML text and JSON values) and a list of odd inputs.
 
 use apfplan::scenario::{PlannerSpec, ScenarioSpec};
 use apfplan::yaml::{from_json_schema, from_json_value, from_yaml_schema, from_yaml_str};
