@@ -402,3 +402,84 @@ fn odd_inputs_read_the_same() {
         same_json(&v);
     }
 }
+
+/// The inputs of the reader's review (2026-12-24): bare `!` tags, merge keys in every kind of
+/// mapping (null, nested, with duplicates and bad keys), tags on keys and on collections,
+/// duplicate keys by value (`~` and `null`; `1` and `'1'`), tagged enums with payloads,
+/// `!!binary` strings, verbatim tags, the spans of merged fields, over-long arrays, errors
+/// through aliases (at the alias's line), untagged values over several lines, syntax errors at
+/// a key, recursive aliases, integers beyond 64 bits as keys. A line starting with `=` is a
+/// whole text; the others follow a workspace and a robot.
+#[test]
+fn the_review_inputs_read_the_same() {
+    let base = "workspace: {bounds: [[0, 0], [100, 60]]}\nrobot: {start: [10, 30], goal: [90, 30]}\n";
+    for case in [
+        "planner: {step: ! 1}",
+        "benchmark: {family: f, seed: 1, index: 1, params: {a: ! 1}}",
+        "name: !",
+        "obstacles: [{shape: ! circle}]",
+        "planner: {escape: {kind: ! 1}}",
+        "benchmark: {family: f, seed: 1, index: 1, params: {<<: {a: 1}, b: 2}}",
+        "benchmark: {family: f, seed: 1, index: 1, params: {x: {<<: {a: 1}}}}",
+        "benchmark: {family: f, seed: 1, index: 1, params: {<<: 1}}",
+        "planner:\n  <<: ~\n  step: 3",
+        "planner:\n  <<:\n  step: 3",
+        "planner:\n  <<: [~]\n  step: 3",
+        "planner:\n  <<: [[]]\n  step: 3",
+        "planner:\n  <<: {<<: {step: 1}}",
+        "planner:\n  <<: {name: x, name: z}",
+        "obstacles: [{<<: [{shape: circle, shape: rectangle}]}]",
+        "planner:\n  <<: {[a]: 1}",
+        "planner:\n  <<: {!!int step: 1}",
+        "planner:\n  <<: {~: 1}",
+        "=workspace: {bounds: [[0, 0], [100, 60]]}\n!x robot: {start: [10, 30], goal: [90, 30]}",
+        "planner: {!!value step: 1}",
+        "planner: {!!merge step: {step: 1}}",
+        "planner: !!seq {step: 1}",
+        "planner: !!str {step: 1}",
+        "planner: {escape: {kind: !!map [x]}}",
+        "planner: {escape: {kind: !!str [x]}}",
+        "benchmark: {family: f, seed: 1, index: 1, params: {a: !!seq [1]}}",
+        "planner: {step: !!seq 1}",
+        "planner: {step: !!map 1}",
+        "benchmark: {family: f, seed: 1, index: 1, params: {1: 1, '1': 2}}",
+        "planner: {smooth: {~: 1, null: 2}}",
+        "planner: {smooth: {[a]: 1, [a]: 2}}",
+        "obstacles: [{shape: !circle ''}]",
+        "name: !!binary aGk=",
+        "planner: {escape: {kind: !!binary aGk=}}",
+        "obstacles: [{shape: !<!circle> ~}]",
+        "=workspace: {bounds: [[0, 0], [100, 60]]}\nrobot:\n  <<: {start: [1, 2], goal: [3, 4]}",
+        "=workspace: {bounds: [[0, 0], [100, 60]]}\n<<: {robot: {start: [1, 2], goal: [3, 4]}}",
+        "<<: {time_step: 1}",
+        "map: {origin: [1, 2, 3, [4]]}",
+        "map: {origin: [1, 2, 3, x]}",
+        "map: {origin: [1, 2, 3, *zz]}",
+        "map: {origin: [1, 2, {a: 1, a: 1}]}",
+        "planner: &p {step: 1}\nobstacles:\n  - *p",
+        "planner: &p {stall: {window: x}}\nobstacles:\n  - {shape: circle, motion: *p}",
+        "x: &n abc\nplanner:\n  step: *n",
+        "planner:\n  smooth:\n    a: 1\n    b: 2",
+        "planner:\n  escape:\n    kind:\n      - a\n      - 1\n      - b",
+        "planner:\n  escape:\n    kind: [a,\n      1,\n      b]",
+        "=workspace: {bounds: [[0, 0], [100, 60]]}\nrobot:\n  start: [1, 2]\n  goal [1, 2]",
+        "=workspace: {bounds: [[0, 0], [100, 60]]}\nrobot:\n  start: [1, 2]\n   goal: [1, 2]",
+        "planner: {escape: {kind: x}",
+        "*x: 1",
+        "planner:\n  <<: {step: *zz}",
+        "obstacles: [{shape: {circle: ~, x: 1}}]",
+        "obstacles: [{shape: !circle {}}]",
+        "obstacles: [{shape: !circle []}]",
+        "planner: &p {smooth: *p}",
+        "planner: {smooth: !!int 1.5}",
+        "planner: {smooth: {18446744073709551616: 1}}",
+        "planner:\n  <<: 1",
+        "planner:\n  <<: [1]",
+        "planner:\n  <<: *zz",
+    ] {
+        match case.strip_prefix('=') {
+            Some(text) => same_yaml(text),
+            None => same_yaml(&format!("{base}{case}\n")),
+        };
+    }
+}

@@ -50,10 +50,19 @@ impl Tag {
             Some("value") => return Tag::Value,
             _ => {}
         }
-        if t.handle() == "!" && t.suffix().is_empty() {
-            Tag::NonSpecific
-        } else {
-            Tag::Other
+        match t.suffix_in_namespace("!").as_deref() {
+            Some("") => Tag::NonSpecific,
+            _ => Tag::Other,
+        }
+    }
+
+    /// The kind of node the tag is for (`None`: any), as serde-saphyr checks it.
+    fn node(self) -> Option<u8> {
+        match self {
+            Tag::Seq => Some(1),
+            Tag::Map => Some(2),
+            Tag::None | Tag::NonSpecific | Tag::Other => None,
+            _ => Some(0),
         }
     }
 
@@ -67,29 +76,46 @@ impl Tag {
         matches!(self, Tag::Str | Tag::NonSpecific)
     }
 
+    /// A scalar with this tag (a quoted one's taken as [`Tag::Str`]) can be read for a type of
+    /// tag `expected`: the same tag, or one that says nothing of the type.
+    pub fn agrees(self, expected: Tag) -> bool {
+        self == expected || matches!(self, Tag::None | Tag::Other | Tag::Merge | Tag::Value) || self == Tag::NonSpecific && expected == Tag::Str
+    }
+
     /// A scalar with this tag can be read as a string.
     pub fn can_be_string(self) -> bool {
         matches!(self, Tag::None | Tag::Str | Tag::Merge | Tag::Value | Tag::Other | Tag::NonSpecific)
     }
 }
 
-/// A scalar: its text, whether it was written plain (unquoted, not a block scalar), its tag
-/// and the tag's name when it is an application tag (`circle` of `!circle`).
+/// A scalar: its text, whether it was written plain (unquoted, not a block scalar), its tag,
+/// the tag as written (`!!int`) and the tag's name when it is an application tag (`circle` of
+/// `!circle`: the variant it names, for an enum).
 #[derive(Clone, Debug)]
 pub struct Scalar {
     pub text: Box<str>,
     pub plain: bool,
     pub tag: Tag,
-    pub tag_name: Option<Box<str>>,
+    pub tag_text: Option<Rc<str>>,
+    pub tag_name: Option<Rc<str>>,
 }
 
 impl Scalar {
-    /// YAML's null: `~`, `null`, `Null`, `NULL` or nothing, plain, without a tag that says
-    /// otherwise (or `!!null` of one of those).
+    /// Spelt as YAML's null: `~`, `null`, `Null`, `NULL` or nothing.
+    fn null_spelling(&self) -> bool {
+        matches!(&*self.text, "" | "~" | "null" | "Null" | "NULL")
+    }
+
+    /// YAML's null: a null spelling, plain, without a tag that says otherwise (or `!!null` of
+    /// one of those).
     pub fn is_null(&self) -> bool {
-        let spelt = matches!(&*self.text, "" | "~" | "null" | "Null" | "NULL");
-        (self.tag == Tag::Null && spelt)
-            || (!self.tag.is_core() && !self.tag.forces_string() && !matches!(self.tag, Tag::Binary | Tag::Timestamp) && self.plain && spelt)
+        (self.tag == Tag::Null && self.null_spelling())
+            || (!self.tag.is_core() && !self.tag.forces_string() && !matches!(self.tag, Tag::Binary | Tag::Timestamp) && self.plain && self.null_spelling())
+    }
+
+    /// Null where a string is asked for (serde-saphyr's "cannot deserialize null into string").
+    pub fn is_null_for_string(&self) -> bool {
+        !self.tag.forces_string() && (self.tag == Tag::Null || self.plain && self.null_spelling())
     }
 }
 
@@ -97,11 +123,15 @@ impl Scalar {
 #[derive(Clone, Debug)]
 pub enum Ev {
     Scalar(Rc<Scalar>),
+    /// A sequence's start and the name of its application tag (as [`Scalar::tag_name`]; a
+    /// core tag is checked when the event is read).
     SeqStart {
-        tag: Tag,
+        tag_name: Option<Rc<str>>,
     },
     SeqEnd,
-    MapStart,
+    MapStart {
+        tag_name: Option<Rc<str>>,
+    },
     MapEnd,
     /// The document ended (no node: an empty text).
     End,
@@ -138,8 +168,10 @@ struct Recording {
 struct Replay {
     items: Rc<[Item]>,
     pos: usize,
-    /// The alias's place (`None`: the items keep their own, as a merge's do).
-    referenced: Option<Location>,
+    /// Where the text uses the items: the alias's place, or a merge's source.
+    referenced: Location,
+    /// A merge's source, read again: neither recorded nor counted (it was, when first read).
+    merge: bool,
 }
 
 /// The events of one YAML document.
@@ -159,6 +191,20 @@ pub struct Source<'a> {
     documents: usize,
     ended: bool,
     last_line: u64,
+}
+
+/// A node's tag (`node`: 0 a scalar, 1 a sequence, 2 a mapping): what it is, as written, and
+/// the name of an application tag; a core tag on another kind of node is refused.
+#[allow(clippy::type_complexity)]
+fn tag_parts(tag: Option<&granit_parser::Tag>, node: u8, at: Location) -> Result<(Tag, Option<Rc<str>>, Option<Rc<str>>), Fail> {
+    let Some(t) = tag else { return Ok((Tag::None, None, None)) };
+    let kind = Tag::of(Some(t));
+    let text: Rc<str> = format!("{}{}", t.original_handle(), t.suffix()).into();
+    if kind.node().is_some_and(|n| n != node) {
+        return Err(Fail::new(format!("unsupported tag `{text}`"), at.line()));
+    }
+    let name = (kind == Tag::Other).then(|| t.suffix_in_namespace("!").map_or_else(|| t.to_string().into(), |n| Rc::from(n.as_ref())));
+    Ok((kind, Some(text), name))
 }
 
 fn parser_options() -> granit_parser::Options {
@@ -220,10 +266,10 @@ impl<'a> Source<'a> {
         Ok(item)
     }
 
-    /// Read `items` next (from an alias at `referenced`).
-    pub(super) fn push_replay(&mut self, items: Rc<[Item]>, referenced: Option<Location>) {
+    /// Read `items` next (from an alias at `referenced`; `merge`: a merge's source read again).
+    pub(super) fn push_replay(&mut self, items: Rc<[Item]>, referenced: Location, merge: bool) {
         debug_assert!(self.peeked.is_none(), "a replay starts before the next event is seen");
-        self.replay.push(Replay { items, pos: 0, referenced });
+        self.replay.push(Replay { items, pos: 0, referenced, merge });
     }
 
     /// The next event from a replay or the parser, recorded for the anchors open.
@@ -231,9 +277,8 @@ impl<'a> Source<'a> {
         while let Some(r) = self.replay.last_mut() {
             if let Some(item) = r.items.get(r.pos) {
                 r.pos += 1;
-                let item = Item { ev: item.ev.clone(), at: item.at, referenced: r.referenced.unwrap_or(item.referenced) };
-                if r.referenced.is_none() {
-                    // A merge's items: read again, neither recorded nor counted.
+                let item = Item { ev: item.ev.clone(), at: item.at, referenced: r.referenced };
+                if r.merge {
                     return Ok(item);
                 }
                 self.replayed += 1;
@@ -286,19 +331,26 @@ impl<'a> Source<'a> {
                         return Err(Fail::new(format!("too many alias expansions: {} aliases, the limit is {MAX_ALIASES}", self.aliases), at.line()));
                     }
                     let Some(items) = self.anchors.get(anchor_id).cloned().flatten() else {
-                        return Err(Fail::new("alias references unknown anchor", at.line()));
+                        let open = self.recording.iter().any(|r| r.anchor == anchor_id);
+                        let message = if open { "recursive references require weak recursion types" } else { "alias references unknown anchor" };
+                        return Err(Fail::new(message, at.line()));
                     };
-                    self.push_replay(items, Some(at));
+                    self.push_replay(items, at, false);
                     return self.produce();
                 }
                 Event::Scalar { value, style, anchor_id, tag, .. } => {
-                    let tag_name = tag.as_deref().filter(|t| Tag::of(Some(t)) == Tag::Other).map(|t| t.suffix().into());
-                    let tag = Tag::of(tag.as_deref());
+                    let (tag, tag_text, tag_name) = tag_parts(tag.as_deref(), 0, at)?;
                     let plain = matches!(style, ScalarStyle::Plain { .. });
-                    (Ev::Scalar(Rc::new(Scalar { text: value.as_ref().into(), plain, tag, tag_name })), anchor_id)
+                    (Ev::Scalar(Rc::new(Scalar { text: value.as_ref().into(), plain, tag, tag_text, tag_name })), anchor_id)
                 }
-                Event::SequenceStart { anchor_id, tag, .. } => (Ev::SeqStart { tag: Tag::of(tag.as_deref()) }, anchor_id),
-                Event::MappingStart { anchor_id, .. } => (Ev::MapStart, anchor_id),
+                Event::SequenceStart { anchor_id, tag, .. } => {
+                    let (_, _, tag_name) = tag_parts(tag.as_deref(), 1, at)?;
+                    (Ev::SeqStart { tag_name }, anchor_id)
+                }
+                Event::MappingStart { anchor_id, tag, .. } => {
+                    let (_, _, tag_name) = tag_parts(tag.as_deref(), 2, at)?;
+                    (Ev::MapStart { tag_name }, anchor_id)
+                }
                 Event::SequenceEnd { .. } => (Ev::SeqEnd, 0),
                 Event::MappingEnd { .. } => (Ev::MapEnd, 0),
                 _ => continue,
@@ -319,7 +371,7 @@ impl<'a> Source<'a> {
     /// Count `item` (nodes, depth) and add it to the recordings open, closing those it ends.
     fn record(&mut self, item: &Item) -> Result<(), Fail> {
         let line = item.referenced.line();
-        let opens = matches!(item.ev, Ev::SeqStart { .. } | Ev::MapStart);
+        let opens = matches!(item.ev, Ev::SeqStart { .. } | Ev::MapStart { .. });
         let closes = matches!(item.ev, Ev::SeqEnd | Ev::MapEnd);
         if opens || matches!(item.ev, Ev::Scalar(_)) {
             self.nodes += 1;

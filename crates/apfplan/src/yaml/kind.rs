@@ -8,7 +8,7 @@
 
 use crate::yaml::{Location, Spanned};
 
-/// What a schema type is, for the visitors.
+/// What a schema type is, for the readers.
 #[derive(Debug)]
 pub enum Kind {
     F64,
@@ -39,7 +39,8 @@ pub enum Kind {
     Tree,
 }
 
-/// A struct with `deny_unknown_fields`: its name and fields (in declaration order).
+/// A struct: its name and fields (in declaration order), and whether unknown keys are errors
+/// (`deny_unknown_fields`).
 #[derive(Debug)]
 pub struct StructDesc {
     pub name: &'static str,

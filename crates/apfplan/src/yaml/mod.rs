@@ -1,6 +1,10 @@
-//! Reading YAML 1.2 (and therefore JSON) text into serde types within limits, with the field
-//! path and line of the first error: the one YAML reader of the crate, shared by scenario
-//! files and ROS map YAML (each layer wraps [`YamlError`] into its own error type).
+//! Reading YAML 1.2 (and therefore JSON) text and JSON values within limits, with the field
+//! path and line of the first error, shared by scenario files, ROS map YAML and the bindings'
+//! values (each layer wraps [`YamlError`] into its own error type). The schema types are read
+//! by the crate's own reader (`reader.rs` on `events.rs`, `json_value.rs`: [`from_yaml_schema`],
+//! [`from_json_schema`]); any other `Deserialize` type, and the schema types' derived impls that
+//! are those readers' oracle in the tests, through serde-saphyr and serde_json
+//! ([`from_yaml_str`], [`from_json_value`]).
 //!
 //! The text is read within limits that keep a hostile file (an alias bomb, a huge document)
 //! from exhausting memory or time, while large honest files (hundreds of thousands of
@@ -13,6 +17,7 @@ mod events;
 mod json_value;
 pub mod kind;
 mod reader;
+mod scalar;
 mod spanned;
 
 pub use spanned::{Location, Spanned};
@@ -120,8 +125,10 @@ fn message_of(e: &serde_saphyr::Error) -> String {
         serde_saphyr::Error::AliasReplayCounterOverflow { .. } => "too many alias expansions".to_string(),
         _ => {
             let raw = e.to_string();
-            // serde-saphyr appends " at line L column C"; the line is reported separately.
-            humanize_serde_message(raw.split(" at line ").next().unwrap_or(&raw).trim())
+            // serde-saphyr appends " at line L column C" (and, for a value through an alias,
+            // " (defined at line L column C)"); the line is reported separately.
+            let raw = raw.split(" (defined at line ").next().unwrap_or(&raw);
+            humanize_serde_message(raw.split(" at line ").next().unwrap_or(raw).trim())
         }
     }
 }
@@ -170,7 +177,7 @@ pub fn from_yaml_str<T: DeserializeOwned>(text: &str) -> Result<T, YamlError> {
     })
 }
 
-/// [`from_yaml_str`] for a schema type, read by [`reader`] on the parser's events (the same
+/// [`from_yaml_str`] for a schema type, read by the crate's reader on the parser's events (the same
 /// values and errors as the derived impls through serde-saphyr, a fraction of the code).
 pub fn from_yaml_schema<T: kind::Schema>(text: &str) -> Result<T, YamlError> {
     read_yaml(text, T::KIND).map(T::from_val)
@@ -291,6 +298,9 @@ pub fn humanize_serde_message(msg: &str) -> String {
     }
     if msg.starts_with("data did not match any variant of untagged enum SmoothSpec") {
         return "expected true, false or a clearance margin >= 0".to_string();
+    }
+    if msg == "recursive references require weak recursion types" {
+        return "an alias inside the node it refers to (a recursive reference)".to_string();
     }
     if msg.starts_with("multiple YAML documents detected") {
         return "a scenario is one YAML document; this text has another after `---`".to_string();

@@ -1,16 +1,18 @@
 //! The scenario schema read from YAML text: each [`Kind`] read from the events of
-//! [`events::Source`] by one recursive descent, into the untyped [`Val`] that
-//! [`kind::Schema`] builds the typed spec from.
+//! [`Source`] by one recursive descent, into the untyped [`Val`] that
+//! [`Schema`](super::kind::Schema) builds the typed spec from.
 //!
 //! It reads what serde-saphyr's deserializer read through the derived schema impls (which stay,
-//! as the oracle of `tests/schema_reader.rs`): the same scalar rules (YAML 1.2's numbers with
-//! their underscores and `0x`/`0o`/`0b` forms, YAML 1.1's booleans, the null spellings, quoted
-//! scalars as strings, the core tags), the same values, and the same errors at the same field
-//! path and line, in the same words. It is a fraction of the code: serde's visitors instantiate
-//! a deserializer's every method once per visitor type.
+//! as the oracle of `tests/schema_reader.rs`): the scalar rules of `scalar.rs`, merge keys
+//! (`<<`, nested, explicit keys first), duplicate keys, the core tags and their node kinds,
+//! application tags naming an enum's variant, and the errors at the same field path and line,
+//! in the same words. It is a fraction of the code: serde's visitors instantiate a
+//! deserializer's every method once per visitor type.
 
 use super::events::{Ev, Fail, Item, Scalar, Source, Tag};
 use super::kind::{Chain, EnumDesc, Kind, StructDesc, Val};
+use super::scalar::{any_scalar, binary_text, parse_bool11, parse_f64, parse_unsigned, Any};
+use std::collections::HashSet;
 use std::rc::Rc;
 
 /// The first error: its path (as `serde_path_to_error` gave it), line and message (serde-saphyr's
@@ -25,12 +27,9 @@ pub struct ReadError {
 pub fn read(text: &str, kind: &'static Kind) -> Result<Val, ReadError> {
     let mut r = Reader { src: Source::new(text) };
     let v = r.read(kind, &Chain::Root)?;
-    // The rest of the text: nothing but its end.
-    let end = r.next(&Chain::Root)?;
-    match end.ev {
-        Ev::End => Ok(v),
-        _ => Err(at(&Chain::Root, end.at.line(), "unexpected content after the document")),
-    }
+    // The rest of the text: only its end (a second document is the source's error).
+    r.next(&Chain::Root)?;
+    Ok(v)
 }
 
 struct Reader<'a> {
@@ -43,20 +42,70 @@ fn at(chain: &Chain, line: u64, message: impl Into<String>) -> ReadError {
     ReadError { path: chain.path(), line, message: message.into() }
 }
 
-/// What a node can be read as when its type is not known (serde's `deserialize_any`).
-enum Any {
-    Unit,
-    Bool(bool),
-    U64(u64),
-    I64(i64),
-    /// An integer beyond 64 bits.
-    Big(i128),
-    BigU(u128),
-    F64(f64),
-    Str(String),
-    /// A sequence: its strings when every item is one.
-    Seq(Option<Vec<String>>),
-    Map,
+fn fail(chain: &Chain, f: Fail) -> ReadError {
+    at(chain, f.line, f.message)
+}
+
+/// A mapping's key: a scalar, or a sequence or mapping (its events).
+enum Key {
+    Scalar(Rc<Scalar>, u64),
+    Node(Vec<Item>),
+}
+
+/// A mapping being read: its keys so far (duplicates), the keys read (a merged key the mapping
+/// has already is not read again), and the merge sources still to read, each a mapping's events.
+#[derive(Default)]
+struct MapRead {
+    dups: HashSet<String>,
+    taken: HashSet<String>,
+    /// The sources to read after the keys of the mapping now read (its own `<<`s).
+    pending: Vec<Rc<[Item]>>,
+    /// The sources left, the next last.
+    stack: Vec<Rc<[Item]>>,
+    in_source: bool,
+}
+
+/// `s` as a merge key: `<<`, plain, untagged or `!!merge`.
+fn is_merge_key(s: &Scalar) -> bool {
+    s.plain && &*s.text == "<<" && matches!(s.tag, Tag::None | Tag::Merge)
+}
+
+/// A key's identity for duplicates (its value: `~` and `null` are one key, `1` and `'1'` two)
+/// and its spelling in the message.
+fn fingerprint(s: &Scalar) -> (String, Option<String>) {
+    match any_scalar(s) {
+        Ok(Any::Unit) => ("~".to_string(), Some("null".to_string())),
+        Ok(Any::Str(t)) => (format!("s{t}"), Some(t)),
+        Ok(v) => (format!("v{}", v.key_text().unwrap_or_default()), Some(s.text.to_string())),
+        Err(_) => (format!("r{}", s.text), Some(s.text.to_string())),
+    }
+}
+
+/// A collection key's identity: its events.
+fn node_fingerprint(items: &[Item]) -> String {
+    let mut out = String::from("n");
+    for item in items {
+        match &item.ev {
+            Ev::Scalar(s) => {
+                out.push_str(&fingerprint(s).0);
+                out.push('\u{1}');
+            }
+            Ev::SeqStart { .. } => out.push('['),
+            Ev::SeqEnd => out.push(']'),
+            Ev::MapStart { .. } => out.push('{'),
+            Ev::MapEnd => out.push('}'),
+            Ev::End => {}
+        }
+    }
+    out
+}
+
+fn duplicate(chain: &Chain, line: u64, shown: Option<&str>) -> ReadError {
+    let key = chain.key(None);
+    match shown {
+        Some(k) => at(&key, line, format!("duplicate mapping key: {k}, set DuplicateKeyPolicy in Options if acceptable")),
+        None => at(&key, line, "duplicate mapping key, set DuplicateKeyPolicy in Options if acceptable"),
+    }
 }
 
 impl<'a> Reader<'a> {
@@ -71,23 +120,30 @@ impl<'a> Reader<'a> {
     /// A node of `kind` at `chain`.
     fn read(&mut self, kind: &'static Kind, chain: &Chain) -> Res<Val> {
         match kind {
-            Kind::F64 => self
-                .scalar(chain, Tag::Float, "floating point")
-                .and_then(|(s, line)| parse_f64(&s).map(Val::F64).ok_or_else(|| at(chain, line, "invalid floating point"))),
-            Kind::U64 => self
-                .scalar(chain, Tag::Int, "u64")
-                .and_then(|(s, line)| parse_unsigned(&s.text).and_then(|v| u64::try_from(v).ok()).map(Val::U64).ok_or_else(|| at(chain, line, "invalid u64"))),
-            Kind::U32 => self
-                .scalar(chain, Tag::Int, "u32")
-                .and_then(|(s, line)| parse_unsigned(&s.text).and_then(|v| u32::try_from(v).ok()).map(Val::U32).ok_or_else(|| at(chain, line, "invalid u32"))),
-            Kind::Bool => self
-                .scalar(chain, Tag::Bool, "boolean")
-                .and_then(|(s, line)| parse_bool11(&s.text).map(Val::Bool).ok_or_else(|| at(chain, line, "invalid boolean"))),
-            Kind::Str => self.string(chain).map(Val::Str),
+            Kind::F64 => {
+                let (s, line) = self.scalar(chain, Tag::Float, "floating point")?;
+                parse_f64(&s).map(Val::F64).ok_or_else(|| at(chain, line, "invalid floating point"))
+            }
+            Kind::U64 => {
+                let (s, line) = self.scalar(chain, Tag::Int, "u64")?;
+                parse_unsigned(&s.text).and_then(|v| u64::try_from(v).ok()).map(Val::U64).ok_or_else(|| at(chain, line, "invalid u64"))
+            }
+            Kind::U32 => {
+                let (s, line) = self.scalar(chain, Tag::Int, "u32")?;
+                parse_unsigned(&s.text).and_then(|v| u32::try_from(v).ok()).map(Val::U32).ok_or_else(|| at(chain, line, "invalid u32"))
+            }
+            Kind::Bool => {
+                let (s, line) = self.scalar(chain, Tag::Bool, "boolean")?;
+                parse_bool11(&s.text).map(Val::Bool).ok_or_else(|| at(chain, line, "invalid boolean"))
+            }
+            Kind::Str => {
+                let item = self.next(chain)?;
+                self.string(chain, &item).map(Val::Str)
+            }
             Kind::Option(k) => {
                 let item = self.peek(chain)?;
                 let none = match &item.ev {
-                    Ev::End | Ev::MapEnd | Ev::SeqEnd => return Ok(Val::None),
+                    Ev::End => true,
                     Ev::Scalar(s) => matches!(s.tag, Tag::None | Tag::Null) && s.is_null(),
                     _ => false,
                 };
@@ -117,42 +173,39 @@ impl<'a> Reader<'a> {
             Kind::Enum(e) => self.enumeration(e, chain),
             Kind::Spanned(k) => {
                 let item = self.peek(chain)?;
-                let (referenced, defined) = (item.referenced, item.at);
                 let v = self.read(k, chain)?;
-                Ok(Val::Spanned(Box::new((v, referenced, defined))))
+                Ok(Val::Spanned(Box::new((v, item.referenced, item.at))))
             }
-            Kind::Smooth => match self.any(chain, Some("any value"))? {
-                Any::Bool(b) => Ok(Val::Bool(b)),
-                Any::U64(x) => Ok(Val::F64(x as f64)),
-                Any::I64(x) => Ok(Val::F64(x as f64)),
-                Any::F64(x) => Ok(Val::F64(x)),
-                _ => Err(at(chain, self.src.last_line(), "data did not match any variant of untagged enum SmoothSpec")),
+            Kind::Smooth => match self.untagged(chain)? {
+                (Any::Bool(b), _) => Ok(Val::Bool(b)),
+                (Any::U64(x), _) => Ok(Val::F64(x as f64)),
+                (Any::I64(x), _) => Ok(Val::F64(x as f64)),
+                (Any::F64(x), _) => Ok(Val::F64(x)),
+                (_, line) => Err(at(chain, line, "data did not match any variant of untagged enum SmoothSpec")),
             },
-            Kind::NameOrList => match self.any(chain, Some("any value"))? {
-                Any::Str(s) => Ok(Val::Str(s)),
-                Any::Seq(Some(v)) => Ok(Val::List(v.into_iter().map(Val::Str).collect())),
-                _ => Err(at(chain, self.src.last_line(), "data did not match any variant of untagged enum NameOrList")),
+            Kind::NameOrList => match self.untagged(chain)? {
+                (Any::Str(s), _) => Ok(Val::Str(s)),
+                (Any::Seq(Some(v)), _) => Ok(Val::List(v.into_iter().map(Val::Str).collect())),
+                (_, line) => Err(at(chain, line, "data did not match any variant of untagged enum NameOrList")),
             },
-            Kind::Flag => match self.any(chain, Some("any value"))? {
-                Any::Bool(b) => Ok(Val::Bool(b)),
-                Any::I64(x) => Ok(Val::I64(x)),
-                Any::U64(x) if i64::try_from(x).is_ok() => Ok(Val::I64(x as i64)),
-                _ => Err(at(chain, self.src.last_line(), "data did not match any variant of untagged enum Flag")),
+            Kind::Flag => match self.untagged(chain)? {
+                (Any::Bool(b), _) => Ok(Val::Bool(b)),
+                (Any::I64(x), _) => Ok(Val::I64(x)),
+                (Any::U64(x), _) if i64::try_from(x).is_ok() => Ok(Val::I64(x as i64)),
+                (_, line) => Err(at(chain, line, "data did not match any variant of untagged enum Flag")),
             },
             Kind::JsonMap => {
                 let item = self.peek(chain)?;
-                if let Ev::Scalar(s) = &item.ev {
-                    if s.is_null() {
+                match &item.ev {
+                    Ev::Scalar(s) if s.is_null() => {
                         self.next(chain)?;
-                        return Ok(Val::Json(Box::default()));
+                        Ok(Val::Json(Box::default()))
                     }
-                }
-                if !matches!(item.ev, Ev::MapStart) {
-                    return Err(self.unexpected(chain, &item, "mapping start"));
-                }
-                match self.json(chain)? {
-                    serde_json::Value::Object(m) => Ok(Val::Json(Box::new(m))),
-                    _ => unreachable!("a mapping"),
+                    Ev::MapStart { .. } => match self.json(chain)? {
+                        serde_json::Value::Object(m) => Ok(Val::Json(Box::new(m))),
+                        _ => unreachable!("a mapping"),
+                    },
+                    _ => Err(at(chain, item.referenced.line(), "expected mapping start")),
                 }
             }
             Kind::Json => self.json(chain).map(|v| Val::Value(Box::new(v))),
@@ -164,83 +217,176 @@ impl<'a> Reader<'a> {
     /// a quoted one is a string, a tag must agree.
     fn scalar(&mut self, chain: &Chain, expected: Tag, ty: &str) -> Res<(Rc<Scalar>, u64)> {
         let item = self.next(chain)?;
-        let line = item.at.line();
-        match item.ev {
-            Ev::Scalar(s) => {
-                let tag = if !s.plain && s.tag.can_be_string() { Tag::Str } else { s.tag };
-                let compatible = tag == expected || matches!(tag, Tag::None | Tag::Other | Tag::Merge | Tag::Value);
-                if !compatible {
-                    return Err(at(chain, line, format!("invalid {ty}")));
-                }
-                Ok((s, line))
-            }
-            _ => Err(self.unexpected(chain, &item, "string scalar")),
+        let line = item.referenced.line();
+        let Ev::Scalar(s) = item.ev else { return Err(at(chain, line, "expected string scalar")) };
+        let tag = if !s.plain && s.tag.can_be_string() { Tag::Str } else { s.tag };
+        if !tag.agrees(expected) {
+            return Err(at(chain, line, format!("invalid {ty}")));
         }
+        Ok((s, line))
     }
 
-    /// An event that is not the node asked for (serde-saphyr's `unexpected`).
-    fn unexpected(&self, chain: &Chain, item: &Item, what: &str) -> ReadError {
-        at(chain, item.at.line(), format!("expected {what}"))
+    /// `item` as a string: a scalar, not null (`!!binary`: its base64 decoded).
+    fn string(&mut self, chain: &Chain, item: &Item) -> Res<String> {
+        let line = item.referenced.line();
+        let Ev::Scalar(s) = &item.ev else { return Err(at(chain, line, "expected string scalar")) };
+        string_of(chain, s, line)
     }
+}
 
-    fn string(&mut self, chain: &Chain) -> Res<String> {
-        let item = self.next(chain)?;
-        let line = item.at.line();
-        let Ev::Scalar(s) = &item.ev else { return Err(self.unexpected(chain, &item, "string scalar")) };
-        if !s.tag.forces_string() && (s.tag == Tag::Null || s.plain && matches!(&*s.text, "" | "~" | "null" | "Null" | "NULL")) {
+/// Scalar `s` (on `line`) as a string.
+fn string_of(chain: &Chain, s: &Scalar, line: u64) -> Res<String> {
+    {
+        if s.is_null_for_string() {
             return Err(at(chain, line, "cannot deserialize null into string; use Option<String>"));
         }
-        // (`!!binary` too: serde-saphyr decodes its base64, which no scenario field holds.)
+        if s.tag == Tag::Binary {
+            return binary_text(&s.text).map_err(|m| at(chain, line, m));
+        }
         if !s.tag.can_be_string() {
             return Err(at(chain, line, "cannot deserialize tagged scalar into string"));
         }
         Ok(s.text.to_string())
     }
+}
 
+impl Reader<'_> {
     fn seq_start(&mut self, chain: &Chain) -> Res<()> {
         let item = self.next(chain)?;
         match item.ev {
-            Ev::SeqStart { tag: Tag::None | Tag::Seq | Tag::Other | Tag::NonSpecific } => Ok(()),
-            _ => Err(self.unexpected(chain, &item, "sequence start")),
+            Ev::SeqStart { .. } => Ok(()),
+            _ => Err(at(chain, item.referenced.line(), "expected sequence start")),
         }
     }
 
-    /// `[T; n]`: exactly `n` items.
+    /// `[T; n]`: exactly `n` items (one more is read, unchecked, before the error).
     fn array(&mut self, n: usize, kind: &'static Kind, chain: &Chain) -> Res<Val> {
         self.seq_start(chain)?;
         let mut out = Vec::with_capacity(n);
         for i in 0..n {
-            if matches!(self.peek(chain)?.ev, Ev::SeqEnd) {
-                let line = self.peek(chain)?.at.line();
-                return Err(at(chain, line, format!("invalid length {i}, expected an array of length {n}")));
-            }
-            let item = Chain::Seq { parent: chain, index: i };
-            out.push(self.read(kind, &item)?);
-        }
-        let mut len = n;
-        loop {
             let item = self.peek(chain)?;
             if matches!(item.ev, Ev::SeqEnd) {
-                let line = item.at.line();
-                self.next(chain)?;
-                if len > n {
-                    return Err(at(chain, line, format!("invalid length {len}, expected a tuple of size {n}")));
-                }
-                return Ok(Val::List(out));
+                return Err(at(chain, item.referenced.line(), format!("invalid length {i}, expected an array of length {n}")));
             }
-            let item = Chain::Seq { parent: chain, index: len };
-            self.skip(&item)?;
-            len += 1;
+            out.push(self.read(kind, &Chain::Seq { parent: chain, index: i })?);
+        }
+        let item = self.peek(chain)?;
+        if matches!(item.ev, Ev::SeqEnd) {
+            self.next(chain)?;
+            return Ok(Val::List(out));
+        }
+        // The errors in the extra item are the array's.
+        self.any(chain, None).map_err(|e| ReadError { path: chain.path(), ..e })?;
+        Err(at(chain, item.referenced.line(), format!("invalid length {}, expected a tuple of size {n}", n + 1)))
+    }
+
+    /// The next key of the mapping at `chain` (`None`: its end, its merged keys' too), with its
+    /// value next in the stream (the caller peeks it at `chain`: an error in fetching the value,
+    /// an unknown alias, is the mapping's). `<<` keys are read here: their sources (each a mapping) are
+    /// read after the mapping's own keys, one after the other, each source's own `<<`s after its
+    /// keys; a merged key the mapping already has is skipped with its value.
+    fn next_key(&mut self, chain: &Chain, m: &mut MapRead) -> Res<Option<Key>> {
+        let key_chain = chain.key(None);
+        loop {
+            let item = self.next(&key_chain)?;
+            let line = item.referenced.line();
+            let key = match item.ev {
+                Ev::MapEnd => {
+                    m.stack.extend(m.pending.drain(..).rev());
+                    let Some(source) = m.stack.pop() else { return Ok(None) };
+                    let referenced = source[0].referenced;
+                    self.src.push_replay(source, referenced, true);
+                    self.next(&key_chain)?;
+                    m.in_source = true;
+                    continue;
+                }
+                Ev::Scalar(s) if is_merge_key(&s) => {
+                    self.peek(&key_chain)?;
+                    let sources = self.merge_sources(chain)?;
+                    m.pending.extend(sources);
+                    continue;
+                }
+                Ev::Scalar(s) => Key::Scalar(s, line),
+                Ev::SeqStart { .. } | Ev::MapStart { .. } => Key::Node(self.capture_from(&key_chain, item)?),
+                Ev::SeqEnd | Ev::End => return Err(at(&key_chain, line, "unexpected container end while reading key")),
+            };
+            let id = match &key {
+                Key::Scalar(s, _) => fingerprint(s).0,
+                Key::Node(items) => node_fingerprint(items),
+            };
+            if !m.in_source {
+                if !m.dups.insert(id.clone()) {
+                    let shown = match &key {
+                        Key::Scalar(s, _) => fingerprint(s).1,
+                        Key::Node(_) => None,
+                    };
+                    return Err(duplicate(chain, line, shown.as_deref()));
+                }
+            } else if m.taken.contains(&id) {
+                self.discard(&key_chain)?;
+                continue;
+            }
+            m.taken.insert(id);
+            return Ok(Some(key));
         }
     }
 
-    /// A struct: a mapping of its fields (or a sequence of them in order, as serde_derive
-    /// reads one).
+    /// A merge key's value: nothing (null), a mapping, or a sequence of them (nulls and empty
+    /// sequences are nothing), each source's keys checked for duplicates.
+    fn merge_sources(&mut self, chain: &Chain) -> Res<Vec<Rc<[Item]>>> {
+        let key_chain = chain.key(None);
+        let items = self.capture(&key_chain)?;
+        let bad = |item: &Item| at(&key_chain, item.referenced.line(), "YAML merge value must be mapping or sequence of mappings");
+        let mut out: Vec<Rc<[Item]>> = Vec::new();
+        match &items[0].ev {
+            Ev::Scalar(s) if s.is_null() => {}
+            Ev::MapStart { .. } => out.push(items.clone().into()),
+            Ev::SeqStart { .. } => {
+                let mut k = 1;
+                while k + 1 < items.len() {
+                    let len = node_len(&items[k..]);
+                    match &items[k].ev {
+                        Ev::MapStart { .. } => out.push(items[k..k + len].into()),
+                        Ev::Scalar(s) if s.is_null() => {}
+                        Ev::SeqStart { .. } if len == 2 => {}
+                        _ => return Err(bad(&items[k])),
+                    }
+                    k += len;
+                }
+            }
+            _ => return Err(bad(&items[0])),
+        }
+        for source in &out {
+            let mut keys = HashSet::new();
+            let mut k = 1;
+            while k + 1 < source.len() {
+                let len = node_len(&source[k..]);
+                let (id, shown) = match &source[k].ev {
+                    Ev::Scalar(s) if is_merge_key(s) => (None, None),
+                    Ev::Scalar(s) => {
+                        let (id, shown) = fingerprint(s);
+                        (Some(id), shown)
+                    }
+                    _ => (Some(node_fingerprint(&source[k..k + len])), None),
+                };
+                if let Some(id) = id {
+                    if !keys.insert(id) {
+                        return Err(duplicate(chain, source[k].referenced.line(), shown.as_deref()));
+                    }
+                }
+                k += len;
+                k += node_len(&source[k..]);
+            }
+        }
+        Ok(out)
+    }
+
+    /// A struct: a mapping of its fields.
     fn structure(&mut self, d: &'static StructDesc, chain: &Chain) -> Res<Val> {
         let start = self.next(chain)?;
         let map_line = start.referenced.line();
         match start.ev {
-            Ev::MapStart => {}
+            Ev::MapStart { .. } => {}
             // An empty text: an empty mapping when no field is required.
             Ev::End => {
                 let all_optional = (0..d.fields.len()).all(|i| d.defaulted[i] || matches!(d.kinds[i], Kind::Option(_)));
@@ -249,66 +395,31 @@ impl<'a> Reader<'a> {
                 }
                 return Ok(Val::Fields((0..d.fields.len()).map(|i| if d.defaulted[i] { Val::Missing } else { Val::None }).collect()));
             }
-            _ => return Err(self.unexpected(chain, &start, "mapping start")),
+            _ => return Err(at(chain, map_line, "expected mapping start")),
         }
         let mut vals: Vec<Option<Val>> = d.fields.iter().map(|_| None).collect();
-        let mut seen: Vec<Rc<Scalar>> = Vec::new();
-        let mut merged: Vec<Vec<Item>> = Vec::new();
-        loop {
-            let key = self.next(chain)?;
-            let key_line = key.at.line();
-            let s = match key.ev {
-                Ev::MapEnd => break,
-                Ev::Scalar(s) => s,
-                _ => return Err(self.unexpected(&chain.key(None), &key, "string scalar")),
+        let mut m = MapRead::default();
+        while let Some(key) = self.next_key(chain, &mut m)? {
+            let key_chain = chain.key(None);
+            let (s, line) = match key {
+                Key::Scalar(s, line) => (s, line),
+                Key::Node(items) => return Err(at(&key_chain, items[0].referenced.line(), "expected string scalar")),
             };
-            if s.plain && &*s.text == "<<" && matches!(s.tag, Tag::None | Tag::Merge) || s.tag == Tag::Merge {
-                merged.extend(self.merge_sources(chain)?);
-                continue;
+            if let Some(tag) = &s.tag_text {
+                return Err(at(&key_chain, line, format!("tag `{tag}` on a struct field name is not allowed by configured policy")));
             }
-            if seen.iter().any(|k| k.text == s.text) {
-                return Err(at(&chain.key(None), key_line, format!("duplicate mapping key: {}, set DuplicateKeyPolicy in Options if acceptable", s.text)));
+            if s.is_null_for_string() {
+                return Err(at(&key_chain, line, "cannot deserialize null into string; use Option<String>"));
             }
-            if !s.tag.forces_string() && (s.tag == Tag::Null || s.plain && matches!(&*s.text, "" | "~" | "null" | "Null" | "NULL")) {
-                return Err(at(&chain.key(None), key_line, "cannot deserialize null into string; use Option<String>"));
-            }
-            if !s.tag.can_be_string() {
-                return Err(at(&chain.key(None), key_line, "cannot deserialize tagged scalar into string"));
-            }
-            seen.push(s.clone());
             let field = chain.key(Some(s.text.to_string()));
-            let Some(index) = d.fields.iter().position(|f| *f == &*s.text) else {
-                if d.deny_unknown {
-                    return Err(at(&field, key_line, unknown_field(&s.text, d.fields)));
-                }
-                self.skip(&field)?;
-                continue;
-            };
+            let index = d.fields.iter().position(|f| *f == &*s.text);
+            if index.is_none() && d.deny_unknown {
+                return Err(at(&field, line, unknown_field(&s.text, d.fields)));
+            }
             self.peek(chain)?;
-            vals[index] = Some(self.read(d.kinds[index], &field)?);
-        }
-        // Merged keys the mapping does not have itself, the first source first.
-        for source in merged {
-            let mut k = 0;
-            while k < source.len() {
-                let len = node_len(&source[k..]);
-                let (key, value) = (&source[k], &source[k + len..]);
-                let vlen = node_len(value);
-                if let Ev::Scalar(s) = &key.ev {
-                    if !seen.iter().any(|x| x.text == s.text) {
-                        seen.push(s.clone());
-                        let field = chain.key(Some(s.text.to_string()));
-                        match d.fields.iter().position(|f| *f == &*s.text) {
-                            Some(index) => {
-                                self.src.replay_items(value[..vlen].to_vec());
-                                vals[index] = Some(self.read(d.kinds[index], &field)?);
-                            }
-                            None if d.deny_unknown => return Err(at(&field, key.at.line(), unknown_field(&s.text, d.fields))),
-                            None => {}
-                        }
-                    }
-                }
-                k += len + vlen;
+            match index {
+                Some(index) => vals[index] = Some(self.read(d.kinds[index], &field)?),
+                None => self.any(&field, None).map(|_| ())?,
             }
         }
         let mut out = Vec::with_capacity(vals.len());
@@ -323,69 +434,49 @@ impl<'a> Reader<'a> {
         Ok(Val::Fields(out))
     }
 
-    /// A merge key's value: a mapping or a sequence of them, each as its key and value events.
-    fn merge_sources(&mut self, chain: &Chain) -> Res<Vec<Vec<Item>>> {
-        let first = self.capture(chain)?;
-        match &first[0].ev {
-            Ev::MapStart => Ok(vec![first[1..first.len() - 1].to_vec()]),
-            Ev::SeqStart { .. } => {
-                let mut out = Vec::new();
-                let mut k = 1;
-                while k < first.len() - 1 {
-                    let len = node_len(&first[k..]);
-                    if !matches!(first[k].ev, Ev::MapStart) {
-                        return Err(at(chain, first[k].at.line(), "merge key values must be mappings"));
-                    }
-                    out.push(first[k + 1..k + len - 1].to_vec());
-                    k += len;
-                }
-                Ok(out)
-            }
-            _ => Err(at(chain, first[0].at.line(), "merge key values must be mappings")),
-        }
-    }
-
     /// An enum of unit variants: the variant's name, a mapping of it to nothing, or a tag
-    /// naming it.
+    /// naming it (on nothing).
     fn enumeration(&mut self, e: &'static EnumDesc, chain: &Chain) -> Res<Val> {
         let item = self.next(chain)?;
-        let line = item.at.line();
-        let unknown = |name: &str| unknown_variant(name, e.variants);
+        let line = item.referenced.line();
+        let tag_name = match &item.ev {
+            Ev::Scalar(s) => s.tag_name.clone(),
+            Ev::SeqStart { tag_name, .. } | Ev::MapStart { tag_name, .. } => tag_name.clone(),
+            _ => None,
+        };
+        if let Some(name) = tag_name {
+            let Some(i) = e.variants.iter().position(|v| *v == &*name) else {
+                return Err(at(chain, line, format!("tagged enum `{name}` does not match target enum `{}`", e.name)));
+            };
+            // The tag is the variant; the node its (unit) payload.
+            let variant = Chain::Enum { parent: chain, variant: name.to_string() };
+            return match &item.ev {
+                Ev::Scalar(s) if s.is_null() => Ok(Val::Variant(i)),
+                _ => Err(at(&variant, line, "unexpected value for unit")),
+            };
+        }
         match &item.ev {
             Ev::Scalar(s) => {
-                if let Some(name) = &s.tag_name {
-                    if let Some(i) = e.variants.iter().position(|v| *v == &**name) {
-                        // The tag is the variant; the scalar its (unit) payload.
-                        let variant = Chain::Enum { parent: chain, variant: name.to_string() };
-                        if s.is_null() || s.text.is_empty() {
-                            return Ok(Val::Variant(i));
-                        }
-                        return Err(at(&variant, line, "unexpected value for unit"));
-                    }
-                    return Err(at(chain, line, format!("tagged enum `{name}` does not match target enum `{}`", e.name)));
-                }
                 let tag = if !s.plain && s.tag.can_be_string() { Tag::Str } else { s.tag };
-                if !(matches!(tag, Tag::Str | Tag::None | Tag::Other | Tag::Merge | Tag::Value)) {
+                if !tag.agrees(Tag::Str) {
                     return Err(at(chain, line, "invalid enum variant"));
                 }
-                match e.variants.iter().position(|v| *v == &*s.text) {
-                    Some(i) => Ok(Val::Variant(i)),
-                    None => Err(at(chain, line, unknown(&s.text))),
-                }
+                e.variants.iter().position(|v| *v == &*s.text).map(Val::Variant).ok_or_else(|| at(chain, line, unknown_variant(&s.text, e.variants)))
             }
-            Ev::MapStart => {
+            Ev::MapStart { .. } => {
                 let key = self.next(chain)?;
-                let Ev::Scalar(s) = &key.ev else { return Err(at(chain, key.at.line(), "expected string key for externally tagged enum")) };
-                let Some(i) = e.variants.iter().position(|v| *v == &*s.text) else { return Err(at(chain, key.at.line(), unknown(&s.text))) };
+                let key_line = key.referenced.line();
+                let Ev::Scalar(s) = &key.ev else { return Err(at(chain, key_line, "expected string key for externally tagged enum")) };
+                let Some(i) = e.variants.iter().position(|v| *v == &*s.text) else { return Err(at(chain, key_line, unknown_variant(&s.text, e.variants))) };
                 let variant = Chain::Enum { parent: chain, variant: s.text.to_string() };
                 let value = self.next(&variant)?;
                 match &value.ev {
                     Ev::Scalar(v) if v.is_null() => {}
-                    _ => return Err(at(&variant, value.at.line(), "unexpected value for unit enum variant")),
+                    _ => return Err(at(&variant, value.referenced.line(), "unexpected value for unit enum variant")),
                 }
-                let end = self.next(chain)?;
+                let end = self.next(&variant)?;
                 if !matches!(end.ev, Ev::MapEnd) {
-                    return Err(at(chain, end.at.line(), "expected end of mapping after enum variant value"));
+                    return Err(at(&variant, end.referenced.line(), "expected end of mapping after enum variant value"));
                 }
                 Ok(Val::Variant(i))
             }
@@ -393,21 +484,22 @@ impl<'a> Reader<'a> {
         }
     }
 
-    /// Skip one node (reporting the errors in it at their place, as serde's `IgnoredAny`).
-    fn skip(&mut self, chain: &Chain) -> Res<()> {
-        self.any(chain, None).map(|_| ())
+    /// An untagged enum's value read untyped, and the line it starts on.
+    fn untagged(&mut self, chain: &Chain) -> Res<(Any, u64)> {
+        let line = self.peek(chain)?.referenced.line();
+        Ok((self.any(chain, Some("any value"))?, line))
     }
 
-    /// One node read as serde's `deserialize_any` reads it.
+    /// One node read as serde's `deserialize_any` reads it (`expecting`: the visitor's words,
+    /// for an integer beyond 64 bits, which it does not take; `None`: skipped, it takes all).
     fn any(&mut self, chain: &Chain, expecting: Option<&str>) -> Res<Any> {
         let item = self.next(chain)?;
-        let line = item.at.line();
+        let line = item.referenced.line();
         match item.ev {
             Ev::Scalar(s) => {
                 let v = any_scalar(&s).map_err(|m| at(chain, line, m))?;
                 match (expecting, &v) {
-                    (Some(e), Any::Big(x)) => Err(at(chain, line, format!("invalid type: integer `{x}` as i128, expected {e}"))),
-                    (Some(e), Any::BigU(x)) => Err(at(chain, line, format!("invalid type: integer `{x}` as u128, expected {e}"))),
+                    (Some(e), Any::Big(_) | Any::BigU(_)) => Err(at(chain, line, format!("invalid type: {}, expected {e}", v.unexpected()))),
                     _ => Ok(v),
                 }
             }
@@ -419,9 +511,8 @@ impl<'a> Reader<'a> {
                         self.next(chain)?;
                         return Ok(Any::Seq(strs));
                     }
-                    let item = Chain::Seq { parent: chain, index };
+                    let v = self.any(&Chain::Seq { parent: chain, index }, expecting)?;
                     index += 1;
-                    let v = self.any(&item, expecting)?;
                     strs = match (strs, v) {
                         (Some(mut all), Any::Str(s)) => {
                             all.push(s);
@@ -431,41 +522,33 @@ impl<'a> Reader<'a> {
                     };
                 }
             }
-            Ev::MapStart => {
-                let mut seen = Vec::new();
-                loop {
-                    if matches!(self.peek(chain)?.ev, Ev::MapEnd) {
-                        self.next(chain)?;
-                        return Ok(Any::Map);
-                    }
-                    self.check_duplicate(chain, &mut seen)?;
-                    let key = self.any(&chain.key(None), expecting)?;
-                    let field = chain.key(key_text(&key));
+            Ev::MapStart { .. } => {
+                let mut m = MapRead::default();
+                while let Some(key) = self.next_key(chain, &mut m)? {
+                    let key = match key {
+                        Key::Scalar(s, line) => {
+                            let v = any_scalar(&s).map_err(|m| at(&chain.key(None), line, m))?;
+                            if let (Some(e), Any::Big(_) | Any::BigU(_)) = (expecting, &v) {
+                                return Err(at(&chain.key(v.key_text()), line, format!("invalid type: {}, expected {e}", v.unexpected())));
+                            }
+                            v.key_text()
+                        }
+                        Key::Node(_) => None,
+                    };
                     self.peek(chain)?;
-                    self.any(&field, expecting)?;
+                    self.any(&chain.key(key), expecting)?;
                 }
+                Ok(Any::Map)
             }
             _ => Err(at(chain, line, "unexpected event")),
         }
-    }
-
-    /// A mapping's next key, refused when it was there before (`seen`: the scalar keys so far).
-    fn check_duplicate(&mut self, chain: &Chain, seen: &mut Vec<Rc<Scalar>>) -> Res<()> {
-        let key = self.peek(chain)?;
-        if let Ev::Scalar(s) = &key.ev {
-            if seen.iter().any(|k| k.text == s.text) {
-                return Err(at(&chain.key(None), key.at.line(), format!("duplicate mapping key: {}, set DuplicateKeyPolicy in Options if acceptable", s.text)));
-            }
-            seen.push(s.clone());
-        }
-        Ok(())
     }
 
     /// One node as a JSON value (serde_json's `Value` visitor).
     fn json(&mut self, chain: &Chain) -> Res<serde_json::Value> {
         use serde_json::Value;
         let item = self.next(chain)?;
-        let line = item.at.line();
+        let line = item.referenced.line();
         match item.ev {
             Ev::Scalar(s) => Ok(match any_scalar(&s).map_err(|m| at(chain, line, m))? {
                 Any::Unit => Value::Null,
@@ -485,25 +568,22 @@ impl<'a> Reader<'a> {
                         self.next(chain)?;
                         return Ok(Value::Array(out));
                     }
-                    let item = Chain::Seq { parent: chain, index: out.len() };
-                    out.push(self.json(&item)?);
+                    out.push(self.json(&Chain::Seq { parent: chain, index: out.len() })?);
                 }
             }
-            Ev::MapStart => {
+            Ev::MapStart { .. } => {
                 let mut out = serde_json::Map::new();
-                let mut seen = Vec::new();
-                loop {
-                    if matches!(self.peek(chain)?.ev, Ev::MapEnd) {
-                        self.next(chain)?;
-                        return Ok(Value::Object(out));
-                    }
-                    self.check_duplicate(chain, &mut seen)?;
-                    let k = self.string(&chain.key(None))?;
-                    let field = chain.key(Some(k.clone()));
+                let mut m = MapRead::default();
+                while let Some(key) = self.next_key(chain, &mut m)? {
+                    let k = match key {
+                        Key::Scalar(s, line) => string_of(&chain.key(None), &s, line)?,
+                        Key::Node(items) => return Err(at(&chain.key(None), items[0].referenced.line(), "expected string scalar")),
+                    };
                     self.peek(chain)?;
-                    let v = self.json(&field)?;
+                    let v = self.json(&chain.key(Some(k.clone())))?;
                     out.insert(k, v);
                 }
+                Ok(Value::Object(out))
             }
             _ => Err(at(chain, line, "unexpected event")),
         }
@@ -512,11 +592,11 @@ impl<'a> Reader<'a> {
     /// A node's keys and spans only (`scenario::locate`).
     fn tree(&mut self, chain: &Chain) -> Res<Val> {
         let item = self.next(chain)?;
-        let line = item.at.line();
+        let line = item.referenced.line();
+        let spanned = |next: &Item, v: Val| Val::Spanned(Box::new((v, next.referenced, next.at)));
         match item.ev {
             Ev::Scalar(s) => match any_scalar(&s).map_err(|m| at(chain, line, m))? {
-                Any::Big(x) => Err(at(chain, line, format!("invalid type: integer `{x}` as i128, expected any YAML node"))),
-                Any::BigU(x) => Err(at(chain, line, format!("invalid type: integer `{x}` as u128, expected any YAML node"))),
+                v @ (Any::Big(_) | Any::BigU(_)) => Err(at(chain, line, format!("invalid type: {}, expected any YAML node", v.unexpected()))),
                 _ => Ok(Val::None),
             },
             Ev::SeqStart { .. } => {
@@ -527,33 +607,28 @@ impl<'a> Reader<'a> {
                         self.next(chain)?;
                         return Ok(Val::List(out));
                     }
-                    let (referenced, defined) = (next.referenced, next.at);
-                    let item = Chain::Seq { parent: chain, index: out.len() };
-                    let v = self.tree(&item)?;
-                    out.push(Val::Spanned(Box::new((v, referenced, defined))));
+                    let v = self.tree(&Chain::Seq { parent: chain, index: out.len() })?;
+                    out.push(spanned(&next, v));
                 }
             }
-            Ev::MapStart => {
+            Ev::MapStart { .. } => {
                 let mut out = Vec::new();
-                let mut seen = Vec::new();
-                loop {
-                    if matches!(self.peek(chain)?.ev, Ev::MapEnd) {
-                        self.next(chain)?;
-                        return Ok(Val::Tree(out));
-                    }
-                    self.check_duplicate(chain, &mut seen)?;
+                let mut m = MapRead::default();
+                while let Some(key) = self.next_key(chain, &mut m)? {
                     let key_chain = chain.key(None);
-                    let key_line = self.peek(chain)?.at.line();
-                    let key = self.any(&key_chain, Some("a mapping key"))?;
-                    let Some(text) = key_text(&key).filter(|_| !matches!(key, Any::Seq(_) | Any::Map | Any::Unit)) else {
-                        return Err(at(&key_chain, key_line, format!("invalid type: {}, expected a mapping key", key.unexpected())));
+                    let (v, line) = match key {
+                        Key::Scalar(s, line) => (any_scalar(&s).map_err(|m| at(&key_chain, line, m))?, line),
+                        Key::Node(items) => (if matches!(items[0].ev, Ev::MapStart { .. }) { Any::Map } else { Any::Seq(None) }, items[0].referenced.line()),
+                    };
+                    let Some(text) = v.key_text().filter(|_| !matches!(v, Any::Big(_) | Any::BigU(_))) else {
+                        return Err(at(&key_chain, line, format!("invalid type: {}, expected a mapping key", v.unexpected())));
                     };
                     let field = chain.key(Some(text.clone()));
                     let next = self.peek(chain)?;
-                    let (referenced, defined) = (next.referenced, next.at);
                     let v = self.tree(&field)?;
-                    out.push((text, Val::Spanned(Box::new((v, referenced, defined)))));
+                    out.push((text, spanned(&next, v)));
                 }
+                Ok(Val::Tree(out))
             }
             _ => Err(at(chain, line, "unexpected event")),
         }
@@ -561,26 +636,34 @@ impl<'a> Reader<'a> {
 
     /// The events of the next node, taken.
     fn capture(&mut self, chain: &Chain) -> Res<Vec<Item>> {
+        let first = self.next(chain)?;
+        self.capture_from(chain, first)
+    }
+
+    /// The events of the node that `first` (taken) starts, taken.
+    fn capture_from(&mut self, chain: &Chain, first: Item) -> Res<Vec<Item>> {
         let mut out = Vec::new();
         let mut depth = 0usize;
+        let mut item = first;
         loop {
-            let item = self.next(chain)?;
             match item.ev {
-                Ev::SeqStart { .. } | Ev::MapStart => depth += 1,
-                Ev::SeqEnd | Ev::MapEnd => depth -= 1,
-                Ev::End => return Err(at(chain, item.at.line(), "unexpected end of the text")),
+                Ev::SeqStart { .. } | Ev::MapStart { .. } => depth += 1,
+                Ev::SeqEnd | Ev::MapEnd => depth = depth.saturating_sub(1),
+                Ev::End => return Err(at(chain, item.referenced.line(), "unexpected end of input")),
                 Ev::Scalar(_) => {}
             }
             out.push(item);
             if depth == 0 {
                 return Ok(out);
             }
+            item = self.next(chain)?;
         }
     }
-}
 
-fn fail(chain: &Chain, f: Fail) -> ReadError {
-    at(chain, f.line, f.message)
+    /// The next node, taken unread.
+    fn discard(&mut self, chain: &Chain) -> Res<()> {
+        self.capture(chain).map(|_| ())
+    }
 }
 
 /// The number of events of the node that `items` starts with.
@@ -588,7 +671,7 @@ fn node_len(items: &[Item]) -> usize {
     let mut depth = 0usize;
     for (k, item) in items.iter().enumerate() {
         match item.ev {
-            Ev::SeqStart { .. } | Ev::MapStart => depth += 1,
+            Ev::SeqStart { .. } | Ev::MapStart { .. } => depth += 1,
             Ev::SeqEnd | Ev::MapEnd => depth = depth.saturating_sub(1),
             _ => {}
         }
@@ -603,38 +686,6 @@ fn node_len(items: &[Item]) -> usize {
 fn big_json<'de, D: serde::Deserializer<'de, Error = serde::de::value::Error>>(d: D) -> Result<serde_json::Value, String> {
     use serde::Deserialize;
     serde_json::Number::deserialize(d).map(serde_json::Value::Number).map_err(|e| e.to_string())
-}
-
-impl Any {
-    /// The value as serde's `Unexpected` shows it.
-    fn unexpected(&self) -> String {
-        match self {
-            Any::Unit => "unit value".to_string(),
-            Any::Bool(b) => format!("boolean `{b}`"),
-            Any::U64(x) => format!("integer `{x}`"),
-            Any::I64(x) => format!("integer `{x}`"),
-            Any::Big(x) => format!("integer `{x}` as i128"),
-            Any::BigU(x) => format!("integer `{x}` as u128"),
-            Any::F64(x) => format!("floating point `{x}`"),
-            Any::Str(s) => format!("string {s:?}"),
-            Any::Seq(_) => "sequence".to_string(),
-            Any::Map => "map".to_string(),
-        }
-    }
-}
-
-/// A key as `serde_path_to_error` captures it (strings, booleans and integers).
-fn key_text(key: &Any) -> Option<String> {
-    match key {
-        Any::Str(s) => Some(s.clone()),
-        Any::Bool(b) => Some(b.to_string()),
-        Any::U64(x) => Some(x.to_string()),
-        Any::I64(x) => Some(x.to_string()),
-        Any::Big(x) => Some(x.to_string()),
-        Any::BigU(x) => Some(x.to_string()),
-        Any::F64(x) => Some(x.to_string()),
-        _ => None,
-    }
 }
 
 fn one_of(names: &[&str]) -> String {
@@ -662,215 +713,5 @@ pub(super) fn unknown_variant(name: &str, variants: &[&str]) -> String {
         format!("unknown variant `{name}`, there are no variants")
     } else {
         format!("unknown variant `{name}`, expected {}", one_of(variants))
-    }
-}
-
-// --- scalars ----------------------------------------------------------------------------
-
-fn trim(s: &str) -> &str {
-    s.trim_matches([' ', '\t', '\r', '\n'])
-}
-
-/// YAML 1.1's booleans (as serde-saphyr reads them): y, yes, on, true and n, no, off, false
-/// in any case.
-fn parse_bool11(s: &str) -> Option<bool> {
-    let t = trim(s);
-    let is = |w: &str| t.eq_ignore_ascii_case(w);
-    if is("yes") || is("y") || is("on") || is("true") {
-        Some(true)
-    } else if is("no") || is("n") || is("off") || is("false") {
-        Some(false)
-    } else {
-        None
-    }
-}
-
-/// Digits in `radix` with single underscores between them.
-fn digits(d: &str, radix: u32) -> Option<u128> {
-    let b = d.as_bytes();
-    let mut v: u128 = 0;
-    let mut saw = false;
-    for (i, &c) in b.iter().enumerate() {
-        if c == b'_' {
-            if i == 0 || b[i - 1] == b'_' || i + 1 >= b.len() || b[i + 1] == b'_' {
-                return None;
-            }
-            continue;
-        }
-        let d = (c as char).to_digit(16)?;
-        if d >= radix {
-            return None;
-        }
-        v = v.checked_mul(u128::from(radix))?.checked_add(u128::from(d))?;
-        saw = true;
-    }
-    saw.then_some(v)
-}
-
-/// The radix and digits of an unsigned spelling (`0x`, `0o`, `0b` prefixes).
-fn radix(rest: &str) -> (u32, &str) {
-    for (p, r) in [("0x", 16), ("0X", 16), ("0o", 8), ("0O", 8), ("0b", 2), ("0B", 2)] {
-        if let Some(d) = rest.strip_prefix(p) {
-            return (r, d);
-        }
-    }
-    (10, rest)
-}
-
-/// An integer without a sign: its magnitude (a decimal one without a leading zero).
-fn magnitude(rest: &str) -> Option<u128> {
-    let (r, d) = radix(rest);
-    if r == 10 && d.starts_with('0') && d != "0" {
-        return None;
-    }
-    if r == 10 && d.bytes().any(|c| !(c.is_ascii_digit() || c == b'_')) {
-        return None;
-    }
-    digits(d, r)
-}
-
-fn parse_unsigned(s: &str) -> Option<u128> {
-    let t = trim(s);
-    if t.starts_with('-') {
-        return None;
-    }
-    magnitude(t.strip_prefix('+').unwrap_or(t))
-}
-
-fn parse_signed(s: &str) -> Option<i128> {
-    let t = trim(s);
-    let (neg, rest) = match t.strip_prefix('+') {
-        Some(r) => (false, r),
-        None => match t.strip_prefix('-') {
-            Some(r) => (true, r),
-            None => (false, t),
-        },
-    };
-    let m = magnitude(rest)?;
-    if neg {
-        if m == (i128::MAX as u128) + 1 {
-            Some(i128::MIN)
-        } else {
-            i128::try_from(m).ok().map(|v| -v)
-        }
-    } else {
-        i128::try_from(m).ok()
-    }
-}
-
-fn non_finite(t: &str) -> Option<f64> {
-    let (neg, u) = match t.strip_prefix('-') {
-        Some(r) => (true, r),
-        None => (false, t.strip_prefix('+').unwrap_or(t)),
-    };
-    match u {
-        ".nan" | ".NaN" | ".NAN" => Some(f64::NAN),
-        ".inf" | ".Inf" | ".INF" => Some(if neg { f64::NEG_INFINITY } else { f64::INFINITY }),
-        _ => None,
-    }
-}
-
-/// A YAML number for an `f64`: `.inf`/`.nan`, an integer in any of its forms, or a decimal
-/// that is finite.
-fn parse_f64(s: &Scalar) -> Option<f64> {
-    let t = trim(&s.text);
-    if s.tag == Tag::Float {
-        if let Some(u) = t.strip_prefix(['+', '-']).filter(|u| matches!(*u, ".nan" | ".NaN" | ".NAN")) {
-            let _ = u;
-            return Some(if t.starts_with('-') { -f64::NAN } else { f64::NAN });
-        }
-    }
-    if let Some(v) = non_finite(t) {
-        return Some(v);
-    }
-    if let Some(v) = integer_as_f64(t) {
-        return v.is_finite().then_some(v);
-    }
-    t.parse::<f64>().ok().filter(|v| v.is_finite())
-}
-
-fn integer_as_f64(t: &str) -> Option<f64> {
-    if t.starts_with('-') {
-        parse_signed(t).map(|v| if v == 0 { -0.0 } else { v as f64 })
-    } else {
-        parse_unsigned(t).map(|v| v as f64)
-    }
-}
-
-fn is_signed_nan(t: &str) -> bool {
-    t.strip_prefix(['+', '-']).is_some_and(|u| matches!(u, ".nan" | ".NaN" | ".NAN"))
-}
-
-/// A float for an untyped read, a numeral too large for `f64` as infinite.
-fn float_incl_overflow(s: &Scalar) -> Option<f64> {
-    if let Some(v) = parse_f64(s) {
-        return Some(v);
-    }
-    let t = trim(&s.text);
-    let unsigned = t.strip_prefix(['+', '-']).unwrap_or(t);
-    if !unsigned.as_bytes().first().is_some_and(u8::is_ascii_digit) {
-        return None;
-    }
-    t.parse::<f64>().ok().filter(|v| v.is_infinite())
-}
-
-/// A scalar read untyped: null, a boolean, an integer, a float, or a string.
-fn any_scalar(s: &Scalar) -> Result<Any, String> {
-    if s.is_null() {
-        return Ok(Any::Unit);
-    }
-    let t = trim(&s.text);
-    match s.tag {
-        Tag::Null => return Err("unexpected value for unit".to_string()),
-        Tag::Bool => return parse_bool11(&s.text).map(Any::Bool).ok_or_else(|| "invalid boolean".to_string()),
-        Tag::Int => return integer(t).ok_or_else(|| "invalid i128".to_string()),
-        Tag::Float => return float_incl_overflow(s).ok_or_else(|| "invalid floating point".to_string()).and_then(|v| typeless(v, &s.text)),
-        _ => {}
-    }
-    if !s.plain || !s.tag.can_be_string() || s.tag == Tag::Binary || s.tag.forces_string() {
-        if !s.tag.can_be_string() {
-            return Err("cannot deserialize tagged scalar into string".to_string());
-        }
-        return Ok(Any::Str(s.text.to_string()));
-    }
-    if let Some(b) = parse_bool11(&s.text) {
-        return Ok(Any::Bool(b));
-    }
-    if is_signed_nan(t) {
-        return Ok(Any::Str(s.text.to_string()));
-    }
-    if let Some(v) = integer(t) {
-        return Ok(v);
-    }
-    if let Some(v) = float_incl_overflow(s) {
-        return typeless(v, &s.text);
-    }
-    Ok(Any::Str(s.text.to_string()))
-}
-
-/// A float for an untyped read: a non-finite one is refused.
-fn typeless(v: f64, text: &str) -> Result<Any, String> {
-    if v.is_finite() {
-        Ok(Any::F64(v))
-    } else {
-        Err(format!("non-finite float `{text}` rejected by the configured policy"))
-    }
-}
-
-/// An integer of any width, as the untyped read gives it (64 bits when it fits).
-fn integer(t: &str) -> Option<Any> {
-    if t.starts_with('-') {
-        let v = parse_signed(t)?;
-        Some(i64::try_from(v).map_or(Any::Big(v), Any::I64))
-    } else {
-        let v = parse_unsigned(t)?;
-        Some(u64::try_from(v).map_or(Any::BigU(v), Any::U64))
-    }
-}
-
-impl Source<'_> {
-    /// Read `items` (a node's events) next, before the rest of the text.
-    pub(super) fn replay_items(&mut self, items: Vec<Item>) {
-        self.push_replay(items.into(), None);
     }
 }
