@@ -483,3 +483,24 @@ fn the_review_inputs_read_the_same() {
         };
     }
 }
+
+/// serde-saphyr's limits on aliases and merge keys, which a text's end or count trips: a
+/// hundred aliases of one anchor, more than 10,000 merge keys, and texts just under them.
+#[test]
+fn alias_and_merge_limits_read_the_same() {
+    let head = "workspace: {bounds: [[0, 0], [100, 60]]}\nrobot: {start: [10, 30], goal: [90, 30]}\nbenchmark:\n  family: f\n  seed: 1\n  index: 1\n  params:\n    x: &a {k: 1}\n";
+    for aliases in [99, 100, 150] {
+        let mut text = head.to_string();
+        for i in 0..aliases {
+            text.push_str(&format!("    y{i}: *a\n"));
+        }
+        same_yaml(&text);
+    }
+    for merges in [1000, 10_001] {
+        let mut text = format!("{head}    z: &b {{m: 1}}\n");
+        for i in 0..merges {
+            text.push_str(&format!("    y{i}: {{<<: {}}}\n", if i % 2 == 0 { "{q: 1}" } else { "*b" }));
+        }
+        same_yaml(&text);
+    }
+}

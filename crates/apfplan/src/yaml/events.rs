@@ -4,6 +4,9 @@
 
 use super::spanned::Location;
 use super::{MAX_ALIASES, MAX_DEPTH, MAX_EVENTS, MAX_NODES, MAX_REPLAYED_EVENTS};
+
+/// Most merge keys (`<<`) in a text (serde-saphyr's default).
+const MAX_MERGE_KEYS: usize = 10_000;
 use granit_parser::{ErrorKind, Event, Parser, ScalarStyle, StrInput};
 use std::rc::Rc;
 
@@ -189,6 +192,7 @@ pub struct Source<'a> {
     recorded: usize,
     replayed: usize,
     documents: usize,
+    merge_keys: usize,
     ended: bool,
     last_line: u64,
 }
@@ -237,6 +241,7 @@ impl<'a> Source<'a> {
             recorded: 0,
             replayed: 0,
             documents: 0,
+            merge_keys: 0,
             ended: false,
             last_line: 0,
         }
@@ -323,6 +328,14 @@ impl<'a> Source<'a> {
                 }
                 Event::StreamEnd { .. } => {
                     self.ended = true;
+                    // serde-saphyr's check once the text is read: aliases are not an anchor's
+                    // tenfold, once there are a hundred.
+                    let anchors = self.anchors_defined;
+                    if self.aliases >= 100 && (anchors == 0 || self.aliases > 10 * anchors) {
+                        let message =
+                            format!("too many alias expansions: {} aliases of {anchors} anchors (at most 10 per anchor once there are 100)", self.aliases);
+                        return Err(Fail::new(message, at.line()));
+                    }
                     return Ok(Item { ev: Ev::End, at, referenced: at });
                 }
                 Event::Alias { anchor_id, .. } => {
@@ -341,6 +354,12 @@ impl<'a> Source<'a> {
                 Event::Scalar { value, style, anchor_id, tag, .. } => {
                     let (tag, tag_text, tag_name) = tag_parts(tag.as_deref(), 0, at)?;
                     let plain = matches!(style, ScalarStyle::Plain { .. });
+                    if plain && value.as_ref() == "<<" && matches!(tag, Tag::None | Tag::Merge) {
+                        self.merge_keys += 1;
+                        if self.merge_keys > MAX_MERGE_KEYS {
+                            return Err(Fail::new(format!("too many merge keys (`<<`): {}", self.merge_keys), at.line()));
+                        }
+                    }
                     (Ev::Scalar(Rc::new(Scalar { text: value.as_ref().into(), plain, tag, tag_text, tag_name })), anchor_id)
                 }
                 Event::SequenceStart { anchor_id, tag, .. } => {
