@@ -177,16 +177,7 @@ fn structure(d: &'static StructDesc, m: &Map<String, Value>, chain: &Chain, prep
         };
         vals[index] = Some(node(d.kinds[index], value, &field, Way::Value)?);
     }
-    let mut out = Vec::with_capacity(vals.len());
-    for (i, v) in vals.into_iter().enumerate() {
-        out.push(match v {
-            Some(v) => v,
-            None if d.defaulted[i] => Val::Missing,
-            None if matches!(d.kinds[i], Kind::Option(_)) => Val::None,
-            None => return Err(at(chain, format!("missing field `{}`", d.fields[i]))),
-        });
-    }
-    Ok(Val::Fields(out))
+    d.finish(vals).map_err(|m| at(chain, m))
 }
 
 /// A struct from a sequence of its fields in order (as serde_derive reads one).

@@ -53,6 +53,23 @@ pub struct StructDesc {
     pub deny_unknown: bool,
 }
 
+impl StructDesc {
+    /// The struct's value from the fields read (`None`: not in the mapping): a defaulted field
+    /// missing, an optional one none; a required one missing is an error naming it.
+    pub fn finish(&self, vals: Vec<Option<Val>>) -> Result<Val, String> {
+        let mut out = Vec::with_capacity(vals.len());
+        for (i, v) in vals.into_iter().enumerate() {
+            out.push(match v {
+                Some(v) => v,
+                None if self.defaulted[i] => Val::Missing,
+                None if matches!(self.kinds[i], Kind::Option(_)) => Val::None,
+                None => return Err(format!("missing field `{}`", self.fields[i])),
+            });
+        }
+        Ok(Val::Fields(out))
+    }
+}
+
 /// An enum of unit variants (their names as the file writes them).
 #[derive(Debug)]
 pub struct EnumDesc {

@@ -389,11 +389,8 @@ impl Reader<'_> {
             Ev::MapStart { .. } => {}
             // An empty text: an empty mapping when no field is required.
             Ev::End => {
-                let all_optional = (0..d.fields.len()).all(|i| d.defaulted[i] || matches!(d.kinds[i], Kind::Option(_)));
-                if !all_optional {
-                    return Err(at(chain, self.src.last_line().max(1), "unexpected end of input"));
-                }
-                return Ok(Val::Fields((0..d.fields.len()).map(|i| if d.defaulted[i] { Val::Missing } else { Val::None }).collect()));
+                let empty = d.fields.iter().map(|_| None).collect();
+                return d.finish(empty).map_err(|_| at(chain, self.src.last_line().max(1), "unexpected end of input"));
             }
             _ => return Err(at(chain, map_line, "expected mapping start")),
         }
@@ -422,16 +419,7 @@ impl Reader<'_> {
                 None => self.any(&field, None).map(|_| ())?,
             }
         }
-        let mut out = Vec::with_capacity(vals.len());
-        for (i, v) in vals.into_iter().enumerate() {
-            out.push(match v {
-                Some(v) => v,
-                None if d.defaulted[i] => Val::Missing,
-                None if matches!(d.kinds[i], Kind::Option(_)) => Val::None,
-                None => return Err(at(chain, map_line, format!("missing field `{}`", d.fields[i]))),
-            });
-        }
-        Ok(Val::Fields(out))
+        d.finish(vals).map_err(|m| at(chain, map_line, m))
     }
 
     /// An enum of unit variants: the variant's name, a mapping of it to nothing, or a tag
