@@ -236,18 +236,16 @@ impl<'a> Reader<'a> {
 
 /// Scalar `s` (on `line`) as a string.
 fn string_of(chain: &Chain, s: &Scalar, line: u64) -> Res<String> {
-    {
-        if s.is_null_for_string() {
-            return Err(at(chain, line, "cannot deserialize null into string; use Option<String>"));
-        }
-        if s.tag == Tag::Binary {
-            return binary_text(&s.text).map_err(|m| at(chain, line, m));
-        }
-        if !s.tag.can_be_string() {
-            return Err(at(chain, line, "cannot deserialize tagged scalar into string"));
-        }
-        Ok(s.text.to_string())
+    if s.is_null_for_string() {
+        return Err(at(chain, line, "cannot deserialize null into string; use Option<String>"));
     }
+    if s.tag == Tag::Binary {
+        return binary_text(&s.text).map_err(|m| at(chain, line, m));
+    }
+    if !s.tag.can_be_string() {
+        return Err(at(chain, line, "cannot deserialize tagged scalar into string"));
+    }
+    Ok(s.text.to_string())
 }
 
 impl Reader<'_> {
@@ -405,10 +403,8 @@ impl Reader<'_> {
             if let Some(tag) = &s.tag_text {
                 return Err(at(&key_chain, line, format!("tag `{tag}` on a struct field name is not allowed by configured policy")));
             }
-            if s.is_null_for_string() {
-                return Err(at(&key_chain, line, "cannot deserialize null into string; use Option<String>"));
-            }
-            let field = chain.key(Some(s.text.to_string()));
+            let name = string_of(&key_chain, &s, line)?;
+            let field = chain.key(Some(name));
             let index = d.fields.iter().position(|f| *f == &*s.text);
             if index.is_none() && d.deny_unknown {
                 return Err(at(&field, line, unknown_field(&s.text, d.fields)));
